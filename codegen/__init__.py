@@ -1,0 +1,1 @@
+"""Sympy derivations that emit the numba contact kernels (see README in this folder)."""

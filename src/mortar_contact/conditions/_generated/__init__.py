@@ -1,0 +1,1 @@
+"""Kernels emitted by ``codegen/``: do not edit, regenerate."""

@@ -1,0 +1,109 @@
+"""Contact surfaces: the named boundary facets of a solid, oriented and with nodal normals.
+
+In 2D a surface is a chain of straight segments. Every segment is oriented so that its
+normal :math:`n = (t_y, -t_x)/|t|`, :math:`t = x_2 - x_1`, points out of the body; the
+nodal normal is the average of the adjacent segment normals weighted by the inverse
+segment length (see ``codegen/generate_mortar_line2.py``), computed deterministically from
+the given coordinates.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from mortar_contact.errors import ContactInputError
+from mortar_contact.solid import Solid
+
+
+class Surface:
+    """Named boundary of a solid used as a slave or master contact surface.
+
+    Attributes
+    ----------
+    solid : Solid
+    boundary : str
+    nodes : (n_nodes,) int
+        Mesh vertex ids (local to the solid) of the surface nodes.
+    facets : (n_facets, 2) int
+        Facet connectivity into ``nodes``, oriented with the outward normal on the right.
+    prev_node, next_node : (n_nodes,) int
+        Neighbour along the chain (into ``nodes``), ``-1`` at an end.
+    """
+
+    def __init__(self, solid: Solid, boundary: str) -> None:
+        self.solid = solid
+        self.boundary = boundary
+        mesh = solid.mesh
+        facets = solid.boundary_facets(boundary)
+        fn = mesh.facets[:, facets].T.copy()  # (n_f, 2) vertex ids
+        elem = mesh.f2t[0, facets]
+        centroid = mesh.p[:, mesh.t[:, elem]].mean(axis=1).T  # (n_f, 2)
+        a = mesh.p[:, fn[:, 0]].T
+        b = mesh.p[:, fn[:, 1]].T
+        t = b - a
+        n = np.stack([t[:, 1], -t[:, 0]], axis=1)
+        flip = np.einsum("ij,ij->i", n, 0.5 * (a + b) - centroid) < 0
+        fn[flip] = fn[flip][:, ::-1]
+        nodes, inv = np.unique(fn, return_inverse=True)
+        self.nodes = nodes
+        self.facets = inv.reshape(fn.shape)
+        n_nodes = nodes.shape[0]
+        starts = np.bincount(self.facets[:, 0], minlength=n_nodes)
+        ends = np.bincount(self.facets[:, 1], minlength=n_nodes)
+        if starts.max() > 1 or ends.max() > 1:
+            raise ContactInputError(
+                f"boundary {boundary!r} of solid '{solid.name}' is not a simple curve "
+                "(a node has more than two segments or the orientation is inconsistent)"
+            )
+        self.next_node = -np.ones(n_nodes, dtype=np.int64)
+        self.prev_node = -np.ones(n_nodes, dtype=np.int64)
+        self.next_node[self.facets[:, 0]] = self.facets[:, 1]
+        self.prev_node[self.facets[:, 1]] = self.facets[:, 0]
+        self.facet_ids = facets
+
+    @property
+    def n_nodes(self) -> int:
+        return int(self.nodes.shape[0])
+
+    @property
+    def n_facets(self) -> int:
+        return int(self.facets.shape[0])
+
+    def coordinates(self, x_solid: np.ndarray) -> np.ndarray:
+        """(n_nodes, 2) coordinates of the surface nodes from the solid's (n, 2) array."""
+        return x_solid[self.nodes]
+
+    def facet_lengths(self, x: np.ndarray) -> np.ndarray:
+        """Segment lengths from (n_nodes, 2) surface node coordinates."""
+        d = x[self.facets[:, 1]] - x[self.facets[:, 0]]
+        return np.hypot(d[:, 0], d[:, 1])
+
+    def tributary_lengths(self, x: np.ndarray) -> np.ndarray:
+        """Half the sum of the lengths of the segments that meet at each node."""
+        le = self.facet_lengths(x)
+        w = np.zeros(self.n_nodes)
+        np.add.at(w, self.facets[:, 0], 0.5 * le)
+        np.add.at(w, self.facets[:, 1], 0.5 * le)
+        return w
+
+    def facet_normals(self, x: np.ndarray) -> np.ndarray:
+        """Outward unit normals of the segments."""
+        t = x[self.facets[:, 1]] - x[self.facets[:, 0]]
+        n = np.stack([t[:, 1], -t[:, 0]], axis=1)
+        return n / np.linalg.norm(n, axis=1)[:, None]
+
+    def normal_stencil(self, x: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """Inputs of the nodal-normal kernel: (n, 6) coordinates (prev, node, next), (n, 2)
+        flags of present neighbours, and (n, 3) node indices (a missing neighbour is
+        replaced by a mirrored point with flag 0 and index -1)."""
+        idx = np.arange(self.n_nodes)
+        p = self.prev_node
+        q = self.next_node
+        has_p = p >= 0
+        has_q = q >= 0
+        xp = np.where(has_p[:, None], x[np.maximum(p, 0)], 2 * x - x[np.maximum(q, 0)])
+        xq = np.where(has_q[:, None], x[np.maximum(q, 0)], 2 * x - x[np.maximum(p, 0)])
+        stencil = np.concatenate([xp, x, xq], axis=1)
+        flags = np.stack([has_p, has_q], axis=1).astype(float)
+        nodes = np.stack([np.where(has_p, p, -1), idx, np.where(has_q, q, -1)], axis=1)
+        return stencil, flags, nodes
