@@ -86,6 +86,11 @@ class Surface:
         np.add.at(w, self.facets[:, 1], 0.5 * le)
         return w
 
+    def element_sizes(self, x: np.ndarray) -> np.ndarray:
+        """Mean length of the segments that meet at each node (the local mesh size)."""
+        count = np.bincount(self.facets.ravel(), minlength=self.n_nodes)
+        return 2.0 * self.tributary_lengths(x) / np.maximum(count, 1)
+
     def facet_normals(self, x: np.ndarray) -> np.ndarray:
         """Outward unit normals of the segments."""
         t = x[self.facets[:, 1]] - x[self.facets[:, 0]]

@@ -168,6 +168,7 @@ def _assemble(
 
 def _counts(npair: np.ndarray) -> tuple[int, int, int, int, int]:
     P = npair.astype(np.int64)
+    P = P[P > 0]
     n_m = int(np.sum(4 * P))
     n_g = int(np.sum(2 * (2 + 8 * P + P * 2 * (2 + 8 * P))))
     n_b = int(np.sum(2 * (2 + 4 * P)))
@@ -249,7 +250,7 @@ def assemble_mortar_line2(
     Br, Bc, Bv = np.empty(n_b, np.int64), np.empty(n_b, np.int64), np.empty(n_b)
     dDr, dDc, dDv = np.empty(n_d, np.int64), np.empty(n_d, np.int64), np.empty(n_d)
     Cr, Cc, Cv = np.empty(n_c, np.int64), np.empty(n_c, np.int64), np.empty(n_c)
-    _assemble(
+    im, ig, ib, idd, ic = _assemble(
         ptr, pair_master, vals, jac, a, da,
         np.ascontiguousarray(slave_facets, dtype=np.int64),
         np.ascontiguousarray(master_facets, dtype=np.int64),
@@ -258,11 +259,11 @@ def assemble_mortar_line2(
         np.ascontiguousarray(s_dofs, dtype=np.int64), np.ascontiguousarray(m_dofs, dtype=np.int64),
         with_c, D, gap, Mr, Mc, Mv, Gr, Gc, Gv, Br, Bc, Bv, dDr, dDc, dDv, Cr, Cc, Cv,
     )  # fmt: skip
-    M = sp.csr_matrix((Mv, (Mr, Mc)), shape=(n_s, xm.shape[0]))
-    G = sp.coo_matrix((Gv, (Gr, Gc)), shape=(n_s, n_dofs))
-    Bt = sp.csr_matrix((Bv, (Br, Bc)), shape=(n_dofs, n_s))
-    dD = sp.csr_matrix((dDv, (dDr, dDc)), shape=(n_s, n_dofs))
-    C = sp.coo_matrix((Cv, (Cr, Cc)), shape=(n_dofs, n_dofs)) if with_c else None
+    M = sp.csr_matrix((Mv[:im], (Mr[:im], Mc[:im])), shape=(n_s, xm.shape[0]))
+    G = sp.coo_matrix((Gv[:ig], (Gr[:ig], Gc[:ig])), shape=(n_s, n_dofs))
+    Bt = sp.csr_matrix((Bv[:ib], (Br[:ib], Bc[:ib])), shape=(n_dofs, n_s))
+    dD = sp.csr_matrix((dDv[:idd], (dDr[:idd], dDc[:idd])), shape=(n_s, n_dofs))
+    C = sp.coo_matrix((Cv[:ic], (Cr[:ic], Cc[:ic])), shape=(n_dofs, n_dofs)) if with_c else None
     if normal_derivative is not None:
         dn, stencil = normal_derivative
         G, C = _add_normal_variation(

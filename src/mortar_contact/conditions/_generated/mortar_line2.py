@@ -3,14 +3,13 @@
 Generator: codegen/generate_mortar_line2.py
 Command: python -m codegen.generate_mortar_line2
 sympy: 1.14.0
-Generator source hash: 6431bfd1de2548e5
+Generator source hash: 118a0e29d6260ac6
 """
 
 # fmt: off
 import math  # noqa: F401
 
 import numba
-
 
 @numba.njit(cache=True)
 def line2_pair_moments(xs, xm, case, val, jac):

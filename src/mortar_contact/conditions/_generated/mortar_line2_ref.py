@@ -3,14 +3,13 @@
 Generator: codegen/generate_mortar_line2.py
 Command: python -m codegen.generate_mortar_line2
 sympy: 1.14.0
-Generator source hash: 6431bfd1de2548e5
+Generator source hash: 118a0e29d6260ac6
 """
 
 # fmt: off
 
 
 import numpy
-
 
 def line2_pair_moments(xs, xm, case):
     """Moments Me(11,12,22), De(1,2), Q(11,12,21,22) of one slave/master segment pair and their derivatives w.r.t. (s1, s2, m1, m2). (NumPy reference twin; returns the outputs)."""

@@ -1,0 +1,191 @@
+"""Hertz contact of a cylinder on a block (plane strain, half model, frictionless).
+
+What it shows: dual-mortar ALM (or penalty) contact on non-matching meshes, solved by the
+semi-smooth Newton method in one load step, with its error against the Hertz solution and
+its wall time (the benchmark of ``benchmarks/hertz2d/SPEC.md``).
+
+Equations (SPEC section 3): with P = 2 x the half-model reaction,
+``1/E* = 2 (1 - nu^2)/E``, ``a = sqrt(4 P R / (pi E*))``, ``p0 = 2 P / (pi a)`` and
+``p(x) = p0 sqrt(1 - x^2/a^2)``. Errors (section 4) are measured on the slave nodes:
+``e_p0 = |max p_i - p0| / p0``, ``e_L2`` (tributary-weighted, x_i <= 1.5 a) and
+``e_a = |a_h - a| / a``; ``e_*`` use the nodal multiplier (ALM) or the nodal penalty
+pressure, ``e_*_force`` the force-consistent nodal pressure ``-f_i . n_i / w_i``.
+
+Usage::
+
+    python examples/hertz2d.py                       # built-in graded meshes, 3 levels
+    python examples/hertz2d.py --mesh L3.msh L4.msh --method alm --repeat 3 --json out.json
+
+``time_solve_s`` covers the setup after mesh reading (basis, assembly), search,
+segmentation and all Newton iterations, warm (imports and JIT excluded); it is the median
+of ``--repeat`` runs. ``time_first_s`` is the first solve in the process (includes JIT or
+the load of cached kernels).
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import statistics
+import sys
+import time
+import tracemalloc
+from pathlib import Path
+
+import numpy as np
+
+import mortar_contact as mc
+
+R = 10.0
+E = 200000.0
+NU = 0.3
+APPROACH = 0.3
+E_STAR = 1.0 / (2.0 * (1.0 - NU**2) / E)
+LEVELS = {1: 0.25, 2: 0.125, 3: 0.0625}
+
+
+def build_problem(cyl, block, method: str, settings=None):
+    """Problem on one mesh holding both bodies (cyl is block) or on one mesh per body."""
+    if block is None:
+        s = mc.Solid(cyl, E=E, nu=NU)
+        sc = sb = s
+        solids = [s]
+    else:
+        sc = mc.Solid(cyl, E=E, nu=NU, name="cylinder")
+        sb = mc.Solid(block, E=E, nu=NU, name="block")
+        solids = [sc, sb]
+    bcs = [
+        mc.DirichletBC(sb, "block_bottom"),
+        mc.DirichletBC(sc, "cyl_sym", (0,)),
+        mc.DirichletBC(sb, "block_sym", (0,)),
+        mc.DirichletBC(sc, "cyl_top", (1,), -APPROACH),
+    ]
+    pair = mc.ContactPair(slave=(sc, "cyl_contact"), master=(sb, "block_contact"))
+    return mc.ContactProblem(solids, [pair], bcs, method=method, settings=settings), sc, sb
+
+
+def hertz_errors(problem, result, sc, sb) -> dict:
+    """Reactions, Hertz reference and the error measures of SPEC section 4."""
+    K = problem.stiffness()
+    fint = K @ result.u
+    k_c = problem.solids.index(sc)
+    k_b = problem.solids.index(sb)
+    bot = sb.boundary_dofs("block_bottom", (1,)) + problem.dof_offset[k_b]
+    top = sc.boundary_dofs("cyl_top", (1,)) + problem.dof_offset[k_c]
+    P_bottom = 2.0 * float(fint[bot].sum())
+    P_top = -2.0 * float(fint[top].sum())
+    P = P_bottom
+    a = float(np.sqrt(4 * P * R / (np.pi * E_STAR)))
+    p0 = 2 * P / (np.pi * a)
+    slave = problem.pairs[0].slave
+    X = problem.X[problem.surface_nodes(slave)]
+    w = slave.tributary_lengths(X)
+    order = np.argsort(X[:, 0])
+    x, w = X[order, 0], w[order]
+    p_mult = result.multipliers[0][order]
+    f_c = fint[problem.surface_dofs(slave)[order]]
+    n_ref = np.stack([X[order, 0], X[order, 1] - R], axis=1) / R
+    p_force = -np.einsum("ij,ij->i", f_c, n_ref) / w
+    p_exact = p0 * np.sqrt(np.clip(1.0 - x**2 / a**2, 0.0, None))
+    sel = x <= 1.5 * a
+
+    def measures(p):
+        e_p0 = abs(float(p.max()) - p0) / p0
+        e_l2 = float(
+            np.sqrt(
+                np.sum(w[sel] * (p[sel] - p_exact[sel]) ** 2) / np.sum(w[sel] * p_exact[sel] ** 2)
+            )
+        )
+        loaded = x[p > 1e-8 * p0]
+        a_h = float(loaded.max()) if loaded.size else 0.0
+        return e_p0, e_l2, a_h
+
+    e_p0, e_l2, a_h = measures(p_mult)
+    e_p0_f, e_l2_f, _ = measures(p_force)
+    return dict(
+        P_bottom=P_bottom, P_top=P_top, dP_rel=abs(P_bottom - P_top) / abs(P), a=a, p0=p0,
+        pmax=float(p_mult.max()), e_p0=e_p0, e_L2=e_l2, a_h=a_h, e_a=abs(a_h - a) / a,
+        e_p0_force=e_p0_f, e_L2_force=e_l2_f, sum_wp=float(np.sum(w * p_mult)),
+    )  # fmt: skip
+
+
+def run_case(load, method: str, repeat: int = 1) -> dict:
+    """Solve one mesh; ``load()`` returns (cylinder mesh, block mesh or None)."""
+    cyl, block = load()
+    t0 = time.perf_counter()
+    problem, sc, sb = build_problem(cyl, block, method)
+    result = problem.solve()
+    t_first = time.perf_counter() - t0
+    times = []
+    for _ in range(max(repeat, 1)):
+        t0 = time.perf_counter()
+        problem, sc, sb = build_problem(cyl, block, method)
+        result = problem.solve()
+        times.append(time.perf_counter() - t0)
+    rec = dict(
+        method=method,
+        n_nodes=int(problem.X.shape[0]),
+        n_dofs=int(problem.n_dofs),
+        n_slave_nodes=int(problem.pairs[0].slave.n_nodes),
+        newton_iterations=int(result.newton_iterations),
+        converged=bool(result.converged),
+        time_first_s=t_first,
+        time_solve_s=statistics.median(times),
+    )
+    rec.update(hertz_errors(problem, result, sc, sb))
+    rec["residual_history"] = [h["res"] for h in result.history]
+    return rec
+
+
+def _peak_memory_mb(load, method) -> float:
+    cyl, block = load()
+    tracemalloc.start()
+    problem, _, _ = build_problem(cyl, block, method)
+    problem.solve()
+    _, peak = tracemalloc.get_traced_memory()
+    tracemalloc.stop()
+    return peak / 2**20
+
+
+def main(argv=None) -> list[dict]:
+    ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    ap.add_argument("--mesh", nargs="+", help="gmsh .msh files (both bodies in one mesh)")
+    ap.add_argument("--method", default="alm", choices=["alm", "penalty"])
+    ap.add_argument("--repeat", type=int, default=1, help="median of N warm solves")
+    ap.add_argument("--levels", type=int, nargs="+", default=sorted(LEVELS), help="built-in levels")
+    ap.add_argument("--json", help="write one record per mesh to this file")
+    ap.add_argument("--memory", action="store_true", help="also report peak Python memory")
+    args = ap.parse_args(argv)
+    cases = []
+    if args.mesh:
+        import skfem
+
+        for path in args.mesh:
+            cases.append((path, lambda p=path: (skfem.MeshTri.load(p), None)))
+    else:
+        for lvl in args.levels:
+            h = LEVELS[lvl]
+            cases.append((f"builtin-L{lvl} (h_c={h})", lambda h=h: mc.meshing.hertz2d_meshes(h)))
+    records = []
+    head = (f"{'mesh':>24} {'dofs':>7} {'slave':>5} {'its':>3} {'t_first':>8} {'t_solve':>8} "
+            f"{'e_p0':>7} {'e_L2':>7} {'e_a':>7} {'e_p0_f':>7} {'e_L2_f':>7}")  # fmt: skip
+    print(f"hertz2d, method={args.method}, approach d={APPROACH}")
+    print(head)
+    for name, load in cases:
+        rec = run_case(load, args.method, args.repeat)
+        rec["mesh"] = str(name)
+        if args.memory:
+            rec["peak_memory_mb"] = _peak_memory_mb(load, args.method)
+        records.append(rec)
+        print(f"{Path(name).name:>24} {rec['n_dofs']:>7d} {rec['n_slave_nodes']:>5d} "
+              f"{rec['newton_iterations']:>3d} {rec['time_first_s']:>8.3f} {rec['time_solve_s']:>8.3f} "
+              f"{100 * rec['e_p0']:>6.2f}% {100 * rec['e_L2']:>6.2f}% {100 * rec['e_a']:>6.2f}% "
+              f"{100 * rec['e_p0_force']:>6.2f}% {100 * rec['e_L2_force']:>6.2f}%")  # fmt: skip
+    if args.json:
+        Path(args.json).write_text(json.dumps(records, indent=1))
+        print(f"wrote {args.json}")
+    return records
+
+
+if __name__ == "__main__":
+    main(sys.argv[1:])

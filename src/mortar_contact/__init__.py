@@ -1,0 +1,43 @@
+"""mortar_contact: dual-mortar finite-element contact mechanics on scikit-fem.
+
+The public names are loaded lazily, so ``import mortar_contact`` stays light: the numba
+kernels, meshio and pyamg are imported only by the code paths that use them.
+"""
+
+from __future__ import annotations
+
+import importlib
+from typing import Any
+
+__version__ = "0.1.0"
+
+_EXPORTS = {
+    "Solid": "mortar_contact.solid",
+    "ElasticMaterial": "mortar_contact.material",
+    "Surface": "mortar_contact.surface",
+    "ContactProblem": "mortar_contact.problem",
+    "ContactPair": "mortar_contact.problem",
+    "DirichletBC": "mortar_contact.problem",
+    "TractionLoad": "mortar_contact.problem",
+    "StepResult": "mortar_contact.problem",
+    "ALM": "mortar_contact.formulation",
+    "Penalty": "mortar_contact.formulation",
+    "NewtonSettings": "mortar_contact.solvers.settings",
+    "ConvergenceError": "mortar_contact.errors",
+    "ContactInputError": "mortar_contact.errors",
+}
+_SUBMODULES = {"meshing", "segmentation", "conditions", "search", "solvers"}
+
+__all__ = sorted(_EXPORTS) + sorted(_SUBMODULES)
+
+
+def __getattr__(name: str) -> Any:
+    if name in _EXPORTS:
+        return getattr(importlib.import_module(_EXPORTS[name]), name)
+    if name in _SUBMODULES:
+        return importlib.import_module(f"mortar_contact.{name}")
+    raise AttributeError(f"module 'mortar_contact' has no attribute {name!r}")
+
+
+def __dir__() -> list[str]:
+    return __all__

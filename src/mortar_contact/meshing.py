@@ -1,0 +1,98 @@
+"""Built-in structured meshes for the benchmarks (no external mesher needed).
+
+``hertz2d_meshes`` builds the Hertz half model of ``benchmarks/hertz2d/SPEC.md``: the
+quarter disc (centre (0, R)) as a Coons patch graded towards the contact point, and the
+block [0, 40] x [-40, 0] as a graded tensor grid. The size is ``h_c`` up to distance 4 from
+the origin, then grows linearly to 3 at distance 20 (the grading of the shared meshes).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import skfem
+
+
+def graded_points(length: float, h_c: float, r_fine: float = 4.0, r_coarse: float = 20.0,
+                  h_max: float = 3.0) -> np.ndarray:  # fmt: skip
+    """Points 0 .. length whose spacing is h_c up to r_fine, growing to h_max at r_coarse."""
+
+    def size(r):
+        if r <= r_fine:
+            return h_c
+        if r >= r_coarse:
+            return h_max
+        return h_c + (h_max - h_c) * (r - r_fine) / (r_coarse - r_fine)
+
+    pts = [0.0]
+    while pts[-1] < length:
+        pts.append(pts[-1] + size(pts[-1]))
+    pts = np.asarray(pts)
+    return pts * (length / pts[-1])
+
+
+def _coons_quarter_disc(R: float, h_c: float) -> tuple[np.ndarray, np.ndarray]:
+    """Structured quads on {x >= 0, x^2 + (y - R)^2 <= R^2, y <= R}, fine at the origin."""
+    arc = R * np.pi / 4
+    s = graded_points(arc, h_c) / arc  # along the lower arc, from the origin
+    t = graded_points(R, h_c) / R  # along the symmetry edge, from the origin
+
+    def arc_pt(theta):
+        return np.stack([R * np.cos(theta), R + R * np.sin(theta)], axis=-1)
+
+    bottom = arc_pt(-np.pi / 2 + s * np.pi / 4)
+    right = arc_pt(-np.pi / 4 + t * np.pi / 4)
+    left = np.stack([0 * t, t * R], axis=-1)
+    top = np.stack([s * R, 0 * s + R], axis=-1)
+    p00, p10, p01, p11 = bottom[0], bottom[-1], top[0], top[-1]
+    S, T = np.meshgrid(s, t, indexing="ij")
+    P = (
+        (1 - T)[..., None] * bottom[:, None, :]
+        + T[..., None] * top[:, None, :]
+        + (1 - S)[..., None] * left[None, :, :]
+        + S[..., None] * right[None, :, :]
+        - ((1 - S) * (1 - T))[..., None] * p00
+        - (S * (1 - T))[..., None] * p10
+        - ((1 - S) * T)[..., None] * p01
+        - (S * T)[..., None] * p11
+    )
+    ns, nt = len(s), len(t)
+    idx = np.arange(ns * nt).reshape(ns, nt)
+    q = np.stack(
+        [idx[:-1, :-1].ravel(), idx[1:, :-1].ravel(), idx[1:, 1:].ravel(), idx[:-1, 1:].ravel()]
+    )
+    return P.reshape(-1, 2).T.copy(), q
+
+
+def hertz2d_meshes(h_c: float, R: float = 10.0, quad: bool = False):
+    """(cylinder mesh, block mesh) with the boundary names of the shared benchmark."""
+    p, q = _coons_quarter_disc(R, h_c)
+    cyl = skfem.MeshQuad1(p, q)
+    xb = graded_points(40.0, h_c)
+    xb = np.unique(np.concatenate([xb, [5.0]]))
+    xb = xb[np.abs(xb - 5.0) > 0.3 * h_c]
+    xb = np.sort(np.concatenate([xb, [5.0]]))
+    yb = -graded_points(40.0, h_c)[::-1]
+    block = skfem.MeshQuad.init_tensor(xb, yb)
+    if not quad:
+        cyl = cyl.to_meshtri()
+        block = block.to_meshtri()
+    tol = 1e-9 * R
+    cyl = cyl.with_boundaries(
+        {
+            "cyl_top": lambda x: np.abs(x[1] - R) < tol,
+            "cyl_sym": lambda x: np.abs(x[0]) < tol,
+            "cyl_contact": lambda x: (np.abs(x[1] - R) > tol) & (np.abs(x[0]) > tol),
+        },
+        boundaries_only=True,
+    )
+    block = block.with_boundaries(
+        {
+            "block_contact": lambda x: (np.abs(x[1]) < tol) & (x[0] < 5.0),
+            "block_top_free": lambda x: (np.abs(x[1]) < tol) & (x[0] > 5.0),
+            "block_sym": lambda x: np.abs(x[0]) < tol,
+            "block_bottom": lambda x: np.abs(x[1] + 40.0) < tol,
+            "block_right": lambda x: np.abs(x[0] - 40.0) < tol,
+        },
+        boundaries_only=True,
+    )
+    return cyl, block

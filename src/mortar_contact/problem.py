@@ -1,0 +1,229 @@
+"""A contact problem: solids, Dirichlet conditions, loads and slave/master pairs.
+
+The global unknown is the stacked displacement vector of all solids. A step runs the
+semi-smooth Newton driver of :mod:`mortar_contact.solvers.newton`; the problem keeps the
+last converged state (``u``, multipliers) and leaves it intact when a step fails.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from dataclasses import dataclass, field
+
+import numpy as np
+import scipy.sparse as sp
+import skfem
+
+from mortar_contact.errors import ContactInputError
+from mortar_contact.formulation import ALM, Penalty, formulation_from_method
+from mortar_contact.solid import Solid, _check_finite
+from mortar_contact.solvers.settings import NewtonSettings
+from mortar_contact.surface import Surface
+
+
+@dataclass(frozen=True)
+class DirichletBC:
+    """Prescribed displacement ``value`` (scaled by the load factor) on a named boundary.
+
+    ``components``: None (all), or a tuple of 0 (x) / 1 (y).
+    """
+
+    solid: Solid
+    boundary: str
+    components: tuple[int, ...] | None = None
+    value: float = 0.0
+
+    def __post_init__(self) -> None:
+        if not np.isfinite(self.value):
+            raise ContactInputError(
+                f"DirichletBC on {self.boundary!r} field 'value' = {self.value!r}: must be finite"
+            )
+
+
+@dataclass(frozen=True)
+class TractionLoad:
+    """Uniform traction ``(t_x, t_y)`` (force per length, scaled by the load factor)."""
+
+    solid: Solid
+    boundary: str
+    traction: tuple[float, float]
+
+    def __post_init__(self) -> None:
+        t = np.asarray(self.traction, dtype=float)
+        if t.shape != (2,) or not np.all(np.isfinite(t)):
+            raise ContactInputError(
+                f"TractionLoad on {self.boundary!r} field 'traction' = {self.traction!r}: "
+                "must be two finite numbers"
+            )
+
+
+@dataclass
+class ContactPair:
+    """Slave and master surfaces: ``ContactPair(slave=(solid, "name"), master=(solid, "name"))``."""
+
+    slave: Surface | tuple[Solid, str]
+    master: Surface | tuple[Solid, str]
+
+    def __post_init__(self) -> None:
+        if isinstance(self.slave, tuple):
+            self.slave = Surface(*self.slave)
+        if isinstance(self.master, tuple):
+            self.master = Surface(*self.master)
+        if self.slave.solid is self.master.solid and self.slave.boundary == self.master.boundary:
+            raise ContactInputError(
+                f"ContactPair: slave and master are the same boundary {self.slave.boundary!r}"
+            )
+
+
+@dataclass
+class StepResult:
+    """Outcome of a converged load step."""
+
+    u: np.ndarray
+    multipliers: list[np.ndarray]
+    active: list[np.ndarray]
+    newton_iterations: int
+    history: list[dict] = field(default_factory=list)
+    converged: bool = True
+
+
+class ContactProblem:
+    """Static small-strain contact of elastic solids.
+
+    Parameters
+    ----------
+    solids : Solid or sequence of Solid
+    pairs : sequence of ContactPair
+    dirichlet : sequence of DirichletBC
+    loads : sequence of TractionLoad
+    method : ``"alm"`` / ``"penalty"`` or an ``ALM`` / ``Penalty`` instance
+    settings : NewtonSettings
+    """
+
+    def __init__(
+        self,
+        solids: Solid | Sequence[Solid],
+        pairs: Sequence[ContactPair],
+        dirichlet: Sequence[DirichletBC] = (),
+        loads: Sequence[TractionLoad] = (),
+        method: str | ALM | Penalty = "alm",
+        settings: NewtonSettings | None = None,
+    ) -> None:
+        self.solids = [solids] if isinstance(solids, Solid) else list(solids)
+        if not self.solids:
+            raise ContactInputError("ContactProblem field 'solids' is empty")
+        self.pairs = list(pairs)
+        self.formulation = formulation_from_method(method) if isinstance(method, str) else method
+        if not isinstance(self.formulation, ALM | Penalty):
+            raise ContactInputError(
+                f"method {method!r}: allowed 'alm', 'penalty', ALM(), Penalty()"
+            )
+        self.settings = settings or NewtonSettings()
+        ids = {id(s): k for k, s in enumerate(self.solids)}
+        for p in self.pairs:
+            for side in (p.slave, p.master):
+                if id(side.solid) not in ids:
+                    raise ContactInputError(
+                        f"ContactPair surface {side.boundary!r} belongs to a solid that is not "
+                        "in 'solids'"
+                    )
+        self._index = ids
+        n_d = [s.n_dofs for s in self.solids]
+        n_n = [s.n_nodes for s in self.solids]
+        self.dof_offset = np.concatenate([[0], np.cumsum(n_d)]).astype(np.int64)
+        self.node_offset = np.concatenate([[0], np.cumsum(n_n)]).astype(np.int64)
+        self.n_dofs = int(self.dof_offset[-1])
+        self.X = np.concatenate([s.mesh.p.T for s in self.solids], axis=0)
+        self.node_dofs = np.concatenate(
+            [s.node_dofs + self.dof_offset[k] for k, s in enumerate(self.solids)], axis=0
+        )
+        self.dirichlet = list(dirichlet)
+        self.loads = list(loads)
+        fixed, values = self._dirichlet_dofs()
+        self.fixed = fixed
+        self.u_dirichlet = values
+        mask = np.ones(self.n_dofs, dtype=bool)
+        mask[fixed] = False
+        self.free = np.flatnonzero(mask)
+        self.dof_to_free = -np.ones(self.n_dofs, dtype=np.int64)
+        self.dof_to_free[self.free] = np.arange(self.free.shape[0])
+        self._K: sp.csr_matrix | None = None
+        self._f: np.ndarray | None = None
+        self.u = np.zeros(self.n_dofs)
+        self.multipliers = [np.zeros(p.slave.n_nodes) for p in self.pairs]
+        self.load_factor = 0.0
+
+    # --- global numbering -------------------------------------------------------------
+    def surface_nodes(self, surface: Surface) -> np.ndarray:
+        """Global node ids of a surface's nodes."""
+        return surface.nodes + self.node_offset[self._index[id(surface.solid)]]
+
+    def surface_dofs(self, surface: Surface) -> np.ndarray:
+        """(n, 2) global DOFs of a surface's nodes."""
+        return self.node_dofs[self.surface_nodes(surface)]
+
+    def coordinates(self, u: np.ndarray | None = None) -> np.ndarray:
+        """(n_nodes, 2) current coordinates ``X + u``."""
+        u = self.u if u is None else u
+        return self.X + u[self.node_dofs]
+
+    # --- bulk ------------------------------------------------------------------------
+    def stiffness(self) -> sp.csr_matrix:
+        """Block-diagonal bulk stiffness of all solids (assembled once)."""
+        if self._K is None:
+            self._K = sp.block_diag([s.stiffness() for s in self.solids], format="csr")
+        return self._K
+
+    def external_force(self) -> np.ndarray:
+        """External force vector at load factor 1."""
+        if self._f is None:
+            f = np.zeros(self.n_dofs)
+            for ld in self.loads:
+                k = self._index.get(id(ld.solid))
+                if k is None:
+                    raise ContactInputError(
+                        f"TractionLoad on {ld.boundary!r}: solid not in 'solids'"
+                    )
+                s = ld.solid
+                fb = skfem.FacetBasis(s.mesh, s.element, facets=s.boundary_facets(ld.boundary))
+                tx, ty = (float(v) for v in ld.traction)
+
+                @skfem.LinearForm
+                def traction(v, w, tx=tx, ty=ty):
+                    return tx * v[0] + ty * v[1]
+
+                f[self.dof_offset[k] : self.dof_offset[k + 1]] += skfem.asm(traction, fb)
+            _check_finite("external force", f)
+            self._f = f
+        return self._f
+
+    def _dirichlet_dofs(self) -> tuple[np.ndarray, np.ndarray]:
+        values = np.zeros(self.n_dofs)
+        seen = np.zeros(self.n_dofs, dtype=bool)
+        for bc in self.dirichlet:
+            k = self._index.get(id(bc.solid))
+            if k is None:
+                raise ContactInputError(f"DirichletBC on {bc.boundary!r}: solid not in 'solids'")
+            dofs = bc.solid.boundary_dofs(bc.boundary, bc.components) + self.dof_offset[k]
+            clash = seen[dofs] & (values[dofs] != bc.value)
+            if clash.any():
+                raise ContactInputError(
+                    f"DirichletBC on {bc.boundary!r}: value {bc.value} conflicts with an earlier "
+                    f"condition on {int(clash.sum())} DOFs"
+                )
+            values[dofs] = bc.value
+            seen[dofs] = True
+        return np.flatnonzero(seen), values
+
+    # --- solve -----------------------------------------------------------------------
+    def solve(self, load_factor: float = 1.0) -> StepResult:
+        """Solve one load step to ``load_factor``; on failure the state is unchanged."""
+        if not np.isfinite(load_factor):
+            raise ContactInputError(f"load_factor = {load_factor!r}: must be finite")
+        from mortar_contact.solvers.newton import solve_step
+
+        result = solve_step(self, float(load_factor))
+        self.u = result.u
+        self.multipliers = result.multipliers
+        self.load_factor = float(load_factor)
+        return result

@@ -1,0 +1,104 @@
+"""Broad and narrow phase of the contact search in 2D.
+
+Broad phase: axis-aligned bounding boxes of the segments, inflated by the search radius,
+with a ``scipy.spatial.cKDTree`` over the master segment centres (cost O(n log n)).
+Narrow phase: the slave and master outward normals must oppose each other
+(:math:`n_s\\cdot n_m < \\cos\\theta_{max}`, default :math:`\\theta_{max}=90^\\circ`) and the
+master segment must lie within the search radius of the slave segment along the slave
+normal (penetrations up to the radius are kept).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+from scipy.spatial import cKDTree
+
+
+def _boxes(x: np.ndarray, facets: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    pts = x[facets]  # (n_f, 2, 2)
+    return pts.min(axis=1), pts.max(axis=1)
+
+
+def _normals(x: np.ndarray, facets: np.ndarray) -> np.ndarray:
+    t = x[facets[:, 1]] - x[facets[:, 0]]
+    n = np.stack([t[:, 1], -t[:, 0]], axis=1)
+    return n / np.linalg.norm(n, axis=1)[:, None]
+
+
+def find_pairs(
+    xs: np.ndarray,
+    slave_facets: np.ndarray,
+    xm: np.ndarray,
+    master_facets: np.ndarray,
+    radius: float,
+    cos_max: float = 0.0,
+) -> tuple[np.ndarray, np.ndarray]:
+    """Candidate pairs ``(slave_facet, master_facet)`` within ``radius``.
+
+    ``xs``, ``xm`` are the (n, 2) current coordinates of the slave and master surface
+    nodes; the facet arrays index into them.
+    """
+    lo_s, hi_s = _boxes(xs, slave_facets)
+    lo_m, hi_m = _boxes(xm, master_facets)
+    c_s = 0.5 * (lo_s + hi_s)
+    c_m = 0.5 * (lo_m + hi_m)
+    half_s = 0.5 * np.linalg.norm(hi_s - lo_s, axis=1)
+    half_m = 0.5 * np.linalg.norm(hi_m - lo_m, axis=1)
+    tree = cKDTree(c_m)
+    r = radius + half_s + half_m.max()
+    hits = tree.query_ball_point(c_s, r)
+    counts = np.fromiter((len(h) for h in hits), dtype=np.int64, count=len(hits))
+    cs = np.repeat(np.arange(len(hits)), counts)
+    cm = np.fromiter((k for h in hits for k in h), dtype=np.int64, count=int(counts.sum()))
+    # bounding boxes inflated by the radius must overlap
+    ok = np.all(lo_s[cs] - radius <= hi_m[cm], axis=1) & np.all(
+        lo_m[cm] <= hi_s[cs] + radius, axis=1
+    )
+    cs, cm = cs[ok], cm[ok]
+    ns = _normals(xs, slave_facets)
+    nm = _normals(xm, master_facets)
+    ok = np.einsum("ij,ij->i", ns[cs], nm[cm]) < cos_max
+    cs, cm = cs[ok], cm[ok]
+    # signed distance of the master nodes along the slave normal
+    mid = c_s[cs]
+    h1 = np.einsum("ij,ij->i", xm[master_facets[cm, 0]] - mid, ns[cs])
+    h2 = np.einsum("ij,ij->i", xm[master_facets[cm, 1]] - mid, ns[cs])
+    ok = (np.minimum(h1, h2) <= radius) & (np.maximum(h1, h2) >= -radius)
+    return cs[ok], cm[ok]
+
+
+def penetrating_unpaired(
+    xs: np.ndarray,
+    nodes: np.ndarray,
+    xm: np.ndarray,
+    master_facets: np.ndarray,
+    tol: float,
+) -> np.ndarray:
+    """Slave nodes (among ``nodes``) that lie behind the master surface by more than ``tol``.
+
+    A node penetrates when its orthogonal projection falls inside a master segment and its
+    signed distance along that segment's outward normal is below ``-tol``. Used to detect
+    slave nodes that ended up penetrating without a contact pair.
+    """
+    if nodes.size == 0:
+        return nodes
+    a = xm[master_facets[:, 0]]
+    b = xm[master_facets[:, 1]]
+    c = 0.5 * (a + b)
+    half = 0.5 * np.linalg.norm(b - a, axis=1)
+    tree = cKDTree(c)
+    p = xs[nodes]
+    hits = tree.query_ball_point(p, 2.0 * half.max())
+    n = _normals(xm, master_facets)
+    bad = np.zeros(nodes.shape[0], dtype=bool)
+    for k, h in enumerate(hits):
+        if not h:
+            continue
+        h = np.asarray(h)
+        t = b[h] - a[h]
+        s = np.einsum("ij,ij->i", p[k] - a[h], t) / np.einsum("ij,ij->i", t, t)
+        d = np.einsum("ij,ij->i", p[k] - a[h], n[h])
+        inside = (s >= 0.0) & (s <= 1.0)
+        if np.any(inside & (d < -tol) & (d > -2.0 * half[h])):
+            bad[k] = True
+    return nodes[bad]

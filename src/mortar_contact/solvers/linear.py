@@ -1,0 +1,76 @@
+"""Linear solvers of the condensed Newton system.
+
+``DirectCondensed`` builds the condensed sparse system (multipliers eliminated, see
+:mod:`mortar_contact.solvers.condensation`) and factorises it with SuperLU in every
+iteration. It is the reference path and works for any bulk operator.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import scipy.sparse as sp
+from scipy.sparse.linalg import splu
+
+from mortar_contact.errors import ConvergenceError
+from mortar_contact.solvers.condensation import condense, recover_multipliers
+
+
+def factorize(A: sp.spmatrix):
+    """SuperLU with a symmetric fill-reducing ordering (the systems are near-symmetric).
+
+    A singular matrix (a body neither supported by Dirichlet conditions nor by active
+    contact) raises ``ConvergenceError`` with that explanation.
+    """
+    try:
+        return splu(
+            sp.csc_matrix(A),
+            permc_spec="MMD_AT_PLUS_A",
+            diag_pivot_thresh=0.1,
+            options=dict(SymmetricMode=True),
+        )
+    except RuntimeError as exc:
+        raise ConvergenceError(
+            f"singular linear system ({exc}): a body is not held by Dirichlet conditions or "
+            "active contact (rigid-body motion), or a contact constraint is redundant",
+            [],
+        ) from exc
+
+
+class DirectCondensed:
+    """Condense the multipliers and factorise the full condensed system each iteration."""
+
+    def __init__(self, problem, pdata) -> None:
+        self.problem = problem
+        free = problem.free
+        self.Kff = problem.stiffness()[free][:, free].tocsr()
+        self.kdiag = problem.stiffness().diagonal()
+
+    def _row_scale(self, c) -> np.ndarray:
+        kd = self.kdiag[c.sdofs].mean(axis=1)
+        return kd / np.where(c.D > 0, c.D, 1.0)
+
+    def solve(self, c, R, lam, active, is_alm):
+        from mortar_contact.solvers.newton import _penalty_tangent
+
+        p = self.problem
+        free = p.free
+        C = c.C[free][:, free]
+        Bt = c.Bt[free]
+        if is_alm:
+            A = (self.Kff - C).tocsr()
+            r = -(R + c.Bt @ lam)[free]
+            G = c.G[:, free]
+            sdof = np.where(c.sdofs >= 0, p.dof_to_free[c.sdofs], -1)
+            cond = condense(A, r, Bt, G, c.gap, c.D, c.normals, active, sdof, self._row_scale(c))
+            du = factorize(cond.matrix).solve(cond.rhs)
+            lam_new = recover_multipliers(cond, A, du, r, c.D.shape[0])
+            return du, lam_new
+        L = _penalty_tangent(c, active, free)
+        A = (self.Kff - C - Bt @ L).tocsr()
+        du = factorize(A).solve(-R[free])
+        return du, lam
+
+
+def make_linear_solver(problem, pdata):
+    """Linear solver chosen by ``settings.linear_solver``."""
+    return DirectCondensed(problem, pdata)

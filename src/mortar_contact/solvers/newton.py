@@ -1,0 +1,291 @@
+"""Semi-smooth Newton method with active-set update for frictionless mortar contact.
+
+Algorithm of one load step (Hüeber & Wohlmuth 2005; Popp et al. 2009, Alg. 1):
+
+1. apply the prescribed displacements of the step; search candidate pairs once, with
+   a radius that follows the geometry and the prescribed motion;
+2. at the current state: segment the pairs, assemble D, M, the weighted gap and their
+   linearisation;
+3. active set :math:`\\mathcal A = \\{j : s\\lambda_j - \\varepsilon_j\\tilde g_j/D_{jj} > 0\\}`
+   (ALM, min-type NCP function) or :math:`\\{j : \\tilde g_j < 0\\}` (penalty);
+4. stop when the active set did not change, the force and gap residuals are below their
+   tolerances and the last correction is small;
+5. solve the linearised system with the multipliers condensed out, update, go to 2.
+
+In ``"nested"`` mode the active set of step 3 is frozen during an inner Newton loop and
+updated only between passes. After convergence, slave nodes that penetrate the master
+without a pair are detected; the step is then repeated with a doubled search radius.
+"""
+
+from __future__ import annotations
+
+import logging
+from dataclasses import dataclass
+
+import numpy as np
+import scipy.sparse as sp
+
+from mortar_contact.conditions.mortar_line2 import assemble_mortar_line2
+from mortar_contact.errors import ConvergenceError
+from mortar_contact.formulation import ALM
+from mortar_contact.search import find_pairs, penetrating_unpaired
+from mortar_contact.segmentation import segment_line2
+from mortar_contact.solvers.condensation import condense, recover_multipliers
+from mortar_contact.solvers.linear import make_linear_solver
+
+log = logging.getLogger(__name__)
+
+#: A slave node with D_jj below this fraction of its tributary length carries no multiplier.
+MIN_COVERAGE = 1e-10
+MAX_RESEARCH = 3
+
+
+@dataclass
+class _PairData:
+    """Per-pair arrays fixed during a step."""
+
+    s_nodes: np.ndarray
+    m_nodes: np.ndarray
+    s_dofs: np.ndarray
+    m_dofs: np.ndarray
+    sf: np.ndarray
+    mf: np.ndarray
+    cand_s: np.ndarray
+    cand_m: np.ndarray
+    h: np.ndarray
+    eps: np.ndarray
+    normals0: np.ndarray
+    stencil_nodes: np.ndarray
+
+
+def _nodal_normals(surface, xs: np.ndarray, with_derivative: bool):
+    from mortar_contact.conditions._generated import mortar_line2 as gen
+
+    stencil, flags, nodes = surface.normal_stencil(xs)
+    n = np.empty((xs.shape[0], 2))
+    dn = np.empty((xs.shape[0], 2, 6))
+    gen.line2_nodal_normal(np.ascontiguousarray(stencil), flags, n, dn)
+    return n, (dn if with_derivative else None), nodes
+
+
+def _pair_data(problem, pair, u0: np.ndarray, radius: float) -> _PairData:
+    x = problem.coordinates(u0)
+    s_nodes = problem.surface_nodes(pair.slave)
+    m_nodes = problem.surface_nodes(pair.master)
+    xs, xm = x[s_nodes], x[m_nodes]
+    cs, cm = find_pairs(xs, pair.slave.facets, xm, pair.master.facets, radius)
+    h = pair.slave.tributary_lengths(problem.X[s_nodes])
+    form = problem.formulation
+    e_min = min(pair.slave.solid.material.E, pair.master.solid.material.E)
+    h_elem = pair.slave.element_sizes(problem.X[s_nodes])
+    eps = (
+        np.full(h.shape, form.penalty)
+        if form.penalty is not None
+        else form.penalty_factor * e_min / h_elem
+    )
+    n0, _, nodes = _nodal_normals(pair.slave, xs, False)
+    return _PairData(
+        s_nodes=s_nodes, m_nodes=m_nodes,
+        s_dofs=problem.node_dofs[s_nodes], m_dofs=problem.node_dofs[m_nodes],
+        sf=pair.slave.facets, mf=pair.master.facets, cand_s=cs, cand_m=cm,
+        h=h, eps=eps, normals0=n0, stencil_nodes=nodes,
+    )  # fmt: skip
+
+
+@dataclass
+class _Contact:
+    """Stacked mortar quantities of all pairs at one state."""
+
+    D: np.ndarray
+    gap: np.ndarray
+    normals: np.ndarray
+    Bt: sp.csr_matrix
+    G: sp.csr_matrix
+    dD: sp.csr_matrix
+    C: sp.csr_matrix
+    sdofs: np.ndarray
+    h: np.ndarray
+    eps: np.ndarray
+
+
+def _evaluate(problem, pdata: list[_PairData], pairs, u, lam, nv: bool) -> _Contact:
+    x = problem.coordinates(u)
+    parts = []
+    off = 0
+    for pd, pair in zip(pdata, pairs, strict=True):
+        xs, xm = x[pd.s_nodes], x[pd.m_nodes]
+        seg = segment_line2(xs[pd.sf[pd.cand_s]], xm[pd.mf[pd.cand_m]], pd.cand_s, pd.cand_m)
+        if nv:
+            n, dn, nodes = _nodal_normals(pair.slave, xs, True)
+            nder = (dn, nodes)
+        else:
+            n, nder = pd.normals0, None
+        lam_p = lam[off : off + pd.s_nodes.shape[0]]
+        off += pd.s_nodes.shape[0]
+        mo = assemble_mortar_line2(
+            xs, xm, pd.sf, pd.mf, seg.slave_facet, seg.master_facet, seg.case, n,
+            pd.s_dofs, pd.m_dofs, problem.n_dofs, lam=lam_p, normal_derivative=nder,
+        )  # fmt: skip
+        parts.append((mo, n))
+    return _Contact(
+        D=np.concatenate([m.D for m, _ in parts]),
+        gap=np.concatenate([m.gap for m, _ in parts]),
+        normals=np.concatenate([n for _, n in parts]),
+        Bt=sp.hstack([m.Bt for m, _ in parts]).tocsr(),
+        G=sp.vstack([m.G for m, _ in parts]).tocsr(),
+        dD=sp.vstack([m.dD for m, _ in parts]).tocsr(),
+        C=sum((m.C for m, _ in parts[1:]), parts[0][0].C).tocsr(),
+        sdofs=np.concatenate([pd.s_dofs for pd in pdata]),
+        h=np.concatenate([pd.h for pd in pdata]),
+        eps=np.concatenate([pd.eps for pd in pdata]),
+    )
+
+
+def search_radius(problem, u0: np.ndarray, u_target: np.ndarray) -> float:
+    """Default radius: twice the largest surface segment plus the largest prescribed motion."""
+    if problem.settings.search_radius is not None:
+        return float(problem.settings.search_radius)
+    x = problem.coordinates(u0)
+    hmax = 0.0
+    for p in problem.pairs:
+        for s in (p.slave, p.master):
+            hmax = max(hmax, float(s.facet_lengths(x[problem.surface_nodes(s)]).max()))
+    du = (u_target - u0)[problem.fixed]
+    motion = float(np.abs(du).max()) if du.size else 0.0
+    return 2.0 * hmax + 2.0 * motion
+
+
+def solve_step(problem, load_factor: float):
+    """Solve one load step; returns a StepResult or raises ConvergenceError."""
+    from mortar_contact.problem import StepResult
+
+    u0 = problem.u.copy()
+    target = u0.copy()
+    target[problem.fixed] = load_factor * problem.u_dirichlet[problem.fixed]
+    radius = search_radius(problem, u0, target)
+    for attempt in range(MAX_RESEARCH + 1):
+        pdata = [_pair_data(problem, p, u0, radius) for p in problem.pairs]
+        u, lam, active, its, history = _newton(problem, pdata, target, load_factor)
+        x = problem.coordinates(u)
+        missing = []
+        for pd, pair in zip(pdata, problem.pairs, strict=True):
+            covered = np.zeros(pd.s_nodes.shape[0], dtype=bool)
+            covered[pd.sf[pd.cand_s].ravel()] = True
+            cand = np.flatnonzero(~covered)
+            tol = 1e-6 * float(pd.h.min())
+            bad = penetrating_unpaired(x[pd.s_nodes], cand, x[pd.m_nodes], pd.mf, tol)
+            missing.extend(bad.tolist())
+        if not missing:
+            break
+        if attempt == MAX_RESEARCH:
+            raise ConvergenceError(
+                f"{len(missing)} slave nodes penetrate the master without a contact pair even "
+                f"with search radius {radius:.3g}; set NewtonSettings(search_radius=...)",
+                history,
+            )
+        log.warning("%d slave nodes penetrate without a pair; search radius %.3g -> %.3g",
+                    len(missing), radius, 2 * radius)  # fmt: skip
+        radius *= 2.0
+    offs = np.cumsum([0] + [pd.s_nodes.shape[0] for pd in pdata])
+    return StepResult(
+        u=u,
+        multipliers=[lam[offs[k] : offs[k + 1]] for k in range(len(pdata))],
+        active=[active[offs[k] : offs[k + 1]] for k in range(len(pdata))],
+        newton_iterations=its,
+        history=history,
+    )
+
+
+def _active_set(form, lam, c: _Contact, covered, first: bool, check: float):
+    """Active set from the NCP function; in the first iteration of a step, nodes whose
+    nodal gap is below ``check * h_j`` are predicted active (closed or touching)."""
+    nodal_gap = np.where(covered, c.gap / np.where(covered, c.D, 1.0), 0.0)
+    if isinstance(form, ALM):
+        act = form.scale_factor * lam - c.eps * nodal_gap > 0
+    else:
+        act = nodal_gap < 0
+    if first:
+        act |= nodal_gap <= check * c.h
+    return covered & act
+
+
+def _newton(problem, pdata, u_start, load_factor):
+    s = problem.settings
+    form = problem.formulation
+    is_alm = isinstance(form, ALM)
+    K = problem.stiffness()
+    f = load_factor * problem.external_force()
+    free = problem.free
+    u = u_start.copy()
+    lam = (
+        np.concatenate(problem.multipliers)
+        if is_alm
+        else np.zeros(sum(p.s_nodes.shape[0] for p in pdata))
+    )
+    solver = make_linear_solver(problem, pdata)
+    history = []
+    active_prev = None
+    frozen = None
+    ref = None
+    du_rel = np.inf
+    n_solves = 0
+    h_min = min(float(pd.h.min()) for pd in pdata) if pdata else 1.0
+    passes = 0
+    for it in range(s.max_iterations * (s.max_passes if s.mode == "nested" else 1) + 1):
+        c = _evaluate(problem, pdata, problem.pairs, u, lam, s.normal_variation)
+        covered = c.D > MIN_COVERAGE * c.h
+        trial = _active_set(form, lam, c, covered, it == 0, s.active_check_factor)
+        active = trial if (s.mode == "full" or frozen is None) else frozen
+        if not is_alm:
+            lam = np.where(active, -c.eps * c.gap / np.where(covered, c.D, 1.0), 0.0)
+        Ku = K @ u
+        R = Ku - f - c.Bt @ lam
+        if ref is None:
+            ref = max(np.linalg.norm(R[free]), np.linalg.norm(Ku), np.linalg.norm(f), 1e-300)
+        res = float(np.linalg.norm(R[free]) / ref)
+        ng = np.abs(c.gap[active] / c.D[active]).max() / h_min if (is_alm and active.any()) else 0.0
+        changed = int(np.sum(trial != active_prev)) if active_prev is not None else int(trial.sum())
+        history.append(dict(it=it, res=res, gap=float(ng), du=float(du_rel),
+                            n_active=int(trial.sum()), n_changed=changed))  # fmt: skip
+        log.info("it %2d |r| %.3e gap %.3e |du| %.3e active %d changed %d",
+                 it, res, ng, du_rel, int(trial.sum()), changed)  # fmt: skip
+        small = res <= s.tol_residual and ng <= s.tol_gap and du_rel <= s.tol_displacement
+        if s.mode == "full":
+            if it > 0 and changed == 0 and small:
+                return u, lam, active, n_solves, history
+        else:
+            if frozen is not None and small:
+                passes += 1
+                if np.array_equal(trial, frozen):
+                    return u, lam, frozen, n_solves, history
+                if passes >= s.max_passes:
+                    raise ConvergenceError(f"active set not settled after {passes} passes", history)
+                frozen = trial
+                active = trial
+                du_rel = np.inf
+            elif frozen is None:
+                frozen = trial
+        if not np.all(np.isfinite(R)):
+            raise ConvergenceError("non-finite residual", history)
+        if n_solves >= s.max_iterations * (s.max_passes if s.mode == "nested" else 1):
+            break
+        du_f, lam = solver.solve(c, R, lam, active, is_alm)
+        n_solves += 1
+        if not np.all(np.isfinite(du_f)):
+            raise ConvergenceError("linear solve returned non-finite values", history)
+        u[free] += du_f
+        du_rel = float(np.linalg.norm(du_f) / max(np.linalg.norm(u[free]), 1e-300))
+        active_prev = active
+    raise ConvergenceError(f"no convergence in {n_solves} Newton iterations", history)
+
+
+def _penalty_tangent(c: _Contact, active, free):
+    """d lam / d u of the penalty law, restricted to free DOFs (rows: slave nodes)."""
+    Dsafe = np.where(active, c.D, 1.0)
+    a = np.where(active, -c.eps / Dsafe, 0.0)
+    b = np.where(active, c.eps * c.gap / Dsafe**2, 0.0)
+    L = sp.diags(a) @ c.G + sp.diags(b) @ c.dD
+    return L.tocsr()[:, free]
+
+
+__all__ = ["solve_step", "condense", "recover_multipliers"]

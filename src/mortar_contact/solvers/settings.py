@@ -1,0 +1,62 @@
+"""Settings of the semi-smooth Newton driver."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+from mortar_contact.errors import ContactInputError
+
+
+@dataclass(frozen=True)
+class NewtonSettings:
+    """Semi-smooth Newton with active-set update.
+
+    mode : ``"full"`` (active set updated in every iteration) or ``"nested"`` (frozen
+        active set inside a Newton loop, at most ``max_passes`` outer passes).
+    tol_residual : force residual relative to the step's reference force.
+    tol_gap : nodal gap residual of the active set relative to the slave element size.
+    tol_displacement : last correction relative to the displacement.
+    normal_variation : nodal normals from the current geometry and linearised; otherwise
+        taken from the configuration at the start of the step and frozen within it.
+    active_check_factor : in the first iteration of a step, slave nodes with a nodal gap
+        below this fraction of their element size are predicted active.
+    search_radius : None derives ``2 h_max + max |prescribed displacement increment|``.
+    linear_solver : ``"auto"``, ``"direct"`` (condensed sparse system, factorised every
+        iteration) or ``"interface"`` (bulk factorisation reused; interface Schur system).
+    """
+
+    max_iterations: int = 30
+    mode: str = "full"
+    max_passes: int = 10
+    tol_residual: float = 1e-10
+    tol_gap: float = 1e-10
+    tol_displacement: float = 1e-6
+    normal_variation: bool = False
+    search_radius: float | None = None
+    linear_solver: str = "auto"
+    active_check_factor: float = 1e-3
+
+    def __post_init__(self) -> None:
+        if self.mode not in ("full", "nested"):
+            raise ContactInputError(
+                f"NewtonSettings field 'mode' = {self.mode!r}: allowed 'full', 'nested'"
+            )
+        if self.linear_solver not in ("auto", "direct", "interface"):
+            raise ContactInputError(
+                f"NewtonSettings field 'linear_solver' = {self.linear_solver!r}: "
+                "allowed 'auto', 'direct', 'interface'"
+            )
+        for name in ("max_iterations", "max_passes"):
+            v = getattr(self, name)
+            if not (isinstance(v, int) and v >= 1):
+                raise ContactInputError(
+                    f"NewtonSettings field {name!r} = {v!r}: must be an integer >= 1"
+                )
+        for name in ("tol_residual", "tol_gap", "tol_displacement"):
+            v = getattr(self, name)
+            if not (isinstance(v, int | float) and v > 0):
+                raise ContactInputError(f"NewtonSettings field {name!r} = {v!r}: must be > 0")
+        if self.search_radius is not None and not self.search_radius > 0:
+            raise ContactInputError(
+                f"NewtonSettings field 'search_radius' = {self.search_radius!r}: must be > 0 or None"
+            )
