@@ -36,6 +36,21 @@ def factorize(A: sp.spmatrix):
         ) from exc
 
 
+def solve_checked(A: sp.spmatrix, b: np.ndarray) -> np.ndarray:
+    """Factorise and solve; a solution whose residual is not small reveals a singular
+    (or numerically singular) matrix and raises ``ConvergenceError``."""
+    x = factorize(A).solve(b)
+    res = np.linalg.norm(A @ x - b)
+    if not np.isfinite(res) or res > 1e-6 * max(np.linalg.norm(b), 1e-300):
+        raise ConvergenceError(
+            f"singular linear system (relative solve residual {res / max(np.linalg.norm(b), 1e-300):.1e}): "
+            "a body is not held by Dirichlet conditions or active contact (rigid-body "
+            "motion), or a contact constraint is redundant",
+            [],
+        )
+    return x
+
+
 class DirectCondensed:
     """Condense the multipliers and factorise the full condensed system each iteration."""
 
@@ -62,12 +77,12 @@ class DirectCondensed:
             G = c.G[:, free]
             sdof = np.where(c.sdofs >= 0, p.dof_to_free[c.sdofs], -1)
             cond = condense(A, r, Bt, G, c.gap, c.D, c.normals, active, sdof, self._row_scale(c))
-            du = factorize(cond.matrix).solve(cond.rhs)
+            du = solve_checked(cond.matrix, cond.rhs)
             lam_new = recover_multipliers(cond, A, du, r, c.D.shape[0])
             return du, lam_new
         L = _penalty_tangent(c, active, free)
         A = (self.Kff - C - Bt @ L).tocsr()
-        du = factorize(A).solve(-R[free])
+        du = solve_checked(A, -R[free])
         return du, lam
 
 

@@ -269,7 +269,10 @@ def _newton(problem, pdata, u_start, load_factor):
             raise ConvergenceError("non-finite residual", history)
         if n_solves >= s.max_iterations * (s.max_passes if s.mode == "nested" else 1):
             break
-        du_f, lam = solver.solve(c, R, lam, active, is_alm)
+        try:
+            du_f, lam = solver.solve(c, R, lam, active, is_alm)
+        except ConvergenceError as exc:
+            raise ConvergenceError(exc.reason, history) from exc
         n_solves += 1
         if not np.all(np.isfinite(du_f)):
             raise ConvergenceError("linear solve returned non-finite values", history)

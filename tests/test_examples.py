@@ -1,0 +1,37 @@
+"""The README usage example and the hertz2d example (smallest level) run, with checked results."""
+
+import re
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+ROOT = Path(__file__).resolve().parent.parent
+
+
+def test_readme_usage_example():
+    text = (ROOT / "README.md").read_text()
+    code = re.search(r"## Usage\n\n```python\n(.*?)```", text, re.S).group(1)
+    ns: dict = {}
+    exec(compile(code, "README.md", "exec"), ns)
+    lam = ns["pressure"]
+    # uniform Cauchy pressure p / (1 + eps_xx) of the patch test
+    exx = 0.3 * 7.0 * 1.3 / 1000.0
+    np.testing.assert_allclose(lam, 7.0 / (1 + exx), rtol=1e-10)
+
+
+def test_hertz2d_smallest_builtin_level():
+    from examples import hertz2d
+
+    (rec,) = hertz2d.main(["--levels", "1"])
+    assert rec["converged"]
+    # the two reactions balance (equilibrium of the whole model)
+    assert rec["dP_rel"] < 1e-8
+    # Hertz: P for d = 0.3 lies near 14.7 kN/mm (a ~ 0.13 R)
+    assert 0.12 * 10 < rec["a"] < 0.14 * 10
+    # coarse level (h_c = a/5): errors of a few percent, contact edge within one element
+    assert rec["e_L2_force"] < 0.03
+    assert rec["e_p0_force"] < 0.03
+    assert abs(rec["a_h"] - rec["a"]) < 0.25 + 1e-12
+    # sum of tributary-weighted multipliers is P/2 to within the discretisation error
+    assert rec["sum_wp"] == pytest.approx(rec["P_bottom"] / 2, rel=0.03)

@@ -1,0 +1,118 @@
+"""Bad input is rejected with a message that names the field and what is allowed."""
+
+import numpy as np
+import pytest
+import skfem
+
+import mortar_contact as mc
+from mortar_contact.errors import ContactInputError, ConvergenceError
+
+
+def mesh():
+    m = skfem.MeshTri.init_tensor(np.linspace(0, 1, 3), np.linspace(0, 1, 3))
+    return m.with_boundaries(
+        {"bottom": lambda x: np.isclose(x[1], 0), "top": lambda x: np.isclose(x[1], 1)}
+    )
+
+
+def test_unknown_boundary():
+    s = mc.Solid(mesh(), E=1.0, nu=0.3)
+    with pytest.raises(
+        ContactInputError, match=r"boundary 'arc' not found.*available: \['bottom', 'top'\]"
+    ):
+        mc.Surface(s, "arc")
+
+
+def test_slave_and_master_the_same():
+    s = mc.Solid(mesh(), E=1.0, nu=0.3)
+    with pytest.raises(ContactInputError, match="same boundary 'top'"):
+        mc.ContactPair(slave=(s, "top"), master=(s, "top"))
+
+
+def test_boundary_without_facets():
+    m = mesh()
+    m = m.with_boundaries({"empty": lambda x: x[0] > 5}, boundaries_only=True)
+    s = mc.Solid(m, E=1.0, nu=0.3)
+    with pytest.raises(ContactInputError, match="'empty'.*has no facets"):
+        mc.Surface(s, "empty")
+
+
+def test_mismatched_dimension():
+    with pytest.raises(ContactInputError, match="mesh dimension 3.*allowed: 2"):
+        mc.Solid(skfem.MeshTet(), E=1.0, nu=0.3)
+
+
+@pytest.mark.parametrize("E", [0.0, -1.0, float("nan"), float("inf")])
+def test_bad_young_modulus(E):
+    with pytest.raises(ContactInputError, match="'E'.*> 0"):
+        mc.ElasticMaterial(E=E, nu=0.3)
+
+
+@pytest.mark.parametrize("nu", [-1.0, 0.5, 0.7, float("nan")])
+def test_bad_poisson_ratio(nu):
+    with pytest.raises(ContactInputError, match=r"'nu'.*\(-1, 0.5\)"):
+        mc.ElasticMaterial(E=1.0, nu=nu)
+
+
+def test_non_finite_coordinates():
+    m = mesh()
+    p = m.p.copy()
+    p[0, 3] = np.nan
+    with pytest.raises(ContactInputError, match="non-finite"):
+        mc.Solid(skfem.MeshTri(p, m.t), E=1.0, nu=0.3)
+
+
+def test_non_finite_loads_and_values():
+    s = mc.Solid(mesh(), E=1.0, nu=0.3)
+    with pytest.raises(ContactInputError, match="'traction'"):
+        mc.TractionLoad(s, "top", (0.0, float("inf")))
+    with pytest.raises(ContactInputError, match="'value'"):
+        mc.DirichletBC(s, "top", (1,), float("nan"))
+
+
+def test_bad_settings_and_method():
+    with pytest.raises(ContactInputError, match="'mode'.*'full', 'nested'"):
+        mc.NewtonSettings(mode="fast")
+    with pytest.raises(ContactInputError, match="method 'lagrange'.*'alm' or 'penalty'"):
+        s = mc.Solid(mesh(), E=1.0, nu=0.3)
+        mc.ContactProblem(s, [], method="lagrange")
+    with pytest.raises(ContactInputError, match="'penalty'"):
+        mc.ALM(penalty=-3.0)
+
+
+def test_step_that_does_not_converge_keeps_the_previous_state():
+    from tests.test_patch import block
+
+    lo = mc.Solid(block(-1, 0, 5, 4, False), E=1e3, nu=0.3)
+    up = mc.Solid(block(0, 1, 7, 6, False), E=1e3, nu=0.3)
+    pr = mc.ContactProblem(
+        [lo, up], [mc.ContactPair(slave=(up, "bottom"), master=(lo, "top"))],
+        dirichlet=[mc.DirichletBC(lo, "bottom", (1,)), mc.DirichletBC(lo, "left", (0,)),
+                   mc.DirichletBC(up, "left", (0,))],
+        loads=[mc.TractionLoad(up, "top", (0.0, -7.0))],
+    )  # fmt: skip
+    pr.solve(0.5)
+    u_ok = pr.u.copy()
+    lam_ok = pr.multipliers[0].copy()
+    pr.settings = mc.NewtonSettings(max_iterations=1)
+    with pytest.raises(ConvergenceError) as info:
+        pr.solve(1.0)
+    assert len(info.value.history) >= 1 and "res" in info.value.history[0]
+    np.testing.assert_array_equal(pr.u, u_ok)
+    np.testing.assert_array_equal(pr.multipliers[0], lam_ok)
+    assert pr.load_factor == 0.5
+
+
+def test_unsupported_body_gives_a_clear_error():
+    from tests.test_patch import block
+
+    lo = mc.Solid(block(-1, 0, 5, 4, False), E=1e3, nu=0.3)
+    up = mc.Solid(block(0.5, 1, 7, 6, False), E=1e3, nu=0.3)  # gap 0.5: no contact
+    pr = mc.ContactProblem(
+        [lo, up], [mc.ContactPair(slave=(up, "bottom"), master=(lo, "top"))],
+        dirichlet=[mc.DirichletBC(lo, "bottom"), mc.DirichletBC(up, "left", (0,))],
+        loads=[mc.TractionLoad(up, "top", (0.0, -7.0))],
+        settings=mc.NewtonSettings(search_radius=0.1),
+    )  # fmt: skip
+    with pytest.raises(ConvergenceError, match="singular linear system"):
+        pr.solve()

@@ -1,0 +1,84 @@
+"""Mortar patch test: non-matching blocks under uniform pressure (plane strain).
+
+The exact solution is the uniform uniaxial stress state sigma_yy = -p, which the discrete
+spaces contain; with dual multipliers (ALM) it must be reproduced to round-off, and the
+multiplier must be the uniform Cauchy pressure p / (1 + eps_xx) on the deformed interface.
+"""
+
+import numpy as np
+import pytest
+import skfem
+
+import mortar_contact as mc
+
+E, NU, P = 1.0e3, 0.3, 7.0
+EYY = -P * (1 - NU**2) / E
+EXX = NU * P * (1 + NU) / E
+
+
+def block(y0, y1, nx, ny, quad):
+    M = skfem.MeshQuad if quad else skfem.MeshTri
+    m = M.init_tensor(np.linspace(0, 1, nx + 1), np.linspace(y0, y1, ny + 1))
+    return m.with_boundaries({
+        "bottom": lambda x: np.isclose(x[1], y0),
+        "top": lambda x: np.isclose(x[1], y1),
+        "left": lambda x: np.isclose(x[0], 0.0),
+    })  # fmt: skip
+
+
+def solve(quad, method, nx=(5, 7)):
+    lo = mc.Solid(block(-1, 0, nx[0], 4, quad), E=E, nu=NU, name="lower")
+    up = mc.Solid(block(0, 1, nx[1], 6, quad), E=E, nu=NU, name="upper")
+    pr = mc.ContactProblem(
+        [lo, up],
+        [mc.ContactPair(slave=(up, "bottom"), master=(lo, "top"))],
+        dirichlet=[
+            mc.DirichletBC(lo, "bottom", (1,)),
+            mc.DirichletBC(lo, "left", (0,)),
+            mc.DirichletBC(up, "left", (0,)),
+        ],  # fmt: skip
+        loads=[mc.TractionLoad(up, "top", (0.0, -P))],
+        method=method,
+    )
+    r = pr.solve()
+    X = pr.X
+    u = r.u[pr.node_dofs]
+    ue = np.stack([EXX * X[:, 0], EYY * (X[:, 1] + 1)], axis=1)
+    return pr, r, np.abs(u - ue).max() / np.abs(ue).max()
+
+
+@pytest.mark.parametrize("quad", [False, True], ids=["P1", "Q1"])
+@pytest.mark.parametrize("nx", [(5, 7), (7, 3)], ids=["fine-slave", "coarse-slave"])
+def test_patch_alm_exact(quad, nx):
+    pr, r, err = solve(quad, "alm", nx)
+    assert err < 1e-10
+    lam = r.multipliers[0]
+    np.testing.assert_allclose(lam, P / (1 + EXX), rtol=1e-10)
+    assert r.active[0].all()
+
+
+@pytest.mark.parametrize("quad", [False, True], ids=["P1", "Q1"])
+def test_patch_penalty_error_is_order_one_over_epsilon(quad):
+    errs = []
+    for k in (100.0, 1000.0):
+        lo = mc.Solid(block(-1, 0, 5, 4, quad), E=E, nu=NU)
+        up = mc.Solid(block(0, 1, 7, 6, quad), E=E, nu=NU)
+        pr = mc.ContactProblem(
+            [lo, up], [mc.ContactPair(slave=(up, "bottom"), master=(lo, "top"))],
+            dirichlet=[mc.DirichletBC(lo, "bottom", (1,)), mc.DirichletBC(lo, "left", (0,)),
+                       mc.DirichletBC(up, "left", (0,))],
+            loads=[mc.TractionLoad(up, "top", (0.0, -P))], method=mc.Penalty(penalty_factor=k),
+        )  # fmt: skip
+        r = pr.solve()
+        # penetration = lam / eps, so the upper block sits lower by that amount
+        h = 1.0 / 7
+        eps = k * E / h
+        lam = r.multipliers[0]
+        np.testing.assert_allclose(lam, P / (1 + EXX), rtol=1e-8)
+        u = r.u[pr.node_dofs]
+        X = pr.X
+        ue = np.stack([EXX * X[:, 0], EYY * (X[:, 1] + 1)], axis=1)
+        ue[lo.n_nodes :, 1] -= lam.mean() / eps
+        assert np.abs(u - ue).max() / np.abs(ue).max() < 1e-9
+        errs.append(lam.mean() / eps)
+    assert errs[0] / errs[1] == pytest.approx(10.0, rel=1e-6)
