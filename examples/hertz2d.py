@@ -82,7 +82,8 @@ def hertz_errors(problem, result, sc, sb) -> dict:
     w = slave.tributary_lengths(X)
     order = np.argsort(X[:, 0])
     x, w = X[order, 0], w[order]
-    p_mult = result.multipliers[0][order]
+    # multiplier as nominal pressure: nodal force D_jj lam_j per reference tributary length
+    p_mult = (result.multipliers[0] * result.weights[0])[order] / w
     f_c = fint[problem.surface_dofs(slave)[order]]
     n_ref = np.stack([X[order, 0], X[order, 1] - R], axis=1) / R
     p_force = -np.einsum("ij,ij->i", f_c, n_ref) / w

@@ -82,3 +82,30 @@ def test_patch_penalty_error_is_order_one_over_epsilon(quad):
         assert np.abs(u - ue).max() / np.abs(ue).max() < 1e-9
         errs.append(lam.mean() / eps)
     assert errs[0] / errs[1] == pytest.approx(10.0, rel=1e-6)
+
+
+@pytest.mark.parametrize("quad", [False, True], ids=["P1", "Q1"])
+def test_patch_reference_geometry_dissimilar_materials(quad):
+    """Geometrically linear kinematics: exact for different moduli (the blocks slide)."""
+    E1, E2 = 1.0e3, 3.0e3
+    lo = mc.Solid(block(-1, 0, 5, 4, quad), E=E1, nu=NU)
+    up = mc.Solid(block(0, 1, 7, 6, quad), E=E2, nu=NU)
+    pr = mc.ContactProblem(
+        [lo, up], [mc.ContactPair(slave=(up, "bottom"), master=(lo, "top"))],
+        dirichlet=[mc.DirichletBC(lo, "bottom", (1,)), mc.DirichletBC(lo, "left", (0,)),
+                   mc.DirichletBC(up, "left", (0,))],
+        loads=[mc.TractionLoad(up, "top", (0.0, -P))],
+        settings=mc.NewtonSettings(geometry="reference"),
+    )  # fmt: skip
+    r = pr.solve()
+    X = pr.X
+    u = r.u[pr.node_dofs]
+    n1 = lo.n_nodes
+    ue = np.zeros_like(u)
+    e1, e2 = -P * (1 - NU**2) / E1, -P * (1 - NU**2) / E2
+    ue[:n1, 0] = NU * P * (1 + NU) / E1 * X[:n1, 0]
+    ue[:n1, 1] = e1 * (X[:n1, 1] + 1)
+    ue[n1:, 0] = NU * P * (1 + NU) / E2 * X[n1:, 0]
+    ue[n1:, 1] = e1 + e2 * X[n1:, 1]
+    assert np.abs(u - ue).max() / np.abs(ue).max() < 1e-10
+    np.testing.assert_allclose(r.multipliers[0], P, rtol=1e-10)

@@ -84,6 +84,8 @@ class StepResult:
     active: list[np.ndarray]
     newton_iterations: int
     history: list[dict] = field(default_factory=list)
+    #: D_jj of every slave node at the converged state (the nodal contact force is D_jj lam_j)
+    weights: list[np.ndarray] = field(default_factory=list)
     converged: bool = True
 
 

@@ -83,7 +83,8 @@ def _pair_data(problem, pair, u0: np.ndarray, radius: float) -> _PairData:
         if form.penalty is not None
         else form.penalty_factor * e_min / h_elem
     )
-    n0, _, nodes = _nodal_normals(pair.slave, xs, False)
+    x_normals = problem.X[s_nodes] if problem.settings.geometry == "reference" else xs
+    n0, _, nodes = _nodal_normals(pair.slave, x_normals, False)
     return _PairData(
         s_nodes=s_nodes, m_nodes=m_nodes,
         s_dofs=problem.node_dofs[s_nodes], m_dofs=problem.node_dofs[m_nodes],
@@ -108,7 +109,13 @@ class _Contact:
     eps: np.ndarray
 
 
-def _evaluate(problem, pdata: list[_PairData], pairs, u, lam, nv: bool) -> _Contact:
+def _evaluate(problem, pdata: list[_PairData], pairs, u, lam, nv: bool, base=None) -> _Contact:
+    if base is not None:
+        return _evaluate_reference(problem, base, u)
+    return _evaluate_current(problem, pdata, pairs, u, lam, nv)
+
+
+def _evaluate_current(problem, pdata, pairs, u, lam, nv: bool = False) -> _Contact:
     x = problem.coordinates(u)
     parts = []
     off = 0
@@ -141,6 +148,26 @@ def _evaluate(problem, pdata: list[_PairData], pairs, u, lam, nv: bool) -> _Cont
     )
 
 
+def _reference_base(problem, pdata, pairs):
+    """Mortar quantities at the undeformed configuration (computed once per step)."""
+    lam0 = np.zeros(sum(pd.s_nodes.shape[0] for pd in pdata))
+    c0 = _evaluate_current(problem, pdata, pairs, np.zeros(problem.n_dofs), lam0)
+    return c0, c0.Bt.T.tocsr()
+
+
+def _evaluate_reference(problem, base, u) -> _Contact:
+    """Geometrically linear kinematics: D, M, normals at the undeformed configuration X,
+    so :math:`\\tilde g(u) = \\tilde g(X) + B\\,u` with :math:`B = (B^T)^T`, and no
+    geometric stiffness (C = 0, dD = 0)."""
+    c0, B = base
+    n = problem.n_dofs
+    return _Contact(
+        D=c0.D, gap=c0.gap + B @ u, normals=c0.normals, Bt=c0.Bt, G=B,
+        dD=sp.csr_matrix((c0.D.shape[0], n)), C=sp.csr_matrix((n, n)),
+        sdofs=c0.sdofs, h=c0.h, eps=c0.eps,
+    )  # fmt: skip
+
+
 def search_radius(problem, u0: np.ndarray, u_target: np.ndarray) -> float:
     """Default radius: twice the largest surface segment plus the largest prescribed motion."""
     if problem.settings.search_radius is not None:
@@ -165,7 +192,7 @@ def solve_step(problem, load_factor: float):
     radius = search_radius(problem, u0, target)
     for attempt in range(MAX_RESEARCH + 1):
         pdata = [_pair_data(problem, p, u0, radius) for p in problem.pairs]
-        u, lam, active, its, history = _newton(problem, pdata, target, load_factor)
+        u, lam, active, its, history, D = _newton(problem, pdata, target, load_factor)
         x = problem.coordinates(u)
         missing = []
         for pd, pair in zip(pdata, problem.pairs, strict=True):
@@ -193,6 +220,7 @@ def solve_step(problem, load_factor: float):
         active=[active[offs[k] : offs[k + 1]] for k in range(len(pdata))],
         newton_iterations=its,
         history=history,
+        weights=[D[offs[k] : offs[k + 1]] for k in range(len(pdata))],
     )
 
 
@@ -231,8 +259,9 @@ def _newton(problem, pdata, u_start, load_factor):
     n_solves = 0
     h_min = min(float(pd.h.min()) for pd in pdata) if pdata else 1.0
     passes = 0
+    base = _reference_base(problem, pdata, problem.pairs) if s.geometry == "reference" else None
     for it in range(s.max_iterations * (s.max_passes if s.mode == "nested" else 1) + 1):
-        c = _evaluate(problem, pdata, problem.pairs, u, lam, s.normal_variation)
+        c = _evaluate(problem, pdata, problem.pairs, u, lam, s.normal_variation, base)
         covered = c.D > MIN_COVERAGE * c.h
         trial = _active_set(form, lam, c, covered, it == 0, s.active_check_factor)
         active = trial if (s.mode == "full" or frozen is None) else frozen
@@ -252,12 +281,12 @@ def _newton(problem, pdata, u_start, load_factor):
         small = res <= s.tol_residual and ng <= s.tol_gap and du_rel <= s.tol_displacement
         if s.mode == "full":
             if it > 0 and changed == 0 and small:
-                return u, lam, active, n_solves, history
+                return u, lam, active, n_solves, history, c.D
         else:
             if frozen is not None and small:
                 passes += 1
                 if np.array_equal(trial, frozen):
-                    return u, lam, frozen, n_solves, history
+                    return u, lam, frozen, n_solves, history, c.D
                 if passes >= s.max_passes:
                     raise ConvergenceError(f"active set not settled after {passes} passes", history)
                 frozen = trial

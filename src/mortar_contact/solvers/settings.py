@@ -18,6 +18,11 @@ class NewtonSettings:
     tol_displacement : last correction relative to the displacement.
     normal_variation : nodal normals from the current geometry and linearised; otherwise
         taken from the configuration at the start of the step and frozen within it.
+    geometry : ``"current"`` (default): D, M, the gap (and, with ``normal_variation``, the
+        normals) in the deformed configuration with their full consistent linearisation;
+        ``"reference"``: D, M and normals of the undeformed configuration, gap linear in u
+        (geometrically linear; the patch test is then exact also for dissimilar materials,
+        but the material pairing along tilted slave normals costs O(d/R) on curved slaves).
     active_check_factor : in the first iteration of a step, slave nodes with a nodal gap
         below this fraction of their element size are predicted active.
     search_radius : None derives ``2 h_max + max |prescribed displacement increment|``.
@@ -34,12 +39,17 @@ class NewtonSettings:
     normal_variation: bool = False
     search_radius: float | None = None
     linear_solver: str = "auto"
+    geometry: str = "current"
     active_check_factor: float = 1e-3
 
     def __post_init__(self) -> None:
         if self.mode not in ("full", "nested"):
             raise ContactInputError(
                 f"NewtonSettings field 'mode' = {self.mode!r}: allowed 'full', 'nested'"
+            )
+        if self.geometry not in ("reference", "current"):
+            raise ContactInputError(
+                f"NewtonSettings field 'geometry' = {self.geometry!r}: allowed 'reference', 'current'"
             )
         if self.linear_solver not in ("auto", "direct", "interface"):
             raise ContactInputError(
