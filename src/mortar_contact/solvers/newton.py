@@ -259,7 +259,10 @@ def _newton(problem, pdata, u_start, load_factor):
     n_solves = 0
     h_min = min(float(pd.h.min()) for pd in pdata) if pdata else 1.0
     passes = 0
-    base = _reference_base(problem, pdata, problem.pairs) if s.geometry == "reference" else None
+    # With current kinematics the iteration starts from the geometrically linear model
+    # (robust against deep first-iterate penetration) and switches once it has converged.
+    base = _reference_base(problem, pdata, problem.pairs)
+    predictor = s.geometry == "current"
     for it in range(s.max_iterations * (s.max_passes if s.mode == "nested" else 1) + 1):
         c = _evaluate(problem, pdata, problem.pairs, u, lam, s.normal_variation, base)
         covered = c.D > MIN_COVERAGE * c.h
@@ -281,7 +284,21 @@ def _newton(problem, pdata, u_start, load_factor):
         small = res <= s.tol_residual and ng <= s.tol_gap and du_rel <= s.tol_displacement
         if s.mode == "full":
             if it > 0 and changed == 0 and small:
-                return u, lam, active, n_solves, history, c.D
+                if not predictor:
+                    return u, lam, active, n_solves, history, c.D
+                predictor = False
+                base = None
+                continue_current = True
+            else:
+                continue_current = False
+            if continue_current:
+                c = _evaluate(problem, pdata, problem.pairs, u, lam, s.normal_variation, None)
+                active = _active_set(form, lam, c, covered, False, s.active_check_factor)
+                if not is_alm:
+                    lam = np.where(active, -c.eps * c.gap / np.where(covered, c.D, 1.0), 0.0)
+                R = K @ u - f - c.Bt @ lam
+                history[-1]["kinematics"] = "reference"
+                du_rel = np.inf
         else:
             if frozen is not None and small:
                 passes += 1
