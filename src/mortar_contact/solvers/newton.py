@@ -283,7 +283,8 @@ def _newton(problem, pdata, u_start, load_factor):
                  it, res, ng, du_rel, int(trial.sum()), changed)  # fmt: skip
         small = res <= s.tol_residual and ng <= s.tol_gap and du_rel <= s.tol_displacement
         if s.mode == "full":
-            if it > 0 and changed == 0 and small:
+            # the predictor is linear: an unchanged active set after a solve means solved
+            if it > 0 and changed == 0 and (small or (predictor and res <= s.tol_residual)):
                 if not predictor:
                     return u, lam, active, n_solves, history, c.D
                 predictor = False
