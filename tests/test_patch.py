@@ -26,9 +26,9 @@ def block(y0, y1, nx, ny, quad):
     })  # fmt: skip
 
 
-def solve(quad, method, nx=(5, 7)):
-    lo = mc.Solid(block(-1, 0, nx[0], 4, quad), E=E, nu=NU, name="lower")
-    up = mc.Solid(block(0, 1, nx[1], 6, quad), E=E, nu=NU, name="upper")
+def make_problem(quad, method="alm", nx=(5, 7), moduli=(E, E), settings=None):
+    lo = mc.Solid(block(-1, 0, nx[0], 4, quad), E=moduli[0], nu=NU, name="lower")
+    up = mc.Solid(block(0, 1, nx[1], 6, quad), E=moduli[1], nu=NU, name="upper")
     pr = mc.ContactProblem(
         [lo, up],
         [mc.ContactPair(slave=(up, "bottom"), master=(lo, "top"))],
@@ -39,7 +39,13 @@ def solve(quad, method, nx=(5, 7)):
         ],  # fmt: skip
         loads=[mc.TractionLoad(up, "top", (0.0, -P))],
         method=method,
+        settings=settings,
     )
+    return pr, lo, up
+
+
+def solve(quad, method, nx=(5, 7), settings=None):
+    pr, _, _ = make_problem(quad, method, nx, settings=settings)
     r = pr.solve()
     X = pr.X
     u = r.u[pr.node_dofs]
@@ -61,14 +67,7 @@ def test_patch_alm_exact(quad, nx):
 def test_patch_penalty_error_is_order_one_over_epsilon(quad):
     errs = []
     for k in (100.0, 1000.0):
-        lo = mc.Solid(block(-1, 0, 5, 4, quad), E=E, nu=NU)
-        up = mc.Solid(block(0, 1, 7, 6, quad), E=E, nu=NU)
-        pr = mc.ContactProblem(
-            [lo, up], [mc.ContactPair(slave=(up, "bottom"), master=(lo, "top"))],
-            dirichlet=[mc.DirichletBC(lo, "bottom", (1,)), mc.DirichletBC(lo, "left", (0,)),
-                       mc.DirichletBC(up, "left", (0,))],
-            loads=[mc.TractionLoad(up, "top", (0.0, -P))], method=mc.Penalty(penalty_factor=k),
-        )  # fmt: skip
+        pr, lo, _ = make_problem(quad, mc.Penalty(penalty_factor=k))
         r = pr.solve()
         # penetration = lam / eps, so the upper block sits lower by that amount
         h = 1.0 / 7
@@ -88,15 +87,9 @@ def test_patch_penalty_error_is_order_one_over_epsilon(quad):
 def test_patch_reference_geometry_dissimilar_materials(quad):
     """Geometrically linear kinematics: exact for different moduli (the blocks slide)."""
     E1, E2 = 1.0e3, 3.0e3
-    lo = mc.Solid(block(-1, 0, 5, 4, quad), E=E1, nu=NU)
-    up = mc.Solid(block(0, 1, 7, 6, quad), E=E2, nu=NU)
-    pr = mc.ContactProblem(
-        [lo, up], [mc.ContactPair(slave=(up, "bottom"), master=(lo, "top"))],
-        dirichlet=[mc.DirichletBC(lo, "bottom", (1,)), mc.DirichletBC(lo, "left", (0,)),
-                   mc.DirichletBC(up, "left", (0,))],
-        loads=[mc.TractionLoad(up, "top", (0.0, -P))],
-        settings=mc.NewtonSettings(geometry="reference"),
-    )  # fmt: skip
+    pr, lo, _ = make_problem(
+        quad, moduli=(E1, E2), settings=mc.NewtonSettings(geometry="reference")
+    )
     r = pr.solve()
     X = pr.X
     u = r.u[pr.node_dofs]
@@ -109,3 +102,9 @@ def test_patch_reference_geometry_dissimilar_materials(quad):
     ue[n1:, 1] = e1 + e2 * X[n1:, 1]
     assert np.abs(u - ue).max() / np.abs(ue).max() < 1e-10
     np.testing.assert_allclose(r.multipliers[0], P, rtol=1e-10)
+
+
+def test_nested_mode_finishes_with_current_kinematics():
+    pr, r, err = solve(False, mc.ALM(), settings=mc.NewtonSettings(mode="nested"))
+    assert err < 1e-10
+    assert r.history[-1]["kinematics"] == "current"

@@ -51,10 +51,21 @@ def solve_checked(A: sp.spmatrix, b: np.ndarray) -> np.ndarray:
     return x
 
 
+def penalty_tangent(c, active: np.ndarray, free: np.ndarray) -> sp.csr_matrix:
+    """:math:`\\partial\\lambda/\\partial u` of the penalty law
+    :math:`\\lambda_j = -\\varepsilon_j\\tilde g_j/D_{jj}` on the active set (rows: slave
+    nodes, columns: free DOFs)."""
+    Dsafe = np.where(active, c.D, 1.0)
+    a = np.where(active, -c.eps / Dsafe, 0.0)
+    b = np.where(active, c.eps * c.gap / Dsafe**2, 0.0)
+    L = sp.diags(a) @ c.G + sp.diags(b) @ c.dD
+    return L.tocsr()[:, free]
+
+
 class DirectCondensed:
     """Condense the multipliers and factorise the full condensed system each iteration."""
 
-    def __init__(self, problem, pdata) -> None:
+    def __init__(self, problem) -> None:
         self.problem = problem
         free = problem.free
         self.Kff = problem.stiffness()[free][:, free].tocsr()
@@ -65,8 +76,6 @@ class DirectCondensed:
         return kd / np.where(c.D > 0, c.D, 1.0)
 
     def solve(self, c, R, lam, active, is_alm):
-        from mortar_contact.solvers.newton import _penalty_tangent
-
         p = self.problem
         free = p.free
         C = c.C[free][:, free]
@@ -80,12 +89,13 @@ class DirectCondensed:
             du = solve_checked(cond.matrix, cond.rhs)
             lam_new = recover_multipliers(cond, A, du, r, c.D.shape[0])
             return du, lam_new
-        L = _penalty_tangent(c, active, free)
+        L = penalty_tangent(c, active, free)
         A = (self.Kff - C - Bt @ L).tocsr()
         du = solve_checked(A, -R[free])
         return du, lam
 
 
 def make_linear_solver(problem, pdata):
-    """Linear solver chosen by ``settings.linear_solver``."""
-    return DirectCondensed(problem, pdata)
+    """Linear solver for ``settings.linear_solver`` (``"auto"`` and ``"direct"`` both give
+    the condensed direct solver, the only back end so far)."""
+    return DirectCondensed(problem)

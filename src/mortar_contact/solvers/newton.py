@@ -30,7 +30,6 @@ from mortar_contact.errors import ConvergenceError
 from mortar_contact.formulation import ALM
 from mortar_contact.search import find_pairs, penetrating_unpaired
 from mortar_contact.segmentation import segment_line2
-from mortar_contact.solvers.condensation import condense, recover_multipliers
 from mortar_contact.solvers.linear import make_linear_solver
 
 log = logging.getLogger(__name__)
@@ -237,105 +236,108 @@ def _active_set(form, lam, c: _Contact, covered, first: bool, check: float):
     return covered & act
 
 
+@dataclass
+class _State:
+    """Iterate of one load step, carried across the kinematics phases."""
+
+    u: np.ndarray
+    lam: np.ndarray
+    history: list
+    n_solves: int = 0
+    first: bool = True
+    active_prev: np.ndarray | None = None
+    ref: float | None = None
+
+
 def _newton(problem, pdata, u_start, load_factor):
+    """Newton iterations of one step. With current kinematics the geometrically linear
+    model runs first (robust when the first iterate penetrates deeply); its converged
+    state and active set start the iteration with the current kinematics."""
+    s = problem.settings
+    n_slave = sum(p.s_nodes.shape[0] for p in pdata)
+    lam = np.concatenate(problem.multipliers) if isinstance(problem.formulation, ALM) else None
+    st = _State(u=u_start.copy(), lam=np.zeros(n_slave) if lam is None else lam, history=[])
+    solver = make_linear_solver(problem, pdata)
+    phases = ("reference", "current") if s.geometry == "current" else ("reference",)
+    for kinematics in phases:
+        base = _reference_base(problem, pdata, problem.pairs) if kinematics == "reference" else None
+        c, active = _iterate(problem, pdata, st, solver, load_factor, base, kinematics)
+    return st.u, st.lam, active, st.n_solves, st.history, c.D
+
+
+def _iterate(problem, pdata, st: _State, solver, load_factor, base, kinematics):
+    """Semi-smooth Newton (full or nested) with one kinematics until converged.
+
+    The reference kinematics are linear: once a solve leaves the active set unchanged,
+    the residuals vanish and no displacement criterion is needed.
+    """
     s = problem.settings
     form = problem.formulation
     is_alm = isinstance(form, ALM)
+    linear = base is not None
     K = problem.stiffness()
     f = load_factor * problem.external_force()
     free = problem.free
-    u = u_start.copy()
-    lam = (
-        np.concatenate(problem.multipliers)
-        if is_alm
-        else np.zeros(sum(p.s_nodes.shape[0] for p in pdata))
-    )
-    solver = make_linear_solver(problem, pdata)
-    history = []
-    active_prev = None
-    frozen = None
-    ref = None
-    du_rel = np.inf
-    n_solves = 0
     h_min = min(float(pd.h.min()) for pd in pdata) if pdata else 1.0
+    max_solves = s.max_iterations * (s.max_passes if s.mode == "nested" else 1)
+    du_rel = np.inf
+    frozen = None
+    solved_in_pass = False
     passes = 0
-    # With current kinematics the iteration starts from the geometrically linear model
-    # (robust against deep first-iterate penetration) and switches once it has converged.
-    base = _reference_base(problem, pdata, problem.pairs)
-    predictor = s.geometry == "current"
-    for it in range(s.max_iterations * (s.max_passes if s.mode == "nested" else 1) + 1):
-        c = _evaluate(problem, pdata, problem.pairs, u, lam, s.normal_variation, base)
+    while True:
+        c = _evaluate(problem, pdata, problem.pairs, st.u, st.lam, s.normal_variation, base)
         covered = c.D > MIN_COVERAGE * c.h
-        trial = _active_set(form, lam, c, covered, it == 0, s.active_check_factor)
-        active = trial if (s.mode == "full" or frozen is None) else frozen
+        trial = _active_set(form, st.lam, c, covered, st.first, s.active_check_factor)
+        st.first = False
+        if s.mode == "nested" and frozen is None:
+            frozen = trial
+        active = trial if s.mode == "full" else frozen
         if not is_alm:
-            lam = np.where(active, -c.eps * c.gap / np.where(covered, c.D, 1.0), 0.0)
-        Ku = K @ u
-        R = Ku - f - c.Bt @ lam
-        if ref is None:
-            ref = max(np.linalg.norm(R[free]), np.linalg.norm(Ku), np.linalg.norm(f), 1e-300)
-        res = float(np.linalg.norm(R[free]) / ref)
-        ng = np.abs(c.gap[active] / c.D[active]).max() / h_min if (is_alm and active.any()) else 0.0
-        changed = int(np.sum(trial != active_prev)) if active_prev is not None else int(trial.sum())
-        history.append(dict(it=it, res=res, gap=float(ng), du=float(du_rel),
-                            n_active=int(trial.sum()), n_changed=changed))  # fmt: skip
-        log.info("it %2d |r| %.3e gap %.3e |du| %.3e active %d changed %d",
-                 it, res, ng, du_rel, int(trial.sum()), changed)  # fmt: skip
-        small = res <= s.tol_residual and ng <= s.tol_gap and du_rel <= s.tol_displacement
-        if s.mode == "full":
-            # the predictor is linear: an unchanged active set after a solve means solved
-            if it > 0 and changed == 0 and (small or (predictor and res <= s.tol_residual)):
-                if not predictor:
-                    return u, lam, active, n_solves, history, c.D
-                predictor = False
-                base = None
-                continue_current = True
-            else:
-                continue_current = False
-            if continue_current:
-                c = _evaluate(problem, pdata, problem.pairs, u, lam, s.normal_variation, None)
-                active = _active_set(form, lam, c, covered, False, s.active_check_factor)
-                if not is_alm:
-                    lam = np.where(active, -c.eps * c.gap / np.where(covered, c.D, 1.0), 0.0)
-                R = K @ u - f - c.Bt @ lam
-                history[-1]["kinematics"] = "reference"
-                du_rel = np.inf
-        else:
-            if frozen is not None and small:
-                passes += 1
-                if np.array_equal(trial, frozen):
-                    return u, lam, frozen, n_solves, history, c.D
-                if passes >= s.max_passes:
-                    raise ConvergenceError(f"active set not settled after {passes} passes", history)
-                frozen = trial
-                active = trial
-                du_rel = np.inf
-            elif frozen is None:
-                frozen = trial
+            st.lam = np.where(active, -c.eps * c.gap / np.where(covered, c.D, 1.0), 0.0)
+        Ku = K @ st.u
+        R = Ku - f - c.Bt @ st.lam
+        if st.ref is None:
+            st.ref = max(np.linalg.norm(R[free]), np.linalg.norm(Ku), np.linalg.norm(f), 1e-300)
+        res = float(np.linalg.norm(R[free]) / st.ref)
+        ng = (
+            float(np.abs(c.gap[active] / c.D[active]).max() / h_min)
+            if is_alm and active.any()
+            else 0.0
+        )
+        prev = st.active_prev
+        changed = int(np.sum(trial != prev)) if prev is not None else int(trial.sum())
+        st.history.append(dict(it=len(st.history), res=res, gap=ng, du=du_rel, kinematics=kinematics,
+                               n_active=int(trial.sum()), n_changed=changed))  # fmt: skip
+        log.info("it %2d (%s) |r| %.3e gap %.3e |du| %.3e active %d changed %d",
+                 len(st.history) - 1, kinematics, res, ng, du_rel, int(trial.sum()), changed)  # fmt: skip
         if not np.all(np.isfinite(R)):
-            raise ConvergenceError("non-finite residual", history)
-        if n_solves >= s.max_iterations * (s.max_passes if s.mode == "nested" else 1):
-            break
+            raise ConvergenceError("non-finite residual", st.history)
+        ok = res <= s.tol_residual and ng <= s.tol_gap and (linear or du_rel <= s.tol_displacement)
+        if s.mode == "full":
+            if ok and changed == 0 and st.n_solves > 0:
+                return c, active
+        elif ok and solved_in_pass:
+            if np.array_equal(trial, frozen):
+                return c, frozen
+            passes += 1
+            if passes >= s.max_passes:
+                raise ConvergenceError(f"active set not settled after {passes} passes", st.history)
+            frozen = active = trial
+            solved_in_pass = False
+            du_rel = np.inf
+        if st.n_solves >= max_solves:
+            raise ConvergenceError(f"no convergence in {st.n_solves} Newton iterations", st.history)
         try:
-            du_f, lam = solver.solve(c, R, lam, active, is_alm)
+            du_f, st.lam = solver.solve(c, R, st.lam, active, is_alm)
         except ConvergenceError as exc:
-            raise ConvergenceError(exc.reason, history) from exc
-        n_solves += 1
+            raise ConvergenceError(exc.reason, st.history) from exc
+        st.n_solves += 1
+        solved_in_pass = True
         if not np.all(np.isfinite(du_f)):
-            raise ConvergenceError("linear solve returned non-finite values", history)
-        u[free] += du_f
-        du_rel = float(np.linalg.norm(du_f) / max(np.linalg.norm(u[free]), 1e-300))
-        active_prev = active
-    raise ConvergenceError(f"no convergence in {n_solves} Newton iterations", history)
+            raise ConvergenceError("linear solve returned non-finite values", st.history)
+        st.u[free] += du_f
+        du_rel = float(np.linalg.norm(du_f) / max(np.linalg.norm(st.u[free]), 1e-300))
+        st.active_prev = active
 
 
-def _penalty_tangent(c: _Contact, active, free):
-    """d lam / d u of the penalty law, restricted to free DOFs (rows: slave nodes)."""
-    Dsafe = np.where(active, c.D, 1.0)
-    a = np.where(active, -c.eps / Dsafe, 0.0)
-    b = np.where(active, c.eps * c.gap / Dsafe**2, 0.0)
-    L = sp.diags(a) @ c.G + sp.diags(b) @ c.dD
-    return L.tocsr()[:, free]
-
-
-__all__ = ["solve_step", "condense", "recover_multipliers"]
+__all__ = ["solve_step"]

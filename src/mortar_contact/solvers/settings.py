@@ -26,8 +26,8 @@ class NewtonSettings:
     active_check_factor : in the first iteration of a step, slave nodes with a nodal gap
         below this fraction of their element size are predicted active.
     search_radius : None derives ``2 h_max + max |prescribed displacement increment|``.
-    linear_solver : ``"auto"``, ``"direct"`` (condensed sparse system, factorised every
-        iteration) or ``"interface"`` (bulk factorisation reused; interface Schur system).
+    linear_solver : ``"auto"`` or ``"direct"`` (condensed sparse system, factorised every
+        iteration; the only back end so far).
     """
 
     max_iterations: int = 30
@@ -51,10 +51,10 @@ class NewtonSettings:
             raise ContactInputError(
                 f"NewtonSettings field 'geometry' = {self.geometry!r}: allowed 'reference', 'current'"
             )
-        if self.linear_solver not in ("auto", "direct", "interface"):
+        if self.linear_solver not in ("auto", "direct"):
             raise ContactInputError(
                 f"NewtonSettings field 'linear_solver' = {self.linear_solver!r}: "
-                "allowed 'auto', 'direct', 'interface'"
+                "allowed 'auto', 'direct'"
             )
         for name in ("max_iterations", "max_passes"):
             v = getattr(self, name)
