@@ -153,7 +153,10 @@ def dual_coefficients() -> Kernel:
     }
     return Kernel(
         name="line2_dual_coefficients",
-        doc="Dual coefficients A = De Me^-1 (row-major) of a line2 slave element and dA/d(Me11, Me12, Me22, De1, De2).",
+        doc=(
+            "Dual coefficients A = De Me^-1 (row-major) of a line2 slave element and "
+            "dA/d(Me11, Me12, Me22, De1, De2)."
+        ),
         inputs=[("me", args)],
         outputs=[("a", (4,), out), ("da", (4, 5), jac)],
     )

@@ -179,7 +179,8 @@ def main(argv=None) -> list[dict]:
             rec["peak_memory_mb"] = _peak_memory_mb(load, args.method)
         records.append(rec)
         print(f"{Path(name).name:>24} {rec['n_dofs']:>7d} {rec['n_slave_nodes']:>5d} "
-              f"{rec['newton_iterations']:>3d} {rec['time_first_s']:>8.3f} {rec['time_solve_s']:>8.3f} "
+              f"{rec['newton_iterations']:>3d} {rec['time_first_s']:>8.3f} "
+              f"{rec['time_solve_s']:>8.3f} "
               f"{100 * rec['e_p0']:>6.2f}% {100 * rec['e_L2']:>6.2f}% {100 * rec['e_a']:>6.2f}% "
               f"{100 * rec['e_p0_force']:>6.2f}% {100 * rec['e_L2_force']:>6.2f}%")  # fmt: skip
     if args.json:

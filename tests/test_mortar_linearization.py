@@ -41,8 +41,10 @@ def test_tangent_matches_finite_differences(seed, normal_variation):
         seg = segment_line2(X[sf[cs]], Y[mf[cm]], cs, cm)
         n, dn, st = normals(X if normal_variation else xs)
         nd = (dn, st) if normal_variation else None
-        out = assemble_mortar_line2(X, Y, sf, mf, seg.slave_facet, seg.master_facet, seg.case,
-                                    n, s_dofs, m_dofs, 14, lam=lam, normal_derivative=nd)  # fmt: skip
+        out = assemble_mortar_line2(
+            X, Y, sf, mf, seg.slave_facet, seg.master_facet, seg.case,
+            n, s_dofs, m_dofs, 14, lam=lam, normal_derivative=nd,
+        )  # fmt: skip
         return out, seg
 
     o, seg = evaluate(np.zeros(14))

@@ -68,9 +68,8 @@ def hertz2d_meshes(h_c: float, R: float = 10.0, quad: bool = False):
     p, q = _coons_quarter_disc(R, h_c)
     cyl = skfem.MeshQuad1(p, q)
     xb = graded_points(40.0, h_c)
-    xb = np.unique(np.concatenate([xb, [5.0]]))
-    xb = xb[np.abs(xb - 5.0) > 0.3 * h_c]
-    xb = np.sort(np.concatenate([xb, [5.0]]))
+    # a node at x = 5, the end of block_contact
+    xb = np.sort(np.append(xb[np.abs(xb - 5.0) > 0.3 * h_c], 5.0))
     yb = -graded_points(40.0, h_c)[::-1]
     block = skfem.MeshQuad.init_tensor(xb, yb)
     if not quad:

@@ -81,9 +81,10 @@ class Solid:
             element = skfem.ElementVector(element)
         self.mesh = mesh
         self.element = element
-        # Exact quadrature for grad-grad products: 2 (p - 1) on simplices, tensor 2 on quads.
+        # Exact quadrature for grad-grad products: degree 2 (p - 1) on simplices; on quads the
+        # rule is a tensor product, so the per-direction degree 2 (maxdeg / 2) is enough.
         deg = element.elem.maxdeg
-        intorder = 2 * (deg - 1) if isinstance(mesh, skfem.MeshTri1) else 2 * deg
+        intorder = 2 * (deg - 1) if isinstance(mesh, skfem.MeshTri1) else deg
         self.basis = skfem.Basis(mesh, element, intorder=max(intorder, 0))
         self._K: sp.csr_matrix | None = None
 

@@ -69,10 +69,6 @@ class Surface:
     def n_facets(self) -> int:
         return int(self.facets.shape[0])
 
-    def coordinates(self, x_solid: np.ndarray) -> np.ndarray:
-        """(n_nodes, 2) coordinates of the surface nodes from the solid's (n, 2) array."""
-        return x_solid[self.nodes]
-
     def facet_lengths(self, x: np.ndarray) -> np.ndarray:
         """Segment lengths from (n_nodes, 2) surface node coordinates."""
         d = x[self.facets[:, 1]] - x[self.facets[:, 0]]
@@ -90,12 +86,6 @@ class Surface:
         """Mean length of the segments that meet at each node (the local mesh size)."""
         count = np.bincount(self.facets.ravel(), minlength=self.n_nodes)
         return 2.0 * self.tributary_lengths(x) / np.maximum(count, 1)
-
-    def facet_normals(self, x: np.ndarray) -> np.ndarray:
-        """Outward unit normals of the segments."""
-        t = x[self.facets[:, 1]] - x[self.facets[:, 0]]
-        n = np.stack([t[:, 1], -t[:, 0]], axis=1)
-        return n / np.linalg.norm(n, axis=1)[:, None]
 
     def normal_stencil(self, x: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """Inputs of the nodal-normal kernel: (n, 6) coordinates (prev, node, next), (n, 2)

@@ -40,10 +40,10 @@ def solve_checked(A: sp.spmatrix, b: np.ndarray) -> np.ndarray:
     """Factorise and solve; a solution whose residual is not small reveals a singular
     (or numerically singular) matrix and raises ``ConvergenceError``."""
     x = factorize(A).solve(b)
-    res = np.linalg.norm(A @ x - b)
-    if not np.isfinite(res) or res > 1e-6 * max(np.linalg.norm(b), 1e-300):
+    rel = np.linalg.norm(A @ x - b) / max(np.linalg.norm(b), 1e-300)
+    if not np.isfinite(rel) or rel > 1e-6:
         raise ConvergenceError(
-            f"singular linear system (relative solve residual {res / max(np.linalg.norm(b), 1e-300):.1e}): "
+            f"singular linear system (relative solve residual {rel:.1e}): "
             "a body is not held by Dirichlet conditions or active contact (rigid-body "
             "motion), or a contact constraint is redundant",
             [],

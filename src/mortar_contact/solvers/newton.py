@@ -194,7 +194,7 @@ def solve_step(problem, load_factor: float):
         u, lam, active, its, history, D = _newton(problem, pdata, target, load_factor)
         x = problem.coordinates(u)
         missing = []
-        for pd, pair in zip(pdata, problem.pairs, strict=True):
+        for pd in pdata:
             covered = np.zeros(pd.s_nodes.shape[0], dtype=bool)
             covered[pd.sf[pd.cand_s].ravel()] = True
             cand = np.flatnonzero(~covered)
@@ -306,10 +306,11 @@ def _iterate(problem, pdata, st: _State, solver, load_factor, base, kinematics):
         )
         prev = st.active_prev
         changed = int(np.sum(trial != prev)) if prev is not None else int(trial.sum())
-        st.history.append(dict(it=len(st.history), res=res, gap=ng, du=du_rel, kinematics=kinematics,
-                               n_active=int(trial.sum()), n_changed=changed))  # fmt: skip
-        log.info("it %2d (%s) |r| %.3e gap %.3e |du| %.3e active %d changed %d",
-                 len(st.history) - 1, kinematics, res, ng, du_rel, int(trial.sum()), changed)  # fmt: skip
+        rec = dict(it=len(st.history), res=res, gap=ng, du=du_rel, kinematics=kinematics,
+                   n_active=int(trial.sum()), n_changed=changed)  # fmt: skip
+        st.history.append(rec)
+        log.info("it %(it)2d (%(kinematics)s) |r| %(res).3e gap %(gap).3e |du| %(du).3e "
+                 "active %(n_active)d changed %(n_changed)d", rec)  # fmt: skip
         if not np.all(np.isfinite(R)):
             raise ConvergenceError("non-finite residual", st.history)
         ok = res <= s.tol_residual and ng <= s.tol_gap and (linear or du_rel <= s.tol_displacement)

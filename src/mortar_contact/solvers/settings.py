@@ -49,7 +49,8 @@ class NewtonSettings:
             )
         if self.geometry not in ("reference", "current"):
             raise ContactInputError(
-                f"NewtonSettings field 'geometry' = {self.geometry!r}: allowed 'reference', 'current'"
+                f"NewtonSettings field 'geometry' = {self.geometry!r}: "
+                "allowed 'reference', 'current'"
             )
         if self.linear_solver not in ("auto", "direct"):
             raise ContactInputError(
@@ -68,5 +69,6 @@ class NewtonSettings:
                 raise ContactInputError(f"NewtonSettings field {name!r} = {v!r}: must be > 0")
         if self.search_radius is not None and not self.search_radius > 0:
             raise ContactInputError(
-                f"NewtonSettings field 'search_radius' = {self.search_radius!r}: must be > 0 or None"
+                f"NewtonSettings field 'search_radius' = {self.search_radius!r}: "
+                "must be > 0 or None"
             )

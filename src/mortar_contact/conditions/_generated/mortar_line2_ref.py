@@ -3,7 +3,7 @@
 Generator: codegen/generate_mortar_line2.py
 Command: python -m codegen.generate_mortar_line2
 sympy: 1.14.0
-Generator source hash: 118a0e29d6260ac6
+Generator source hash: c52a8d93f1f4332b
 """
 
 # fmt: off
