@@ -151,6 +151,8 @@ class ContactProblem:
         self.dof_to_free[self.free] = np.arange(self.free.shape[0])
         self._K: sp.csr_matrix | None = None
         self._f: np.ndarray | None = None
+        #: linear back ends by name; their bulk factorisations are reused by later steps
+        self._linear_solvers: dict = {}
         self.u = np.zeros(self.n_dofs)
         self.multipliers = [np.zeros(p.slave.n_nodes) for p in self.pairs]
         self.load_factor = 0.0
@@ -168,6 +170,10 @@ class ContactProblem:
         """(n_nodes, 2) current coordinates ``X + u``."""
         u = self.u if u is None else u
         return self.X + u[self.node_dofs]
+
+    def dof_coordinates(self) -> np.ndarray:
+        """(n_dofs, 2) reference coordinates of every DOF (its node, edge midpoint, ...)."""
+        return np.concatenate([s.basis.doflocs.T for s in self.solids], axis=0)
 
     # --- bulk ------------------------------------------------------------------------
     def stiffness(self) -> sp.csr_matrix:

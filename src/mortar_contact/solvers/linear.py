@@ -1,8 +1,13 @@
 """Linear solvers of the condensed Newton system.
 
-``DirectCondensed`` builds the condensed sparse system (multipliers eliminated, see
-:mod:`mortar_contact.solvers.condensation`) and factorises it with SuperLU in every
-iteration. It is the reference path and works for any bulk operator.
+Two back ends share one interface (``start``, ``residual``, ``solve``, ``complete`` and the
+array ``dofs`` of the unknowns the Newton iterations update):
+
+* ``DirectCondensed`` builds the condensed sparse system (multipliers eliminated, see
+  :mod:`mortar_contact.solvers.condensation`) and factorises it with SuperLU in every
+  iteration. It is the reference path and works for any size of interface.
+* :class:`mortar_contact.solvers.interface.InterfaceSchur` factorises the bulk once and
+  iterates on the contact-surface DOFs only (the default when the interface is small).
 """
 
 from __future__ import annotations
@@ -29,11 +34,16 @@ def factorize(A: sp.spmatrix):
             options=dict(SymmetricMode=True),
         )
     except RuntimeError as exc:
-        raise ConvergenceError(
-            f"singular linear system ({exc}): a body is not held by Dirichlet conditions or "
-            "active contact (rigid-body motion), or a contact constraint is redundant",
-            [],
-        ) from exc
+        raise singular_error(str(exc)) from exc
+
+
+def singular_error(detail: str) -> ConvergenceError:
+    """The error raised for a singular Newton system, with its likely causes."""
+    return ConvergenceError(
+        f"singular linear system ({detail}): a body is not held by Dirichlet conditions or "
+        "active contact (rigid-body motion), or a contact constraint is redundant",
+        [],
+    )
 
 
 def solve_checked(A: sp.spmatrix, b: np.ndarray) -> np.ndarray:
@@ -42,24 +52,26 @@ def solve_checked(A: sp.spmatrix, b: np.ndarray) -> np.ndarray:
     x = factorize(A).solve(b)
     rel = np.linalg.norm(A @ x - b) / max(np.linalg.norm(b), 1e-300)
     if not np.isfinite(rel) or rel > 1e-6:
-        raise ConvergenceError(
-            f"singular linear system (relative solve residual {rel:.1e}): "
-            "a body is not held by Dirichlet conditions or active contact (rigid-body "
-            "motion), or a contact constraint is redundant",
-            [],
-        )
+        raise singular_error(f"relative solve residual {rel:.1e}")
     return x
 
 
-def penalty_tangent(c, active: np.ndarray, free: np.ndarray) -> sp.csr_matrix:
+def penalty_tangent(c, active: np.ndarray, cols: np.ndarray) -> sp.csr_matrix:
     """:math:`\\partial\\lambda/\\partial u` of the penalty law
     :math:`\\lambda_j = -\\varepsilon_j\\tilde g_j/D_{jj}` on the active set (rows: slave
-    nodes, columns: free DOFs)."""
+    nodes, columns: the DOFs ``cols``)."""
     Dsafe = np.where(active, c.D, 1.0)
     a = np.where(active, -c.eps / Dsafe, 0.0)
     b = np.where(active, c.eps * c.gap / Dsafe**2, 0.0)
     L = sp.diags(a) @ c.G + sp.diags(b) @ c.dD
-    return L.tocsr()[:, free]
+    return L.tocsr()[:, cols]
+
+
+def row_scale(kdiag: np.ndarray, c) -> np.ndarray:
+    """Scale of the gap rows in the condensed system (conditioning only): the mean bulk
+    stiffness diagonal of the slave node over D_jj."""
+    kd = kdiag[c.sdofs].mean(axis=1)
+    return kd / np.where(c.D > 0, c.D, 1.0)
 
 
 class DirectCondensed:
@@ -70,32 +82,61 @@ class DirectCondensed:
         free = problem.free
         self.Kff = problem.stiffness()[free][:, free].tocsr()
         self.kdiag = problem.stiffness().diagonal()
+        self.dofs = free
+        self._f: np.ndarray | None = None
 
-    def _row_scale(self, c) -> np.ndarray:
-        kd = self.kdiag[c.sdofs].mean(axis=1)
-        return kd / np.where(c.D > 0, c.D, 1.0)
+    def start(self, u: np.ndarray, f: np.ndarray) -> None:
+        self._f = f
+
+    def residual(self, u: np.ndarray, c, lam: np.ndarray) -> np.ndarray:
+        """:math:`R = K u - f - B^T\\lambda` (all DOFs)."""
+        return self.problem.stiffness() @ u - self._f - c.Bt @ lam
 
     def solve(self, c, R, lam, active, is_alm):
+        """Full-length correction (zero on fixed DOFs) and the new multipliers."""
         p = self.problem
         free = p.free
         C = c.C[free][:, free]
         Bt = c.Bt[free]
+        du = np.zeros(p.n_dofs)
         if is_alm:
             A = (self.Kff - C).tocsr()
             r = -(R + c.Bt @ lam)[free]
             G = c.G[:, free]
             sdof = np.where(c.sdofs >= 0, p.dof_to_free[c.sdofs], -1)
-            cond = condense(A, r, Bt, G, c.gap, c.D, c.normals, active, sdof, self._row_scale(c))
-            du = solve_checked(cond.matrix, cond.rhs)
-            lam_new = recover_multipliers(cond, A, du, r, c.D.shape[0])
+            cond = condense(A, r, Bt, G, c.gap, c.D, c.normals, active, sdof,
+                            row_scale(self.kdiag, c))  # fmt: skip
+            du[free] = solve_checked(cond.matrix, cond.rhs)
+            lam_new = recover_multipliers(cond, A, du[free], r, c.D.shape[0])
             return du, lam_new
         L = penalty_tangent(c, active, free)
         A = (self.Kff - C - Bt @ L).tocsr()
-        du = solve_checked(A, -R[free])
+        du[free] = solve_checked(A, -R[free])
         return du, lam
 
+    def complete(self, u: np.ndarray) -> np.ndarray:
+        return u
 
-def make_linear_solver(problem, pdata):
-    """Linear solver for ``settings.linear_solver`` (``"auto"`` and ``"direct"`` both give
-    the condensed direct solver, the only back end so far)."""
-    return DirectCondensed(problem)
+
+def make_linear_solver(problem):
+    """Back end for ``settings.linear_solver``; the interface factorisation is kept on the
+    problem and reused by later steps (the bulk stiffness does not change).
+
+    ``"auto"``: the interface solver when the problem has contact pairs and at most
+    ``MAX_AUTO_INTERFACE`` free interface DOFs, the direct condensed solver otherwise.
+    """
+    from mortar_contact.solvers.interface import (
+        MAX_AUTO_INTERFACE,
+        InterfaceSchur,
+        interface_dofs,
+    )
+
+    choice = problem.settings.linear_solver
+    if choice == "auto":
+        n_i = interface_dofs(problem).shape[0]
+        choice = "interface" if 0 < n_i <= MAX_AUTO_INTERFACE else "direct"
+    cache = problem._linear_solvers
+    if choice not in cache:
+        make = InterfaceSchur if choice == "interface" else DirectCondensed
+        cache[choice] = make(problem)
+    return cache[choice]

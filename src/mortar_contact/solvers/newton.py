@@ -257,11 +257,13 @@ def _newton(problem, pdata, u_start, load_factor):
     n_slave = sum(p.s_nodes.shape[0] for p in pdata)
     lam = np.concatenate(problem.multipliers) if isinstance(problem.formulation, ALM) else None
     st = _State(u=u_start.copy(), lam=np.zeros(n_slave) if lam is None else lam, history=[])
-    solver = make_linear_solver(problem, pdata)
+    solver = make_linear_solver(problem)
+    solver.start(st.u, load_factor * problem.external_force())
     phases = ("reference", "current") if s.geometry == "current" else ("reference",)
     for kinematics in phases:
         base = _reference_base(problem, pdata, problem.pairs) if kinematics == "reference" else None
         c, active = _iterate(problem, pdata, st, solver, load_factor, base, kinematics)
+    st.u = solver.complete(st.u)
     return st.u, st.lam, active, st.n_solves, st.history, c.D
 
 
@@ -275,9 +277,8 @@ def _iterate(problem, pdata, st: _State, solver, load_factor, base, kinematics):
     form = problem.formulation
     is_alm = isinstance(form, ALM)
     linear = base is not None
-    K = problem.stiffness()
     f = load_factor * problem.external_force()
-    free = problem.free
+    unknowns = solver.dofs
     h_min = min(float(pd.h.min()) for pd in pdata) if pdata else 1.0
     max_solves = s.max_iterations * (s.max_passes if s.mode == "nested" else 1)
     du_rel = np.inf
@@ -294,11 +295,12 @@ def _iterate(problem, pdata, st: _State, solver, load_factor, base, kinematics):
         active = trial if s.mode == "full" else frozen
         if not is_alm:
             st.lam = np.where(active, -c.eps * c.gap / np.where(covered, c.D, 1.0), 0.0)
-        Ku = K @ st.u
-        R = Ku - f - c.Bt @ st.lam
+        R = solver.residual(st.u, c, st.lam)
         if st.ref is None:
-            st.ref = max(np.linalg.norm(R[free]), np.linalg.norm(Ku), np.linalg.norm(f), 1e-300)
-        res = float(np.linalg.norm(R[free]) / st.ref)
+            Ku = problem.stiffness() @ st.u
+            st.ref = max(np.linalg.norm(R[unknowns]), np.linalg.norm(Ku), np.linalg.norm(f))
+            st.ref = max(st.ref, 1e-300)
+        res = float(np.linalg.norm(R[unknowns]) / st.ref)
         ng = (
             float(np.abs(c.gap[active] / c.D[active]).max() / h_min)
             if is_alm and active.any()
@@ -329,15 +331,15 @@ def _iterate(problem, pdata, st: _State, solver, load_factor, base, kinematics):
         if st.n_solves >= max_solves:
             raise ConvergenceError(f"no convergence in {st.n_solves} Newton iterations", st.history)
         try:
-            du_f, st.lam = solver.solve(c, R, st.lam, active, is_alm)
+            du, st.lam = solver.solve(c, R, st.lam, active, is_alm)
         except ConvergenceError as exc:
             raise ConvergenceError(exc.reason, st.history) from exc
         st.n_solves += 1
         solved_in_pass = True
-        if not np.all(np.isfinite(du_f)):
+        if not np.all(np.isfinite(du)):
             raise ConvergenceError("linear solve returned non-finite values", st.history)
-        st.u[free] += du_f
-        du_rel = float(np.linalg.norm(du_f) / max(np.linalg.norm(st.u[free]), 1e-300))
+        st.u += du
+        du_rel = float(np.linalg.norm(du[unknowns]) / max(np.linalg.norm(st.u[unknowns]), 1e-300))
         st.active_prev = active
 
 

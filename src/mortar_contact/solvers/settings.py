@@ -17,7 +17,10 @@ class NewtonSettings:
     tol_gap : nodal gap residual of the active set relative to the slave element size.
     tol_displacement : last correction relative to the displacement.
     normal_variation : nodal normals from the current geometry and linearised; otherwise
-        taken from the configuration at the start of the step and frozen within it.
+        taken from the configuration at the start of the step and frozen within it (the
+        converged state then depends on where the step started: on the coarse Hertz mesh,
+        one step and two half steps differ by 0.3 % in u; with normal variation they agree
+        to round-off).
     geometry : ``"current"`` (default): D, M, the gap (and, with ``normal_variation``, the
         normals) in the deformed configuration with their full consistent linearisation;
         ``"reference"``: D, M and normals of the undeformed configuration, gap linear in u
@@ -26,8 +29,10 @@ class NewtonSettings:
     active_check_factor : in the first iteration of a step, slave nodes with a nodal gap
         below this fraction of their element size are predicted active.
     search_radius : None derives ``2 h_max + max |prescribed displacement increment|``.
-    linear_solver : ``"auto"`` or ``"direct"`` (condensed sparse system, factorised every
-        iteration; the only back end so far).
+    linear_solver : ``"interface"`` (bulk factorised once with the contact-surface DOFs
+        last; Newton iterates on the dense interface system), ``"direct"`` (condensed sparse
+        system factorised in every iteration) or ``"auto"`` (interface when there are
+        contact pairs with at most 2000 free surface DOFs, direct otherwise).
     """
 
     max_iterations: int = 30
@@ -52,10 +57,10 @@ class NewtonSettings:
                 f"NewtonSettings field 'geometry' = {self.geometry!r}: "
                 "allowed 'reference', 'current'"
             )
-        if self.linear_solver not in ("auto", "direct"):
+        if self.linear_solver not in ("auto", "direct", "interface"):
             raise ContactInputError(
                 f"NewtonSettings field 'linear_solver' = {self.linear_solver!r}: "
-                "allowed 'auto', 'direct'"
+                "allowed 'auto', 'direct', 'interface'"
             )
         for name in ("max_iterations", "max_passes"):
             v = getattr(self, name)

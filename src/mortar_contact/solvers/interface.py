@@ -1,0 +1,179 @@
+"""Newton iterations on the contact interface with the bulk eliminated once (substructuring).
+
+In small strain the bulk stiffness K never changes and contact couples only the DOFs of
+the contact surfaces (set I; the rest is B). Eliminating B exactly gives the Schur
+complement (the stiffness of the bodies seen from their contact surfaces)
+
+.. math:: S = K_{II} - K_{IB} K_{BB}^{-1} K_{BI},\\qquad
+          \\hat f_I = f_I - K_{IB} K_{BB}^{-1} f_B,
+
+and the interface residual :math:`R_I = S u_I - \\hat f_I - (B^T\\lambda)_I` of the state
+whose interior :math:`u_B = K_{BB}^{-1}(f_B - K_{BI} u_I)` is in equilibrium. The Newton
+iterations then solve small dense systems in :math:`u_I` only; one sparse solve at the end
+of the step recovers :math:`u_B`. The iterates are those of the full semi-smooth Newton
+method (the eliminated equations are linear and solved exactly).
+
+S comes out of one sparse LU factorisation of
+:math:`\\tilde K = K + \\delta P_I^T P_I` ordered with I last
+(:func:`mortar_contact.solvers.ordering.nested_dissection`): the trailing blocks of the
+factors give :math:`\\tilde S = L_{II} U_{II} = S + \\delta I`. The shift δ (the mean
+diagonal of :math:`K_{II}`) keeps :math:`\\tilde K` regular for bodies that only contact
+holds, and is subtracted again. Recovery uses
+:math:`\\tilde K u = f + P_I^T(\\tilde S u_I - \\hat f_I)`.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import scipy.sparse as sp
+from scipy.sparse.linalg import splu
+
+from mortar_contact.solvers.condensation import condense, recover_multipliers
+from mortar_contact.solvers.linear import penalty_tangent, row_scale, singular_error
+from mortar_contact.solvers.ordering import location_groups, nested_dissection
+
+#: Largest interface (free DOFs) for which the dense interface system is used by "auto".
+MAX_AUTO_INTERFACE = 2000
+
+
+def interface_dofs(problem) -> np.ndarray:
+    """Free global DOFs of all slave and master surface nodes (sorted)."""
+    nodes = [problem.surface_nodes(s) for p in problem.pairs for s in (p.slave, p.master)]
+    if not nodes:
+        return np.zeros(0, dtype=np.int64)
+    dofs = problem.node_dofs[np.unique(np.concatenate(nodes))].ravel()
+    return np.sort(dofs[problem.dof_to_free[dofs] >= 0])
+
+
+def free_dof_order(problem, last: np.ndarray) -> np.ndarray:
+    """Elimination order of the free DOFs (indices into ``problem.free``): nested
+    dissection of the node graph of all solids, the DOFs flagged in ``last`` at the end."""
+    coords = problem.dof_coordinates()
+    solid = np.repeat(np.arange(len(problem.solids)), np.diff(problem.dof_offset))
+    group, n_groups = location_groups(solid, coords)
+    gxy = np.zeros((n_groups, coords.shape[1]))
+    gxy[group] = coords
+    glast = np.zeros(n_groups, dtype=bool)
+    glast[group[last]] = True
+    ei, ej = [], []
+    for k, s in enumerate(problem.solids):
+        g = np.sort(group[s.basis.element_dofs + problem.dof_offset[k]], axis=0)
+        dim = s.mesh.dim()
+        if np.array_equal(g[::dim], g[dim - 1 :: dim]):
+            g = g[::dim]  # one row per node of the element
+        a, b = np.meshgrid(np.arange(g.shape[0]), np.arange(g.shape[0]), indexing="ij")
+        off = a != b
+        ei.append(g[a[off]].ravel())
+        ej.append(g[b[off]].ravel())
+    rank = np.empty(n_groups, dtype=np.int64)
+    rank[nested_dissection(gxy, (np.concatenate(ei), np.concatenate(ej)), glast)] = np.arange(
+        n_groups
+    )
+    free = problem.free
+    return np.lexsort((free, rank[group[free]]))
+
+
+class InterfaceSchur:
+    """Factorise the bulk once (interface last); iterate on the interface system."""
+
+    def __init__(self, problem) -> None:
+        self.problem = problem
+        K = problem.stiffness()
+        free = problem.free
+        nf = free.shape[0]
+        I_glob = interface_dofs(problem)
+        last = np.zeros(problem.n_dofs, dtype=bool)
+        last[I_glob] = True
+        kc = sp.coo_matrix(K)
+        fr, fc = problem.dof_to_free[kc.row], problem.dof_to_free[kc.col]
+        keep = (fr >= 0) & (fc >= 0)
+        fr, fc, data = fr[keep], fc[keep], kc.data[keep]
+        order = free_dof_order(problem, last)
+        self.perm = free[order]  # global DOF at each factor position
+        self.n_I = int(I_glob.shape[0])
+        self.n_B = nf - self.n_I
+        pos = np.empty(nf, dtype=np.int64)
+        pos[order] = np.arange(nf)
+        kd = K.diagonal()
+        self.delta = float(kd[I_glob].mean()) if self.n_I else 0.0
+        shift = np.zeros(nf)
+        shift[self.n_B :] = self.delta
+        diag = np.arange(nf)
+        rows = np.concatenate([pos[fr], diag])
+        cols = np.concatenate([pos[fc], diag])
+        Kt = sp.csc_matrix((np.concatenate([data, shift]), (rows, cols)), shape=(nf, nf))
+        try:
+            self.lu = splu(Kt, permc_spec="NATURAL", diag_pivot_thresh=0.0,
+                           options=dict(SymmetricMode=True))  # fmt: skip
+        except RuntimeError as exc:
+            raise singular_error(str(exc)) from exc
+        ident = np.arange(nf)
+        if not (np.array_equal(self.lu.perm_r, ident) and np.array_equal(self.lu.perm_c, ident)):
+            raise RuntimeError("SuperLU reordered the interface-last factorisation")
+        nb = self.n_B
+        L = self.lu.L.tocsc()[:, nb:][nb:, :].toarray()
+        U = self.lu.U.tocsc()[:, nb:][nb:, :].toarray()
+        self.S_shifted = L @ U
+        self.S = self.S_shifted - self.delta * np.eye(self.n_I)
+        self.dofs = self.perm[nb:]  # interface DOFs in factor order: the Newton unknowns
+        self.local = -np.ones(problem.n_dofs, dtype=np.int64)
+        self.local[self.dofs] = np.arange(self.n_I)
+        self.kdiag = kd
+        self._rhs: np.ndarray | None = None
+        self._fhat: np.ndarray | None = None
+
+    # --- one load step ------------------------------------------------------------------
+    def start(self, u: np.ndarray, f: np.ndarray) -> None:
+        """Condensed load :math:`\\hat f_I` for the external force f and the prescribed
+        values in u (fixed DOFs)."""
+        p = self.problem
+        ud = u.copy()
+        ud[p.free] = 0.0
+        self._rhs = (f - p.stiffness() @ ud)[self.perm]
+        ustar = self.lu.solve(self._rhs)
+        self._fhat = self.S_shifted @ ustar[self.n_B :]
+
+    def residual(self, u: np.ndarray, c, lam: np.ndarray) -> np.ndarray:
+        """Full-length residual; zero on B, :math:`S u_I - \\hat f_I - (B^T\\lambda)_I` on I."""
+        R = np.zeros(u.shape[0])
+        R[self.dofs] = self.S @ u[self.dofs] - self._fhat - (c.Bt @ lam)[self.dofs]
+        return R
+
+    def solve(self, c, R: np.ndarray, lam: np.ndarray, active: np.ndarray, is_alm: bool):
+        """Dense interface correction (full-length du, zero off I) and new multipliers."""
+        I = self.dofs
+        Bt = c.Bt[I]
+        A = self.S - c.C[I][:, I].toarray()
+        du = np.zeros(R.shape[0])
+        if is_alm:
+            r = -(R + c.Bt @ lam)[I]
+            sdof = self.local[c.sdofs]
+            cond = condense(A, r, Bt, c.G[:, I], c.gap, c.D, c.normals, active, sdof,
+                            row_scale(self.kdiag, c))  # fmt: skip
+            du[I] = _solve_dense(np.asarray(cond.matrix), cond.rhs)
+            return du, recover_multipliers(cond, A, du[I], r, c.D.shape[0])
+        L = penalty_tangent(c, active, I)
+        du[I] = _solve_dense(A - (Bt @ L).toarray(), -R[I])
+        return du, lam
+
+    def complete(self, u: np.ndarray) -> np.ndarray:
+        """Displacement with the interior in equilibrium with the interface values u_I."""
+        rhs = self._rhs.copy()
+        rhs[self.n_B :] += self.S_shifted @ u[self.dofs] - self._fhat
+        out = u.copy()
+        out[self.perm] = self.lu.solve(rhs)
+        return out
+
+
+def _solve_dense(A: np.ndarray, b: np.ndarray) -> np.ndarray:
+    try:
+        x = np.linalg.solve(A, b)
+    except np.linalg.LinAlgError as exc:
+        raise singular_error(str(exc)) from exc
+    rel = np.linalg.norm(A @ x - b) / max(np.linalg.norm(b), 1e-300)
+    if not np.isfinite(rel) or rel > 1e-6:
+        raise singular_error(f"relative solve residual {rel:.1e}")
+    return x
+
+
+__all__ = ["InterfaceSchur", "interface_dofs", "MAX_AUTO_INTERFACE"]

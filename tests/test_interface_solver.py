@@ -1,0 +1,88 @@
+"""The interface (substructured) linear back end reproduces the direct condensed solver.
+
+The interface solver eliminates the bulk exactly, so its Newton iterates are those of the
+direct solver up to round-off: same displacement, multipliers and iteration count.
+"""
+
+import numpy as np
+import pytest
+import scipy.sparse as sp
+import skfem
+from scipy.sparse.linalg import splu
+
+import mortar_contact as mc
+from mortar_contact.solvers.interface import interface_dofs
+from mortar_contact.solvers.ordering import nested_dissection
+from tests.test_patch import make_problem
+
+
+def hertz_problem(solver, method="alm"):
+    from examples import hertz2d
+
+    cyl, block = mc.meshing.hertz2d_meshes(0.25)
+    settings = mc.NewtonSettings(linear_solver=solver)
+    return hertz2d.build_problem(cyl, block, method, settings)[0]
+
+
+def _rel(a, b):
+    return np.abs(a - b).max() / np.abs(b).max()
+
+
+@pytest.mark.parametrize("method", ["alm", "penalty"])
+def test_interface_matches_direct_on_hertz(method):
+    res = {}
+    for solver in ("direct", "interface"):
+        pr = hertz_problem(solver, method)
+        res[solver] = (pr, pr.solve())
+    (_, rd), (pi, ri) = res["direct"], res["interface"]
+    assert ri.newton_iterations == rd.newton_iterations
+    assert _rel(ri.u, rd.u) < 1e-9
+    assert _rel(ri.multipliers[0], rd.multipliers[0]) < 1e-8
+    assert np.array_equal(ri.active[0], rd.active[0])
+    # the interior recovered by the final sparse solve is in equilibrium
+    K, f = pi.stiffness(), pi.external_force()
+    interior = np.setdiff1d(pi.free, interface_dofs(pi))
+    r = (K @ ri.u - f)[interior]
+    assert np.linalg.norm(r) < 1e-10 * np.linalg.norm(K @ ri.u)
+
+
+def test_interface_handles_a_body_held_only_by_contact():
+    # the upper block of the patch test is free in y: K is singular, the shifted
+    # factorisation is not, and the result is the exact patch solution
+    pr, _, _ = make_problem(False, settings=mc.NewtonSettings(linear_solver="interface"))
+    r = pr.solve()
+    pd, _, _ = make_problem(False, settings=mc.NewtonSettings(linear_solver="direct"))
+    rd = pd.solve()
+    assert _rel(r.u, rd.u) < 1e-10
+    np.testing.assert_allclose(r.multipliers[0], rd.multipliers[0], rtol=1e-10)
+
+
+def test_factorisation_is_reused_across_steps():
+    pr = hertz_problem("interface")
+    pr.solve(0.5)
+    (solver,) = pr._linear_solvers.values()
+    r = pr.solve(1.0)
+    assert pr._linear_solvers["interface"] is solver
+    # the same two steps with the direct solver (frozen normals make the state depend on
+    # the step's start, so the reference takes the same path)
+    ref = hertz_problem("direct")
+    ref.solve(0.5)
+    assert _rel(r.u, ref.solve(1.0).u) < 1e-10
+
+
+def test_nested_dissection_keeps_the_set_last_and_reduces_fill():
+    m = skfem.MeshTri.init_tensor(np.linspace(0, 1, 41), np.linspace(0, 1, 41))
+    A = skfem.asm(skfem.models.poisson.laplace, skfem.Basis(m, skfem.ElementTriP1()))
+    A = (A + sp.identity(A.shape[0])).tocsc()  # regular
+    g = A.tocoo()
+    last = np.isclose(m.p[1], 1.0)  # the top edge
+    order = nested_dissection(m.p.T, (g.row, g.col), last)
+    assert np.array_equal(np.sort(order), np.arange(A.shape[0]))
+    assert np.array_equal(order[-last.sum() :], np.flatnonzero(last))
+
+    def fill(p):
+        return splu(A[p][:, p], permc_spec="NATURAL").nnz
+
+    # lexicographic (banded) order: fill ~ n * bandwidth; nested dissection well below
+    natural = np.r_[np.flatnonzero(~last), np.flatnonzero(last)]
+    assert fill(order) < 0.6 * fill(natural)
