@@ -35,7 +35,10 @@ def test_interface_matches_direct_on_hertz(method):
         pr = hertz_problem(solver, method)
         res[solver] = (pr, pr.solve())
     (_, rd), (pi, ri) = res["direct"], res["interface"]
-    assert ri.newton_iterations == rd.newton_iterations
+    # the direct path runs the linear predictor's active-set passes as Newton iterations;
+    # the interface path solves that predictor exactly in one (dense LCP)
+    assert rd.predictor_passes == 0 and ri.predictor_passes > 1
+    assert ri.newton_iterations < rd.newton_iterations
     assert _rel(ri.u, rd.u) < 1e-9
     assert _rel(ri.multipliers[0], rd.multipliers[0]) < 1e-8
     assert np.array_equal(ri.active[0], rd.active[0])
@@ -46,6 +49,41 @@ def test_interface_matches_direct_on_hertz(method):
     assert np.linalg.norm(r) < 1e-10 * np.linalg.norm(K @ ri.u)
 
 
+def test_lcp_predictor_is_the_geometrically_linear_solution():
+    res = {}
+    for solver in ("direct", "interface"):
+        pr = hertz_problem(solver)
+        pr.settings = mc.NewtonSettings(linear_solver=solver, geometry="reference")
+        res[solver] = pr.solve()
+    assert res["interface"].newton_iterations == 1
+    assert _rel(res["interface"].u, res["direct"].u) < 1e-9
+    assert np.array_equal(res["interface"].active[0], res["direct"].active[0])
+
+
+def test_lcp_against_enumeration():
+    from itertools import product
+
+    from mortar_contact.solvers.lcp import solve_lcp
+
+    rng = np.random.default_rng(3)
+    for _ in range(20):
+        n = 7
+        A = rng.normal(size=(n, n))
+        M = A @ A.T + 0.5 * np.eye(n)
+        q = rng.normal(size=n)
+        lam, passes, ok = solve_lcp(M, q)
+        assert ok
+        # the unique solution by enumeration of all complementary bases
+        for mask in product([False, True], repeat=n):
+            a = np.flatnonzero(mask)
+            x = np.zeros(n)
+            x[a] = np.linalg.solve(M[np.ix_(a, a)], -q[a]) if a.size else 0.0
+            w = q + M @ x
+            if np.all(x >= -1e-12) and np.all(w >= -1e-12):
+                break
+        np.testing.assert_allclose(lam, x, atol=1e-12)
+
+
 def test_interface_handles_a_body_held_only_by_contact():
     # the upper block of the patch test is free in y: K is singular, the shifted
     # factorisation is not, and the result is the exact patch solution
@@ -53,6 +91,7 @@ def test_interface_handles_a_body_held_only_by_contact():
     r = pr.solve()
     pd, _, _ = make_problem(False, settings=mc.NewtonSettings(linear_solver="direct"))
     rd = pd.solve()
+    assert r.predictor_passes == 0  # S is singular: no flexibility, predictor by passes
     assert _rel(r.u, rd.u) < 1e-10
     np.testing.assert_allclose(r.multipliers[0], rd.multipliers[0], rtol=1e-10)
 

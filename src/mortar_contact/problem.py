@@ -87,6 +87,8 @@ class StepResult:
     #: D_jj of every slave node at the converged state (the nodal contact force is D_jj lam_j)
     weights: list[np.ndarray] = field(default_factory=list)
     converged: bool = True
+    #: active-set passes of the exact geometrically linear predictor (0 when not used)
+    predictor_passes: int = 0
 
 
 class ContactProblem:

@@ -121,6 +121,20 @@ class InterfaceSchur:
         self.kdiag = kd
         self._rhs: np.ndarray | None = None
         self._fhat: np.ndarray | None = None
+        self._F: np.ndarray | None | bool = False
+
+    def flexibility(self) -> np.ndarray | None:
+        """:math:`F = S^{-1}` (interface flexibility), or None when S is singular (a body
+        that only contact holds)."""
+        if self._F is False:
+            try:
+                Lc = np.linalg.cholesky(self.S)
+            except np.linalg.LinAlgError:
+                self._F = None
+            else:
+                Li = np.linalg.inv(Lc)
+                self._F = Li.T @ Li
+        return self._F
 
     # --- one load step ------------------------------------------------------------------
     def start(self, u: np.ndarray, f: np.ndarray) -> None:
@@ -155,6 +169,37 @@ class InterfaceSchur:
         L = penalty_tangent(c, active, I)
         du[I] = _solve_dense(A - (Bt @ L).toarray(), -R[I])
         return du, lam
+
+    def predict(self, c0, B, u: np.ndarray, covered: np.ndarray, compliance: np.ndarray | None):
+        """Exact solution of the geometrically linear contact problem (reference mortar
+        operators ``c0``, gap :math:`\\tilde g(X) + B u` with :math:`B = (B^T)^T`) as the
+        LCP of :mod:`mortar_contact.solvers.lcp`.
+
+        ``compliance``: :math:`D_{jj}/\\varepsilon_j` per slave node for penalty, None for
+        multipliers. Returns ``(u, lam, passes)`` or None (S singular, or no convergence).
+        """
+        F = self.flexibility()
+        if F is None:
+            return None
+        from mortar_contact.solvers.lcp import solve_lcp
+
+        I = self.dofs
+        cov = np.flatnonzero(covered)
+        Bt = c0.Bt[I][:, cov].toarray()
+        out = u.copy()
+        out[I] = F @ self._fhat
+        q = (c0.gap + B @ out)[cov]
+        FB = F @ Bt
+        M = Bt.T @ FB
+        if compliance is not None:
+            M[np.diag_indices_from(M)] += compliance[cov]
+        lam_c, passes, ok = solve_lcp(M, q)
+        if not ok:
+            return None
+        lam = np.zeros(covered.shape[0])
+        lam[cov] = lam_c
+        out[I] += FB @ lam_c
+        return out, lam, passes
 
     def complete(self, u: np.ndarray) -> np.ndarray:
         """Displacement with the interior in equilibrium with the interface values u_I."""

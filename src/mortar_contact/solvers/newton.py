@@ -191,7 +191,8 @@ def solve_step(problem, load_factor: float):
     radius = search_radius(problem, u0, target)
     for attempt in range(MAX_RESEARCH + 1):
         pdata = [_pair_data(problem, p, u0, radius) for p in problem.pairs]
-        u, lam, active, its, history, D = _newton(problem, pdata, target, load_factor)
+        st, active, D = _newton(problem, pdata, target, load_factor)
+        u, lam, history = st.u, st.lam, st.history
         x = problem.coordinates(u)
         missing = []
         for pd in pdata:
@@ -217,7 +218,8 @@ def solve_step(problem, load_factor: float):
         u=u,
         multipliers=[lam[offs[k] : offs[k + 1]] for k in range(len(pdata))],
         active=[active[offs[k] : offs[k + 1]] for k in range(len(pdata))],
-        newton_iterations=its,
+        newton_iterations=st.n_solves,
+        predictor_passes=st.predictor_passes,
         history=history,
         weights=[D[offs[k] : offs[k + 1]] for k in range(len(pdata))],
     )
@@ -244,6 +246,7 @@ class _State:
     lam: np.ndarray
     history: list
     n_solves: int = 0
+    predictor_passes: int = 0
     first: bool = True
     active_prev: np.ndarray | None = None
     ref: float | None = None
@@ -262,9 +265,41 @@ def _newton(problem, pdata, u_start, load_factor):
     phases = ("reference", "current") if s.geometry == "current" else ("reference",)
     for kinematics in phases:
         base = _reference_base(problem, pdata, problem.pairs) if kinematics == "reference" else None
+        if base is not None and _linear_predictor(problem, st, solver, base) and len(phases) > 1:
+            continue
         c, active = _iterate(problem, pdata, st, solver, load_factor, base, kinematics)
     st.u = solver.complete(st.u)
-    return st.u, st.lam, active, st.n_solves, st.history, c.D
+    return st, active, c.D
+
+
+def _linear_predictor(problem, st: _State, solver, base) -> bool:
+    """Solve the geometrically linear problem exactly when the back end can (dense LCP on
+    the slave multipliers, :meth:`InterfaceSchur.predict`); counts as one Newton iteration,
+    its active-set passes are kept in ``st.predictor_passes``."""
+    predict = getattr(solver, "predict", None)
+    if predict is None:
+        return False
+    c0, B = base
+    covered = c0.D > MIN_COVERAGE * c0.h
+    form = problem.formulation
+    compliance = None if isinstance(form, ALM) else np.where(covered, c0.D, 0.0) / c0.eps
+    out = predict(c0, B, st.u, covered, compliance)
+    if out is None:
+        return False
+    u, lam, passes = out
+    du = u - st.u
+    st.u = u
+    if isinstance(form, ALM):
+        st.lam = lam
+    st.active_prev = lam > 0
+    st.first = False
+    st.n_solves += 1
+    st.predictor_passes = passes
+    rel = float(np.linalg.norm(du[solver.dofs]) / max(np.linalg.norm(u[solver.dofs]), 1e-300))
+    st.history.append(dict(it=len(st.history), res=np.nan, gap=np.nan, du=rel,
+                           kinematics="reference (LCP)", n_active=int(st.active_prev.sum()),
+                           n_changed=passes))  # fmt: skip
+    return True
 
 
 def _iterate(problem, pdata, st: _State, solver, load_factor, base, kinematics):
@@ -294,7 +329,12 @@ def _iterate(problem, pdata, st: _State, solver, load_factor, base, kinematics):
             frozen = trial
         active = trial if s.mode == "full" else frozen
         if not is_alm:
-            st.lam = np.where(active, -c.eps * c.gap / np.where(covered, c.D, 1.0), 0.0)
+            lam_pen = np.where(active, -c.eps * c.gap / np.where(covered, c.D, 1.0), 0.0)
+            if not linear and not np.array_equal(lam_pen, st.lam):
+                # the geometric stiffness C = d(B^T lam)/du needs the penalty pressure of
+                # this state (the gap does not depend on lam)
+                c = _evaluate(problem, pdata, problem.pairs, st.u, lam_pen, s.normal_variation)
+            st.lam = lam_pen
         R = solver.residual(st.u, c, st.lam)
         if st.ref is None:
             Ku = problem.stiffness() @ st.u
