@@ -19,7 +19,13 @@ Usage::
 ``time_solve_s`` covers the setup after mesh reading (basis, assembly), search,
 segmentation and all Newton iterations, warm (imports and JIT excluded); it is the median
 of ``--repeat`` runs. ``time_first_s`` is the first solve in the process (includes JIT or
-the load of cached kernels).
+the load of cached kernels). ``time_elastic_s`` is one plain linear elastic solve of the
+same mesh and Dirichlet conditions without contact (basis, assembly, condensation,
+``scipy.sparse.linalg.spsolve``), ``time_elastic_mmd_s`` the same with SuperLU and the
+MMD(A^T + A) ordering; ``contact_over_elastic`` is ``time_solve_s`` over the faster of the
+two. ``--memory`` runs each mesh once more in a fresh process and reports its peak
+resident memory (``peak_memory_mb``) and the part the solve adds to the loaded mesh
+(``solve_memory_mb``).
 """
 
 from __future__ import annotations
@@ -29,7 +35,6 @@ import json
 import statistics
 import sys
 import time
-import tracemalloc
 from pathlib import Path
 
 import numpy as np
@@ -129,6 +134,7 @@ def run_case(load, method: str, repeat: int = 1) -> dict:
         n_dofs=int(problem.n_dofs),
         n_slave_nodes=int(problem.pairs[0].slave.n_nodes),
         newton_iterations=int(result.newton_iterations),
+        predictor_passes=int(result.predictor_passes),
         converged=bool(result.converged),
         time_first_s=t_first,
         time_solve_s=statistics.median(times),
@@ -138,14 +144,68 @@ def run_case(load, method: str, repeat: int = 1) -> dict:
     return rec
 
 
-def _peak_memory_mb(load, method) -> float:
+def elastic_solve_time(load, ordering: str | None = None, repeat: int = 1) -> float:
+    """Median wall time of one plain linear elastic solve without contact (same mesh and
+    Dirichlet conditions; the cylinder is held by its top and its symmetry line)."""
+    import scipy.sparse.linalg as sla
+    import skfem
+
     cyl, block = load()
-    tracemalloc.start()
+    times = []
+    for _ in range(max(repeat, 1)):
+        t0 = time.perf_counter()
+        problem, _, _ = build_problem(cyl, block, "alm")
+        K = problem.stiffness()
+        u = problem.u_dirichlet.copy()
+        A, b, x, I = skfem.condense(K, np.zeros(problem.n_dofs), x=u, D=problem.fixed)
+        if ordering is None:
+            x[I] = sla.spsolve(A, b)
+        else:
+            x[I] = sla.splu(A.tocsc(), permc_spec=ordering).solve(b)
+        times.append(time.perf_counter() - t0)
+    return statistics.median(times)
+
+
+def _memory_child(path, method, queue) -> None:
+    def status(key):
+        for line in Path("/proc/self/status").read_text().splitlines():
+            if line.startswith(key):
+                return float(line.split()[1]) / 1024
+        return float("nan")
+
+    cyl, block = _loader(path)()
+    before = status("VmRSS")
     problem, _, _ = build_problem(cyl, block, method)
     problem.solve()
-    _, peak = tracemalloc.get_traced_memory()
-    tracemalloc.stop()
-    return peak / 2**20
+    queue.put((status("VmHWM"), status("VmHWM") - before))
+
+
+def peak_memory_mb(path, method) -> tuple[float, float]:
+    """(peak resident memory of a fresh process, part added by the solve), in MiB."""
+    import multiprocessing as mp
+
+    ctx = mp.get_context("spawn")
+    queue = ctx.Queue()
+    proc = ctx.Process(target=_memory_child, args=(path, method, queue))
+    proc.start()
+    out = queue.get()
+    proc.join()
+    return out
+
+
+def _loader(path):
+    if isinstance(path, float):
+        return lambda: mc.meshing.hertz2d_meshes(path)
+    import contextlib
+    import io
+
+    import skfem
+
+    def load():
+        with contextlib.redirect_stdout(io.StringIO()):  # meshio prints a blank line
+            return skfem.MeshTri.load(path), None
+
+    return load
 
 
 def main(argv=None) -> list[dict]:
@@ -159,30 +219,34 @@ def main(argv=None) -> list[dict]:
     args = ap.parse_args(argv)
     cases = []
     if args.mesh:
-        import skfem
-
-        for path in args.mesh:
-            cases.append((path, lambda p=path: (skfem.MeshTri.load(p), None)))
+        cases = [(path, path) for path in args.mesh]
     else:
-        for lvl in args.levels:
-            h = LEVELS[lvl]
-            cases.append((f"builtin-L{lvl} (h_c={h})", lambda h=h: mc.meshing.hertz2d_meshes(h)))
+        cases = [(f"builtin-L{lvl} (h_c={LEVELS[lvl]})", LEVELS[lvl]) for lvl in args.levels]
     records = []
     head = (f"{'mesh':>24} {'dofs':>7} {'slave':>5} {'its':>3} {'t_first':>8} {'t_solve':>8} "
+            f"{'t_elast':>8} {'ratio':>5} "
             f"{'e_p0':>7} {'e_L2':>7} {'e_a':>7} {'e_p0_f':>7} {'e_L2_f':>7}")  # fmt: skip
     print(f"hertz2d, method={args.method}, approach d={APPROACH}")
     print(head)
-    for name, load in cases:
+    for name, source in cases:
+        load = _loader(source)
         rec = run_case(load, args.method, args.repeat)
         rec["mesh"] = str(name)
+        rec["time_elastic_s"] = elastic_solve_time(load, None, args.repeat)
+        rec["time_elastic_mmd_s"] = elastic_solve_time(load, "MMD_AT_PLUS_A", args.repeat)
+        fastest = min(rec["time_elastic_s"], rec["time_elastic_mmd_s"])
+        rec["contact_over_elastic"] = rec["time_solve_s"] / fastest
         if args.memory:
-            rec["peak_memory_mb"] = _peak_memory_mb(load, args.method)
+            rec["peak_memory_mb"], rec["solve_memory_mb"] = peak_memory_mb(source, args.method)
         records.append(rec)
         print(f"{Path(name).name:>24} {rec['n_dofs']:>7d} {rec['n_slave_nodes']:>5d} "
               f"{rec['newton_iterations']:>3d} {rec['time_first_s']:>8.3f} "
-              f"{rec['time_solve_s']:>8.3f} "
+              f"{rec['time_solve_s']:>8.3f} {fastest:>8.3f} {rec['contact_over_elastic']:>5.2f} "
               f"{100 * rec['e_p0']:>6.2f}% {100 * rec['e_L2']:>6.2f}% {100 * rec['e_a']:>6.2f}% "
               f"{100 * rec['e_p0_force']:>6.2f}% {100 * rec['e_L2_force']:>6.2f}%")  # fmt: skip
+        if args.memory:
+            print(f"{'':>24} peak memory {rec['peak_memory_mb']:.0f} MiB "
+                  f"(solve {rec['solve_memory_mb']:.0f} MiB)")  # fmt: skip
     if args.json:
         Path(args.json).write_text(json.dumps(records, indent=1))
         print(f"wrote {args.json}")
