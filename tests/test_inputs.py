@@ -116,3 +116,10 @@ def test_unsupported_body_gives_a_clear_error():
     )  # fmt: skip
     with pytest.raises(ConvergenceError, match="singular linear system"):
         pr.solve()
+
+
+def test_contact_surface_with_facet_dofs_is_refused():
+    m = skfem.MeshTri().refined(2).with_boundaries({"top": lambda x: np.isclose(x[1], 1.0)})
+    s = mc.Solid(m, skfem.ElementTriP2(), E=1.0, nu=0.3)
+    with pytest.raises(ContactInputError, match="'top'.*ElementTriP2.*allowed.*ElementTriP1"):
+        mc.Surface(s, "top")

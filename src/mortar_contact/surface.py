@@ -35,6 +35,13 @@ class Surface:
         self.boundary = boundary
         mesh = solid.mesh
         facets = solid.boundary_facets(boundary)
+        if solid.element.elem.facet_dofs > 0:
+            raise ContactInputError(
+                f"contact surface {boundary!r} of solid '{solid.name}': element "
+                f"{type(solid.element.elem).__name__} has DOFs on the facets, which the "
+                "2-node mortar segments do not constrain; allowed on contact surfaces: "
+                "ElementTriP1, ElementQuad1 (P2 bodies may take part without contact)"
+            )
         fn = mesh.facets[:, facets].T.copy()  # (n_f, 2) vertex ids
         elem = mesh.f2t[0, facets]
         centroid = mesh.p[:, mesh.t[:, elem]].mean(axis=1).T  # (n_f, 2)

@@ -1,0 +1,47 @@
+"""A 2D frictionless run compiles only its four kernels, and a new process loads them
+from the numba cache instead of compiling again."""
+
+import json
+import os
+import subprocess
+import sys
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parent.parent
+
+SCRIPT = """
+import json, time
+t0 = time.perf_counter()
+from tests.test_patch import make_problem
+pr, _, _ = make_problem(False)
+pr.solve()
+t1 = time.perf_counter()
+from mortar_contact.conditions import mortar_line2 as drv
+from mortar_contact.conditions._generated import mortar_line2 as gen
+kernels = {"_assemble": drv._assemble}
+kernels.update({n: getattr(gen, n) for n in dir(gen) if hasattr(getattr(gen, n), "stats")})
+out = {n: [sum(f.stats.cache_hits.values()), sum(f.stats.cache_misses.values()),
+           len(f.signatures)] for n, f in kernels.items()}
+print(json.dumps(dict(kernels=out, time=t1 - t0)))
+"""
+
+
+def _run(cache_dir):
+    env = dict(os.environ, NUMBA_CACHE_DIR=str(cache_dir), PYTHONPATH=str(ROOT))
+    out = subprocess.run([sys.executable, "-c", SCRIPT], env=env, cwd=ROOT, check=True,
+                         capture_output=True, text=True).stdout  # fmt: skip
+    return json.loads(out.strip().splitlines()[-1])
+
+
+def test_second_process_loads_kernels_from_cache(tmp_path):
+    first = _run(tmp_path)
+    second = _run(tmp_path)
+    used = {"_assemble", "line2_pair_moments", "line2_dual_coefficients", "line2_nodal_normal"}
+    compiled = {n for n, (_, _, nsig) in first["kernels"].items() if nsig > 0}
+    assert compiled == used  # nothing else is compiled by a 2D frictionless run
+    for name in used:
+        hits, misses, nsig = first["kernels"][name]
+        assert misses == 1 and hits == 0 and nsig == 1  # compiled once, one signature
+        hits, misses, nsig = second["kernels"][name]
+        assert hits == 1 and misses == 0  # loaded from the cache
+    print(f"first process {first['time']:.2f} s (compile), second {second['time']:.2f} s (cache)")
