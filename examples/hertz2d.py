@@ -47,6 +47,8 @@ NU = 0.3
 APPROACH = 0.3
 E_STAR = 1.0 / (2.0 * (1.0 - NU**2) / E)
 LEVELS = {1: 0.25, 2: 0.125, 3: 0.0625}
+#: multiplier basis of the formulation built from a method name (``--basis``)
+BASIS = "dual"
 
 
 def build_problem(cyl, block, method: str, settings=None):
@@ -66,6 +68,8 @@ def build_problem(cyl, block, method: str, settings=None):
         mc.DirichletBC(sc, "cyl_top", (1,), -APPROACH),
     ]
     pair = mc.ContactPair(slave=(sc, "cyl_contact"), master=(sb, "block_contact"))
+    if isinstance(method, str):
+        method = {"alm": mc.ALM, "penalty": mc.Penalty}[method](basis=BASIS)
     return mc.ContactProblem(solids, [pair], bcs, method=method, settings=settings), sc, sb
 
 
@@ -212,6 +216,12 @@ def main(argv=None) -> list[dict]:
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("--mesh", nargs="+", help="gmsh .msh files (both bodies in one mesh)")
     ap.add_argument("--method", default="alm", choices=["alm", "penalty"])
+    ap.add_argument(
+        "--basis",
+        default="dual",
+        choices=["dual", "standard"],
+        help="multiplier basis (weights of the weighted gap)",
+    )
     ap.add_argument("--repeat", type=int, default=1, help="median of N warm solves")
     ap.add_argument("--levels", type=int, nargs="+", default=sorted(LEVELS), help="built-in levels")
     ap.add_argument("--json", help="write one record per mesh to this file")
@@ -226,18 +236,22 @@ def main(argv=None) -> list[dict]:
     head = (f"{'mesh':>24} {'dofs':>7} {'slave':>5} {'its':>3} {'t_first':>8} {'t_solve':>8} "
             f"{'t_elast':>8} {'ratio':>5} "
             f"{'e_p0':>7} {'e_L2':>7} {'e_a':>7} {'e_p0_f':>7} {'e_L2_f':>7}")  # fmt: skip
-    print(f"hertz2d, method={args.method}, approach d={APPROACH}")
+    global BASIS
+    BASIS = args.basis
+    print(f"hertz2d, method={args.method}, basis={BASIS}, approach d={APPROACH}")
     print(head)
     for name, source in cases:
         load = _loader(source)
         rec = run_case(load, args.method, args.repeat)
         rec["mesh"] = str(name)
+        rec["basis"] = BASIS
         rec["time_elastic_s"] = elastic_solve_time(load, None, args.repeat)
         rec["time_elastic_mmd_s"] = elastic_solve_time(load, "MMD_AT_PLUS_A", args.repeat)
         fastest = min(rec["time_elastic_s"], rec["time_elastic_mmd_s"])
         rec["contact_over_elastic"] = rec["time_solve_s"] / fastest
         if args.memory:
-            rec["peak_memory_mb"], rec["solve_memory_mb"] = peak_memory_mb(source, args.method)
+            form = {"alm": mc.ALM, "penalty": mc.Penalty}[args.method](basis=BASIS)
+            rec["peak_memory_mb"], rec["solve_memory_mb"] = peak_memory_mb(source, form)
         records.append(rec)
         print(f"{Path(name).name:>24} {rec['n_dofs']:>7d} {rec['n_slave_nodes']:>5d} "
               f"{rec['newton_iterations']:>3d} {rec['time_first_s']:>8.3f} "

@@ -78,6 +78,10 @@ def test_bad_settings_and_method():
         mc.ContactProblem(s, [], method="lagrange")
     with pytest.raises(ContactInputError, match="'penalty'"):
         mc.ALM(penalty=-3.0)
+    with pytest.raises(ContactInputError, match="ALM field 'basis' = 'mixed'.*'dual', 'standard'"):
+        mc.ALM(basis="mixed")
+    with pytest.raises(ContactInputError, match="'linear_solver'.*'interface'"):
+        mc.NewtonSettings(linear_solver="amg")
 
 
 def test_step_that_does_not_converge_keeps_the_previous_state():

@@ -23,7 +23,8 @@ def normals(xs):
 
 @pytest.mark.parametrize("seed", [0, 1, 2])
 @pytest.mark.parametrize("normal_variation", [False, True])
-def test_tangent_matches_finite_differences(seed, normal_variation):
+@pytest.mark.parametrize("basis", ["dual", "standard"])
+def test_tangent_matches_finite_differences(seed, normal_variation, basis):
     rng = np.random.default_rng(seed)
     xs = np.array([[0.0, 0.05], [1.0, 0.0], [2.1, 0.08]]) + 0.03 * rng.standard_normal((3, 2))
     xm = np.array([[2.5, -0.01], [1.6, 0.0], [0.7, -0.02], [-0.3, 0.01]])
@@ -43,7 +44,7 @@ def test_tangent_matches_finite_differences(seed, normal_variation):
         nd = (dn, st) if normal_variation else None
         out = assemble_mortar_line2(
             X, Y, sf, mf, seg.slave_facet, seg.master_facet, seg.case,
-            n, s_dofs, m_dofs, 14, lam=lam, normal_derivative=nd,
+            n, s_dofs, m_dofs, 14, lam=lam, normal_derivative=nd, basis=basis,
         )  # fmt: skip
         return out, seg
 
@@ -64,8 +65,16 @@ def test_tangent_matches_finite_differences(seed, normal_variation):
     assert np.abs(Cfd - o.C.toarray()).max() <= 1e-6 * np.abs(Cfd).max()
     assert np.abs(Dfd - o.dD.toarray()).max() <= 1e-6 * np.abs(Dfd).max()
     # B^T is the force per unit multiplier: it equals the gap gradient without the
-    # variation of D, M and normals, i.e. its slave block is -D_jj n_j
+    # variation of D, M and normals, i.e. its slave block is -D_jk n_j
     Bt = o.Bt.toarray()
+    Ds = o.Ds.toarray()
     n0 = normals(xs)[0]
     for j in range(3):
-        np.testing.assert_allclose(Bt[s_dofs[j], j], -o.D[j] * n0[j], rtol=1e-12)
+        for k in range(3):
+            np.testing.assert_allclose(Bt[s_dofs[k], j], -Ds[j, k] * n0[j], rtol=1e-12, atol=0)
+    # D holds the row sums of the slave block (int N_j over the covered part)
+    np.testing.assert_allclose(Ds.sum(axis=1), o.D, rtol=1e-12)
+    if basis == "dual":
+        assert np.count_nonzero(Ds - np.diag(np.diag(Ds))) == 0
+    else:
+        assert np.count_nonzero(Ds - np.diag(np.diag(Ds))) == 4  # tridiagonal chain

@@ -64,6 +64,17 @@ def test_patch_alm_exact(quad, nx):
 
 
 @pytest.mark.parametrize("quad", [False, True], ids=["P1", "Q1"])
+@pytest.mark.parametrize("nx", [(5, 7), (7, 3)], ids=["fine-slave", "coarse-slave"])
+@pytest.mark.parametrize("solver", ["interface", "direct"])
+def test_patch_standard_multipliers_exact(quad, nx, solver):
+    settings = mc.NewtonSettings(linear_solver=solver)
+    pr, r, err = solve(quad, mc.ALM(basis="standard"), nx, settings=settings)
+    assert err < 1e-10
+    np.testing.assert_allclose(r.multipliers[0], P / (1 + EXX), rtol=1e-10)
+    assert r.active[0].all()
+
+
+@pytest.mark.parametrize("quad", [False, True], ids=["P1", "Q1"])
 def test_patch_penalty_error_is_order_one_over_epsilon(quad):
     errs = []
     for k in (100.0, 1000.0):

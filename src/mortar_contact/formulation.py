@@ -32,20 +32,29 @@ def _positive(owner: str, name: str, value: float | None) -> None:
 
 @dataclass(frozen=True)
 class ALM:
-    """Augmented Lagrangian with dual multipliers.
+    """Augmented Lagrangian with mortar multipliers.
 
     ``penalty``: ε (stiffness per area); None derives ``penalty_factor * E_min / h_j``.
     ``scale_factor``: s in the augmented pressure.
+    ``basis``: ``"dual"`` (biorthogonal, the multipliers are condensed out node by node) or
+    ``"standard"`` (:math:`\\Phi_j = N_j`; the Newton system keeps the active multipliers as
+    unknowns, see :mod:`mortar_contact.solvers.saddle`). The NCP function uses the row sum
+    :math:`D_j = \\int N_j` of the slave block in both cases.
     """
 
     penalty: float | None = None
     penalty_factor: float = 1.0
     scale_factor: float = 1.0
+    basis: str = "dual"
 
     def __post_init__(self) -> None:
         _positive("ALM", "penalty", self.penalty)
         _positive("ALM", "penalty_factor", self.penalty_factor)
         _positive("ALM", "scale_factor", self.scale_factor)
+        if self.basis not in ("dual", "standard"):
+            raise ContactInputError(
+                f"ALM field 'basis' = {self.basis!r}: allowed 'dual', 'standard'"
+            )
 
 
 @dataclass(frozen=True)
@@ -54,10 +63,16 @@ class Penalty:
 
     penalty: float | None = None
     penalty_factor: float = 100.0
+    #: weights of the weighted gap: ``"dual"`` or ``"standard"`` (as for ALM)
+    basis: str = "dual"
 
     def __post_init__(self) -> None:
         _positive("Penalty", "penalty", self.penalty)
         _positive("Penalty", "penalty_factor", self.penalty_factor)
+        if self.basis not in ("dual", "standard"):
+            raise ContactInputError(
+                f"Penalty field 'basis' = {self.basis!r}: allowed 'dual', 'standard'"
+            )
 
 
 def formulation_from_method(method: str) -> ALM | Penalty:

@@ -35,7 +35,8 @@ class MortarLine2:
     ``D`` (n_slave,), ``gap`` (n_slave,) weighted gap, ``M`` (n_slave, n_master) csr,
     ``G = d gap / d u`` (n_slave, n_dofs), ``Bt`` (n_dofs, n_slave) force per unit multiplier,
     ``dD = d D / d u`` (n_slave, n_dofs), ``C = d (Bt lam) / d u`` at the given multipliers
-    (n_dofs, n_dofs), or None when no multipliers were given.
+    (n_dofs, n_dofs), or None when no multipliers were given; ``Ds`` (n_slave, n_slave) the
+    slave block :math:`D_{jk}` (diagonal, equal to ``D``, for dual multipliers).
     """
 
     D: np.ndarray
@@ -45,14 +46,16 @@ class MortarLine2:
     Bt: sp.csr_matrix
     dD: sp.csr_matrix
     C: sp.csr_matrix | None
+    Ds: sp.csr_matrix
 
 
 @numba.njit(cache=True)
 def _assemble(
-    ptr, p_mf, vals, jac, a, da, sf, mf, xs, xm, nrm, lam, s_dofs, m_dofs, with_c,
-    D, gap, Mr, Mc, Mv, Gr, Gc, Gv, Br, Bc, Bv, dDr, dDc, dDv, Cr, Cc, Cv,
+    ptr, p_mf, vals, jac, a, da, sf, mf, xs, xm, nrm, lam, s_dofs, m_dofs, with_c, standard,
+    D, gap, Mr, Mc, Mv, Gr, Gc, Gv, Br, Bc, Bv, dDr, dDc, dDv, Cr, Cc, Cv, Dsr, Dsc, Dsv,
 ):  # fmt: skip
     """Loop over slave elements: D, M, weighted gap and their derivatives as COO triplets."""
+    ids = 0
     im = 0
     ig = 0
     ib = 0
@@ -94,36 +97,55 @@ def _assemble(
             for q in range(npair):
                 De += vals[p0 + q, 3 + i]
             D[j] += De
-            nxs = nj0 * xs[j, 0] + nj1 * xs[j, 1]
-            gap[j] -= De * nxs
-            for c in range(2):
-                ncomp = nj0 if c == 0 else nj1
-                Gr[ig] = j
-                Gc[ig] = s_dofs[j, c]
-                Gv[ig] = -De * ncomp
-                ig += 1
-                Br[ib] = s_dofs[j, c]
-                Bc[ib] = j
-                Bv[ib] = -De * ncomp
-                ib += 1
             for q in range(npair):
                 for k in range(8):
-                    dd = jac[p0 + q, 3 + i, k]
                     dDr[idd] = j
                     dDc[idd] = kd[8 * q + k]
-                    dDv[idd] = dd
+                    dDv[idd] = jac[p0 + q, 3 + i, k]
                     idd += 1
+            # slave part of the gap: -sum_k D_jk n_j . x_k; dual: D_jk = delta_jk De,
+            # standard: D_jk = int N_j N_k (moments 0: 11, 1: 12, 2: 22)
+            for kk in range(2 if standard else 1):
+                if standard:
+                    inode = kk
+                    col = i + kk
+                else:
+                    inode = i
+                    col = 3 + i
+                kn = sf[e, inode]
+                w = 0.0
+                for q in range(npair):
+                    w += vals[p0 + q, col]
+                Dsr[ids] = j
+                Dsc[ids] = kn
+                Dsv[ids] = w
+                ids += 1
+                nxs = nj0 * xs[kn, 0] + nj1 * xs[kn, 1]
+                gap[j] -= w * nxs
+                for c in range(2):
+                    ncomp = nj0 if c == 0 else nj1
                     Gr[ig] = j
-                    Gc[ig] = kd[8 * q + k]
-                    Gv[ig] = -nxs * dd
+                    Gc[ig] = s_dofs[kn, c]
+                    Gv[ig] = -w * ncomp
                     ig += 1
-                    if with_c:
-                        for c in range(2):
-                            ncomp = nj0 if c == 0 else nj1
-                            Cr[ic] = s_dofs[j, c]
-                            Cc[ic] = kd[8 * q + k]
-                            Cv[ic] = -lj * ncomp * dd
-                            ic += 1
+                    Br[ib] = s_dofs[kn, c]
+                    Bc[ib] = j
+                    Bv[ib] = -w * ncomp
+                    ib += 1
+                for q in range(npair):
+                    for k in range(8):
+                        dd = jac[p0 + q, col, k]
+                        Gr[ig] = j
+                        Gc[ig] = kd[8 * q + k]
+                        Gv[ig] = -nxs * dd
+                        ig += 1
+                        if with_c:
+                            for c in range(2):
+                                ncomp = nj0 if c == 0 else nj1
+                                Cr[ic] = s_dofs[kn, c]
+                                Cc[ic] = kd[8 * q + k]
+                                Cv[ic] = -lj * ncomp * dd
+                                ic += 1
             for pp in range(npair):
                 p = p0 + pp
                 for l in range(2):
@@ -163,18 +185,21 @@ def _assemble(
                                     Cc[ic] = kd[qk]
                                     Cv[ic] = lj * ncomp * dm
                                     ic += 1
-    return im, ig, ib, idd, ic
+    return im, ig, ib, idd, ic, ids
 
 
-def _counts(npair: np.ndarray) -> tuple[int, int, int, int, int]:
+def _counts(npair: np.ndarray, standard: bool) -> tuple[int, ...]:
+    """Triplet counts of M, G, B^T, dD, C and the slave block D_jk."""
     P = npair.astype(np.int64)
     P = P[P > 0]
+    nk = 2 if standard else 1  # slave nodes coupled to each multiplier in one element
     n_m = int(np.sum(4 * P))
-    n_g = int(np.sum(2 * (2 + 8 * P + P * 2 * (2 + 8 * P))))
-    n_b = int(np.sum(2 * (2 + 4 * P)))
+    n_g = int(np.sum(2 * (nk * (2 + 8 * P) + P * 2 * (2 + 8 * P))))
+    n_b = int(np.sum(2 * (2 * nk + 4 * P)))
     n_d = int(np.sum(16 * P))
-    n_c = int(np.sum(2 * (16 * P + P * 2 * 16 * P)))
-    return n_m, n_g, n_b, n_d, n_c
+    n_c = int(np.sum(2 * (nk * 16 * P + P * 2 * 16 * P)))
+    n_s = int(2 * nk * P.shape[0])
+    return n_m, n_g, n_b, n_d, n_c, n_s
 
 
 def assemble_mortar_line2(
@@ -191,6 +216,7 @@ def assemble_mortar_line2(
     n_dofs: int,
     lam: np.ndarray | None = None,
     normal_derivative: tuple[np.ndarray, np.ndarray] | None = None,
+    basis: str = "dual",
 ) -> MortarLine2:
     """Assemble D, M, the weighted gap and their linearisation.
 
@@ -212,7 +238,11 @@ def assemble_mortar_line2(
         ``dn`` (n_slave, 2, 6) derivative of the nodal normals w.r.t. the coordinates of
         (prev, node, next) and ``stencil_nodes`` (n_slave, 3) slave indices (-1 missing):
         adds the normal variation to ``G`` and ``C``.
+    basis : ``"dual"`` (biorthogonal multipliers, D diagonal) or ``"standard"``
+        (:math:`\\Phi_j = N_j`: :math:`D_{jk} = \\int N_j N_k`, :math:`M_{jl} = \\int N_j
+        \\hat N_l`; ``D`` then holds the row sums :math:`\\int N_j` and ``Ds`` the matrix).
     """
+    standard = basis == "standard"
     n_s = xs.shape[0]
     order = np.argsort(pair_slave, kind="stable")
     pair_slave = np.ascontiguousarray(pair_slave[order])
@@ -232,7 +262,9 @@ def assemble_mortar_line2(
     covered = npair > 0
     a = np.zeros((n_sf, 4))
     da = np.zeros((n_sf, 4, 5))
-    if covered.any():
+    if standard:
+        a[:, 0] = a[:, 3] = 1.0  # Phi = N
+    elif covered.any():
         ac = np.empty((int(covered.sum()), 4))
         dac = np.empty((int(covered.sum()), 4, 5))
         gen.line2_dual_coefficients(np.ascontiguousarray(me[covered]), ac, dac)
@@ -240,7 +272,7 @@ def assemble_mortar_line2(
         da[covered] = dac
     with_c = lam is not None
     lam_arr = np.zeros(n_s) if lam is None else np.ascontiguousarray(lam, dtype=float)
-    n_m, n_g, n_b, n_d, n_c = _counts(npair)
+    n_m, n_g, n_b, n_d, n_c, n_ds = _counts(npair, standard)
     if not with_c:
         n_c = 0
     D = np.zeros(n_s)
@@ -250,15 +282,18 @@ def assemble_mortar_line2(
     Br, Bc, Bv = np.empty(n_b, np.int64), np.empty(n_b, np.int64), np.empty(n_b)
     dDr, dDc, dDv = np.empty(n_d, np.int64), np.empty(n_d, np.int64), np.empty(n_d)
     Cr, Cc, Cv = np.empty(n_c, np.int64), np.empty(n_c, np.int64), np.empty(n_c)
-    im, ig, ib, idd, ic = _assemble(
+    Sr, Sc, Sv = np.empty(n_ds, np.int64), np.empty(n_ds, np.int64), np.empty(n_ds)
+    im, ig, ib, idd, ic, ids = _assemble(
         ptr, pair_master, vals, jac, a, da,
         np.ascontiguousarray(slave_facets, dtype=np.int64),
         np.ascontiguousarray(master_facets, dtype=np.int64),
         np.ascontiguousarray(xs, dtype=float), np.ascontiguousarray(xm, dtype=float),
         np.ascontiguousarray(normals, dtype=float), lam_arr,
         np.ascontiguousarray(s_dofs, dtype=np.int64), np.ascontiguousarray(m_dofs, dtype=np.int64),
-        with_c, D, gap, Mr, Mc, Mv, Gr, Gc, Gv, Br, Bc, Bv, dDr, dDc, dDv, Cr, Cc, Cv,
+        with_c, standard, D, gap, Mr, Mc, Mv, Gr, Gc, Gv, Br, Bc, Bv, dDr, dDc, dDv, Cr, Cc, Cv,
+        Sr, Sc, Sv,
     )  # fmt: skip
+    Ds = sp.csr_matrix((Sv[:ids], (Sr[:ids], Sc[:ids])), shape=(n_s, n_s))
     M = sp.csr_matrix((Mv[:im], (Mr[:im], Mc[:im])), shape=(n_s, xm.shape[0]))
     G = sp.coo_matrix((Gv[:ig], (Gr[:ig], Gc[:ig])), shape=(n_s, n_dofs))
     Bt = sp.csr_matrix((Bv[:ib], (Br[:ib], Bc[:ib])), shape=(n_dofs, n_s))
@@ -267,17 +302,17 @@ def assemble_mortar_line2(
     if normal_derivative is not None:
         dn, stencil = normal_derivative
         G, C = _add_normal_variation(
-            G, C, dn, stencil, D, M, xs, xm, lam_arr, s_dofs, m_dofs, n_dofs, with_c
+            G, C, dn, stencil, Ds, M, xs, xm, lam_arr, s_dofs, m_dofs, n_dofs, with_c
         )
     return MortarLine2(
-        D=D, gap=gap, M=M, G=G.tocsr(), Bt=Bt, dD=dD, C=None if C is None else C.tocsr()
+        D=D, gap=gap, M=M, G=G.tocsr(), Bt=Bt, dD=dD, C=None if C is None else C.tocsr(), Ds=Ds
     )
 
 
-def _add_normal_variation(G, C, dn, stencil, D, M, xs, xm, lam, s_dofs, m_dofs, n_dofs, with_c):
-    """Terms of the normal variation: dg_j += v_j . dn_j, dC += lam_j (-D_jj, M_jl) dn_j."""
+def _add_normal_variation(G, C, dn, stencil, Ds, M, xs, xm, lam, s_dofs, m_dofs, n_dofs, with_c):
+    """Terms of the normal variation: dg_j += v_j . dn_j, dC += lam_j (-D_jk, M_jl) dn_j."""
     n_s = xs.shape[0]
-    v = M @ xm - D[:, None] * xs  # (n_s, 2): gap vector
+    v = M @ xm - Ds @ xs  # (n_s, 2): gap vector
     valid = stencil >= 0  # (n_s, 3)
     node = np.where(valid, stencil, 0)
     cols = s_dofs[node]  # (n_s, 3, 2) -> coordinate k = 2*slot + comp
@@ -288,10 +323,12 @@ def _add_normal_variation(G, C, dn, stencil, D, M, xs, xm, lam, s_dofs, m_dofs, 
     Gn = sp.coo_matrix((gvals.ravel(), (rows, cols.ravel())), shape=(n_s, n_dofs))
     G = (G.tocsr() + Gn.tocsr()).tocoo()
     if with_c:
-        # slave rows: -lam_j D_jj dn_j[c, k]
-        sv = (-(lam * D))[:, None, None] * dn * mask[:, None, :]
-        sr = np.broadcast_to(s_dofs[:, :, None], (n_s, 2, 6))
-        sc = np.broadcast_to(cols[:, None, :], (n_s, 2, 6))
+        # slave rows of node k: -lam_j D_jk dn_j[c, k]
+        Dc = Ds.tocoo()
+        js, ks, dv = Dc.row, Dc.col, Dc.data
+        sv = (-(lam[js] * dv))[:, None, None] * dn[js] * mask[js][:, None, :]
+        sr = np.broadcast_to(s_dofs[ks][:, :, None], sv.shape)
+        sc = np.broadcast_to(cols[js][:, None, :], sv.shape)
         Mc = M.tocoo()
         j, l, mv = Mc.row, Mc.col, Mc.data
         mvals = (lam[j] * mv)[:, None, None] * dn[j] * mask[j][:, None, :]

@@ -31,6 +31,7 @@ from scipy.sparse.linalg import splu
 from mortar_contact.solvers.condensation import condense, recover_multipliers
 from mortar_contact.solvers.linear import penalty_tangent, row_scale, singular_error
 from mortar_contact.solvers.ordering import location_groups, nested_dissection
+from mortar_contact.solvers.saddle import saddle_system, split_solution
 
 #: Largest interface (free DOFs) for which the dense interface system is used by "auto".
 MAX_AUTO_INTERFACE = 2000
@@ -159,6 +160,13 @@ class InterfaceSchur:
         Bt = c.Bt[I]
         A = self.S - c.C[I][:, I].toarray()
         du = np.zeros(R.shape[0])
+        if is_alm and self.problem.formulation.basis == "standard":
+            r = -(R + c.Bt @ lam)[I]
+            K, rhs, act, s = saddle_system(A, r, Bt, c.G[:, I], c.gap, active,
+                                           row_scale(self.kdiag, c))  # fmt: skip
+            du[I], lam_new = split_solution(_solve_dense(K, rhs), I.shape[0], act, s,
+                                            c.D.shape[0])  # fmt: skip
+            return du, lam_new
         if is_alm:
             r = -(R + c.Bt @ lam)[I]
             sdof = self.local[c.sdofs]

@@ -18,6 +18,7 @@ from scipy.sparse.linalg import splu
 
 from mortar_contact.errors import ConvergenceError
 from mortar_contact.solvers.condensation import condense, recover_multipliers
+from mortar_contact.solvers.saddle import saddle_system, split_solution
 
 
 def factorize(A: sp.spmatrix):
@@ -99,6 +100,14 @@ class DirectCondensed:
         C = c.C[free][:, free]
         Bt = c.Bt[free]
         du = np.zeros(p.n_dofs)
+        if is_alm and p.formulation.basis == "standard":
+            A = (self.Kff - C).tocsr()
+            r = -(R + c.Bt @ lam)[free]
+            K, rhs, act, s = saddle_system(A, r, Bt, c.G[:, free], c.gap, active,
+                                           row_scale(self.kdiag, c))  # fmt: skip
+            du[free], lam_new = split_solution(solve_checked(K, rhs), free.shape[0], act, s,
+                                               c.D.shape[0])  # fmt: skip
+            return du, lam_new
         if is_alm:
             A = (self.Kff - C).tocsr()
             r = -(R + c.Bt @ lam)[free]

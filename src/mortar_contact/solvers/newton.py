@@ -131,6 +131,7 @@ def _evaluate_current(problem, pdata, pairs, u, lam, nv: bool = False) -> _Conta
         mo = assemble_mortar_line2(
             xs, xm, pd.sf, pd.mf, seg.slave_facet, seg.master_facet, seg.case, n,
             pd.s_dofs, pd.m_dofs, problem.n_dofs, lam=lam_p, normal_derivative=nder,
+            basis=problem.formulation.basis,
         )  # fmt: skip
         parts.append((mo, n))
     return _Contact(
