@@ -21,8 +21,8 @@ segmentation and all Newton iterations, warm (imports and JIT excluded); it is t
 of ``--repeat`` runs. ``time_first_s`` is the first solve in the process (includes JIT or
 the load of cached kernels). ``time_elastic_s`` is one plain linear elastic solve of the
 same mesh and Dirichlet conditions without contact (basis, assembly, condensation,
-``scipy.sparse.linalg.spsolve``), ``time_elastic_mmd_s`` the same with SuperLU and the
-MMD(A^T + A) ordering; ``contact_over_elastic`` is ``time_solve_s`` over the faster of the
+``scipy.sparse.linalg.spsolve``), ``time_elastic_mmd_s`` the same with SuperLU, the
+MMD(A^T + A) ordering and symmetric-mode pivoting; ``contact_over_elastic`` is ``time_solve_s`` over the faster of the
 two. ``--memory`` runs each mesh once more in a fresh process and reports its peak
 resident memory (``peak_memory_mb``) and the part the solve adds to the loaded mesh
 (``solve_memory_mb``).
@@ -165,7 +165,10 @@ def elastic_solve_time(load, ordering: str | None = None, repeat: int = 1) -> fl
         if ordering is None:
             x[I] = sla.spsolve(A, b)
         else:
-            x[I] = sla.splu(A.tocsc(), permc_spec=ordering).solve(b)
+            # symmetric mode: diagonal pivots keep the symmetric ordering (SPD matrix)
+            lu = sla.splu(A.tocsc(), permc_spec=ordering, diag_pivot_thresh=0.1,
+                          options=dict(SymmetricMode=True))  # fmt: skip
+            x[I] = lu.solve(b)
         times.append(time.perf_counter() - t0)
     return statistics.median(times)
 

@@ -83,9 +83,15 @@ class Solid:
         self.element = element
         # Exact quadrature for grad-grad products: degree 2 (p - 1) on simplices; on quads the
         # rule is a tensor product, so the per-direction degree 2 (maxdeg / 2) is enough.
+        # scikit-fem's lowest triangle rule has three points; constant gradients (P1) need
+        # only the centroid.
         deg = element.elem.maxdeg
-        intorder = 2 * (deg - 1) if isinstance(mesh, skfem.MeshTri1) else deg
-        self.basis = skfem.Basis(mesh, element, intorder=max(intorder, 0))
+        if isinstance(mesh, skfem.MeshTri1) and deg == 1:
+            centroid = (np.array([[1.0 / 3.0], [1.0 / 3.0]]), np.array([0.5]))
+            self.basis = skfem.Basis(mesh, element, quadrature=centroid)
+        else:
+            intorder = 2 * (deg - 1) if isinstance(mesh, skfem.MeshTri1) else deg
+            self.basis = skfem.Basis(mesh, element, intorder=intorder)
         self._K: sp.csr_matrix | None = None
 
     @property
