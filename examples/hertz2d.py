@@ -22,10 +22,10 @@ of ``--repeat`` runs. ``time_first_s`` is the first solve in the process (includ
 the load of cached kernels). ``time_elastic_s`` is one plain linear elastic solve of the
 same mesh and Dirichlet conditions without contact (basis, assembly, condensation,
 ``scipy.sparse.linalg.spsolve``), ``time_elastic_mmd_s`` the same with SuperLU, the
-MMD(A^T + A) ordering and symmetric-mode pivoting; ``contact_over_elastic`` is ``time_solve_s`` over the faster of the
-two. ``--memory`` runs each mesh once more in a fresh process and reports its peak
-resident memory (``peak_memory_mb``) and the part the solve adds to the loaded mesh
-(``solve_memory_mb``).
+MMD(A^T + A) ordering and symmetric-mode pivoting; ``contact_over_elastic`` is
+``time_solve_s`` over the faster of the two. ``--memory`` runs each mesh once more in a
+fresh process and reports its peak resident memory (``peak_memory_mb``) and the part the
+solve adds to the loaded mesh (``solve_memory_mb``).
 """
 
 from __future__ import annotations
