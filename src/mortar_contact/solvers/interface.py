@@ -128,11 +128,14 @@ class InterfaceSchur:
         """:math:`F = S^{-1}` (interface flexibility), or None when S is singular (a body
         that only contact holds)."""
         if self._F is False:
+            self._F = None
             try:
                 Lc = np.linalg.cholesky(self.S)
             except np.linalg.LinAlgError:
-                self._F = None
-            else:
+                return None
+            # a rigid-body mode leaves a pivot at round-off level instead of a failure
+            piv = np.diag(Lc) ** 2
+            if piv.size and piv.min() > 1e-9 * piv.max():
                 Li = np.linalg.inv(Lc)
                 self._F = Li.T @ Li
         return self._F
