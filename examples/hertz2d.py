@@ -31,6 +31,7 @@ solve adds to the loaded mesh (``solve_memory_mb``).
 from __future__ import annotations
 
 import argparse
+import gc
 import json
 import statistics
 import sys
@@ -128,6 +129,8 @@ def run_case(load, method: str, repeat: int = 1) -> dict:
     t_first = time.perf_counter() - t0
     times = []
     for _ in range(max(repeat, 1)):
+        del problem, result  # each warm run starts without the previous factorisation alive
+        gc.collect()
         t0 = time.perf_counter()
         problem, sc, sb = build_problem(cyl, block, method)
         result = problem.solve()
