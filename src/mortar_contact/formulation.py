@@ -34,7 +34,10 @@ def _positive(owner: str, name: str, value: float | None) -> None:
 class ALM:
     """Augmented Lagrangian with mortar multipliers.
 
-    ``penalty``: ε (stiffness per area); None derives ``penalty_factor * E_min / h_j``.
+    ``penalty``: ε (stiffness per area); None derives ``penalty_factor * E_min / h_j``. The
+    constraint is exact for any ε, which only steers the active-set test; values above
+    ``1e4 E_min / h_j`` are capped there (a larger ε makes the test follow the round-off and
+    linearisation error of the gap, and the semi-smooth Newton method cycles).
     ``scale_factor``: s in the augmented pressure.
     ``basis``: ``"dual"`` (biorthogonal, the multipliers are condensed out node by node) or
     ``"standard"`` (:math:`\\Phi_j = N_j`; the Newton system keeps the active multipliers as

@@ -37,6 +37,8 @@ log = logging.getLogger(__name__)
 #: A slave node with D_jj below this fraction of its tributary length carries no multiplier.
 MIN_COVERAGE = 1e-10
 MAX_RESEARCH = 3
+#: Largest ALM parameter used in the NCP function, in units of E_min / h_j.
+ALM_NCP_CAP = 1e4
 
 
 @dataclass
@@ -82,6 +84,10 @@ def _pair_data(problem, pair, u0: np.ndarray, radius: float) -> _PairData:
         if form.penalty is not None
         else form.penalty_factor * e_min / h_elem
     )
+    if isinstance(form, ALM):
+        # the ALM parameter only steers the active-set test; above ~1e4 E/h that test
+        # follows the round-off and linearisation error of the gap instead of the pressure
+        eps = np.minimum(eps, ALM_NCP_CAP * e_min / h_elem)
     x_normals = problem.X[s_nodes] if problem.settings.geometry == "reference" else xs
     n0, _, nodes = _nodal_normals(pair.slave, x_normals, False)
     return _PairData(

@@ -1,0 +1,59 @@
+"""Stiff and extreme parameters on the coarse built-in Hertz problem.
+
+The ALM solution does not depend on its parameter; extreme moduli ratios and a large
+approach still converge in one load step with the reactions in balance.
+"""
+
+import numpy as np
+import pytest
+
+import mortar_contact as mc
+
+
+@pytest.fixture(scope="module")
+def meshes():
+    return mc.meshing.hertz2d_meshes(0.25)
+
+
+def _solve(meshes, method="alm", E_cyl=None, approach=None):
+    from examples import hertz2d
+
+    cyl, block = meshes
+    old = hertz2d.APPROACH
+    try:
+        if approach is not None:
+            hertz2d.APPROACH = approach
+        pr, sc, sb = hertz2d.build_problem(cyl, block, method)
+        if E_cyl is not None:
+            sc.material = mc.ElasticMaterial(E=E_cyl, nu=hertz2d.NU)
+        r = pr.solve()
+        return pr, r, hertz2d.hertz_errors(pr, r, sc, sb)
+    finally:
+        hertz2d.APPROACH = old
+
+
+def test_alm_solution_does_not_depend_on_its_parameter(meshes):
+    _, ref, _ = _solve(meshes)
+    for k in (1e-4, 1e8):
+        _, r, _ = _solve(meshes, mc.ALM(penalty_factor=k))
+        assert r.newton_iterations <= 6
+        assert np.abs(r.u - ref.u).max() <= 1e-10 * np.abs(ref.u).max()
+
+
+@pytest.mark.parametrize("E_cyl", [2.0e3, 2.0e7])
+def test_moduli_ratio_of_1e2(meshes, E_cyl):
+    _, _, e0 = _solve(meshes)
+    _, r, e = _solve(meshes, E_cyl=E_cyl)
+    assert r.converged and r.newton_iterations <= 8
+    assert e["dP_rel"] < 1e-8
+    # the force follows the effective modulus: E* drops ~50x (soft) or at most doubles
+    ratio = e["P_bottom"] / e0["P_bottom"]
+    assert (ratio < 0.1) if E_cyl < 2e5 else (1.2 < ratio < 2.0)
+
+
+def test_large_approach(meshes):
+    # d = R / 10: contact half-width about a quarter of the radius
+    _, r, e = _solve(meshes, approach=1.0)
+    assert r.newton_iterations <= 8
+    assert e["dP_rel"] < 1e-8
+    assert 0.2 < e["a"] / 10.0 < 0.35
