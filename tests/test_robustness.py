@@ -57,3 +57,23 @@ def test_large_approach(meshes):
     assert r.newton_iterations <= 8
     assert e["dP_rel"] < 1e-8
     assert 0.2 < e["a"] / 10.0 < 0.35
+
+
+def test_stiff_penalty_converges(meshes):
+    # kappa = 1e6: the active set of each step is made consistent with its linearisation
+    _, r, e = _solve(meshes, mc.Penalty(penalty_factor=1e6))
+    assert r.newton_iterations <= 8
+    assert e["dP_rel"] < 1e-8
+    _, ra, _ = _solve(meshes)
+    # penetration lam / eps is O(1e-6) of the ALM solution's scale
+    assert np.abs(r.u - ra.u).max() < 1e-4 * np.abs(ra.u).max()
+
+
+def test_too_stiff_penalty_fails_with_a_hint(meshes):
+    from examples import hertz2d
+
+    pr, _, _ = hertz2d.build_problem(*meshes, mc.Penalty(penalty_factor=1e9))
+    with pytest.raises(mc.ConvergenceError, match="penalty 1e\\+09 E/h.*method='alm'") as exc:
+        pr.solve()
+    assert exc.value.history
+    assert not pr.u.any()  # the previous (initial) state is intact

@@ -27,6 +27,9 @@ import scipy.sparse as sp
 
 from mortar_contact.conditions._generated import mortar_line2 as gen
 
+#: Covered fraction of a slave element below which it carries no dual basis.
+SLIVER = 1e-10
+
 
 @dataclass
 class MortarLine2:
@@ -259,7 +262,10 @@ def assemble_mortar_line2(
     gen.line2_pair_moments(xsp, xmp, case, vals, jac)
     me = np.zeros((n_sf, 5))
     np.add.at(me, pair_slave, vals[:, :5])
-    covered = npair > 0
+    # an element covered on a sliver (below 1e-10 of its length) gets no dual basis: its
+    # moment matrix is singular to round-off, and its share of D and M is negligible
+    d = xs[slave_facets[:, 1]] - xs[slave_facets[:, 0]]
+    covered = (npair > 0) & (me[:, 3] + me[:, 4] > SLIVER * np.hypot(d[:, 0], d[:, 1]))
     a = np.zeros((n_sf, 4))
     da = np.zeros((n_sf, 4, 5))
     if standard:

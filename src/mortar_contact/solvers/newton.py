@@ -39,6 +39,8 @@ MIN_COVERAGE = 1e-10
 MAX_RESEARCH = 3
 #: Largest ALM parameter used in the NCP function, in units of E_min / h_j.
 ALM_NCP_CAP = 1e4
+#: A relative force residual above this stops the step as diverged.
+DIVERGED = 1e8
 
 
 @dataclass
@@ -309,6 +311,45 @@ def _linear_predictor(problem, st: _State, solver, base) -> bool:
     return True
 
 
+def _hint(problem, c) -> str:
+    """Likely cause of a failed step, for the error message."""
+    if isinstance(problem.formulation, ALM) or c.eps.size == 0:
+        return ""
+    e_min = min(min(p.slave.solid.material.E, p.master.solid.material.E) for p in problem.pairs)
+    k = float(np.max(c.eps * c.h) / e_min)
+    if k < 1e5:
+        return ""
+    return (
+        f" (penalty {k:.0e} E/h: the penalised system has a condition number near that "
+        "factor times the bulk one; above ~1e7 E/h it cannot converge in double precision; "
+        "method='alm' enforces the constraint exactly)"
+    )
+
+
+def _penalty_step(solver, c, R, st, active, covered, max_passes: int = 20):
+    """Penalty correction whose active set agrees with its own linearisation.
+
+    With a stiff penalty a node at the edge of the active set flips on the smallest gap
+    change, and the plain semi-smooth step cycles. Here the step is repeated (dense and
+    cheap on the interface) until the linear model
+    :math:`\\lambda_j + L_j\\Delta u > 0` on the active set and
+    :math:`\\tilde g_j + G_j\\Delta u \\ge 0` off it hold.
+    """
+    Dsafe = np.where(covered, c.D, 1.0)
+    lam0 = np.where(covered, -c.eps * c.gap / Dsafe, 0.0)
+    for _ in range(max_passes):
+        lam = np.where(active, lam0, 0.0)
+        R_a = R + c.Bt @ (st.lam - lam)  # residual with this active set's pressure
+        du, _ = solver.solve(c, R_a, lam, active, False)
+        gap_new = (c.gap + c.G @ du) / Dsafe
+        lam_new = lam0 - c.eps * (c.G @ du) / Dsafe + c.eps * c.gap / Dsafe**2 * (c.dD @ du)
+        new = covered & np.where(active, lam_new > 0, gap_new < 0)
+        if np.array_equal(new, active):
+            break
+        active = new
+    return du, lam, active
+
+
 def _iterate(problem, pdata, st: _State, solver, load_factor, base, kinematics):
     """Semi-smooth Newton (full or nested) with one kinematics until converged.
 
@@ -361,7 +402,12 @@ def _iterate(problem, pdata, st: _State, solver, load_factor, base, kinematics):
         log.info("it %(it)2d (%(kinematics)s) |r| %(res).3e gap %(gap).3e |du| %(du).3e "
                  "active %(n_active)d changed %(n_changed)d", rec)  # fmt: skip
         if not np.all(np.isfinite(R)):
-            raise ConvergenceError("non-finite residual", st.history)
+            raise ConvergenceError(f"non-finite residual{_hint(problem, c)}", st.history)
+        if res > DIVERGED:
+            raise ConvergenceError(
+                f"diverged: residual {res:.1e} times the reference force{_hint(problem, c)}",
+                st.history,
+            )
         ok = res <= s.tol_residual and ng <= s.tol_gap and (linear or du_rel <= s.tol_displacement)
         if s.mode == "full":
             if ok and changed == 0 and st.n_solves > 0:
@@ -376,9 +422,15 @@ def _iterate(problem, pdata, st: _State, solver, load_factor, base, kinematics):
             solved_in_pass = False
             du_rel = np.inf
         if st.n_solves >= max_solves:
-            raise ConvergenceError(f"no convergence in {st.n_solves} Newton iterations", st.history)
+            raise ConvergenceError(
+                f"no convergence in {st.n_solves} Newton iterations{_hint(problem, c)}",
+                st.history,
+            )
         try:
-            du, st.lam = solver.solve(c, R, st.lam, active, is_alm)
+            if is_alm or linear:
+                du, st.lam = solver.solve(c, R, st.lam, active, is_alm)
+            else:
+                du, st.lam, active = _penalty_step(solver, c, R, st, active, covered)
         except ConvergenceError as exc:
             raise ConvergenceError(exc.reason, st.history) from exc
         st.n_solves += 1
