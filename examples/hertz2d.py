@@ -219,6 +219,7 @@ def _loader(path):
 
 
 def main(argv=None) -> list[dict]:
+    global BASIS, APPROACH
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("--mesh", nargs="+", help="gmsh .msh files (both bodies in one mesh)")
     ap.add_argument("--method", default="alm", choices=["alm", "penalty"])
@@ -228,10 +229,12 @@ def main(argv=None) -> list[dict]:
         choices=["dual", "standard"],
         help="multiplier basis (weights of the weighted gap)",
     )
+    ap.add_argument("--approach", type=float, default=APPROACH,
+                    help="prescribed downward displacement of the cylinder top")  # fmt: skip
     ap.add_argument("--repeat", type=int, default=1, help="median of N warm solves")
     ap.add_argument("--levels", type=int, nargs="+", default=sorted(LEVELS), help="built-in levels")
     ap.add_argument("--json", help="write one record per mesh to this file")
-    ap.add_argument("--memory", action="store_true", help="also report peak Python memory")
+    ap.add_argument("--memory", action="store_true", help="also report peak memory")
     args = ap.parse_args(argv)
     cases = []
     if args.mesh:
@@ -242,8 +245,10 @@ def main(argv=None) -> list[dict]:
     head = (f"{'mesh':>24} {'dofs':>7} {'slave':>5} {'its':>3} {'t_first':>8} {'t_solve':>8} "
             f"{'t_elast':>8} {'ratio':>5} "
             f"{'e_p0':>7} {'e_L2':>7} {'e_a':>7} {'e_p0_f':>7} {'e_L2_f':>7}")  # fmt: skip
-    global BASIS
     BASIS = args.basis
+    if not (np.isfinite(args.approach) and args.approach > 0):
+        ap.error(f"--approach {args.approach}: must be a finite number > 0")
+    APPROACH = args.approach
     print(f"hertz2d, method={args.method}, basis={BASIS}, approach d={APPROACH}")
     print(head)
     for name, source in cases:
@@ -251,6 +256,7 @@ def main(argv=None) -> list[dict]:
         rec = run_case(load, args.method, args.repeat)
         rec["mesh"] = str(name)
         rec["basis"] = BASIS
+        rec["approach"] = APPROACH
         rec["time_elastic_s"] = elastic_solve_time(load, None, args.repeat)
         rec["time_elastic_mmd_s"] = elastic_solve_time(load, "MMD_AT_PLUS_A", args.repeat)
         fastest = min(rec["time_elastic_s"], rec["time_elastic_mmd_s"])
