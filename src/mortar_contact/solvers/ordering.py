@@ -7,8 +7,8 @@ built here by recursive coordinate bisection (George 1973; Lipton, Rose, Tarjan 
 
 * a part with more than ``leaf`` vertices is split at the median of its vertices along
   its longest extent;
-* the vertices of the lower half with a graph neighbour in the upper half form the
-  separator;
+* the vertices of one half with a graph neighbour in the other half form the separator
+  (of the two one-sided separators the smaller one);
 * order(part) = order(lower half without separator), order(upper half), separator.
 
 All parts of one level are split at once with array operations. The order is encoded as a
@@ -23,7 +23,7 @@ import numpy as np
 
 
 def nested_dissection(
-    coords: np.ndarray, edges: tuple[np.ndarray, np.ndarray], last: np.ndarray, leaf: int = 32
+    coords: np.ndarray, edges: tuple[np.ndarray, np.ndarray], last: np.ndarray, leaf: int = 8
 ) -> np.ndarray:
     """Permutation ``order`` (new position -> vertex) of the graph's vertices.
 
@@ -38,6 +38,7 @@ def nested_dissection(
     key = np.zeros(n, dtype=np.int64)
     part = np.where(last, -1, 0).astype(np.int64)
     sep = np.zeros(n, dtype=bool)
+    sep_up = np.zeros(n, dtype=bool)
     lower = np.zeros(n, dtype=bool)
     pid = np.full(n, -1, dtype=np.int64)
     for _ in range(36):  # 3**36 < 2**63
@@ -66,7 +67,11 @@ def nested_dissection(
         cut = (pid[ei] >= 0) & (pid[ei] == pid[ej]) & lower[ei] & ~lower[ej]
         sep[:] = False
         sep[ei[cut]] = True
-        s = sep[idx]
+        sep_up[:] = False
+        sep_up[ej[cut]] = True
+        n_lo = np.bincount(seg, weights=sep[idx], minlength=starts.size)
+        n_up = np.bincount(seg, weights=sep_up[idx], minlength=starts.size)
+        s = np.where((n_up < n_lo)[seg], sep_up[idx], sep[idx])
         digit = np.where(s, 2, np.where(low, 0, 1)) * big
         key[idx] += digit
         part[idx] = np.where(big & ~s, 2 * seg + digit, -1)
