@@ -30,14 +30,16 @@ def find_pairs(
     slave_facets: np.ndarray,
     xm: np.ndarray,
     master_facets: np.ndarray,
-    radius: float,
+    radius: float | np.ndarray,
     cos_max: float = 0.0,
 ) -> tuple[np.ndarray, np.ndarray]:
     """Candidate pairs ``(slave_facet, master_facet)`` within ``radius``.
 
     ``xs``, ``xm`` are the (n, 2) current coordinates of the slave and master surface
-    nodes; the facet arrays index into them.
+    nodes; the facet arrays index into them. ``radius`` is one number or one per slave
+    facet.
     """
+    radius = np.broadcast_to(np.asarray(radius, dtype=float), (slave_facets.shape[0],))
     lo_s, hi_s = _boxes(xs, slave_facets)
     lo_m, hi_m = _boxes(xm, master_facets)
     c_s = 0.5 * (lo_s + hi_s)
@@ -51,9 +53,8 @@ def find_pairs(
     cs = np.repeat(np.arange(len(hits)), counts)
     cm = np.fromiter((k for h in hits for k in h), dtype=np.int64, count=int(counts.sum()))
     # bounding boxes inflated by the radius must overlap
-    ok = np.all(lo_s[cs] - radius <= hi_m[cm], axis=1) & np.all(
-        lo_m[cm] <= hi_s[cs] + radius, axis=1
-    )
+    rp = radius[cs][:, None]
+    ok = np.all(lo_s[cs] - rp <= hi_m[cm], axis=1) & np.all(lo_m[cm] <= hi_s[cs] + rp, axis=1)
     cs, cm = cs[ok], cm[ok]
     ns = _normals(xs, slave_facets)
     nm = _normals(xm, master_facets)
@@ -63,7 +64,8 @@ def find_pairs(
     mid = c_s[cs]
     h1 = np.einsum("ij,ij->i", xm[master_facets[cm, 0]] - mid, ns[cs])
     h2 = np.einsum("ij,ij->i", xm[master_facets[cm, 1]] - mid, ns[cs])
-    ok = (np.minimum(h1, h2) <= radius) & (np.maximum(h1, h2) >= -radius)
+    r = radius[cs]
+    ok = (np.minimum(h1, h2) <= r) & (np.maximum(h1, h2) >= -r)
     return cs[ok], cm[ok]
 
 

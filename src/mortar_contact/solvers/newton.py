@@ -3,7 +3,7 @@
 Algorithm of one load step (Hüeber & Wohlmuth 2005; Popp et al. 2009, Alg. 1):
 
 1. apply the prescribed displacements of the step; search candidate pairs once, with
-   a radius that follows the geometry and the prescribed motion;
+   a radius per slave segment that follows its length and the prescribed motion;
 2. at the current state: segment the pairs, assemble D, M, the weighted gap and their
    linearisation;
 3. active set :math:`\\mathcal A = \\{j : s\\lambda_j - \\varepsilon_j\\tilde g_j/D_{jj} > 0\\}`
@@ -71,7 +71,7 @@ def _nodal_normals(surface, xs: np.ndarray, with_derivative: bool):
     return n, (dn if with_derivative else None), nodes
 
 
-def _pair_data(problem, pair, u0: np.ndarray, radius: float) -> _PairData:
+def _pair_data(problem, pair, u0: np.ndarray, radius: np.ndarray) -> _PairData:
     x = problem.coordinates(u0)
     s_nodes = problem.surface_nodes(pair.slave)
     m_nodes = problem.surface_nodes(pair.master)
@@ -176,18 +176,20 @@ def _evaluate_reference(problem, base, u) -> _Contact:
     )  # fmt: skip
 
 
-def search_radius(problem, u0: np.ndarray, u_target: np.ndarray) -> float:
-    """Default radius: twice the largest surface segment plus the largest prescribed motion."""
-    if problem.settings.search_radius is not None:
-        return float(problem.settings.search_radius)
+def search_radii(problem, u0: np.ndarray, u_target: np.ndarray) -> list[np.ndarray]:
+    """Search radius of every slave segment of each pair: twice its length plus twice the
+    largest prescribed motion of the step (``settings.search_radius`` replaces both)."""
     x = problem.coordinates(u0)
-    hmax = 0.0
-    for p in problem.pairs:
-        for s in (p.slave, p.master):
-            hmax = max(hmax, float(s.facet_lengths(x[problem.surface_nodes(s)]).max()))
     du = (u_target - u0)[problem.fixed]
     motion = float(np.abs(du).max()) if du.size else 0.0
-    return 2.0 * hmax + 2.0 * motion
+    out = []
+    for p in problem.pairs:
+        if problem.settings.search_radius is not None:
+            out.append(np.full(p.slave.n_facets, float(problem.settings.search_radius)))
+        else:
+            length = p.slave.facet_lengths(x[problem.surface_nodes(p.slave)])
+            out.append(2.0 * length + 2.0 * motion)
+    return out
 
 
 def solve_step(problem, load_factor: float):
@@ -197,9 +199,9 @@ def solve_step(problem, load_factor: float):
     u0 = problem.u.copy()
     target = u0.copy()
     target[problem.fixed] = load_factor * problem.u_dirichlet[problem.fixed]
-    radius = search_radius(problem, u0, target)
+    radii = search_radii(problem, u0, target)
     for attempt in range(MAX_RESEARCH + 1):
-        pdata = [_pair_data(problem, p, u0, radius) for p in problem.pairs]
+        pdata = [_pair_data(problem, p, u0, r) for p, r in zip(problem.pairs, radii, strict=True)]
         st, active, D = _newton(problem, pdata, target, load_factor)
         u, lam, history = st.u, st.lam, st.history
         x = problem.coordinates(u)
@@ -213,15 +215,16 @@ def solve_step(problem, load_factor: float):
             missing.extend(bad.tolist())
         if not missing:
             break
+        r_max = max(float(r.max()) for r in radii)
         if attempt == MAX_RESEARCH:
             raise ConvergenceError(
                 f"{len(missing)} slave nodes penetrate the master without a contact pair even "
-                f"with search radius {radius:.3g}; set NewtonSettings(search_radius=...)",
+                f"with search radii up to {r_max:.3g}; set NewtonSettings(search_radius=...)",
                 history,
             )
-        log.warning("%d slave nodes penetrate without a pair; search radius %.3g -> %.3g",
-                    len(missing), radius, 2 * radius)  # fmt: skip
-        radius *= 2.0
+        log.warning("%d slave nodes penetrate without a pair; search radii doubled (max %.3g)",
+                    len(missing), 2 * r_max)  # fmt: skip
+        radii = [2.0 * r for r in radii]
     offs = np.cumsum([0] + [pd.s_nodes.shape[0] for pd in pdata])
     return StepResult(
         u=u,
