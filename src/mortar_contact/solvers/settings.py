@@ -28,7 +28,8 @@ class NewtonSettings:
         but the material pairing along tilted slave normals costs O(d/R) on curved slaves).
     active_check_factor : in the first iteration of a step, slave nodes with a nodal gap
         below this fraction of their element size are predicted active.
-    search_radius : None derives ``2 h_max + max |prescribed displacement increment|``.
+    search_radius : one radius for all slave segments; None gives each slave segment twice
+        its length plus twice the largest prescribed displacement increment of the step.
     linear_solver : ``"interface"`` (bulk factorised once with the contact-surface DOFs
         last; Newton iterates on the dense interface system), ``"direct"`` (condensed sparse
         system factorised in every iteration) or ``"auto"`` (interface when there are
