@@ -242,7 +242,7 @@ def main(argv=None) -> list[dict]:
     else:
         cases = [(f"builtin-L{lvl} (h_c={LEVELS[lvl]})", LEVELS[lvl]) for lvl in args.levels]
     records = []
-    head = (f"{'mesh':>24} {'dofs':>7} {'slave':>5} {'its':>3} {'t_first':>8} {'t_solve':>8} "
+    head = (f"{'mesh':>24} {'dofs':>7} {'slave':>5} {'its(p)':>6} {'t_first':>8} {'t_solve':>8} "
             f"{'t_elast':>8} {'ratio':>5} "
             f"{'e_p0':>7} {'e_L2':>7} {'e_a':>7} {'e_p0_f':>7} {'e_L2_f':>7}")  # fmt: skip
     BASIS = args.basis
@@ -250,6 +250,7 @@ def main(argv=None) -> list[dict]:
         ap.error(f"--approach {args.approach}: must be a finite number > 0")
     APPROACH = args.approach
     print(f"hertz2d, method={args.method}, basis={BASIS}, approach d={APPROACH}")
+    print("its(p): Newton iterations (predictor passes); times in s; ratio = t_solve / t_elast")
     print(head)
     for name, source in cases:
         load = _loader(source)
@@ -265,8 +266,9 @@ def main(argv=None) -> list[dict]:
             form = {"alm": mc.ALM, "penalty": mc.Penalty}[args.method](basis=BASIS)
             rec["peak_memory_mb"], rec["solve_memory_mb"] = peak_memory_mb(source, form)
         records.append(rec)
+        its = f"{rec['newton_iterations']}({rec['predictor_passes']})"
         print(f"{Path(name).name:>24} {rec['n_dofs']:>7d} {rec['n_slave_nodes']:>5d} "
-              f"{rec['newton_iterations']:>3d} {rec['time_first_s']:>8.3f} "
+              f"{its:>6} {rec['time_first_s']:>8.3f} "
               f"{rec['time_solve_s']:>8.3f} {fastest:>8.3f} {rec['contact_over_elastic']:>5.2f} "
               f"{100 * rec['e_p0']:>6.2f}% {100 * rec['e_L2']:>6.2f}% {100 * rec['e_a']:>6.2f}% "
               f"{100 * rec['e_p0_force']:>6.2f}% {100 * rec['e_L2_force']:>6.2f}%")  # fmt: skip
