@@ -47,7 +47,8 @@ def find_pairs(
     half_s = 0.5 * np.linalg.norm(hi_s - lo_s, axis=1)
     half_m = 0.5 * np.linalg.norm(hi_m - lo_m, axis=1)
     tree = cKDTree(c_m)
-    r = radius + half_s + half_m.max()
+    # boxes inflated by r overlap => centre distance <= sqrt(dim) r + both half-diagonals
+    r = np.sqrt(xs.shape[1]) * radius + half_s + half_m.max()
     hits = tree.query_ball_point(c_s, r)
     counts = np.fromiter((len(h) for h in hits), dtype=np.int64, count=len(hits))
     cs = np.repeat(np.arange(len(hits)), counts)
