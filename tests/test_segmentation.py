@@ -2,6 +2,8 @@
 
 import numpy as np
 import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
 
 from mortar_contact.segmentation import segment_line2
 
@@ -74,3 +76,48 @@ def test_integration_points_map_between_coordinates():
     x_master = 1.0 - 0.5 * xm  # master node 1 at x = 1.5 (eta = -1), node 2 at 0.5
     np.testing.assert_allclose(x_slave, x_master, rtol=1e-14)
     assert np.sum(w) == pytest.approx(1.0)
+
+
+# --- property-based checks (hypothesis) ----------------------------------------------
+
+coord = st.floats(-10.0, 10.0, allow_nan=False, allow_infinity=False)
+angle = st.floats(0.0, 2 * np.pi, allow_nan=False)
+
+
+def _rigid(x, theta, shift):
+    c, s = np.cos(theta), np.sin(theta)
+    return x @ np.array([[c, s], [-s, c]]) + shift
+
+
+@settings(max_examples=200, deadline=None)
+@given(
+    s=st.tuples(coord, coord, coord, coord),
+    m=st.tuples(coord, coord, coord, coord),
+    theta=angle,
+    shift=st.tuples(coord, coord),
+)
+def test_overlap_is_invariant_and_bounded(s, m, theta, shift):
+    s = np.reshape(s, (2, 2))
+    m = np.reshape(m, (2, 2))
+    L = np.linalg.norm(s[1] - s[0])
+    if L < 1e-3 or np.linalg.norm(m[1] - m[0]) < 1e-3:
+        return
+    seg = seg1(s, m)
+    length = overlap_length(seg, s)
+    assert 0.0 <= length <= L * (1 + 1e-14)
+    # exact: the intersection of [0, L] with the projected master interval
+    t = (s[1] - s[0]) / L
+    p = sorted([(m[0] - s[0]) @ t, (m[1] - s[0]) @ t])
+    exact = max(0.0, min(L, p[1]) - max(0.0, p[0]))
+    tol = 1e-12 * max(L, 1.0)
+    if seg.n_pairs:
+        assert length == pytest.approx(exact, abs=tol)
+    else:
+        assert exact <= 2.0 * L * 1e-12 + tol or p[1] - p[0] <= 2e-12 * L + tol
+    # rigid motion of both segments and reversed master numbering change nothing
+    shift = np.asarray(shift)
+    moved = seg1(_rigid(s, theta, shift), _rigid(m, theta, shift))
+    flipped = seg1(s, m[::-1])
+    for other in (moved, flipped):
+        assert other.n_pairs == seg.n_pairs
+        assert overlap_length(other, s) == pytest.approx(length, abs=1e-11 * max(L, 1.0))
