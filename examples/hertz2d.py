@@ -113,10 +113,16 @@ def hertz_errors(problem, result, sc, sb) -> dict:
 
     e_p0, e_l2, a_h = measures(p_mult)
     e_p0_f, e_l2_f, _ = measures(p_force)
+    # share of e_L2^2 from the last slave node inside the Hertz contact zone (the square-root
+    # edge of the Hertz pressure makes nodal point errors there largest)
+    sq = w * (p_mult - p_exact) ** 2 * sel
+    edge = int(np.flatnonzero(x <= a)[np.argmax(x[x <= a])])
+    edge_share = float(sq[edge] / sq.sum()) if sq.sum() > 0 else 0.0
     return dict(
         P_bottom=P_bottom, P_top=P_top, dP_rel=abs(P_bottom - P_top) / abs(P), a=a, p0=p0,
         pmax=float(p_mult.max()), e_p0=e_p0, e_L2=e_l2, a_h=a_h, e_a=abs(a_h - a) / a,
         e_p0_force=e_p0_f, e_L2_force=e_l2_f, sum_wp=float(np.sum(w * p_mult)),
+        e_L2_edge_share=edge_share, edge_position=float((a - x[edge]) / w[edge]),
     )  # fmt: skip
 
 
@@ -243,14 +249,15 @@ def main(argv=None) -> list[dict]:
         cases = [(f"builtin-L{lvl} (h_c={LEVELS[lvl]})", LEVELS[lvl]) for lvl in args.levels]
     records = []
     head = (f"{'mesh':>24} {'dofs':>7} {'slave':>5} {'its(p)':>6} {'t_first':>8} {'t_solve':>8} "
-            f"{'t_elast':>8} {'ratio':>5} "
-            f"{'e_p0':>7} {'e_L2':>7} {'e_a':>7} {'e_p0_f':>7} {'e_L2_f':>7}")  # fmt: skip
+            f"{'t_elast':>8} {'ratio':>5} {'e_p0':>7} {'e_L2':>7} {'e_a':>7} "
+            f"{'e_p0_f':>7} {'e_L2_f':>7} {'edge':>5}")  # fmt: skip
     BASIS = args.basis
     if not (np.isfinite(args.approach) and args.approach > 0):
         ap.error(f"--approach {args.approach}: must be a finite number > 0")
     APPROACH = args.approach
     print(f"hertz2d, method={args.method}, basis={BASIS}, approach d={APPROACH}")
-    print("its(p): Newton iterations (predictor passes); times in s; ratio = t_solve / t_elast")
+    print("its(p): Newton iterations (predictor passes); times in s; ratio = t_solve / t_elast;")
+    print("edge: share of e_L2^2 from the last slave node inside the Hertz contact zone")
     print(head)
     for name, source in cases:
         load = _loader(source)
@@ -271,7 +278,8 @@ def main(argv=None) -> list[dict]:
               f"{its:>6} {rec['time_first_s']:>8.3f} "
               f"{rec['time_solve_s']:>8.3f} {fastest:>8.3f} {rec['contact_over_elastic']:>5.2f} "
               f"{100 * rec['e_p0']:>6.2f}% {100 * rec['e_L2']:>6.2f}% {100 * rec['e_a']:>6.2f}% "
-              f"{100 * rec['e_p0_force']:>6.2f}% {100 * rec['e_L2_force']:>6.2f}%")  # fmt: skip
+              f"{100 * rec['e_p0_force']:>6.2f}% {100 * rec['e_L2_force']:>6.2f}% "
+              f"{100 * rec['e_L2_edge_share']:>4.0f}%")  # fmt: skip
         if args.memory:
             print(f"{'':>24} peak memory {rec['peak_memory_mb']:.0f} MiB "
                   f"(solve {rec['solve_memory_mb']:.0f} MiB)")  # fmt: skip
