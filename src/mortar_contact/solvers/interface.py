@@ -35,6 +35,10 @@ from mortar_contact.solvers.saddle import saddle_system, split_solution
 
 #: Largest interface (free DOFs) for which the dense interface system is used by "auto".
 MAX_AUTO_INTERFACE = 2000
+#: "auto" also needs n_I <= AUTO_SEPARATOR_FACTOR * sqrt(n_free): the dense interface work
+#: (~n_I^3 per iteration) then stays within a small multiple of one sparse factorisation
+#: of the bulk (~n^1.5 for 2D meshes), which the direct solver pays per iteration.
+AUTO_SEPARATOR_FACTOR = 4.0
 
 
 def interface_dofs(problem) -> np.ndarray:
@@ -124,9 +128,9 @@ class InterfaceSchur:
         self._fhat: np.ndarray | None = None
         self._F: np.ndarray | None | bool = False
 
-    def flexibility(self) -> np.ndarray | None:
-        """:math:`F = S^{-1}` (interface flexibility), or None when S is singular (a body
-        that only contact holds)."""
+    def flexibility(self):
+        """Cholesky factor of S (applies the interface flexibility :math:`F = S^{-1}`), or
+        None when S is singular (a body that only contact holds)."""
         if self._F is False:
             self._F = None
             try:
@@ -136,8 +140,7 @@ class InterfaceSchur:
             # a rigid-body mode leaves a pivot at round-off level instead of a failure
             piv = np.diag(Lc) ** 2
             if piv.size and piv.min() > 1e-9 * piv.max():
-                Li = np.linalg.inv(Lc)
-                self._F = Li.T @ Li
+                self._F = (Lc, True)
         return self._F
 
     # --- one load step ------------------------------------------------------------------
@@ -189,18 +192,20 @@ class InterfaceSchur:
         ``compliance``: :math:`D_{jj}/\\varepsilon_j` per slave node for penalty, None for
         multipliers. Returns ``(u, lam, passes)`` or None (S singular, or no convergence).
         """
-        F = self.flexibility()
-        if F is None:
+        chol = self.flexibility()
+        if chol is None:
             return None
+        from scipy.linalg import cho_solve
+
         from mortar_contact.solvers.lcp import solve_lcp
 
         I = self.dofs
         cov = np.flatnonzero(covered)
         Bt = c0.Bt[I][:, cov].toarray()
         out = u.copy()
-        out[I] = F @ self._fhat
+        out[I] = cho_solve(chol, self._fhat)
         q = (c0.gap + B @ out)[cov]
-        FB = F @ Bt
+        FB = cho_solve(chol, Bt)
         M = Bt.T @ FB
         if compliance is not None:
             M[np.diag_indices_from(M)] += compliance[cov]
@@ -232,4 +237,11 @@ def _solve_dense(A: np.ndarray, b: np.ndarray) -> np.ndarray:
     return x
 
 
-__all__ = ["InterfaceSchur", "interface_dofs", "MAX_AUTO_INTERFACE"]
+def prefer_interface(problem) -> bool:
+    """The rule of ``linear_solver="auto"``: contact pairs, and a small interface."""
+    n_i = interface_dofs(problem).shape[0]
+    limit = min(MAX_AUTO_INTERFACE, AUTO_SEPARATOR_FACTOR * np.sqrt(problem.free.shape[0]))
+    return 0 < n_i <= limit
+
+
+__all__ = ["InterfaceSchur", "interface_dofs", "prefer_interface", "MAX_AUTO_INTERFACE"]

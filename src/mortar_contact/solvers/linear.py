@@ -131,19 +131,15 @@ def make_linear_solver(problem):
     """Back end for ``settings.linear_solver``; the interface factorisation is kept on the
     problem and reused by later steps (the bulk stiffness does not change).
 
-    ``"auto"``: the interface solver when the problem has contact pairs and at most
-    ``MAX_AUTO_INTERFACE`` free interface DOFs, the direct condensed solver otherwise.
+    ``"auto"``: the interface solver when the problem has contact pairs and a small
+    interface (:func:`mortar_contact.solvers.interface.prefer_interface`), the direct
+    condensed solver otherwise.
     """
-    from mortar_contact.solvers.interface import (
-        MAX_AUTO_INTERFACE,
-        InterfaceSchur,
-        interface_dofs,
-    )
+    from mortar_contact.solvers.interface import InterfaceSchur, prefer_interface
 
     choice = problem.settings.linear_solver
     if choice == "auto":
-        n_i = interface_dofs(problem).shape[0]
-        choice = "interface" if 0 < n_i <= MAX_AUTO_INTERFACE else "direct"
+        choice = "interface" if prefer_interface(problem) else "direct"
     cache = problem._linear_solvers
     if choice not in cache:
         make = InterfaceSchur if choice == "interface" else DirectCondensed

@@ -33,7 +33,8 @@ class NewtonSettings:
     linear_solver : ``"interface"`` (bulk factorised once with the contact-surface DOFs
         last; Newton iterates on the dense interface system), ``"direct"`` (condensed sparse
         system factorised in every iteration) or ``"auto"`` (interface when there are
-        contact pairs with at most 2000 free surface DOFs, direct otherwise).
+        contact pairs and at most min(2000, 4 sqrt(n_free)) free surface DOFs, direct
+        otherwise).
     """
 
     max_iterations: int = 30
