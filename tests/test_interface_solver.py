@@ -125,3 +125,24 @@ def test_nested_dissection_keeps_the_set_last_and_reduces_fill():
     # lexicographic (banded) order: fill ~ n * bandwidth; nested dissection well below
     natural = np.r_[np.flatnonzero(~last), np.flatnonzero(last)]
     assert fill(order) < 0.6 * fill(natural)
+
+
+def test_auto_choice_follows_the_interface_size():
+    from tests.test_patch import block
+
+    pr = hertz_problem("auto")
+    pr.solve()
+    assert list(pr._linear_solvers) == ["interface"]  # 145 surface DOFs, 2.3 sqrt(n)
+    # a thin strip with a long flat contact: the surfaces are most of the problem
+    lo = mc.Solid(block(-0.1, 0.0, 120, 2, False), E=1e3, nu=0.3)
+    up = mc.Solid(block(0.0, 0.1, 150, 2, False), E=1e3, nu=0.3)
+    strip = mc.ContactProblem(
+        [lo, up],
+        [mc.ContactPair(slave=(up, "bottom"), master=(lo, "top"))],
+        dirichlet=[mc.DirichletBC(lo, "bottom"), mc.DirichletBC(up, "left", (0,))],
+        loads=[mc.TractionLoad(up, "top", (0.0, -1.0))],
+    )
+    r = strip.solve()
+    assert list(strip._linear_solvers) == ["direct"]
+    # the contact carries the whole top load (traction 1 on a unit length)
+    assert np.sum(r.weights[0] * r.multipliers[0]) == pytest.approx(1.0, rel=1e-10)
