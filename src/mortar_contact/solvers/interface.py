@@ -128,7 +128,7 @@ class InterfaceSchur:
         self._fhat: np.ndarray | None = None
         self._F: np.ndarray | None | bool = False
 
-    def flexibility(self):
+    def flexibility(self) -> tuple[np.ndarray, bool] | None:
         """Cholesky factor of S (applies the interface flexibility :math:`F = S^{-1}`), or
         None when S is singular (a body that only contact holds)."""
         if self._F is False:
@@ -160,7 +160,9 @@ class InterfaceSchur:
         R[self.dofs] = self.S @ u[self.dofs] - self._fhat - (c.Bt @ lam)[self.dofs]
         return R
 
-    def solve(self, c, R: np.ndarray, lam: np.ndarray, active: np.ndarray, is_alm: bool):
+    def solve(
+        self, c, R: np.ndarray, lam: np.ndarray, active: np.ndarray, is_alm: bool
+    ) -> tuple[np.ndarray, np.ndarray]:
         """Dense interface correction (full-length du, zero off I) and new multipliers."""
         I = self.dofs
         Bt = c.Bt[I]
@@ -184,7 +186,9 @@ class InterfaceSchur:
         du[I] = _solve_dense(A - (Bt @ L).toarray(), -R[I])
         return du, lam
 
-    def predict(self, c0, B, u: np.ndarray, covered: np.ndarray, compliance: np.ndarray | None):
+    def predict(
+        self, c0, B, u: np.ndarray, covered: np.ndarray, compliance: np.ndarray | None
+    ) -> tuple[np.ndarray, np.ndarray, int] | None:
         """Exact solution of the geometrically linear contact problem (reference mortar
         operators ``c0``, gap :math:`\\tilde g(X) + B u` with :math:`B = (B^T)^T`) as the
         LCP of :mod:`mortar_contact.solvers.lcp`.

@@ -12,16 +12,21 @@ array ``dofs`` of the unknowns the Newton iterations update):
 
 from __future__ import annotations
 
+from typing import TYPE_CHECKING
+
 import numpy as np
 import scipy.sparse as sp
-from scipy.sparse.linalg import splu
+from scipy.sparse.linalg import SuperLU, splu
 
 from mortar_contact.errors import ConvergenceError
 from mortar_contact.solvers.condensation import condense, recover_multipliers
 from mortar_contact.solvers.saddle import saddle_system, split_solution
 
+if TYPE_CHECKING:
+    from mortar_contact.solvers.interface import InterfaceSchur
 
-def factorize(A: sp.spmatrix):
+
+def factorize(A: sp.spmatrix) -> SuperLU:
     """SuperLU with a symmetric fill-reducing ordering (the systems are near-symmetric).
 
     A singular matrix (a body neither supported by Dirichlet conditions nor by active
@@ -93,7 +98,9 @@ class DirectCondensed:
         """:math:`R = K u - f - B^T\\lambda` (all DOFs)."""
         return self.problem.stiffness() @ u - self._f - c.Bt @ lam
 
-    def solve(self, c, R, lam, active, is_alm):
+    def solve(
+        self, c, R: np.ndarray, lam: np.ndarray, active: np.ndarray, is_alm: bool
+    ) -> tuple[np.ndarray, np.ndarray]:
         """Full-length correction (zero on fixed DOFs) and the new multipliers."""
         p = self.problem
         free = p.free
@@ -127,7 +134,7 @@ class DirectCondensed:
         return u
 
 
-def make_linear_solver(problem):
+def make_linear_solver(problem) -> DirectCondensed | InterfaceSchur:
     """Back end for ``settings.linear_solver``; the interface factorisation is kept on the
     problem and reused by later steps (the bulk stiffness does not change).
 

@@ -21,6 +21,7 @@ from __future__ import annotations
 
 import logging
 from dataclasses import dataclass
+from typing import TYPE_CHECKING
 
 import numpy as np
 import scipy.sparse as sp
@@ -31,6 +32,9 @@ from mortar_contact.formulation import ALM
 from mortar_contact.search import find_pairs, penetrating_unpaired
 from mortar_contact.segmentation import segment_line2
 from mortar_contact.solvers.linear import make_linear_solver
+
+if TYPE_CHECKING:
+    from mortar_contact.problem import StepResult
 
 log = logging.getLogger(__name__)
 
@@ -192,7 +196,7 @@ def search_radii(problem, u0: np.ndarray, u_target: np.ndarray) -> list[np.ndarr
     return out
 
 
-def solve_step(problem, load_factor: float):
+def solve_step(problem, load_factor: float) -> StepResult:
     """Solve one load step; returns a StepResult or raises ConvergenceError."""
     from mortar_contact.problem import StepResult
 

@@ -20,7 +20,15 @@ import numpy as np
 import scipy.sparse as sp
 
 
-def saddle_system(A, r, Bt, G, gap, active, scale):
+def saddle_system(
+    A: np.ndarray | sp.spmatrix,
+    r: np.ndarray,
+    Bt: sp.spmatrix,
+    G: sp.spmatrix,
+    gap: np.ndarray,
+    active: np.ndarray,
+    scale: np.ndarray,
+) -> tuple[np.ndarray | sp.csc_matrix, np.ndarray, np.ndarray, np.ndarray]:
     """Matrix and right-hand side of the scaled saddle-point system (dense if A is dense).
 
     ``A`` (n, n), ``r`` (n,), ``Bt`` (n, n_slave), ``G`` (n_slave, n), ``gap`` (n_slave,),
@@ -39,7 +47,9 @@ def saddle_system(A, r, Bt, G, gap, active, scale):
     return K, rhs, act, s
 
 
-def split_solution(x, n: int, act, s, n_slave: int) -> tuple[np.ndarray, np.ndarray]:
+def split_solution(
+    x: np.ndarray, n: int, act: np.ndarray, s: np.ndarray, n_slave: int
+) -> tuple[np.ndarray, np.ndarray]:
     """``(du, lam)`` from the saddle-point solution."""
     lam = np.zeros(n_slave)
     lam[act] = s * x[n:]
