@@ -41,6 +41,10 @@ MAX_AUTO_INTERFACE = 2000
 AUTO_SEPARATOR_FACTOR = 4.0
 
 
+class ReorderedError(RuntimeError):
+    """SuperLU pivoted away from the prescribed order (the interface block is not last)."""
+
+
 def interface_dofs(problem) -> np.ndarray:
     """Free global DOFs of all slave and master surface nodes (sorted)."""
     nodes = [problem.surface_nodes(s) for p in problem.pairs for s in (p.slave, p.master)]
@@ -114,7 +118,7 @@ class InterfaceSchur:
             raise singular_error(str(exc)) from exc
         ident = np.arange(nf)
         if not (np.array_equal(self.lu.perm_r, ident) and np.array_equal(self.lu.perm_c, ident)):
-            raise RuntimeError("SuperLU reordered the interface-last factorisation")
+            raise ReorderedError("SuperLU reordered the interface-last factorisation")
         nb = self.n_B
         L = self.lu.L.tocsc()[:, nb:][nb:, :].toarray()
         U = self.lu.U.tocsc()[:, nb:][nb:, :].toarray()
@@ -248,4 +252,10 @@ def prefer_interface(problem) -> bool:
     return 0 < n_i <= limit
 
 
-__all__ = ["InterfaceSchur", "interface_dofs", "prefer_interface", "MAX_AUTO_INTERFACE"]
+__all__ = [
+    "InterfaceSchur",
+    "ReorderedError",
+    "interface_dofs",
+    "prefer_interface",
+    "MAX_AUTO_INTERFACE",
+]

@@ -12,6 +12,7 @@ array ``dofs`` of the unknowns the Newton iterations update):
 
 from __future__ import annotations
 
+import logging
 from typing import TYPE_CHECKING
 
 import numpy as np
@@ -24,6 +25,8 @@ from mortar_contact.solvers.saddle import saddle_system, split_solution
 
 if TYPE_CHECKING:
     from mortar_contact.solvers.interface import InterfaceSchur
+
+log = logging.getLogger(__name__)
 
 
 def factorize(A: sp.spmatrix) -> SuperLU:
@@ -142,13 +145,23 @@ def make_linear_solver(problem) -> DirectCondensed | InterfaceSchur:
     interface (:func:`mortar_contact.solvers.interface.prefer_interface`), the direct
     condensed solver otherwise.
     """
-    from mortar_contact.solvers.interface import InterfaceSchur, prefer_interface
+    from mortar_contact.solvers.interface import InterfaceSchur, ReorderedError, prefer_interface
 
-    choice = problem.settings.linear_solver
+    requested = problem.settings.linear_solver
+    choice = requested
     if choice == "auto":
         choice = "interface" if prefer_interface(problem) else "direct"
     cache = problem._linear_solvers
     if choice not in cache:
-        make = InterfaceSchur if choice == "interface" else DirectCondensed
-        cache[choice] = make(problem)
+        if choice == "interface":
+            try:
+                cache[choice] = InterfaceSchur(problem)
+            except ReorderedError:
+                if requested == "interface":
+                    raise
+                log.warning("interface factorisation pivoted; using the direct solver")
+                cache[choice] = cache.get("direct") or DirectCondensed(problem)
+                cache["direct"] = cache[choice]
+        else:
+            cache[choice] = DirectCondensed(problem)
     return cache[choice]
