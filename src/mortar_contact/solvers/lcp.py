@@ -22,7 +22,8 @@ def solve_lcp(M: np.ndarray, q: np.ndarray, max_passes: int = 100) -> tuple[np.n
 
     Active set update :math:`\\mathcal A = \\{j : \\lambda_j - c_j w_j > 0\\}` with the
     diagonal scaling :math:`c_j = 1/M_{jj}`; stops when the set repeats. The start is the
-    set of nodes that penetrate in the contact-free state.
+    set of nodes that penetrate in the contact-free state. A singular active block
+    (dependent constraints) or ``max_passes`` without a repeat gives ``converged=False``.
     """
     n = q.shape[0]
     lam = np.zeros(n)
@@ -34,7 +35,10 @@ def solve_lcp(M: np.ndarray, q: np.ndarray, max_passes: int = 100) -> tuple[np.n
         lam = np.zeros(n)
         a = np.flatnonzero(active)
         if a.size:
-            lam[a] = np.linalg.solve(M[np.ix_(a, a)], -q[a])
+            try:
+                lam[a] = np.linalg.solve(M[np.ix_(a, a)], -q[a])
+            except np.linalg.LinAlgError:  # dependent constraints: leave it to the caller
+                return lam, k, False
         w = q + M @ lam
         new = lam - c * w > 0
         if np.array_equal(new, active):
