@@ -148,6 +148,7 @@ def run_case(load, method: str, repeat: int = 1) -> dict:
         n_slave_nodes=int(problem.pairs[0].slave.n_nodes),
         newton_iterations=int(result.newton_iterations),
         predictor_passes=int(result.predictor_passes),
+        linear_solver=result.linear_solver,
         converged=bool(result.converged),
         time_first_s=t_first,
         time_solve_s=statistics.median(times),

@@ -133,6 +133,7 @@ def test_auto_choice_follows_the_interface_size():
     pr = hertz_problem("auto")
     pr.solve()
     assert list(pr._linear_solvers) == ["interface"]  # 145 surface DOFs, 2.3 sqrt(n)
+    assert pr.solve().linear_solver == "interface"
     # a thin strip with a long flat contact: the surfaces are most of the problem
     lo = mc.Solid(block(-0.1, 0.0, 120, 2, False), E=1e3, nu=0.3)
     up = mc.Solid(block(0.0, 0.1, 150, 2, False), E=1e3, nu=0.3)
@@ -143,6 +144,6 @@ def test_auto_choice_follows_the_interface_size():
         loads=[mc.TractionLoad(up, "top", (0.0, -1.0))],
     )
     r = strip.solve()
-    assert list(strip._linear_solvers) == ["direct"]
+    assert list(strip._linear_solvers) == ["direct"] and r.linear_solver == "direct"
     # the contact carries the whole top load (traction 1 on a unit length)
     assert np.sum(r.weights[0] * r.multipliers[0]) == pytest.approx(1.0, rel=1e-10)

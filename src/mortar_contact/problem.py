@@ -89,6 +89,8 @@ class StepResult:
     converged: bool = True
     #: active-set passes of the exact geometrically linear predictor (0 when not used)
     predictor_passes: int = 0
+    #: linear back end that solved the step (``"interface"`` or ``"direct"``)
+    linear_solver: str = ""
 
 
 class ContactProblem:

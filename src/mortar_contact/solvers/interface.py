@@ -85,6 +85,8 @@ def free_dof_order(problem, last: np.ndarray) -> np.ndarray:
 class InterfaceSchur:
     """Factorise the bulk once (interface last); iterate on the interface system."""
 
+    name = "interface"
+
     def __init__(self, problem) -> None:
         self.problem = problem
         K = problem.stiffness()

@@ -86,6 +86,8 @@ def row_scale(kdiag: np.ndarray, c) -> np.ndarray:
 class DirectCondensed:
     """Condense the multipliers and factorise the full condensed system each iteration."""
 
+    name = "direct"
+
     def __init__(self, problem) -> None:
         self.problem = problem
         free = problem.free

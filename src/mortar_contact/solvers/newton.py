@@ -236,6 +236,7 @@ def solve_step(problem, load_factor: float) -> StepResult:
         active=[active[offs[k] : offs[k + 1]] for k in range(len(pdata))],
         newton_iterations=st.n_solves,
         predictor_passes=st.predictor_passes,
+        linear_solver=st.linear_solver,
         history=history,
         weights=[D[offs[k] : offs[k + 1]] for k in range(len(pdata))],
     )
@@ -263,6 +264,7 @@ class _State:
     history: list
     n_solves: int = 0
     predictor_passes: int = 0
+    linear_solver: str = ""
     first: bool = True
     active_prev: np.ndarray | None = None
     ref: float | None = None
@@ -277,6 +279,7 @@ def _newton(problem, pdata, u_start, load_factor):
     lam = np.concatenate(problem.multipliers) if isinstance(problem.formulation, ALM) else None
     st = _State(u=u_start.copy(), lam=np.zeros(n_slave) if lam is None else lam, history=[])
     solver = make_linear_solver(problem)
+    st.linear_solver = solver.name
     solver.start(st.u, load_factor * problem.external_force())
     phases = ("reference", "current") if s.geometry == "current" else ("reference",)
     for kinematics in phases:
