@@ -111,7 +111,9 @@ def test_factorisation_is_reused_across_steps():
 
 def test_nested_dissection_keeps_the_set_last_and_reduces_fill():
     m = skfem.MeshTri.init_tensor(np.linspace(0, 1, 41), np.linspace(0, 1, 41))
-    A = skfem.asm(skfem.models.poisson.laplace, skfem.Basis(m, skfem.ElementTriP1()))
+    from skfem.models.poisson import laplace
+
+    A = skfem.asm(laplace, skfem.Basis(m, skfem.ElementTriP1()))
     A = (A + sp.identity(A.shape[0])).tocsc()  # regular
     g = A.tocoo()
     last = np.isclose(m.p[1], 1.0)  # the top edge

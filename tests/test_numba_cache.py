@@ -1,5 +1,6 @@
-"""A 2D frictionless run compiles only its four kernels, and a new process loads them
-from the numba cache instead of compiling again."""
+"""A 2D frictionless run compiles only its five kernels (four mortar kernels and the
+nested-dissection ordering), and a new process loads them from the numba cache instead of
+compiling again."""
 
 import json
 import os
@@ -18,7 +19,8 @@ pr.solve()
 t1 = time.perf_counter()
 from mortar_contact.conditions import mortar_line2 as drv
 from mortar_contact.conditions._generated import mortar_line2 as gen
-kernels = {"_assemble": drv._assemble}
+from mortar_contact.solvers import ordering
+kernels = {"_assemble": drv._assemble, "_dissect": ordering._dissect}
 kernels.update({n: getattr(gen, n) for n in dir(gen) if hasattr(getattr(gen, n), "stats")})
 out = {n: [sum(f.stats.cache_hits.values()), sum(f.stats.cache_misses.values()),
            len(f.signatures)] for n, f in kernels.items()}
@@ -36,7 +38,8 @@ def _run(cache_dir):
 def test_second_process_loads_kernels_from_cache(tmp_path):
     first = _run(tmp_path)
     second = _run(tmp_path)
-    used = {"_assemble", "line2_pair_moments", "line2_dual_coefficients", "line2_nodal_normal"}
+    used = {"_assemble", "line2_pair_moments", "line2_dual_coefficients", "line2_nodal_normal",
+            "_dissect"}  # fmt: skip
     compiled = {n for n, (_, _, nsig) in first["kernels"].items() if nsig > 0}
     assert compiled == used  # nothing else is compiled by a 2D frictionless run
     for name in used:

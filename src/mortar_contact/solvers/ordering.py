@@ -11,15 +11,16 @@ built here by recursive coordinate bisection (George 1973; Lipton, Rose, Tarjan 
   (of the two one-sided separators the smaller one);
 * order(part) = order(lower half without separator), order(upper half), separator.
 
-All parts of one level are split at once with array operations. The order is encoded as a
-base-3 key per vertex (digit 0 lower, 1 upper, 2 separator, one digit per level), so that
-sorting the keys gives the nested order. The vertices are the locations of the unknowns
+The recursion runs in a numba kernel with an explicit stack; each part is reordered in
+place into lower half, upper half and separator. The vertices are the locations of the unknowns
 (all vector components of a node form one vertex), the edges come from the elements.
 """
 
 from __future__ import annotations
 
+import numba
 import numpy as np
+import scipy.sparse as sp
 
 
 def nested_dissection(
@@ -32,56 +33,146 @@ def nested_dissection(
     index order.
     """
     n = coords.shape[0]
+    last = np.asarray(last, dtype=bool)
     ei, ej = (np.asarray(e, dtype=np.int64) for e in edges)
     keep = (ei != ej) & ~last[ei] & ~last[ej]
-    ei, ej = ei[keep], ej[keep]
-    key = np.zeros(n, dtype=np.int64)
-    part = np.where(last, -1, 0).astype(np.int64)
-    sep = np.zeros(n, dtype=bool)
-    sep_up = np.zeros(n, dtype=bool)
-    lower = np.zeros(n, dtype=bool)
-    pid = np.full(n, -1, dtype=np.int64)
-    for _ in range(36):  # 3**36 < 2**63
-        idx = np.flatnonzero(part >= 0)
-        if idx.size == 0:
-            break
-        key *= 3
-        idx = idx[np.argsort(part[idx], kind="stable")]
-        p = part[idx]
-        starts = np.flatnonzero(np.r_[True, p[1:] != p[:-1]])
-        size = np.diff(np.r_[starts, idx.size])
-        seg = np.repeat(np.arange(starts.size), size)
-        big = size[seg] > leaf
-        x = coords[idx]
-        lo = np.minimum.reduceat(x, starts, axis=0)
-        hi = np.maximum.reduceat(x, starts, axis=0)
-        axis = np.argmax(hi - lo, axis=1)
-        c = x[np.arange(idx.size), axis[seg]]
-        o = np.lexsort((idx, c, seg))
-        rank = np.empty(idx.size, dtype=np.int64)
-        rank[o] = np.arange(idx.size) - starts[seg[o]]
-        low = rank < size[seg] // 2
-        pid[:] = -1
-        pid[idx[big]] = seg[big]
-        lower[idx] = low
-        cut = (pid[ei] >= 0) & (pid[ei] == pid[ej]) & lower[ei] & ~lower[ej]
-        sep[:] = False
-        sep[ei[cut]] = True
-        sep_up[:] = False
-        sep_up[ej[cut]] = True
-        n_lo = np.bincount(seg, weights=sep[idx], minlength=starts.size)
-        n_up = np.bincount(seg, weights=sep_up[idx], minlength=starts.size)
-        s = np.where((n_up < n_lo)[seg], sep_up[idx], sep[idx])
-        digit = np.where(s, 2, np.where(low, 0, 1)) * big
-        key[idx] += digit
-        part[idx] = np.where(big & ~s, 2 * seg + digit, -1)
-        # edges between different parts are never cut again
-        same = part[ei] == part[ej]
-        ei, ej = ei[same & (part[ei] >= 0)], ej[same & (part[ei] >= 0)]
-    else:  # pragma: no cover - 36 levels split any mesh of fewer than 3**36 vertices
-        raise RuntimeError("nested dissection did not terminate")
-    key[last] = key.max(initial=0) + 1
-    return np.lexsort((np.arange(n), key))
+    adj = sp.csr_matrix((np.ones(int(keep.sum())), (ei[keep], ej[keep])), shape=(n, n))
+    work = np.flatnonzero(~last).astype(np.int64)
+    _dissect(
+        np.ascontiguousarray(coords, dtype=float),
+        adj.indptr.astype(np.int64),
+        adj.indices.astype(np.int64),
+        work,
+        int(leaf),
+    )
+    return np.concatenate([work, np.flatnonzero(last)])
+
+
+@numba.njit(cache=True)
+def _dissect(coords, indptr, indices, work, leaf):  # pragma: no cover - compiled
+    """Reorder ``work`` in place into nested-dissection order (see the module docstring).
+
+    A part occupies ``work[s:e]``; after its split it holds lower half, upper half and
+    separator, and the two halves are pushed as new parts.
+    """
+    n = coords.shape[0]
+    dim = coords.shape[1]
+    mark = np.full(n, -1, dtype=np.int64)
+    upper = np.zeros(n, dtype=np.bool_)
+    touch = np.zeros(n, dtype=np.bool_)
+    stack = np.empty((2 * work.shape[0] + 2, 2), dtype=np.int64)
+    top = 0
+    stack[0, 0] = 0
+    stack[0, 1] = work.shape[0]
+    top = 1
+    uid = 0
+    lo = np.empty(dim)
+    hi = np.empty(dim)
+    while top > 0:
+        top -= 1
+        s = stack[top, 0]
+        e = stack[top, 1]
+        m = e - s
+        if m <= leaf:
+            for k in range(s + 1, e):  # insertion sort of the vertex ids
+                v = work[k]
+                j = k
+                while j > s and work[j - 1] > v:
+                    work[j] = work[j - 1]
+                    j -= 1
+                work[j] = v
+            continue
+        for d in range(dim):
+            lo[d] = np.inf
+            hi[d] = -np.inf
+        for k in range(s, e):
+            for d in range(dim):
+                x = coords[work[k], d]
+                lo[d] = min(lo[d], x)
+                hi[d] = max(hi[d], x)
+        ax = 0
+        for d in range(1, dim):
+            if hi[d] - lo[d] > hi[ax] - lo[ax]:
+                ax = d
+        c = np.empty(m)
+        for k in range(m):
+            c[k] = coords[work[s + k], ax]
+        part = work[s:e][_argsort(c)]
+        half = m // 2
+        for k in range(m):
+            v = part[k]
+            mark[v] = uid
+            upper[v] = k >= half
+            touch[v] = False
+        n_lo = 0
+        n_up = 0
+        for k in range(m):
+            v = part[k]
+            for q in range(indptr[v], indptr[v + 1]):
+                w = indices[q]
+                if mark[w] == uid and upper[w] != upper[v]:
+                    touch[v] = True
+                    break
+            if touch[v]:
+                if upper[v]:
+                    n_up += 1
+                else:
+                    n_lo += 1
+        sep_upper = n_up < n_lo  # the smaller one-sided separator
+        i = s
+        for k in range(m):  # lower half without separator
+            v = part[k]
+            if not upper[v] and not (touch[v] and not sep_upper):
+                work[i] = v
+                i += 1
+        n_l = i - s
+        for k in range(m):  # upper half without separator
+            v = part[k]
+            if upper[v] and not (touch[v] and sep_upper):
+                work[i] = v
+                i += 1
+        n_u = i - s - n_l
+        for k in range(m):  # separator
+            v = part[k]
+            if touch[v] and upper[v] == sep_upper:
+                work[i] = v
+                i += 1
+        uid += 1
+        if n_l > 0:
+            stack[top, 0] = s
+            stack[top, 1] = s + n_l
+            top += 1
+        if n_u > 0:
+            stack[top, 0] = s + n_l
+            stack[top, 1] = s + n_l + n_u
+            top += 1
+
+
+@numba.njit(cache=True)
+def _argsort(key):  # pragma: no cover - compiled
+    """Indices that sort ``key`` (heap sort; numba's own sorts cost seconds to compile)."""
+    n = key.shape[0]
+    idx = np.arange(n)
+    for start in range(n // 2 - 1, -1, -1):
+        _sift(key, idx, start, n)
+    for end in range(n - 1, 0, -1):
+        idx[0], idx[end] = idx[end], idx[0]
+        _sift(key, idx, 0, end)
+    return idx
+
+
+@numba.njit(cache=True)
+def _sift(key, idx, root, end):  # pragma: no cover - compiled
+    while True:
+        child = 2 * root + 1
+        if child >= end:
+            return
+        if child + 1 < end and key[idx[child + 1]] > key[idx[child]]:
+            child += 1
+        if key[idx[root]] >= key[idx[child]]:
+            return
+        idx[root], idx[child] = idx[child], idx[root]
+        root = child
 
 
 def location_groups(solid_of_dof: np.ndarray, coords: np.ndarray) -> tuple[np.ndarray, int]:
