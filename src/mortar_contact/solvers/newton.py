@@ -442,7 +442,7 @@ def _iterate(problem, pdata, st: _State, solver, load_factor, base, kinematics):
             else:
                 du, st.lam, active = _penalty_step(solver, c, R, st, active, covered)
         except ConvergenceError as exc:
-            raise ConvergenceError(exc.reason, st.history) from exc
+            raise ConvergenceError(exc.reason + _hint(problem, c), st.history) from exc
         st.n_solves += 1
         solved_in_pass = True
         if not np.all(np.isfinite(du)):
