@@ -19,8 +19,9 @@ Usage::
 ``time_solve_s`` covers the setup after mesh reading (basis, assembly), search,
 segmentation and all Newton iterations, warm (imports and JIT excluded); it is the median
 of ``--repeat`` runs. ``time_first_s`` is the first solve in the process (includes JIT or
-the load of cached kernels). ``time_elastic_s`` is one plain linear elastic solve of the
-same mesh and Dirichlet conditions without contact (basis, assembly, condensation,
+the load of cached kernels); ``time_jit_s`` is the difference of the two.
+``time_elastic_s`` is one plain linear elastic solve of the same mesh and Dirichlet
+conditions without contact (basis, assembly, condensation,
 ``scipy.sparse.linalg.spsolve``), ``time_elastic_mmd_s`` the same with SuperLU, the
 MMD(A^T + A) ordering and symmetric-mode pivoting; ``contact_over_elastic`` is
 ``time_solve_s`` over the faster of the two. ``--memory`` runs each mesh once more in a
@@ -153,6 +154,8 @@ def run_case(load, method: str, repeat: int = 1) -> dict:
         time_first_s=t_first,
         time_solve_s=statistics.median(times),
     )
+    # kernel compilation or cache loading of the first call in this process
+    rec["time_jit_s"] = max(t_first - rec["time_solve_s"], 0.0)
     rec.update(hertz_errors(problem, result, sc, sb))
     rec["residual_history"] = [h["res"] for h in result.history]
     return rec
