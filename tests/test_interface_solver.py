@@ -149,3 +149,14 @@ def test_auto_choice_follows_the_interface_size():
     assert list(strip._linear_solvers) == ["direct"] and r.linear_solver == "direct"
     # the contact carries the whole top load (traction 1 on a unit length)
     assert np.sum(r.weights[0] * r.multipliers[0]) == pytest.approx(1.0, rel=1e-10)
+
+
+def test_dof_groups_are_mesh_entities():
+    from mortar_contact.solvers.interface import dof_groups
+
+    pr, lo, up = make_problem(False)
+    group, n = dof_groups(pr)
+    # one group per vertex of each body: its two components, never shared between bodies
+    assert n == lo.n_nodes + up.n_nodes
+    assert np.array_equal(group[pr.node_dofs[:, 0]], group[pr.node_dofs[:, 1]])
+    assert np.unique(group[pr.node_dofs[:, 0]]).size == n

@@ -30,7 +30,7 @@ from scipy.sparse.linalg import splu
 
 from mortar_contact.solvers.condensation import condense, recover_multipliers
 from mortar_contact.solvers.linear import penalty_tangent, row_scale, singular_error
-from mortar_contact.solvers.ordering import location_groups, nested_dissection
+from mortar_contact.solvers.ordering import nested_dissection
 from mortar_contact.solvers.saddle import saddle_system, split_solution
 
 #: Largest interface (free DOFs) for which the dense interface system is used by "auto".
@@ -54,12 +54,27 @@ def interface_dofs(problem) -> np.ndarray:
     return np.sort(dofs[problem.dof_to_free[dofs] >= 0])
 
 
+def dof_groups(problem) -> tuple[np.ndarray, int]:
+    """Group the DOFs of one mesh entity of one solid (the vector components of a node, of
+    a facet's or an element's interior DOF). Returns ``group`` (n_dofs,) and ``n_groups``."""
+    group = -np.ones(problem.n_dofs, dtype=np.int64)
+    n = 0
+    for k, s in enumerate(problem.solids):
+        b = s.basis
+        for dofs in (b.nodal_dofs, b.facet_dofs, b.edge_dofs, b.interior_dofs):
+            if dofs.size:
+                group[dofs + problem.dof_offset[k]] = n + np.arange(dofs.shape[1])[None, :]
+                n += dofs.shape[1]
+    lone = group < 0  # any DOF outside those tables is a group of its own
+    group[lone] = n + np.arange(int(lone.sum()))
+    return group, n + int(lone.sum())
+
+
 def free_dof_order(problem, last: np.ndarray) -> np.ndarray:
     """Elimination order of the free DOFs (indices into ``problem.free``): nested
     dissection of the node graph of all solids, the DOFs flagged in ``last`` at the end."""
     coords = problem.dof_coordinates()
-    solid = np.repeat(np.arange(len(problem.solids)), np.diff(problem.dof_offset))
-    group, n_groups = location_groups(solid, coords)
+    group, n_groups = dof_groups(problem)
     gxy = np.zeros((n_groups, coords.shape[1]))
     gxy[group] = coords
     glast = np.zeros(n_groups, dtype=bool)

@@ -175,17 +175,4 @@ def _sift(key, idx, root, end):  # pragma: no cover - compiled
         root = child
 
 
-def location_groups(solid_of_dof: np.ndarray, coords: np.ndarray) -> tuple[np.ndarray, int]:
-    """Group the DOFs that sit at one location of one solid (the components of a node).
-
-    Returns ``group`` (n_dofs,) in 0..n_groups-1 and ``n_groups``.
-    """
-    o = np.lexsort((coords[:, 1], coords[:, 0], solid_of_dof))
-    s, c = solid_of_dof[o], coords[o]
-    new = np.r_[True, (s[1:] != s[:-1]) | np.any(c[1:] != c[:-1], axis=1)]
-    group = np.empty(o.shape[0], dtype=np.int64)
-    group[o] = np.cumsum(new) - 1
-    return group, int(new.sum())
-
-
-__all__ = ["nested_dissection", "location_groups"]
+__all__ = ["nested_dissection"]
