@@ -118,6 +118,8 @@ class InterfaceSchur:
         self.perm = free[order]  # global DOF at each factor position
         self.n_I = int(I_glob.shape[0])
         self.n_B = nf - self.n_I
+        if not np.array_equal(np.sort(self.perm[self.n_B :]), I_glob):
+            raise ReorderedError("the elimination order does not end with the interface")
         pos = np.empty(nf, dtype=np.int64)
         pos[order] = np.arange(nf)
         kd = K.diagonal()
