@@ -77,3 +77,13 @@ def test_too_stiff_penalty_fails_with_a_hint(meshes):
         pr.solve()
     assert exc.value.history
     assert not pr.u.any()  # the previous (initial) state is intact
+
+
+def test_quadratic_convergence_once_the_active_set_is_fixed(meshes):
+    _, r, _ = _solve(meshes)
+    cur = [h for h in r.history if h["kinematics"] == "current"]
+    assert all(h["n_changed"] == 0 for h in cur[1:])  # the active set is fixed
+    res = [h["res"] for h in cur]
+    # order of convergence log(r_{k+1}) / log(r_k) of a quadratic method is about 2
+    assert np.log(res[1]) / np.log(res[0]) > 1.8
+    assert res[-1] < 1e-13
