@@ -77,16 +77,25 @@ def build_problem(cyl, block, method: str, settings=None):
 
 def hertz_errors(problem, result, sc, sb) -> dict:
     """Reactions, Hertz reference and the error measures of SPEC section 4."""
+    return line_contact_errors(problem, result, (sb, "block_bottom"), (sc, "cyl_top"), R, R, E_STAR)
+
+
+def line_contact_errors(problem, result, bottom, top, R_slave, R_eff, e_star) -> dict:
+    """Hertz line contact (plane strain) against the slave pressure of pair 0.
+
+    ``bottom``, ``top``: (solid, boundary) whose vertical reactions give the half-model
+    force; ``R_slave``: radius of the slave arc (centre (0, R_slave)); ``R_eff``: Hertz
+    radius :math:`(1/R_1 + 1/R_2)^{-1}`; ``e_star``: :math:`(\\sum (1-\\nu^2)/E)^{-1}`.
+    """
     K = problem.stiffness()
     fint = K @ result.u
-    k_c = problem.solids.index(sc)
-    k_b = problem.solids.index(sb)
-    bot = sb.boundary_dofs("block_bottom", (1,)) + problem.dof_offset[k_b]
-    top = sc.boundary_dofs("cyl_top", (1,)) + problem.dof_offset[k_c]
+    (sb, name_b), (sc, name_t) = bottom, top
+    bot = sb.boundary_dofs(name_b, (1,)) + problem.dof_offset[problem.solids.index(sb)]
+    tp = sc.boundary_dofs(name_t, (1,)) + problem.dof_offset[problem.solids.index(sc)]
     P_bottom = 2.0 * float(fint[bot].sum())
-    P_top = -2.0 * float(fint[top].sum())
+    P_top = -2.0 * float(fint[tp].sum())
     P = P_bottom
-    a = float(np.sqrt(4 * P * R / (np.pi * E_STAR)))
+    a = float(np.sqrt(4 * P * R_eff / (np.pi * e_star)))
     p0 = 2 * P / (np.pi * a)
     slave = problem.pairs[0].slave
     X = problem.X[problem.surface_nodes(slave)]
@@ -96,7 +105,7 @@ def hertz_errors(problem, result, sc, sb) -> dict:
     # multiplier as nominal pressure: nodal force D_jj lam_j per reference tributary length
     p_mult = (result.multipliers[0] * result.weights[0])[order] / w
     f_c = fint[problem.surface_dofs(slave)[order]]
-    n_ref = np.stack([X[order, 0], X[order, 1] - R], axis=1) / R
+    n_ref = np.stack([X[order, 0], X[order, 1] - R_slave], axis=1) / R_slave
     p_force = -np.einsum("ij,ij->i", f_c, n_ref) / w
     p_exact = p0 * np.sqrt(np.clip(1.0 - x**2 / a**2, 0.0, None))
     sel = x <= 1.5 * a

@@ -35,3 +35,14 @@ def test_hertz2d_smallest_builtin_level():
     assert abs(rec["a_h"] - rec["a"]) < 0.25 + 1e-12
     # sum of tributary-weighted multipliers is P/2 to within the discretisation error
     assert rec["sum_wp"] == pytest.approx(rec["P_bottom"] / 2, rel=0.03)
+
+
+def test_cylinders2d_smallest_level():
+    from examples import cylinders2d
+
+    (rec,) = cylinders2d.main(["--levels", "1"])
+    assert rec["converged"] and rec["newton_iterations"] <= 6
+    assert rec["dP_rel"] < 1e-8
+    # two curved surfaces: Hertz with R* = (1/10 + 1/20)^-1, coarse level (a ~ 3.4 h_c)
+    assert rec["e_p0"] < 0.03 and rec["e_L2"] < 0.03
+    assert abs(rec["a_h"] - rec["a"]) < rec["h_c"]

@@ -4,6 +4,8 @@
 quarter disc (centre (0, R)) as a Coons patch graded towards the contact point, and the
 block [0, 40] x [-40, 0] as a graded tensor grid. The size is ``h_c`` up to distance 4 from
 the origin, then grows linearly to 3 at distance 20 (the grading of the shared meshes).
+``cylinder_pair_meshes`` builds two such quarter discs touching at the origin, the second
+one mirrored below (centre (0, -R2)).
 """
 
 from __future__ import annotations
@@ -95,3 +97,36 @@ def hertz2d_meshes(h_c: float, R: float = 10.0, quad: bool = False):
         boundaries_only=True,
     )
     return cyl, block
+
+
+def cylinder_pair_meshes(h_c: float, R1: float = 10.0, R2: float = 20.0, quad: bool = False):
+    """(upper, lower) quarter discs of radii R1 (centre (0, R1)) and R2 (centre (0, -R2)).
+
+    Boundaries: upper ``cyl_top`` (y = R1), ``cyl_sym`` (x = 0), ``cyl_contact`` (arc);
+    lower ``low_bottom`` (y = -R2), ``low_sym`` (x = 0), ``low_contact`` (arc).
+    """
+    p, q = _coons_quarter_disc(R1, h_c)
+    upper = skfem.MeshQuad1(p, q)
+    p2, q2 = _coons_quarter_disc(R2, h_c)
+    p2 = p2 * np.array([[1.0], [-1.0]])  # mirror: centre (0, -R2), arc at the top
+    lower = skfem.MeshQuad1(p2, q2[::-1].copy())  # reversed node order keeps det J > 0
+    if not quad:
+        upper, lower = upper.to_meshtri(), lower.to_meshtri()
+    t1, t2 = 1e-9 * R1, 1e-9 * R2
+    upper = upper.with_boundaries(
+        {
+            "cyl_top": lambda x: np.abs(x[1] - R1) < t1,
+            "cyl_sym": lambda x: np.abs(x[0]) < t1,
+            "cyl_contact": lambda x: (np.abs(x[1] - R1) > t1) & (np.abs(x[0]) > t1),
+        },
+        boundaries_only=True,
+    )
+    lower = lower.with_boundaries(
+        {
+            "low_bottom": lambda x: np.abs(x[1] + R2) < t2,
+            "low_sym": lambda x: np.abs(x[0]) < t2,
+            "low_contact": lambda x: (np.abs(x[1] + R2) > t2) & (np.abs(x[0]) > t2),
+        },
+        boundaries_only=True,
+    )
+    return upper, lower
