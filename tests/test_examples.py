@@ -46,3 +46,23 @@ def test_cylinders2d_smallest_level():
     # two curved surfaces: Hertz with R* = (1/10 + 1/20)^-1, coarse level (a ~ 3.4 h_c)
     assert rec["e_p0"] < 0.03 and rec["e_L2"] < 0.03
     assert abs(rec["a_h"] - rec["a"]) < rec["h_c"]
+
+
+def test_dual_projection_reproduces_linear_functions():
+    from examples.hertz2d_floor import nodal_projection
+
+    x = np.sort(np.random.default_rng(0).uniform(0.0, 2.0, 9))
+    p = lambda s: 3.0 - 1.2 * s  # noqa: E731
+    np.testing.assert_allclose(nodal_projection(x, p, 10.0, dual=True), p(x), rtol=1e-12)
+    # the hat average is exact at interior nodes only for uniform spacing
+    xu = np.linspace(0.0, 2.0, 9)
+    hat = nodal_projection(xu, p, 10.0, dual=False)
+    np.testing.assert_allclose(hat[1:-1], p(xu[1:-1]), rtol=1e-12)
+
+
+def test_hertz2d_floor_runs_on_the_smallest_level():
+    from examples import hertz2d_floor
+
+    (rec,) = hertz2d_floor.main(["--levels", "1"])
+    # the exact pressure made nodal is not exact at the square-root edge
+    assert 0.0 < rec["e_L2_force_floor"] < 0.1 and 0.0 < rec["e_L2_dual_floor"] < 0.1
