@@ -12,6 +12,11 @@ Algorithm of one load step (Hüeber & Wohlmuth 2005; Popp et al. 2009, Alg. 1):
    tolerances and the last correction is small;
 5. solve the linearised system with the multipliers condensed out, update, go to 2.
 
+With current kinematics (the default) steps 2–5 start from the solution of the
+geometrically linear problem. The interface back end solves that problem exactly as an LCP
+(one iteration); otherwise it runs through steps 2–5 with reference kinematics. For penalty
+the active set of step 5 is iterated until it agrees with that step's linearisation.
+
 In ``"nested"`` mode the active set of step 3 is frozen during an inner Newton loop and
 updated only between passes. After convergence, slave nodes that penetrate the master
 without a pair are detected; the step is then repeated with a doubled search radius.
