@@ -28,7 +28,9 @@ def _rel(a, b):
     return np.abs(a - b).max() / np.abs(b).max()
 
 
-@pytest.mark.parametrize("method", ["alm", "penalty"])
+@pytest.mark.parametrize(
+    "method", ["alm", "penalty", mc.ALM(basis="standard")], ids=["alm", "penalty", "standard"]
+)
 def test_interface_matches_direct_on_hertz(method):
     res = {}
     for solver in ("direct", "interface"):

@@ -442,7 +442,7 @@ def _iterate(problem, pdata, st: _State, solver, load_factor, base, kinematics):
                 st.history,
             )
         try:
-            if is_alm or linear:
+            if is_alm or linear or s.mode == "nested":
                 du, st.lam = solver.solve(c, R, st.lam, active, is_alm)
             else:
                 du, st.lam, active = _penalty_step(solver, c, R, st, active, covered)
