@@ -127,3 +127,17 @@ def test_contact_surface_with_facet_dofs_is_refused():
     s = mc.Solid(m, skfem.ElementTriP2(), E=1.0, nu=0.3)
     with pytest.raises(ContactInputError, match="'top'.*ElementTriP2.*allowed.*ElementTriP1"):
         mc.Surface(s, "top")
+
+
+def test_problem_without_contact_pairs_is_a_linear_elastic_solve():
+    from tests.test_patch import block
+
+    lo = mc.Solid(block(-1, 0, 5, 4, False), E=1e3, nu=0.3)
+    bcs = [mc.DirichletBC(lo, "bottom", (1,)), mc.DirichletBC(lo, "left", (0,))]
+    pr = mc.ContactProblem([lo], [], dirichlet=bcs, loads=[mc.TractionLoad(lo, "top", (0, -7.0))])
+    r = pr.solve()
+    u = r.u[pr.node_dofs]
+    X = pr.X
+    ue = np.stack([0.3 * 7 * 1.3 / 1e3 * X[:, 0], -7 * 0.91 / 1e3 * (X[:, 1] + 1)], axis=1)
+    assert np.abs(u - ue).max() < 1e-12 * np.abs(ue).max()
+    assert r.newton_iterations == 1 and r.multipliers == []

@@ -208,6 +208,8 @@ def solve_step(problem, load_factor: float) -> StepResult:
     u0 = problem.u.copy()
     target = u0.copy()
     target[problem.fixed] = load_factor * problem.u_dirichlet[problem.fixed]
+    if not problem.pairs:
+        return _elastic_step(problem, target, load_factor)
     radii = search_radii(problem, u0, target)
     for attempt in range(MAX_RESEARCH + 1):
         pdata = [_pair_data(problem, p, u0, r) for p, r in zip(problem.pairs, radii, strict=True)]
@@ -294,6 +296,26 @@ def _newton(problem, pdata, u_start, load_factor):
         c, active = _iterate(problem, pdata, st, solver, load_factor, base, kinematics)
     st.u = solver.complete(st.u)
     return st, active, c.D
+
+
+def _elastic_step(problem, u: np.ndarray, load_factor: float) -> StepResult:
+    """A problem without contact pairs: one linear solve
+    :math:`K_{ff} u_f = f_f - K_{fd} u_d`."""
+    from mortar_contact.problem import StepResult
+    from mortar_contact.solvers.linear import solve_checked
+
+    K = problem.stiffness()
+    free = problem.free
+    f = load_factor * problem.external_force()
+    ud = u.copy()
+    ud[free] = 0.0
+    rhs = (f - K @ ud)[free]
+    try:
+        u[free] = solve_checked(K[free][:, free], rhs)
+    except ConvergenceError as exc:
+        raise ConvergenceError(exc.reason, []) from exc
+    return StepResult(u=u, multipliers=[], active=[], newton_iterations=1, weights=[],
+                      linear_solver="direct")  # fmt: skip
 
 
 def _linear_predictor(problem, st: _State, solver, base) -> bool:
