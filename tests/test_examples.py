@@ -24,6 +24,11 @@ def test_hertz2d_smallest_builtin_level():
     from examples import hertz2d
 
     (rec,) = hertz2d.main(["--levels", "1"])
+    keys = (
+        "mesh method n_nodes n_dofs n_slave_nodes newton_iterations converged time_first_s "
+        "time_solve_s P_bottom P_top a p0 pmax e_p0 e_L2 a_h e_a e_p0_force e_L2_force"
+    )
+    assert set(keys.split()) <= set(rec)  # the JSON record of the benchmark specification
     assert rec["converged"]
     # the two reactions balance (equilibrium of the whole model)
     assert rec["dP_rel"] < 1e-8
