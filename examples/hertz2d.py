@@ -14,6 +14,7 @@ pressure, ``e_*_force`` the force-consistent nodal pressure ``-f_i . n_i / w_i``
 Usage::
 
     python examples/hertz2d.py                       # built-in graded meshes, 3 levels
+    python examples/hertz2d.py --quad                # the same with Q1 quadrilaterals
     python examples/hertz2d.py --mesh L3.msh L4.msh --method alm --repeat 3 --json out.json
 
 ``time_solve_s`` covers the setup after mesh reading (basis, assembly), search,
@@ -223,8 +224,11 @@ def peak_memory_mb(path, method) -> tuple[float, float]:
 
 
 def _loader(path):
+    """Mesh loader: a .msh path, a built-in h_c, or (h_c, quad) for built-in quads."""
     if isinstance(path, float):
         return lambda: mc.meshing.hertz2d_meshes(path)
+    if isinstance(path, tuple):
+        return lambda: mc.meshing.hertz2d_meshes(path[0], quad=path[1])
     import contextlib
     import io
 
@@ -252,6 +256,7 @@ def main(argv=None) -> list[dict]:
                     help="prescribed downward displacement of the cylinder top")  # fmt: skip
     ap.add_argument("--repeat", type=int, default=1, help="median of N warm solves")
     ap.add_argument("--levels", type=int, nargs="+", default=sorted(LEVELS), help="built-in levels")
+    ap.add_argument("--quad", action="store_true", help="built-in meshes of Q1 quads")
     ap.add_argument("--json", help="write one record per mesh to this file")
     ap.add_argument("--memory", action="store_true", help="also report peak memory")
     args = ap.parse_args(argv)
@@ -259,7 +264,11 @@ def main(argv=None) -> list[dict]:
     if args.mesh:
         cases = [(path, path) for path in args.mesh]
     else:
-        cases = [(f"builtin-L{lvl} (h_c={LEVELS[lvl]})", LEVELS[lvl]) for lvl in args.levels]
+        kind = "Q1" if args.quad else "P1"
+        cases = [
+            (f"builtin-L{lvl} {kind} (h_c={LEVELS[lvl]})", (LEVELS[lvl], args.quad))
+            for lvl in args.levels
+        ]
     records = []
     head = (f"{'mesh':>24} {'dofs':>7} {'slave':>5} {'its(p)':>6} {'t_first':>8} {'t_solve':>8} "
             f"{'t_elast':>8} {'ratio':>5} {'e_p0':>7} {'e_L2':>7} {'e_a':>7} "
