@@ -149,7 +149,7 @@ class InterfaceSchur:
         self.kdiag = kd
         self._rhs: np.ndarray | None = None
         self._fhat: np.ndarray | None = None
-        self._F: np.ndarray | None | bool = False
+        self._F: tuple[np.ndarray, bool] | None | bool = False  # Cholesky factor of S
 
     def flexibility(self) -> tuple[np.ndarray, bool] | None:
         """Cholesky factor of S (applies the interface flexibility :math:`F = S^{-1}`), or
