@@ -119,3 +119,21 @@ def test_nested_mode_finishes_with_current_kinematics():
     pr, r, err = solve(False, mc.ALM(), settings=mc.NewtonSettings(mode="nested"))
     assert err < 1e-10
     assert r.history[-1]["kinematics"] == "current"
+
+
+@pytest.mark.parametrize("solver", ["interface", "direct"])
+def test_stiff_slave_on_soft_master_converges_at_round_off(solver):
+    # moduli ratio 1e6: the stiff upper block rides rigidly on the soft one, and K u of its
+    # rigid motion cancels only to eps |K| |u|; the step stops at that floor
+    settings = mc.NewtonSettings(geometry="reference", linear_solver=solver)
+    pr, lo, up = make_problem(False, moduli=(1e3, 1e9), settings=settings)
+    r = pr.solve()
+    assert r.newton_iterations <= 3
+    X, n1 = pr.X, lo.n_nodes
+    u = r.u[pr.node_dofs]
+    e1, e2 = -P * (1 - NU**2) / 1e3, -P * (1 - NU**2) / 1e9
+    ue = np.zeros_like(u)
+    ue[:n1] = np.stack([NU * P * (1 + NU) / 1e3 * X[:n1, 0], e1 * (X[:n1, 1] + 1)], axis=1)
+    ue[n1:] = np.stack([NU * P * (1 + NU) / 1e9 * X[n1:, 0], e1 + e2 * X[n1:, 1]], axis=1)
+    # condition number ~1e6 x mesh: exact to ~1e-8 instead of 1e-10
+    assert np.abs(u - ue).max() < 1e-7 * np.abs(ue).max()

@@ -14,11 +14,11 @@ of the step recovers :math:`u_B`. The iterates are those of the full semi-smooth
 method (the eliminated equations are linear and solved exactly).
 
 S comes out of one sparse LU factorisation of
-:math:`\\tilde K = K + \\delta P_I^T P_I` ordered with I last
+:math:`\\tilde K = K + P_I^T \\Delta P_I` ordered with I last
 (:func:`mortar_contact.solvers.ordering.nested_dissection`): the trailing blocks of the
-factors give :math:`\\tilde S = L_{II} U_{II} = S + \\delta I`. The shift δ (the mean
-diagonal of :math:`K_{II}`) keeps :math:`\\tilde K` regular for bodies that only contact
-holds, and is subtracted again. Recovery uses
+factors give :math:`\\tilde S = L_{II} U_{II} = S + \\Delta`. The shift Δ (the
+diagonal of :math:`K_{II}`, each DOF's own stiffness scale) keeps :math:`\\tilde K`
+regular for bodies that only contact holds, and is subtracted again. Recovery uses
 :math:`\\tilde K u = f + P_I^T(\\tilde S u_I - \\hat f_I)`.
 """
 
@@ -123,9 +123,8 @@ class InterfaceSchur:
         pos = np.empty(nf, dtype=np.int64)
         pos[order] = np.arange(nf)
         kd = K.diagonal()
-        self.delta = float(kd[I_glob].mean()) if self.n_I else 0.0
         shift = np.zeros(nf)
-        shift[self.n_B :] = self.delta
+        shift[self.n_B :] = kd[self.perm[self.n_B :]]  # Delta: diag(K_II)
         diag = np.arange(nf)
         rows = np.concatenate([pos[fr], diag])
         cols = np.concatenate([pos[fc], diag])
@@ -142,7 +141,7 @@ class InterfaceSchur:
         L = self.lu.L.tocsc()[:, nb:][nb:, :].toarray()
         U = self.lu.U.tocsc()[:, nb:][nb:, :].toarray()
         self.S_shifted = L @ U
-        self.S = self.S_shifted - self.delta * np.eye(self.n_I)
+        self.S = self.S_shifted - np.diag(shift[nb:])
         self.dofs = self.perm[nb:]  # interface DOFs in factor order: the Newton unknowns
         self.local = -np.ones(problem.n_dofs, dtype=np.int64)
         self.local[self.dofs] = np.arange(self.n_I)
@@ -150,6 +149,7 @@ class InterfaceSchur:
         self._rhs: np.ndarray | None = None
         self._fhat: np.ndarray | None = None
         self._F: tuple[np.ndarray, bool] | None | bool = False  # Cholesky factor of S
+        self._absS: np.ndarray | None = None
 
     def flexibility(self) -> tuple[np.ndarray, bool] | None:
         """Cholesky factor of S (applies the interface flexibility :math:`F = S^{-1}`), or
@@ -182,6 +182,15 @@ class InterfaceSchur:
         R = np.zeros(u.shape[0])
         R[self.dofs] = self.S @ u[self.dofs] - self._fhat - (c.Bt @ lam)[self.dofs]
         return R
+
+    def residual_scale(self, u: np.ndarray, c, lam: np.ndarray) -> float:
+        """:math:`\\| |S| |u_I| \\| + \\| |B^T| |\\lambda| \\|`: the residual of an exact
+        solution is of order eps times this."""
+        if self._absS is None:
+            self._absS = np.abs(self.S_shifted) + np.abs(np.diag(np.diag(self.S_shifted - self.S)))
+        I = self.dofs
+        return float(np.linalg.norm(self._absS @ np.abs(u[I]))
+                     + np.linalg.norm((abs(c.Bt) @ np.abs(lam))[I]))  # fmt: skip
 
     def solve(
         self, c, R: np.ndarray, lam: np.ndarray, active: np.ndarray, is_alm: bool

@@ -95,6 +95,7 @@ class DirectCondensed:
         self.kdiag = problem.stiffness().diagonal()
         self.dofs = free
         self._f: np.ndarray | None = None
+        self._absK = None
 
     def start(self, u: np.ndarray, f: np.ndarray) -> None:
         self._f = f
@@ -102,6 +103,15 @@ class DirectCondensed:
     def residual(self, u: np.ndarray, c, lam: np.ndarray) -> np.ndarray:
         """:math:`R = K u - f - B^T\\lambda` (all DOFs)."""
         return self.problem.stiffness() @ u - self._f - c.Bt @ lam
+
+    def residual_scale(self, u: np.ndarray, c, lam: np.ndarray) -> float:
+        """:math:`\\| |K| |u| \\| + \\| |B^T| |\\lambda| \\|` on the free DOFs: the
+        residual of an exact solution is of order eps times this."""
+        if self._absK is None:
+            self._absK = abs(self.problem.stiffness())
+        free = self.problem.free
+        return float(np.linalg.norm((self._absK @ np.abs(u))[free])
+                     + np.linalg.norm((abs(c.Bt) @ np.abs(lam))[free]))  # fmt: skip
 
     def solve(
         self, c, R: np.ndarray, lam: np.ndarray, active: np.ndarray, is_alm: bool

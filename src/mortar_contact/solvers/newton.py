@@ -50,6 +50,8 @@ MAX_RESEARCH = 3
 ALM_NCP_CAP = 1e4
 #: A relative force residual above this stops the step as diverged.
 DIVERGED = 1e8
+#: The force residual counts as converged below this many eps |K| |u| (round-off level).
+ROUNDOFF_FACTOR = 1e3
 
 
 @dataclass
@@ -445,7 +447,11 @@ def _iterate(problem, pdata, st: _State, solver, load_factor, base, kinematics):
                 f"diverged: residual {res:.1e} times the reference force{_hint(problem, c)}",
                 st.history,
             )
-        ok = res <= s.tol_residual and ng <= s.tol_gap and (linear or du_rel <= s.tol_displacement)
+        # round-off floor of the residual: a stiff body riding on a soft one carries a rigid
+        # motion whose K u cancels only to eps |K| |u|
+        floor = ROUNDOFF_FACTOR * np.finfo(float).eps * solver.residual_scale(st.u, c, st.lam)
+        res_ok = res <= max(s.tol_residual, floor / st.ref)
+        ok = res_ok and ng <= s.tol_gap and (linear or du_rel <= s.tol_displacement)
         if s.mode == "full":
             if ok and changed == 0 and st.n_solves > 0:
                 return c, active
