@@ -270,7 +270,7 @@ def main(argv=None) -> list[dict]:
             for lvl in args.levels
         ]
     records = []
-    head = (f"{'mesh':>24} {'dofs':>7} {'slave':>5} {'its(p)':>6} {'t_first':>8} {'t_solve':>8} "
+    head = (f"{'mesh':>26} {'dofs':>7} {'slave':>5} {'its(p)':>6} {'t_first':>8} {'t_solve':>8} "
             f"{'t_elast':>8} {'ratio':>5} {'e_p0':>7} {'e_L2':>7} {'e_a':>7} "
             f"{'e_p0_f':>7} {'e_L2_f':>7} {'edge':>5}")  # fmt: skip
     BASIS = args.basis
@@ -296,14 +296,14 @@ def main(argv=None) -> list[dict]:
             rec["peak_memory_mb"], rec["solve_memory_mb"] = peak_memory_mb(source, form)
         records.append(rec)
         its = f"{rec['newton_iterations']}({rec['predictor_passes']})"
-        print(f"{Path(name).name:>24} {rec['n_dofs']:>7d} {rec['n_slave_nodes']:>5d} "
+        print(f"{Path(name).name:>26} {rec['n_dofs']:>7d} {rec['n_slave_nodes']:>5d} "
               f"{its:>6} {rec['time_first_s']:>8.3f} "
               f"{rec['time_solve_s']:>8.3f} {fastest:>8.3f} {rec['contact_over_elastic']:>5.2f} "
               f"{100 * rec['e_p0']:>6.2f}% {100 * rec['e_L2']:>6.2f}% {100 * rec['e_a']:>6.2f}% "
               f"{100 * rec['e_p0_force']:>6.2f}% {100 * rec['e_L2_force']:>6.2f}% "
               f"{100 * rec['e_L2_edge_share']:>4.0f}%")  # fmt: skip
         if args.memory:
-            print(f"{'':>24} peak memory {rec['peak_memory_mb']:.0f} MiB "
+            print(f"{'':>26} peak memory {rec['peak_memory_mb']:.0f} MiB "
                   f"(solve {rec['solve_memory_mb']:.0f} MiB)")  # fmt: skip
     if args.json:
         Path(args.json).write_text(json.dumps(records, indent=1))
