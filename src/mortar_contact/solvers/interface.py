@@ -28,10 +28,8 @@ import numpy as np
 import scipy.sparse as sp
 from scipy.sparse.linalg import splu
 
-from mortar_contact.solvers.condensation import condense, recover_multipliers
-from mortar_contact.solvers.linear import penalty_tangent, row_scale, singular_error
+from mortar_contact.solvers.linear import contact_correction, row_scale, singular_error
 from mortar_contact.solvers.ordering import nested_dissection
-from mortar_contact.solvers.saddle import saddle_system, split_solution
 
 #: Largest interface (free DOFs) for which the dense interface system is used by "auto".
 MAX_AUTO_INTERFACE = 2000
@@ -197,26 +195,13 @@ class InterfaceSchur:
     ) -> tuple[np.ndarray, np.ndarray]:
         """Dense interface correction (full-length du, zero off I) and new multipliers."""
         I = self.dofs
-        Bt = c.Bt[I]
         A = self.S - c.C[I][:, I].toarray()
         du = np.zeros(R.shape[0])
-        if is_alm and self.problem.formulation.basis == "standard":
-            r = -(R + c.Bt @ lam)[I]
-            K, rhs, act, s = saddle_system(A, r, Bt, c.G[:, I], c.gap, active,
-                                           row_scale(self.kdiag, c))  # fmt: skip
-            du[I], lam_new = split_solution(_solve_dense(K, rhs), I.shape[0], act, s,
-                                            c.D.shape[0])  # fmt: skip
-            return du, lam_new
-        if is_alm:
-            r = -(R + c.Bt @ lam)[I]
-            sdof = self.local[c.sdofs]
-            cond = condense(A, r, Bt, c.G[:, I], c.gap, c.D, c.normals, active, sdof,
-                            row_scale(self.kdiag, c))  # fmt: skip
-            du[I] = _solve_dense(np.asarray(cond.matrix), cond.rhs)
-            return du, recover_multipliers(cond, A, du[I], r, c.D.shape[0])
-        L = penalty_tangent(c, active, I)
-        du[I] = _solve_dense(A - (Bt @ L).toarray(), -R[I])
-        return du, lam
+        standard = self.problem.formulation.basis == "standard"
+        scale = row_scale(self.kdiag, c)
+        du[I], lam_new = contact_correction(A, c, R, lam, active, is_alm, standard, I,
+                                            self.local[c.sdofs], scale)  # fmt: skip
+        return du, lam_new
 
     def predict(
         self, c0, B, u: np.ndarray, covered: np.ndarray, compliance: np.ndarray | None
@@ -260,17 +245,6 @@ class InterfaceSchur:
         out = u.copy()
         out[self.perm] = self.lu.solve(rhs)
         return out
-
-
-def _solve_dense(A: np.ndarray, b: np.ndarray) -> np.ndarray:
-    try:
-        x = np.linalg.solve(A, b)
-    except np.linalg.LinAlgError as exc:
-        raise singular_error(str(exc)) from exc
-    rel = np.linalg.norm(A @ x - b) / max(np.linalg.norm(b), 1e-300)
-    if not np.isfinite(rel) or rel > 1e-6:
-        raise singular_error(f"relative solve residual {rel:.1e}")
-    return x
 
 
 def prefer_interface(problem) -> bool:

@@ -55,10 +55,18 @@ def singular_error(detail: str) -> ConvergenceError:
     )
 
 
-def solve_checked(A: sp.spmatrix, b: np.ndarray) -> np.ndarray:
-    """Factorise and solve; a solution whose residual is not small reveals a singular
-    (or numerically singular) matrix and raises ``ConvergenceError``."""
-    x = factorize(A).solve(b)
+def solve_checked(A: sp.spmatrix | np.ndarray, b: np.ndarray) -> np.ndarray:
+    """Factorise and solve (SuperLU for sparse, LAPACK for dense A); a solution whose
+    residual is not small reveals a singular (or numerically singular) matrix and raises
+    ``ConvergenceError``."""
+    if sp.issparse(A):
+        x = factorize(A).solve(b)
+    else:
+        A = np.asarray(A)
+        try:
+            x = np.linalg.solve(A, b)
+        except np.linalg.LinAlgError as exc:
+            raise singular_error(str(exc)) from exc
     rel = np.linalg.norm(A @ x - b) / max(np.linalg.norm(b), 1e-300)
     if not np.isfinite(rel) or rel > 1e-6:
         raise singular_error(f"relative solve residual {rel:.1e}")
@@ -81,6 +89,34 @@ def row_scale(kdiag: np.ndarray, c) -> np.ndarray:
     stiffness diagonal of the slave node over D_jj."""
     kd = kdiag[c.sdofs].mean(axis=1)
     return kd / np.where(c.D > 0, c.D, 1.0)
+
+
+def contact_correction(A, c, R, lam, active, is_alm: bool, standard: bool, cols, sdof, scale):
+    """Correction on the unknowns ``cols`` of one semi-smooth Newton iteration.
+
+    ``A`` is the tangent without the contact force term (:math:`K - C` or its interface
+    Schur complement, sparse or dense) restricted to ``cols``, ``R`` the full residual and
+    ``sdof`` the rows of the slave node components within ``cols`` (-1: fixed). Solves
+
+    * ALM, dual: :math:`A\\Delta u - B^T\\lambda = -(R + B^T\\lambda_{old})` with the gap
+      constraints, multipliers condensed (:mod:`~mortar_contact.solvers.condensation`);
+    * ALM, standard: the same as a saddle-point system (:mod:`~mortar_contact.solvers.saddle`);
+    * penalty: :math:`(A - B^T\\,\\partial\\lambda/\\partial u)\\Delta u = -R`.
+
+    Returns ``(du on cols, multipliers)``.
+    """
+    Bt = c.Bt[cols]
+    if not is_alm:
+        BL = Bt @ penalty_tangent(c, active, cols)
+        return solve_checked(A - (BL if sp.issparse(A) else BL.toarray()), -R[cols]), lam
+    r = -(R + c.Bt @ lam)[cols]
+    G = c.G[:, cols]
+    if standard:
+        K, rhs, act, s = saddle_system(A, r, Bt, G, c.gap, active, scale)
+        return split_solution(solve_checked(K, rhs), cols.shape[0], act, s, c.D.shape[0])
+    cond = condense(A, r, Bt, G, c.gap, c.D, c.normals, active, sdof, scale)
+    du = solve_checked(cond.matrix, cond.rhs)
+    return du, recover_multipliers(cond, A, du, r, c.D.shape[0])
 
 
 class DirectCondensed:
@@ -119,31 +155,13 @@ class DirectCondensed:
         """Full-length correction (zero on fixed DOFs) and the new multipliers."""
         p = self.problem
         free = p.free
-        C = c.C[free][:, free]
-        Bt = c.Bt[free]
+        A = (self.Kff - c.C[free][:, free]).tocsr()
+        sdof = np.where(c.sdofs >= 0, p.dof_to_free[c.sdofs], -1)
         du = np.zeros(p.n_dofs)
-        if is_alm and p.formulation.basis == "standard":
-            A = (self.Kff - C).tocsr()
-            r = -(R + c.Bt @ lam)[free]
-            K, rhs, act, s = saddle_system(A, r, Bt, c.G[:, free], c.gap, active,
-                                           row_scale(self.kdiag, c))  # fmt: skip
-            du[free], lam_new = split_solution(solve_checked(K, rhs), free.shape[0], act, s,
-                                               c.D.shape[0])  # fmt: skip
-            return du, lam_new
-        if is_alm:
-            A = (self.Kff - C).tocsr()
-            r = -(R + c.Bt @ lam)[free]
-            G = c.G[:, free]
-            sdof = np.where(c.sdofs >= 0, p.dof_to_free[c.sdofs], -1)
-            cond = condense(A, r, Bt, G, c.gap, c.D, c.normals, active, sdof,
-                            row_scale(self.kdiag, c))  # fmt: skip
-            du[free] = solve_checked(cond.matrix, cond.rhs)
-            lam_new = recover_multipliers(cond, A, du[free], r, c.D.shape[0])
-            return du, lam_new
-        L = penalty_tangent(c, active, free)
-        A = (self.Kff - C - Bt @ L).tocsr()
-        du[free] = solve_checked(A, -R[free])
-        return du, lam
+        standard = p.formulation.basis == "standard"
+        du[free], lam_new = contact_correction(A, c, R, lam, active, is_alm, standard, free,
+                                               sdof, row_scale(self.kdiag, c))  # fmt: skip
+        return du, lam_new
 
     def complete(self, u: np.ndarray) -> np.ndarray:
         return u
