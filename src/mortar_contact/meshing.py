@@ -65,27 +65,41 @@ def _coons_quarter_disc(R: float, h_c: float) -> tuple[np.ndarray, np.ndarray]:
     return P.reshape(-1, 2).T.copy(), q
 
 
+def _quarter_disc_mesh(R: float, h_c: float, quad: bool, mirror: bool, names: tuple[str, str, str]):
+    """Quarter disc of radius R touching the origin, graded towards it: centre (0, R), or
+    (0, -R) when ``mirror``. ``names`` = (flat cut through the centre, symmetry edge x = 0,
+    arc)."""
+    p, q = _coons_quarter_disc(R, h_c)
+    if mirror:
+        p = p * np.array([[1.0], [-1.0]])
+        q = q[::-1].copy()  # reversed node order keeps det J > 0
+    m = skfem.MeshQuad1(p, q)
+    if not quad:
+        m = m.to_meshtri()
+    yc = -R if mirror else R
+    tol = 1e-9 * R
+    flat, sym, arc = names
+    return m.with_boundaries(
+        {
+            flat: lambda x: np.abs(x[1] - yc) < tol,
+            sym: lambda x: np.abs(x[0]) < tol,
+            arc: lambda x: (np.abs(x[1] - yc) > tol) & (np.abs(x[0]) > tol),
+        },
+        boundaries_only=True,
+    )
+
+
 def hertz2d_meshes(h_c: float, R: float = 10.0, quad: bool = False):
     """(cylinder mesh, block mesh) with the boundary names of the shared benchmark."""
-    p, q = _coons_quarter_disc(R, h_c)
-    cyl = skfem.MeshQuad1(p, q)
+    cyl = _quarter_disc_mesh(R, h_c, quad, False, ("cyl_top", "cyl_sym", "cyl_contact"))
     xb = graded_points(40.0, h_c)
     # a node at x = 5, the end of block_contact
     xb = np.sort(np.append(xb[np.abs(xb - 5.0) > 0.3 * h_c], 5.0))
     yb = -graded_points(40.0, h_c)[::-1]
     block = skfem.MeshQuad.init_tensor(xb, yb)
     if not quad:
-        cyl = cyl.to_meshtri()
         block = block.to_meshtri()
     tol = 1e-9 * R
-    cyl = cyl.with_boundaries(
-        {
-            "cyl_top": lambda x: np.abs(x[1] - R) < tol,
-            "cyl_sym": lambda x: np.abs(x[0]) < tol,
-            "cyl_contact": lambda x: (np.abs(x[1] - R) > tol) & (np.abs(x[0]) > tol),
-        },
-        boundaries_only=True,
-    )
     block = block.with_boundaries(
         {
             "block_contact": lambda x: (np.abs(x[1]) < tol) & (x[0] < 5.0),
@@ -105,28 +119,6 @@ def cylinder_pair_meshes(h_c: float, R1: float = 10.0, R2: float = 20.0, quad: b
     Boundaries: upper ``cyl_top`` (y = R1), ``cyl_sym`` (x = 0), ``cyl_contact`` (arc);
     lower ``low_bottom`` (y = -R2), ``low_sym`` (x = 0), ``low_contact`` (arc).
     """
-    p, q = _coons_quarter_disc(R1, h_c)
-    upper = skfem.MeshQuad1(p, q)
-    p2, q2 = _coons_quarter_disc(R2, h_c)
-    p2 = p2 * np.array([[1.0], [-1.0]])  # mirror: centre (0, -R2), arc at the top
-    lower = skfem.MeshQuad1(p2, q2[::-1].copy())  # reversed node order keeps det J > 0
-    if not quad:
-        upper, lower = upper.to_meshtri(), lower.to_meshtri()
-    t1, t2 = 1e-9 * R1, 1e-9 * R2
-    upper = upper.with_boundaries(
-        {
-            "cyl_top": lambda x: np.abs(x[1] - R1) < t1,
-            "cyl_sym": lambda x: np.abs(x[0]) < t1,
-            "cyl_contact": lambda x: (np.abs(x[1] - R1) > t1) & (np.abs(x[0]) > t1),
-        },
-        boundaries_only=True,
-    )
-    lower = lower.with_boundaries(
-        {
-            "low_bottom": lambda x: np.abs(x[1] + R2) < t2,
-            "low_sym": lambda x: np.abs(x[0]) < t2,
-            "low_contact": lambda x: (np.abs(x[1] + R2) > t2) & (np.abs(x[0]) > t2),
-        },
-        boundaries_only=True,
-    )
+    upper = _quarter_disc_mesh(R1, h_c, quad, False, ("cyl_top", "cyl_sym", "cyl_contact"))
+    lower = _quarter_disc_mesh(R2, h_c, quad, True, ("low_bottom", "low_sym", "low_contact"))
     return upper, lower
