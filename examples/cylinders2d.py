@@ -100,8 +100,7 @@ def main(argv=None) -> list[dict]:
             ap.error(f"--{name} {v}: must be > 0")
     print(f"cylinders2d, R1={R1}, R2={args.R2}, method={args.method}, approach={args.approach}")
     print(f"{'h_c':>7} {'dofs':>7} {'its(p)':>6} {'t_first':>8} {'t_solve':>8} {'a/R*':>6} "
-          f"{'e_p0':>7} {'e_L2':>7} {'e_a':>7} {'e_p0_f':>7} {'e_L2_f':>7} {'edge':>5} "
-          f"{'dP':>8}")  # fmt: skip
+          f"{hertz2d.ERROR_HEADER} {'dP':>8}")  # fmt: skip
     records = []
     for lvl in args.levels:
         rec = run_level(LEVELS[lvl], args.R2, args.method, args.approach, args.repeat)
@@ -110,9 +109,7 @@ def main(argv=None) -> list[dict]:
         its = f"{rec['newton_iterations']}({rec['predictor_passes']})"
         print(f"{rec['h_c']:>7.4f} {rec['n_dofs']:>7d} {its:>6} {rec['time_first_s']:>8.3f} "
               f"{rec['time_solve_s']:>8.3f} {rec['a'] / r_eff:>6.3f} "
-              f"{100 * rec['e_p0']:>6.2f}% {100 * rec['e_L2']:>6.2f}% {100 * rec['e_a']:>6.2f}% "
-              f"{100 * rec['e_p0_force']:>6.2f}% {100 * rec['e_L2_force']:>6.2f}% "
-              f"{100 * rec['e_L2_edge_share']:>4.0f}% {rec['dP_rel']:>8.1e}")  # fmt: skip
+              f"{hertz2d.error_columns(rec)} {rec['dP_rel']:>8.1e}")  # fmt: skip
     if args.json:
         Path(args.json).write_text(json.dumps(records, indent=1))
         print(f"wrote {args.json}")

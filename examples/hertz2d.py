@@ -137,6 +137,17 @@ def line_contact_errors(problem, result, bottom, top, R_slave, R_eff, e_star) ->
     )  # fmt: skip
 
 
+ERROR_HEADER = (f"{'e_p0':>7} {'e_L2':>7} {'e_a':>7} {'e_p0_f':>7} {'e_L2_f':>7} "
+                f"{'edge':>5}")  # fmt: skip
+
+
+def error_columns(rec: dict) -> str:
+    """The error measures of one record, in the columns of ``ERROR_HEADER``."""
+    return (f"{100 * rec['e_p0']:>6.2f}% {100 * rec['e_L2']:>6.2f}% {100 * rec['e_a']:>6.2f}% "
+            f"{100 * rec['e_p0_force']:>6.2f}% {100 * rec['e_L2_force']:>6.2f}% "
+            f"{100 * rec['e_L2_edge_share']:>4.0f}%")  # fmt: skip
+
+
 def run_case(load, method: str, repeat: int = 1) -> dict:
     """Solve one mesh; ``load()`` returns (cylinder mesh, block mesh or None)."""
     cyl, block = load()
@@ -271,8 +282,7 @@ def main(argv=None) -> list[dict]:
         ]
     records = []
     head = (f"{'mesh':>26} {'dofs':>7} {'slave':>5} {'its(p)':>6} {'t_first':>8} {'t_solve':>8} "
-            f"{'t_elast':>8} {'ratio':>5} {'e_p0':>7} {'e_L2':>7} {'e_a':>7} "
-            f"{'e_p0_f':>7} {'e_L2_f':>7} {'edge':>5}")  # fmt: skip
+            f"{'t_elast':>8} {'ratio':>5} {ERROR_HEADER}")  # fmt: skip
     BASIS = args.basis
     if not (np.isfinite(args.approach) and args.approach > 0):
         ap.error(f"--approach {args.approach}: must be a finite number > 0")
@@ -299,9 +309,7 @@ def main(argv=None) -> list[dict]:
         print(f"{Path(name).name:>26} {rec['n_dofs']:>7d} {rec['n_slave_nodes']:>5d} "
               f"{its:>6} {rec['time_first_s']:>8.3f} "
               f"{rec['time_solve_s']:>8.3f} {fastest:>8.3f} {rec['contact_over_elastic']:>5.2f} "
-              f"{100 * rec['e_p0']:>6.2f}% {100 * rec['e_L2']:>6.2f}% {100 * rec['e_a']:>6.2f}% "
-              f"{100 * rec['e_p0_force']:>6.2f}% {100 * rec['e_L2_force']:>6.2f}% "
-              f"{100 * rec['e_L2_edge_share']:>4.0f}%")  # fmt: skip
+              f"{error_columns(rec)}")  # fmt: skip
         if args.memory:
             print(f"{'':>26} peak memory {rec['peak_memory_mb']:.0f} MiB "
                   f"(solve {rec['solve_memory_mb']:.0f} MiB)")  # fmt: skip
