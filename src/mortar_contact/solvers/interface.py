@@ -185,7 +185,7 @@ class InterfaceSchur:
         """:math:`\\| |S| |u_I| \\| + \\| |B^T| |\\lambda| \\|`: the residual of an exact
         solution is of order eps times this."""
         if self._absS is None:
-            self._absS = np.abs(self.S_shifted) + np.abs(np.diag(np.diag(self.S_shifted - self.S)))
+            self._absS = np.abs(self.S)
         I = self.dofs
         return float(np.linalg.norm(self._absS @ np.abs(u[I]))
                      + np.linalg.norm((abs(c.Bt) @ np.abs(lam))[I]))  # fmt: skip
