@@ -38,8 +38,8 @@ def test_boundary_without_facets():
 
 
 def test_mismatched_dimension():
-    with pytest.raises(ContactInputError, match="mesh dimension 3.*allowed: 2"):
-        mc.Solid(skfem.MeshTet(), E=1.0, nu=0.3)
+    with pytest.raises(ContactInputError, match="mesh dimension 1.*allowed: 2, 3"):
+        mc.Solid(skfem.MeshLine(), E=1.0, nu=0.3)
 
 
 @pytest.mark.parametrize("E", [0.0, -1.0, float("nan"), float("inf")])

@@ -25,7 +25,7 @@ from mortar_contact.surface import Surface
 class DirichletBC:
     """Prescribed displacement ``value`` (scaled by the load factor) on a named boundary.
 
-    ``components``: None (all), or a tuple of 0 (x) / 1 (y).
+    ``components``: None (all), or a tuple of 0 (x) / 1 (y) / 2 (z).
     """
 
     solid: Solid
@@ -42,18 +42,20 @@ class DirichletBC:
 
 @dataclass(frozen=True)
 class TractionLoad:
-    """Uniform traction ``(t_x, t_y)`` (force per length, scaled by the load factor)."""
+    """Uniform traction ``(t_x, t_y[, t_z])`` (force per length in 2D, per area in 3D,
+    scaled by the load factor)."""
 
     solid: Solid
     boundary: str
-    traction: tuple[float, float]
+    traction: tuple[float, ...]
 
     def __post_init__(self) -> None:
         t = np.asarray(self.traction, dtype=float)
-        if t.shape != (2,) or not np.all(np.isfinite(t)):
+        dim = self.solid.dim
+        if t.shape != (dim,) or not np.all(np.isfinite(t)):
             raise ContactInputError(
                 f"TractionLoad on {self.boundary!r} field 'traction' = {self.traction!r}: "
-                "must be two finite numbers"
+                f"must be {dim} finite numbers (the dimension of the solid)"
             )
 
 
@@ -118,6 +120,13 @@ class ContactProblem:
         self.solids = [solids] if isinstance(solids, Solid) else list(solids)
         if not self.solids:
             raise ContactInputError("ContactProblem field 'solids' is empty")
+        dims = sorted({s.dim for s in self.solids})
+        if len(dims) > 1:
+            raise ContactInputError(
+                f"ContactProblem field 'solids': mixed dimensions {dims}; all solids must be "
+                "2D or all 3D"
+            )
+        self.dim = dims[0]
         self.pairs = list(pairs)
         self.formulation = formulation_from_method(method) if isinstance(method, str) else method
         if not isinstance(self.formulation, ALM | Penalty):
@@ -167,16 +176,16 @@ class ContactProblem:
         return surface.nodes + self.node_offset[self._index[id(surface.solid)]]
 
     def surface_dofs(self, surface: Surface) -> np.ndarray:
-        """(n, 2) global DOFs of a surface's nodes."""
+        """(n, dim) global DOFs of a surface's nodes."""
         return self.node_dofs[self.surface_nodes(surface)]
 
     def coordinates(self, u: np.ndarray | None = None) -> np.ndarray:
-        """(n_nodes, 2) current coordinates ``X + u``."""
+        """(n_nodes, dim) current coordinates ``X + u``."""
         u = self.u if u is None else u
         return self.X + u[self.node_dofs]
 
     def dof_coordinates(self) -> np.ndarray:
-        """(n_dofs, 2) reference coordinates of every DOF (its node, edge midpoint, ...)."""
+        """(n_dofs, dim) reference coordinates of every DOF (its node, edge midpoint, ...)."""
         return np.concatenate([s.basis.doflocs.T for s in self.solids], axis=0)
 
     # --- bulk ------------------------------------------------------------------------
@@ -198,11 +207,11 @@ class ContactProblem:
                     )
                 s = ld.solid
                 fb = skfem.FacetBasis(s.mesh, s.element, facets=s.boundary_facets(ld.boundary))
-                tx, ty = (float(v) for v in ld.traction)
+                t = tuple(float(v) for v in ld.traction)
 
                 @skfem.LinearForm
-                def traction(v, w, tx=tx, ty=ty):
-                    return tx * v[0] + ty * v[1]
+                def traction(v, w, t=t):
+                    return sum(tc * v[c] for c, tc in enumerate(t))
 
                 f[self.dof_offset[k] : self.dof_offset[k + 1]] += skfem.asm(traction, fb)
             _check_finite("external force", f)

@@ -23,6 +23,13 @@ from mortar_contact.material import ElasticMaterial
 _DEFAULT_ELEMENT = {
     skfem.MeshTri1: skfem.ElementTriP1,
     skfem.MeshQuad1: skfem.ElementQuad1,
+    skfem.MeshTet1: skfem.ElementTetP1,
+    skfem.MeshHex1: skfem.ElementHex1,
+}
+#: One-point rule at the centroid of the reference simplex (exact for constant gradients).
+_CENTROID_RULE = {
+    skfem.MeshTri1: (np.full((2, 1), 1.0 / 3.0), np.array([1.0 / 2.0])),
+    skfem.MeshTet1: (np.full((3, 1), 1.0 / 4.0), np.array([1.0 / 6.0])),
 }
 
 
@@ -42,7 +49,8 @@ class Solid:
     Parameters
     ----------
     mesh : skfem.Mesh
-        2D mesh (``MeshTri`` or ``MeshQuad``) with named ``boundaries``.
+        2D (``MeshTri``, ``MeshQuad``) or 3D (``MeshTet``, ``MeshHex``) mesh with named
+        ``boundaries``.
     element : skfem.Element, optional
         Scalar element; wrapped in ``ElementVector``. Default: P1 / Q1 from the mesh type.
     material : ElasticMaterial, or E and nu
@@ -64,9 +72,9 @@ class Solid:
             material = ElasticMaterial(E=E, nu=nu)
         self.material = material
         self.name = name
-        if mesh.dim() != 2:
+        if mesh.dim() not in (2, 3):
             raise ContactInputError(
-                f"Solid '{name}': mesh dimension {mesh.dim()} is not supported here; allowed: 2"
+                f"Solid '{name}': mesh dimension {mesh.dim()} is not supported; allowed: 2, 3"
             )
         _check_finite(f"Solid '{name}' mesh coordinates", mesh.p)
         if element is None:
@@ -74,25 +82,32 @@ class Solid:
             if cls is None:
                 raise ContactInputError(
                     f"Solid '{name}': no default element for {type(mesh).__name__}; "
-                    "pass 'element' (ElementTriP1, ElementTriP2, ElementQuad1)"
+                    "pass 'element' (ElementTriP1, ElementTriP2, ElementQuad1, ElementTetP1, "
+                    "ElementTetP2, ElementHex1)"
                 )
             element = cls()
         if not isinstance(element, skfem.ElementVector):
             element = skfem.ElementVector(element)
         self.mesh = mesh
         self.element = element
-        # Exact quadrature for grad-grad products: degree 2 (p - 1) on simplices; on quads the
-        # rule is a tensor product, so the per-direction degree 2 (maxdeg / 2) is enough.
-        # scikit-fem's lowest triangle rule has three points; constant gradients (P1) need
-        # only the centroid.
+        # Exact quadrature for grad-grad products: degree 2 (p - 1) on simplices; on quads and
+        # hexahedra the rule is a tensor product whose points per direction integrate the
+        # total degree of the element, which covers the per-direction degree 2.
+        # scikit-fem's lowest simplex rules have several points; constant gradients (P1)
+        # need only the centroid.
         deg = element.elem.maxdeg
-        if isinstance(mesh, skfem.MeshTri1) and deg == 1:
-            centroid = (np.array([[1.0 / 3.0], [1.0 / 3.0]]), np.array([0.5]))
-            self.basis = skfem.Basis(mesh, element, quadrature=centroid)
+        simplex = isinstance(mesh, skfem.MeshTri1 | skfem.MeshTet1)
+        if simplex and deg == 1:
+            self.basis = skfem.Basis(mesh, element, quadrature=_CENTROID_RULE[type(mesh)])
         else:
-            intorder = 2 * (deg - 1) if isinstance(mesh, skfem.MeshTri1) else deg
+            intorder = 2 * (deg - 1) if simplex else deg
             self.basis = skfem.Basis(mesh, element, intorder=intorder)
         self._K: sp.csr_matrix | None = None
+
+    @property
+    def dim(self) -> int:
+        """Spatial dimension (2 or 3)."""
+        return int(self.mesh.dim())
 
     @property
     def n_dofs(self) -> int:
@@ -104,7 +119,7 @@ class Solid:
 
     @property
     def node_dofs(self) -> np.ndarray:
-        """(n_nodes, 2) DOF indices of the mesh vertices (local to this solid)."""
+        """(n_nodes, dim) DOF indices of the mesh vertices (local to this solid)."""
         return self.basis.nodal_dofs.T.copy()
 
     def stiffness(self) -> sp.csr_matrix:
@@ -127,11 +142,15 @@ class Solid:
         return f
 
     def boundary_dofs(self, boundary: str, components: Sequence[int] | None = None) -> np.ndarray:
-        """DOFs (local) of a named boundary, for the given components (0 = x, 1 = y)."""
+        """DOFs (local) of a named boundary, for the given components (0 = x, 1 = y, 2 = z)."""
         facets = self.boundary_facets(boundary)
-        comps = (0, 1) if components is None else tuple(components)
+        allowed = tuple(range(self.dim))
+        comps = allowed if components is None else tuple(components)
         for c in comps:
-            if c not in (0, 1):
-                raise ContactInputError(f"component {c!r}: allowed 0 (x) or 1 (y)")
+            if c not in allowed:
+                names = ", ".join(f"{k} ({'xyz'[k]})" for k in allowed)
+                raise ContactInputError(
+                    f"DirichletBC on {boundary!r} field 'components': {c!r}; allowed {names}"
+                )
         view = self.basis.get_dofs(facets)
         return np.unique(np.concatenate([view.all(f"u^{c + 1}") for c in comps]))

@@ -18,6 +18,9 @@ from mortar_contact.solid import Solid
 class Surface:
     """Named boundary of a solid used as a slave or master contact surface.
 
+    ``Surface(solid, name)`` of a 3D solid returns a
+    :class:`mortar_contact.surface3d.Surface3D`.
+
     Attributes
     ----------
     solid : Solid
@@ -29,6 +32,13 @@ class Surface:
     prev_node, next_node : (n_nodes,) int
         Neighbour along the chain (into ``nodes``), ``-1`` at an end.
     """
+
+    def __new__(cls, solid: Solid, boundary: str):
+        if cls is Surface and solid.dim == 3:
+            from mortar_contact.surface3d import Surface3D
+
+            return Surface3D(solid, boundary)
+        return super().__new__(cls)
 
     def __init__(self, solid: Solid, boundary: str) -> None:
         self.solid = solid

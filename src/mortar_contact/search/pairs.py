@@ -1,4 +1,4 @@
-"""Broad and narrow phase of the contact search in 2D.
+"""Broad and narrow phase of the contact search (2D segments, 3D tri3/quad4 facets).
 
 Broad phase: axis-aligned bounding boxes of the segments, inflated by the search radius,
 with a ``scipy.spatial.cKDTree`` over the master segment centres (cost O(n log n)).
@@ -20,8 +20,14 @@ def _boxes(x: np.ndarray, facets: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
 
 
 def _normals(x: np.ndarray, facets: np.ndarray) -> np.ndarray:
-    t = x[facets[:, 1]] - x[facets[:, 0]]
-    n = np.stack([t[:, 1], -t[:, 0]], axis=1)
+    """Unit outward facet normals (2D segments; 3D tri3 / quad4 at the facet centre)."""
+    if x.shape[1] == 3:
+        from mortar_contact.surface3d import facet_area_vectors
+
+        n = facet_area_vectors(x, facets)
+    else:
+        t = x[facets[:, 1]] - x[facets[:, 0]]
+        n = np.stack([t[:, 1], -t[:, 0]], axis=1)
     return n / np.linalg.norm(n, axis=1)[:, None]
 
 
@@ -35,7 +41,7 @@ def find_pairs(
 ) -> tuple[np.ndarray, np.ndarray]:
     """Candidate pairs ``(slave_facet, master_facet)`` within ``radius``.
 
-    ``xs``, ``xm`` are the (n, 2) current coordinates of the slave and master surface
+    ``xs``, ``xm`` are the (n, dim) current coordinates of the slave and master surface
     nodes; the facet arrays index into them. ``radius`` is one number or one per slave
     facet.
     """
@@ -63,11 +69,18 @@ def find_pairs(
     cs, cm = cs[ok], cm[ok]
     # signed distance of the master nodes along the slave normal
     mid = c_s[cs]
-    h1 = np.einsum("ij,ij->i", xm[master_facets[cm, 0]] - mid, ns[cs])
-    h2 = np.einsum("ij,ij->i", xm[master_facets[cm, 1]] - mid, ns[cs])
+    h = np.einsum("ikj,ij->ik", xm[master_facets[cm]] - mid[:, None, :], ns[cs])
     r = radius[cs]
-    ok = (np.minimum(h1, h2) <= r) & (np.maximum(h1, h2) >= -r)
+    ok = (h.min(axis=1) <= r) & (h.max(axis=1) >= -r)
     return cs[ok], cm[ok]
+
+
+def _simplices(x: np.ndarray, facets: np.ndarray) -> np.ndarray:
+    """(n, dim, dim) vertex coordinates of the master surface as segments (2D) or
+    triangles (3D; a quad4 facet is split along its diagonal 1-3)."""
+    if facets.shape[1] == 4:
+        facets = np.concatenate([facets[:, [0, 1, 2]], facets[:, [0, 2, 3]]], axis=0)
+    return x[facets]
 
 
 def penetrating_unpaired(
@@ -79,29 +92,33 @@ def penetrating_unpaired(
 ) -> np.ndarray:
     """Slave nodes (among ``nodes``) that lie behind the master surface by more than ``tol``.
 
-    A node penetrates when its orthogonal projection falls inside a master segment and its
-    signed distance along that segment's outward normal is below ``-tol``. Used to detect
-    slave nodes that ended up penetrating without a contact pair.
+    A node penetrates when its orthogonal projection falls inside a master segment (2D) or
+    triangle (3D) and its signed distance along that simplex's outward normal is below
+    ``-tol`` (and above minus twice its size). Used to detect slave nodes that ended up
+    penetrating without a contact pair.
     """
     if nodes.size == 0:
         return nodes
-    a = xm[master_facets[:, 0]]
-    b = xm[master_facets[:, 1]]
-    c = 0.5 * (a + b)
-    half = 0.5 * np.linalg.norm(b - a, axis=1)
+    v = _simplices(xm, master_facets)  # (n, dim, dim)
+    dim = xm.shape[1]
+    c = v.mean(axis=1)
+    size = np.linalg.norm(v - c[:, None, :], axis=2).max(axis=1)
+    n = _normals(v.reshape(-1, dim), np.arange(v.shape[0] * dim).reshape(-1, dim))
     tree = cKDTree(c)
     p = xs[nodes]
-    hits = tree.query_ball_point(p, 2.0 * half.max())
-    n = _normals(xm, master_facets)
+    hits = tree.query_ball_point(p, 2.0 * size.max())
     bad = np.zeros(nodes.shape[0], dtype=bool)
     for k, h in enumerate(hits):
         if not h:
             continue
         h = np.asarray(h)
-        t = b[h] - a[h]
-        s = np.einsum("ij,ij->i", p[k] - a[h], t) / np.einsum("ij,ij->i", t, t)
-        d = np.einsum("ij,ij->i", p[k] - a[h], n[h])
-        inside = (s >= 0.0) & (s <= 1.0)
-        if np.any(inside & (d < -tol) & (d > -2.0 * half[h])):
+        r = p[k] - v[h, 0]
+        d = np.einsum("ij,ij->i", r, n[h])
+        q = r - d[:, None] * n[h]  # projection, relative to vertex 0
+        e = v[h, 1:] - v[h, 0][:, None, :]  # (n, dim-1, dim) edge vectors
+        gram = np.einsum("nac,nbc->nab", e, e)
+        bary = np.linalg.solve(gram, np.einsum("nac,nc->na", e, q)[..., None])[..., 0]
+        inside = np.all(bary >= 0.0, axis=1) & (bary.sum(axis=1) <= 1.0)
+        if np.any(inside & (d < -tol) & (d > -2.0 * size[h])):
             bad[k] = True
     return nodes[bad]
