@@ -1,0 +1,347 @@
+"""Exact segmentation of 3D facet pairs (tri3 / quad4 slave on tri3 / quad4 master).
+
+For one slave facet with nodes :math:`x_i` and one master facet with nodes :math:`y_l`:
+
+1. the auxiliary plane passes through the slave centre :math:`x_0 = \\frac1{n}\\sum_i x_i`
+   with the unit slave normal :math:`n_0` there (tri3: :math:`\\propto (x_2-x_1)\\times
+   (x_3-x_1)`; quad4: :math:`\\propto (x_3-x_1)\\times(x_4-x_2)`);
+2. both facets are projected onto it, :math:`p = x - ((x - x_0)\\cdot n_0)\\,n_0`, and written
+   in an orthonormal frame :math:`(t_1, t_2)` of the plane;
+3. the projected master polygon is clipped against the projected slave polygon
+   (Sutherland–Hodgman, both convex). Every vertex of the clip polygon records where it
+   comes from: a slave node, a master node, or the intersection of a slave edge with a
+   master edge, so the kernels can differentiate its position exactly;
+4. the clip polygon is split into triangles around its vertex centroid (one cell when it
+   is a triangle), on which the mortar integrals are evaluated.
+
+Points within ``TOL`` (relative to the slave size) of a slave edge count as inside, so
+shared or coincident vertices and collinear edges create no spurious vertices; vertices
+closer than that are merged, and polygons of relative area below ``MIN_AREA`` are dropped
+(facets that touch along an edge or at a point).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numba
+import numpy as np
+
+#: Inside tolerance of the clipping and vertex merge distance, relative to the slave size.
+TOL = 1e-12
+#: Clip polygons with area below this fraction of the slave facet area are dropped.
+MIN_AREA = 1e-12
+#: Largest number of clip-polygon vertices (two convex quadrilaterals give at most 8).
+MAX_VERTICES = 8
+
+#: Vertex kinds of the clip polygon.
+SLAVE_NODE, MASTER_NODE, EDGE_CROSSING = 0, 1, 2
+
+
+@numba.njit(cache=True)
+def _frame(xs, ks):
+    """Auxiliary plane of a slave facet: centre, unit normal and an in-plane frame."""
+    x0 = np.zeros(3)
+    for i in range(ks):
+        for c in range(3):
+            x0[c] += xs[i, c] / ks
+    if ks == 3:
+        a = xs[1] - xs[0]
+        b = xs[2] - xs[0]
+    else:
+        a = xs[2] - xs[0]
+        b = xs[3] - xs[1]
+    n = np.array([a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]])
+    n /= np.sqrt(n[0] ** 2 + n[1] ** 2 + n[2] ** 2)
+    t = xs[1] - xs[0]
+    t -= (t[0] * n[0] + t[1] * n[1] + t[2] * n[2]) * n
+    t /= np.sqrt(t[0] ** 2 + t[1] ** 2 + t[2] ** 2)
+    s = np.array([n[1] * t[2] - n[2] * t[1], n[2] * t[0] - n[0] * t[2], n[0] * t[1] - n[1] * t[0]])
+    return x0, n, t, s
+
+
+@numba.njit(cache=True)
+def _clip(P, ks, Q, km, tol, out_v, out_kind, out_a, out_b):
+    """Clip convex polygon Q (km vertices, counter-clockwise, master) by convex polygon P
+    (ks vertices, counter-clockwise, slave), both in plane coordinates.
+
+    Q's vertex k must be master node ``k`` of ``out``-numbering given by the caller. Every
+    output vertex gets (kind, a, b): slave node a; master node a; or the crossing of slave
+    edge a (nodes a, a+1) with master edge b. Returns the vertex count.
+    """
+    cap = 4 * MAX_VERTICES
+    vx = np.empty(cap)
+    vy = np.empty(cap)
+    kind = np.empty(cap, np.int64)
+    va = np.empty(cap, np.int64)
+    vb = np.empty(cap, np.int64)
+    # label of the edge from vertex k to k+1: (0, i) slave edge i, (1, j) master edge j
+    lk = np.empty(cap, np.int64)
+    li = np.empty(cap, np.int64)
+    nx = np.empty(cap)
+    ny = np.empty(cap)
+    nkind = np.empty(cap, np.int64)
+    na = np.empty(cap, np.int64)
+    nb = np.empty(cap, np.int64)
+    nlk = np.empty(cap, np.int64)
+    nli = np.empty(cap, np.int64)
+    dist = np.empty(cap)
+    n = km
+    for k in range(km):
+        vx[k] = Q[k, 0]
+        vy[k] = Q[k, 1]
+        kind[k] = MASTER_NODE
+        va[k] = k
+        vb[k] = -1
+        lk[k] = 1
+        li[k] = k
+    for i in range(ks):
+        if n == 0:
+            break
+        ax, ay = P[i, 0], P[i, 1]
+        ex = P[(i + 1) % ks, 0] - ax
+        ey = P[(i + 1) % ks, 1] - ay
+        le = np.sqrt(ex * ex + ey * ey)
+        for k in range(n):
+            dist[k] = (ex * (vy[k] - ay) - ey * (vx[k] - ax)) / le
+        m = 0
+        for k in range(n):
+            k1 = (k + 1) % n
+            s_in = dist[k] >= -tol
+            e_in = dist[k1] >= -tol
+            if s_in != e_in:
+                t = dist[k] / (dist[k] - dist[k1])
+                nx[m] = vx[k] + t * (vx[k1] - vx[k])
+                ny[m] = vy[k] + t * (vy[k1] - vy[k])
+                if lk[k] == 1:
+                    nkind[m] = EDGE_CROSSING
+                    na[m] = i
+                    nb[m] = li[k]
+                else:
+                    # two slave edges meet at a slave node (adjacent edges of a convex facet)
+                    nkind[m] = SLAVE_NODE
+                    if li[k] == (i + ks - 1) % ks:
+                        na[m] = i
+                    else:
+                        na[m] = (i + 1) % ks
+                    nb[m] = -1
+                if e_in:  # entering: continue along the cut edge
+                    nlk[m] = lk[k]
+                    nli[m] = li[k]
+                else:  # leaving: continue along the slave edge
+                    nlk[m] = 0
+                    nli[m] = i
+                m += 1
+            if e_in:
+                nx[m] = vx[k1]
+                ny[m] = vy[k1]
+                nkind[m] = kind[k1]
+                na[m] = va[k1]
+                nb[m] = vb[k1]
+                nlk[m] = lk[k1]
+                nli[m] = li[k1]
+                m += 1
+        n = m
+        for k in range(n):
+            vx[k] = nx[k]
+            vy[k] = ny[k]
+            kind[k] = nkind[k]
+            va[k] = na[k]
+            vb[k] = nb[k]
+            lk[k] = nlk[k]
+            li[k] = nli[k]
+    # merge vertices closer than tol (keep the first of a run), also across the wrap
+    m = 0
+    for k in range(n):
+        if m > 0:
+            dx = vx[k] - out_v[m - 1, 0]
+            dy = vy[k] - out_v[m - 1, 1]
+            if dx * dx + dy * dy <= tol * tol:
+                continue
+        if m == MAX_VERTICES:
+            return -1
+        out_v[m, 0] = vx[k]
+        out_v[m, 1] = vy[k]
+        out_kind[m] = kind[k]
+        out_a[m] = va[k]
+        out_b[m] = vb[k]
+        m += 1
+    while m > 1:
+        dx = out_v[m - 1, 0] - out_v[0, 0]
+        dy = out_v[m - 1, 1] - out_v[0, 1]
+        if dx * dx + dy * dy > tol * tol:
+            break
+        m -= 1
+    return m
+
+
+@numba.njit(cache=True)
+def _segment(xs, xm, ks, km, tol_rel, min_area, nvert, verts, kind, va, vb, frame):
+    for p in range(xs.shape[0]):
+        x0, n0, t1, t2 = _frame(xs[p], ks)
+        frame[p, 0] = x0
+        frame[p, 1] = n0
+        frame[p, 2] = t1
+        frame[p, 3] = t2
+        P = np.empty((ks, 2))
+        size = 0.0
+        for i in range(ks):
+            d = xs[p, i] - x0
+            P[i, 0] = d[0] * t1[0] + d[1] * t1[1] + d[2] * t1[2]
+            P[i, 1] = d[0] * t2[0] + d[1] * t2[1] + d[2] * t2[2]
+            size = max(size, np.sqrt(P[i, 0] ** 2 + P[i, 1] ** 2))
+        Q = np.empty((km, 2))
+        for k in range(km):
+            d = xm[p, k] - x0
+            Q[k, 0] = d[0] * t1[0] + d[1] * t1[1] + d[2] * t1[2]
+            Q[k, 1] = d[0] * t2[0] + d[1] * t2[1] + d[2] * t2[2]
+        area_s = 0.0
+        area_m = 0.0
+        for i in range(ks):
+            j = (i + 1) % ks
+            area_s += 0.5 * (P[i, 0] * P[j, 1] - P[j, 0] * P[i, 1])
+        for k in range(km):
+            j = (k + 1) % km
+            area_m += 0.5 * (Q[k, 0] * Q[j, 1] - Q[j, 0] * Q[k, 1])
+        nvert[p] = 0
+        if abs(area_m) <= min_area * area_s:
+            continue  # master facet seen edge-on from the slave plane
+        # the master polygon runs clockwise in the slave frame (opposed normals): reverse it
+        order = np.arange(km)
+        if area_m < 0.0:
+            order = order[::-1].copy()
+        Qc = np.empty((km, 2))
+        for k in range(km):
+            Qc[k] = Q[order[k]]
+        out_v = verts[p]
+        m = _clip(P, ks, Qc, km, tol_rel * size, out_v, kind[p], va[p], vb[p])
+        if m < 0:
+            nvert[p] = -1
+            continue
+        if m < 3:
+            continue
+        for k in range(m):
+            if kind[p, k] == MASTER_NODE:
+                va[p, k] = order[va[p, k]]
+            elif kind[p, k] == EDGE_CROSSING:
+                # clipped edge k of the reordered polygon joins order[k] and order[k+1]
+                a = order[vb[p, k]]
+                b = order[(vb[p, k] + 1) % km]
+                vb[p, k] = a if b == (a + 1) % km else b
+        area = 0.0
+        for k in range(m):
+            j = (k + 1) % m
+            area += 0.5 * (out_v[k, 0] * out_v[j, 1] - out_v[j, 0] * out_v[k, 1])
+        if area <= min_area * area_s:
+            continue
+        nvert[p] = m
+
+
+@dataclass(frozen=True)
+class Segmentation3D:
+    """Clip polygons of candidate (slave facet, master facet) pairs.
+
+    Attributes
+    ----------
+    slave_facet, master_facet : (n_pairs,) int
+        Facet indices of the pairs whose clip polygon is not empty.
+    n_vertices : (n_pairs,) int
+        Vertex count of each clip polygon (3..8).
+    vertices : (n_pairs, 8, 2) float
+        Clip-polygon vertices, counter-clockwise, in the plane frame of ``frame``.
+    kind, a, b : (n_pairs, 8) int
+        Origin of each vertex: ``SLAVE_NODE`` a, ``MASTER_NODE`` a, or ``EDGE_CROSSING`` of
+        slave edge a (nodes a, a+1) with master edge b (nodes b, b+1).
+    frame : (n_pairs, 4, 3) float
+        Auxiliary plane: centre, unit normal, tangents t1, t2.
+    """
+
+    slave_facet: np.ndarray
+    master_facet: np.ndarray
+    n_vertices: np.ndarray
+    vertices: np.ndarray
+    kind: np.ndarray
+    a: np.ndarray
+    b: np.ndarray
+    frame: np.ndarray
+
+    @property
+    def n_pairs(self) -> int:
+        return int(self.slave_facet.shape[0])
+
+    def polygon_areas(self) -> np.ndarray:
+        """Area of every clip polygon (shoelace formula)."""
+        v = self.vertices
+        k = np.arange(MAX_VERTICES)
+        valid = k[None, :] < self.n_vertices[:, None]
+        nxt = np.where(k[None, :] + 1 < self.n_vertices[:, None], k + 1, 0)
+        vn = np.take_along_axis(v, nxt[:, :, None].repeat(2, axis=2), axis=1)
+        cross = v[:, :, 0] * vn[:, :, 1] - vn[:, :, 0] * v[:, :, 1]
+        return 0.5 * np.sum(np.where(valid, cross, 0.0), axis=1)
+
+    def cells(self) -> tuple[np.ndarray, np.ndarray]:
+        """Integration cells: ``(pair, triangles)`` with ``triangles`` (n_cells, 3, 2) in
+        the plane frame: the polygon itself when it is a triangle, else the fan of
+        triangles (centroid, v_k, v_k+1) around its vertex centroid."""
+        pairs, tris = [], []
+        for n in np.unique(self.n_vertices):
+            sel = np.flatnonzero(self.n_vertices == n)
+            v = self.vertices[sel, :n]
+            if n == 3:
+                pairs.append(sel)
+                tris.append(v)
+                continue
+            c = v.mean(axis=1)
+            for k in range(n):
+                t = np.stack([c, v[:, k], v[:, (k + 1) % n]], axis=1)
+                pairs.append(sel)
+                tris.append(t)
+        if not pairs:
+            return np.zeros(0, dtype=np.int64), np.zeros((0, 3, 2))
+        pair = np.concatenate(pairs)
+        tri = np.concatenate(tris)
+        order = np.argsort(pair, kind="stable")
+        return pair[order], tri[order]
+
+
+def segment_facets3(
+    slave_x: np.ndarray,
+    master_x: np.ndarray,
+    slave_facet: np.ndarray,
+    master_facet: np.ndarray,
+) -> Segmentation3D:
+    """Segment candidate pairs of 3D facets.
+
+    Parameters
+    ----------
+    slave_x, master_x : (n_cand, 3 or 4, 3)
+        Current coordinates ``[pair, node, component]`` of the slave and master facets
+        (counter-clockwise seen from outside their bodies).
+    slave_facet, master_facet : (n_cand,)
+        Facet ids carried through to the result for the pairs that overlap.
+    """
+    slave_x = np.ascontiguousarray(slave_x, dtype=float)
+    master_x = np.ascontiguousarray(master_x, dtype=float)
+    n, ks = slave_x.shape[:2]
+    km = master_x.shape[1]
+    nvert = np.zeros(n, dtype=np.int64)
+    verts = np.zeros((n, MAX_VERTICES, 2))
+    kind = np.zeros((n, MAX_VERTICES), dtype=np.int64)
+    va = np.zeros((n, MAX_VERTICES), dtype=np.int64)
+    vb = np.zeros((n, MAX_VERTICES), dtype=np.int64)
+    frame = np.zeros((n, 4, 3))
+    if n:
+        _segment(slave_x, master_x, ks, km, TOL, MIN_AREA, nvert, verts, kind, va, vb, frame)
+    if np.any(nvert < 0):
+        raise RuntimeError("clip polygon with more than 8 vertices (non-convex facet)")
+    keep = nvert >= 3
+    return Segmentation3D(
+        slave_facet=np.asarray(slave_facet)[keep],
+        master_facet=np.asarray(master_facet)[keep],
+        n_vertices=nvert[keep],
+        vertices=verts[keep],
+        kind=kind[keep],
+        a=va[keep],
+        b=vb[keep],
+        frame=frame[keep],
+    )
