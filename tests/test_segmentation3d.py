@@ -228,6 +228,8 @@ def test_slave_fully_covered_by_master_patch(ks, km):
 
 SQ = np.array([[0.0, 0, 0], [1, 0, 0], [1, 1, 0], [0, 1, 0]])
 TRI = np.array([[0.0, 0, 0], [1, 0, 0], [0, 1, 0]])
+ON_EDGE = np.array([[0.5, 0, 0], [1, 1, 0], [0, 1, 0]])  # first vertex on a slave edge
+SLIVER = np.array([[0, 0.5, 0], [1, 0.5, 0], [1, 0.5 + 1e-9, 0], [0, 0.5 + 1e-9, 0]])
 
 
 def facing(x):
@@ -243,9 +245,9 @@ def facing(x):
         ("shared vertex only", SQ, facing(SQ + [1, 1, 0]), 0.0),
         ("shared edge only", SQ, facing(SQ + [1, 0, 0]), 0.0),
         ("collinear edges, half overlap", SQ, facing(SQ + [0.5, 0, 0]), 0.5),
-        ("master vertex on slave edge", TRI, facing(np.array([[0.5, 0, 0], [1, 1, 0], [0, 1, 0]])), 1 / 6),
+        ("master vertex on slave edge", TRI, facing(ON_EDGE), 1 / 6),
         ("disjoint", SQ, facing(SQ + [2, 0, 0]), 0.0),
-        ("sliver", SQ, facing(np.array([[0, 0.5, 0], [1, 0.5, 0], [1, 0.5 + 1e-9, 0], [0, 0.5 + 1e-9, 0]])), 1e-9),
+        ("sliver", SQ, facing(SLIVER), 1e-9),
         ("octagon", SQ, "octagon", 2 * (np.sqrt(2) - 1)),
         ("nearly parallel", SQ, facing(SQ @ rotation((0, 1e-9, 0)).T + [0.25, 0.25, 1e-9]), 0.5625),
     ],
