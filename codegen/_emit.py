@@ -6,7 +6,9 @@ filled from expressions. The emitter runs one common-subexpression elimination o
 expressions of a kernel and prints the same statement list twice:
 
 * a ``@numba.njit(cache=True)`` function that loops over the ``n`` rows and writes into
-  preallocated output arrays (the production kernel), and
+  preallocated output arrays (the production kernel; a *pointwise* kernel instead takes
+  one row, 1D inputs, and fills outputs of exactly ``shape``, to be called from other
+  numba code), and
 * a vectorised NumPy function that evaluates the same statements on whole columns and
   returns freshly allocated outputs (the reference twin the tests compare against).
 """
@@ -37,6 +39,7 @@ class Kernel:
     inputs: list[tuple[str, list[sp.Symbol]]]
     outputs: list[tuple[str, tuple[int, ...], dict[tuple[int, ...], sp.Expr]]]
     steps: list[tuple[sp.Symbol, sp.Expr]] = field(default_factory=list)
+    pointwise: bool = False
 
 
 def _statements(kernel: Kernel):
@@ -85,18 +88,25 @@ def _emit_numba(kernel: Kernel, assigns, outs) -> str:
     args = [n for n, _ in kernel.inputs] + [n for n, _, _ in kernel.outputs]
     lines = ["@numba.njit(cache=True)", f"def {kernel.name}({', '.join(args)}):"]
     lines.append(f'    """{kernel.doc}"""')
-    first = kernel.inputs[0][0]
-    lines.append(f"    for i in range({first}.shape[0]):")
+    if kernel.pointwise:
+        ind, row = "    ", ""
+    else:
+        first = kernel.inputs[0][0]
+        lines.append(f"    for i in range({first}.shape[0]):")
+        ind, row = "        ", "i, "
     for name, syms in kernel.inputs:
         for k, s in enumerate(syms):
-            lines.append(f"        {s} = {name}[i, {k}]")
+            lines.append(f"{ind}{s} = {name}[{row}{k}]")
     for sym, e in assigns:
-        lines.append(f"        {sym} = {_fmt(pr, e)}")
+        lines.append(f"{ind}{sym} = {_fmt(pr, e)}")
+    written = {(name, idx) for (name, idx), _ in outs}
     for name, shape, _ in kernel.outputs:
         for idx in itertools.product(*[range(s) for s in shape]):
-            lines.append(f"        {name}[i, {', '.join(map(str, idx))}] = 0.0")
+            if kernel.pointwise and (name, idx) in written:
+                continue
+            lines.append(f"{ind}{name}[{row}{', '.join(map(str, idx))}] = 0.0")
     for (name, idx), e in outs:
-        lines.append(f"        {name}[i, {', '.join(map(str, idx))}] = {_fmt(pr, e)}")
+        lines.append(f"{ind}{name}[{row}{', '.join(map(str, idx))}] = {_fmt(pr, e)}")
     return "\n".join(lines) + "\n"
 
 
@@ -129,8 +139,17 @@ def source_hash(*paths: Path) -> str:
     return h.hexdigest()[:16]
 
 
-def render(kernels: list[Kernel], generator: str, command: str, digest: str, twin: bool) -> str:
-    """Module text: header, imports, and every kernel (numba, or the NumPy twin)."""
+def render(
+    kernels: list[Kernel],
+    generator: str,
+    command: str,
+    digest: str,
+    twin: bool,
+    extra: str = "",
+    imports: tuple[str, ...] = (),
+) -> str:
+    """Module text: header, imports, every kernel (numba, or the NumPy twin), then
+    ``extra`` source (numba drivers composed from the kernels)."""
     kind = "NumPy reference twins" if twin else "numba kernels"
     head = [
         f'"""Generated {kind}: DO NOT EDIT.',
@@ -145,6 +164,7 @@ def render(kernels: list[Kernel], generator: str, command: str, digest: str, twi
         "import math  # noqa: F401" if not twin else "",
         "",
         "import numpy" if twin else "import numba",
+        *imports,
         "",
         "",
     ]
@@ -152,4 +172,6 @@ def render(kernels: list[Kernel], generator: str, command: str, digest: str, twi
     for k in kernels:
         assigns, outs = _statements(k)
         body.append((_emit_numpy if twin else _emit_numba)(k, assigns, outs))
+    if extra:
+        body.append(extra)
     return "\n".join(line for line in head if line is not None) + "\n\n".join(body)

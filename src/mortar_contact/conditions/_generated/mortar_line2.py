@@ -3,7 +3,7 @@
 Generator: codegen/generate_mortar_line2.py
 Command: python -m codegen.generate_mortar_line2
 sympy: 1.14.0
-Generator source hash: c52a8d93f1f4332b
+Generator source hash: 87b99b228052b8a7
 """
 
 # fmt: off

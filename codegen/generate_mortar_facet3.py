@@ -1,0 +1,547 @@
+"""Derive the 3D (tri3 / quad4 facet) dual-mortar kernels with sympy and emit them.
+
+Run from the repository root::
+
+    python -m codegen.generate_mortar_facet3
+
+The mortar integrals of one slave facet (nodes :math:`x_i`) and one master facet (nodes
+:math:`y_l`) are evaluated on the clip polygon of the segmentation
+(:mod:`mortar_contact.segmentation.facet3`), split into triangular cells on the auxiliary
+plane :math:`(x_0, n_0)` of the slave facet:
+
+.. math::
+    M^e_{ik} = \\sum_{\\text{cells}}\\sum_g w_g J_c\\, N_i N_k,\\quad
+    D^e_i = \\sum w_g J_c\\, N_i,\\quad
+    Q_{il} = \\sum w_g J_c\\, N_i\\, \\hat N_l,
+
+with :math:`N_i = N_i(\\xi_s)`, :math:`\\hat N_l = \\hat N_l(\\xi_m)`, where the Gauss point
+:math:`x_g = \\sum_c \\zeta_{gc} v_c` of the cell is projected back onto both facets along
+:math:`n_0`: :math:`\\sum_i N_i(\\xi_s)\\,x_i + \\alpha\\,n_0 = x_g` (and likewise for the
+master), and :math:`J_c = |(v_2 - v_1)\\times(v_3 - v_1)|`.
+
+sympy derives the exact local derivatives of every piece: the auxiliary plane of the slave
+facet, the projection of a node onto it, the crossing of a projected slave edge with a
+projected master edge, the cell Jacobian, the shape functions, and the point moments as
+functions of :math:`(\\xi_s, \\xi_m, w_g J_c)`. The pair driver (emitted from the template
+:func:`_pair_moments_template`, one copy per facet-type pair so that a tri-only problem
+compiles no quad kernel) chains them: clip vertices from their recorded origins, cells
+around the vertex centroid, and the implicit derivative of the back projection,
+:math:`\\partial(\\xi, \\alpha) = -[\\partial_\\xi x, n_0]^{-1}(\\sum_i N_i\\,\\partial x_i +
+\\alpha\\,\\partial n_0 - \\partial x_g)`.
+"""
+
+from __future__ import annotations
+
+import inspect
+import sys
+import textwrap
+from pathlib import Path
+
+import numpy as np  # noqa: F401  (used by the numba driver templates)
+import sympy as sp
+
+if __package__ in (None, ""):
+    sys.path.insert(0, str(Path(__file__).resolve().parent.parent))
+
+from codegen._emit import Kernel, render, source_hash
+
+GENERATOR = "codegen/generate_mortar_facet3.py"
+COMMAND = "python -m codegen.generate_mortar_facet3"
+ROOT = Path(__file__).resolve().parent.parent
+OUT = ROOT / "src" / "mortar_contact" / "conditions" / "_generated"
+
+FACETS = {"tri3": 3, "quad4": 4}
+
+
+def _syms(prefix: str, n: int) -> list[sp.Symbol]:
+    return list(sp.symbols(f"{prefix}0:{n}", real=True))
+
+
+def _vec(s):
+    return sp.Matrix(s)
+
+
+def _jacobian_entries(values, args, steps_of=None):
+    """{(r, k): d values[r] / d args[k]} (zeros omitted)."""
+    out = {}
+    for r, e in enumerate(values):
+        for k, a in enumerate(args):
+            d = sp.diff(e, a)
+            if d != 0:
+                out[(r, k)] = d
+    return out
+
+
+def shape_functions(facet: str, prefix: str = ""):
+    """Shape functions of the facet in parametric coordinates (xi, eta)."""
+    xi, eta = sp.symbols(f"{prefix}xi {prefix}eta", real=True)
+    if facet == "tri3":
+        N = [1 - xi - eta, xi, eta]
+    else:
+        N = [
+            (1 - xi) * (1 - eta) / 4,
+            (1 + xi) * (1 - eta) / 4,
+            (1 + xi) * (1 + eta) / 4,
+            (1 - xi) * (1 + eta) / 4,
+        ]
+    return (xi, eta), N
+
+
+def shape_kernel(facet: str) -> Kernel:
+    (xi, eta), N = shape_functions(facet)
+    val = {(r,): e for r, e in enumerate(N)}
+    dN = {(r, 0): sp.diff(e, xi) for r, e in enumerate(N)}
+    dN.update({(r, 1): sp.diff(e, eta) for r, e in enumerate(N)})
+    return Kernel(
+        name=f"shape_{facet}",
+        doc=f"Shape functions N of {facet} at (xi, eta) and dN/d(xi, eta).",
+        inputs=[("q", [xi, eta])],
+        outputs=[("N", (len(N),), val), ("dN", (len(N), 2), {k: v for k, v in dN.items()})],
+        pointwise=True,
+    )
+
+
+def plane_kernel(facet: str) -> Kernel:
+    """Auxiliary plane: centre x0 and unit normal n0 of the slave facet."""
+    k = FACETS[facet]
+    x = _syms("x", 3 * k)
+    P = [_vec(x[3 * i : 3 * i + 3]) for i in range(k)]
+    x0 = sum(P, sp.zeros(3, 1)) / k
+    if k == 3:
+        a, b = P[1] - P[0], P[2] - P[0]
+    else:
+        a, b = P[2] - P[0], P[3] - P[1]
+    v = a.cross(b)
+    vs = sp.symbols("v0:3", real=True)
+    nv = sp.Symbol("nv", real=True)
+    steps = [(vs[c], v[c]) for c in range(3)]
+    dv = {}
+    for c in range(3):
+        for j, s in enumerate(x):
+            d = sp.diff(v[c], s)
+            if d != 0:
+                g = sp.Symbol(f"dv{c}_{j}", real=True)
+                steps.append((g, d))
+                dv[(c, j)] = g
+    steps.append((nv, sp.sqrt(vs[0] ** 2 + vs[1] ** 2 + vs[2] ** 2)))
+    out = {(c,): x0[c] for c in range(3)}
+    out.update({(3 + c,): vs[c] / nv for c in range(3)})
+    jac = {}
+    for c in range(3):
+        for j, s in enumerate(x):
+            d = sp.diff(x0[c], s)
+            if d != 0:
+                jac[(c, j)] = d
+    # d(v/|v|) = (I - n n^T) dv / |v|
+    for c in range(3):
+        for j in range(3 * k):
+            terms = []
+            for e in range(3):
+                if (e, j) not in dv:
+                    continue
+                coef = (1 if c == e else 0) - vs[c] * vs[e] / nv**2
+                terms.append(coef * dv[(e, j)] / nv)
+            if terms:
+                jac[(3 + c, j)] = sp.Add(*terms)
+    return Kernel(
+        name=f"plane_{facet}",
+        doc=(
+            f"Auxiliary plane of a {facet} slave facet: c = (x0, n0), centre and unit normal, "
+            "and dc/d(facet coordinates)."
+        ),
+        inputs=[("x", x)],
+        outputs=[("c", (6,), out), ("dc", (6, 3 * k), jac)],
+        steps=steps,
+        pointwise=True,
+    )
+
+
+def project_kernel() -> Kernel:
+    """Projection of a point onto the auxiliary plane along its normal."""
+    x = _syms("x", 3)
+    c = _syms("c", 6)
+    X, x0, n0 = _vec(x), _vec(c[:3]), _vec(c[3:])
+    p = X - ((X - x0).dot(n0)) * n0
+    args = x + c
+    return Kernel(
+        name="project_on_plane",
+        doc="p = x - ((x - x0).n0) n0 and dp/d(x, x0, n0).",
+        inputs=[("x", x), ("c", c)],
+        outputs=[
+            ("p", (3,), {(r,): p[r] for r in range(3)}),
+            ("dp", (3, 9), _jacobian_entries(list(p), args)),
+        ],  # fmt: skip
+        pointwise=True,
+    )
+
+
+def crossing_kernel() -> Kernel:
+    """Crossing of the plane lines (pa, pb) and (qc, qd), all in the plane of normal n0."""
+    v = _syms("v", 15)
+    pa, pb, qc, qd, n0 = (_vec(v[3 * i : 3 * i + 3]) for i in range(5))
+    f = qd - qc
+    e = pb - pa
+    num, den = sp.symbols("num den", real=True)
+    steps = [(num, (qc - pa).cross(f).dot(n0)), (den, e.cross(f).dot(n0))]
+    dnum = [sp.diff(steps[0][1], s) for s in v]
+    dden = [sp.diff(steps[1][1], s) for s in v]
+    gn, gd = [], []
+    for j in range(15):
+        a = sp.Symbol(f"dnum_{j}", real=True)
+        b = sp.Symbol(f"dden_{j}", real=True)
+        steps += [(a, dnum[j]), (b, dden[j])]
+        gn.append(a)
+        gd.append(b)
+    t = num / den
+    X = pa + t * e
+    out = {(r,): X[r] for r in range(3)}
+    jac = {}
+    for r in range(3):
+        for j, s in enumerate(v):
+            dt = gn[j] / den - num * gd[j] / den**2
+            jac[(r, j)] = sp.diff(X[r], s) + e[r] * dt  # explicit part + via t
+            # sp.diff(X[r], s) treats t's symbols num/den as constants
+    return Kernel(
+        name="edge_crossing",
+        doc=(
+            "Crossing X = pa + t (pb - pa) of the lines (pa, pb) and (qc, qd) in the plane of "
+            "normal n0, t = ((qc - pa) x (qd - qc)).n0 / ((pb - pa) x (qd - qc)).n0, and "
+            "dX/d(pa, pb, qc, qd, n0)."
+        ),
+        inputs=[("v", v)],
+        outputs=[("X", (3,), out), ("dX", (3, 15), jac)],
+        steps=steps,
+        pointwise=True,
+    )
+
+
+def cell_jacobian_kernel() -> Kernel:
+    v = _syms("v", 9)
+    a, b, c = (_vec(v[3 * i : 3 * i + 3]) for i in range(3))
+    w = (b - a).cross(c - a)
+    ws = sp.symbols("w0:3", real=True)
+    J = sp.Symbol("jc", real=True)
+    steps = [(ws[r], w[r]) for r in range(3)]
+    steps.append((J, sp.sqrt(ws[0] ** 2 + ws[1] ** 2 + ws[2] ** 2)))
+    jac = {}
+    for j, s in enumerate(v):
+        terms = [ws[r] / J * sp.diff(w[r], s) for r in range(3) if sp.diff(w[r], s) != 0]
+        if terms:
+            jac[(0, j)] = sp.Add(*terms)
+    return Kernel(
+        name="cell_jacobian",
+        doc="J = |(v2 - v1) x (v3 - v1)| (twice the cell area) and dJ/d(v1, v2, v3).",
+        inputs=[("v", v)],
+        outputs=[("J", (1,), {(0,): J}), ("dJ", (1, 9), jac)],
+        steps=steps,
+        pointwise=True,
+    )
+
+
+def point_moments_kernel(slave: str, master: str) -> Kernel:
+    (xi, eta), N = shape_functions(slave)
+    (mxi, meta), NM = shape_functions(master, prefix="m")
+    w = sp.Symbol("w", real=True)
+    ks, km = len(N), len(NM)
+    vals = []
+    for i in range(ks):
+        for k in range(ks):
+            vals.append(w * N[i] * N[k])
+    for i in range(ks):
+        vals.append(w * N[i])
+    for i in range(ks):
+        for l in range(km):  # noqa: E741
+            vals.append(w * N[i] * NM[l])
+    args = [xi, eta, mxi, meta, w]
+    return Kernel(
+        name=f"point_moments_{slave}_{master}",
+        doc=(
+            f"Increments of Me (ks x ks, row-major), De (ks), Q (ks x km) at one point of a "
+            f"{slave} slave / {master} master pair, w N_i N_k, w N_i, w N_i Nm_l, and their "
+            "derivatives w.r.t. (xi_s, eta_s, xi_m, eta_m, w)."
+        ),
+        inputs=[("q", args)],
+        outputs=[
+            ("val", (len(vals),), {(r,): e for r, e in enumerate(vals)}),
+            ("dval", (len(vals), 5), _jacobian_entries(vals, args)),
+        ],  # fmt: skip
+        pointwise=True,
+    )
+
+
+def kernels() -> list[Kernel]:
+    ks = [shape_kernel(f) for f in FACETS]
+    ks += [plane_kernel(f) for f in FACETS]
+    ks += [project_kernel(), crossing_kernel(), cell_jacobian_kernel()]
+    ks += [point_moments_kernel(s, m) for s in FACETS for m in FACETS]
+    return ks
+
+
+# --- pair driver -------------------------------------------------------------------------
+# The template below is ordinary Python: the generator substitutes the upper-case names
+# (facet types and their node counts) and emits one numba function per facet-type pair.
+def _pair_moments_template(xs, xm, nvert, kind, va, vb, gp, gw, val, jac):  # pragma: no cover
+    ks = SLAVE_NODES  # noqa: F821
+    km = MASTER_NODES  # noqa: F821
+    nc = 3 * (ks + km)
+    nv = ks * ks + ks + ks * km
+    c = np.empty(6)
+    dcs = np.empty((6, 3 * ks))
+    dplane = np.zeros((6, nc))
+    p = np.empty(3)
+    dp = np.empty((3, 9))
+    V = np.empty((9, 3))
+    dV = np.empty((9, 3, nc))
+    P4 = np.empty((4, 3))
+    dP4 = np.empty((4, 3, nc))
+    vin = np.empty(15)
+    X = np.empty(3)
+    dX = np.empty((3, 15))
+    cv = np.empty(9)
+    Jc = np.empty(1)
+    dJc = np.empty((1, 9))
+    dJ = np.empty(nc)
+    xg = np.empty(3)
+    dxg = np.empty((3, nc))
+    xis = np.empty(3)
+    dxis = np.empty((3, nc))
+    xim = np.empty(3)
+    dxim = np.empty((3, nc))
+    Ns = np.empty(ks)
+    dNs = np.empty((ks, 2))
+    Nm = np.empty(km)
+    dNm = np.empty((km, 2))
+    q = np.empty(5)
+    pv = np.empty(nv)
+    dpv = np.empty((nv, 5))
+    cells = np.empty((8, 3), np.int64)
+    for i in range(xs.shape[0]):
+        val[i] = 0.0
+        jac[i] = 0.0
+        n = nvert[i]
+        if n < 3:
+            continue
+        PLANE(xs[i], c, dcs)  # noqa: F821
+        dplane[:] = 0.0
+        dplane[:, : 3 * ks] = dcs
+        n0 = c[3:6]
+        for k in range(n):
+            kd = kind[i, k]
+            if kd == 2:
+                # crossing of slave edge (a, a+1) with master edge (b, b+1)
+                ends = ((0, va[i, k]), (0, (va[i, k] + 1) % ks),
+                        (1, vb[i, k]), (1, (vb[i, k] + 1) % km))  # fmt: skip
+            else:
+                ends = ((kd, va[i, k]), (0, 0), (0, 0), (0, 0))
+            nend = 4 if kd == 2 else 1
+            for e in range(nend):
+                side, node = ends[e]
+                if side == 0:
+                    x = xs[i, 3 * node : 3 * node + 3]
+                    col = 3 * node
+                else:
+                    x = xm[i, 3 * node : 3 * node + 3]
+                    col = 3 * ks + 3 * node
+                project_on_plane(x, c, p, dp)  # noqa: F821
+                P4[e] = p
+                for r in range(3):
+                    for j in range(nc):
+                        s = 0.0
+                        for m in range(6):
+                            s += dp[r, 3 + m] * dplane[m, j]
+                        dP4[e, r, j] = s
+                    for m in range(3):
+                        dP4[e, r, col + m] += dp[r, m]
+            if kd != 2:
+                V[k] = P4[0]
+                dV[k] = dP4[0]
+                continue
+            for e in range(4):
+                vin[3 * e : 3 * e + 3] = P4[e]
+            vin[12:15] = n0
+            edge_crossing(vin, X, dX)  # noqa: F821
+            V[k] = X
+            for r in range(3):
+                for j in range(nc):
+                    s = 0.0
+                    for e in range(4):
+                        for m in range(3):
+                            s += dX[r, 3 * e + m] * dP4[e, m, j]
+                    for m in range(3):
+                        s += dX[r, 12 + m] * dplane[3 + m, j]
+                    dV[k, r, j] = s
+        if n == 3:
+            ncell = 1
+            cells[0, 0] = 0
+            cells[0, 1] = 1
+            cells[0, 2] = 2
+        else:
+            ncell = n
+            V[n] = 0.0
+            dV[n] = 0.0
+            for k in range(n):
+                V[n] += V[k] / n
+                dV[n] += dV[k] / n
+            for k in range(n):
+                cells[k, 0] = n
+                cells[k, 1] = k
+                cells[k, 2] = (k + 1) % n
+        for ce in range(ncell):
+            for a in range(3):
+                cv[3 * a : 3 * a + 3] = V[cells[ce, a]]
+            cell_jacobian(cv, Jc, dJc)  # noqa: F821
+            for j in range(nc):
+                s = 0.0
+                for a in range(3):
+                    for m in range(3):
+                        s += dJc[0, 3 * a + m] * dV[cells[ce, a], m, j]
+                dJ[j] = s
+            for g in range(gw.shape[0]):
+                z = (1.0 - gp[g, 0] - gp[g, 1], gp[g, 0], gp[g, 1])
+                xg[:] = 0.0
+                dxg[:] = 0.0
+                for a in range(3):
+                    xg += z[a] * V[cells[ce, a]]
+                    dxg += z[a] * dV[cells[ce, a]]
+                BACK_PROJECT_SLAVE(xs[i], 0, n0, xg, dxg, dplane, xis, dxis, Ns, dNs)  # noqa: F821
+                BACK_PROJECT_MASTER(xm[i], 3 * ks, n0, xg, dxg, dplane, xim, dxim, Nm, dNm)  # noqa: F821
+                q[0] = xis[0]
+                q[1] = xis[1]
+                q[2] = xim[0]
+                q[3] = xim[1]
+                q[4] = gw[g] * Jc[0]
+                POINT_MOMENTS(q, pv, dpv)  # noqa: F821
+                for r in range(nv):
+                    val[i, r] += pv[r]
+                    for j in range(nc):
+                        jac[i, r, j] += (
+                            dpv[r, 0] * dxis[0, j] + dpv[r, 1] * dxis[1, j]
+                            + dpv[r, 2] * dxim[0, j] + dpv[r, 3] * dxim[1, j]
+                            + dpv[r, 4] * gw[g] * dJ[j]
+                        )  # fmt: skip
+
+
+# Solve sum_i N_i(xi) x_i + alpha n0 = xg for (xi, eta, alpha) by Newton, and its derivative
+# by the implicit function theorem.
+def _back_project_template(x, col, n0, xg, dxg, dplane, out, dout, N, dN):  # pragma: no cover
+    k = FACET_NODES  # noqa: F821
+    out[0] = XI0  # noqa: F821
+    out[1] = XI0  # noqa: F821
+    out[2] = 0.0
+    A = np.empty((3, 3))
+    r = np.empty(3)
+    for _ in range(30):
+        SHAPE(out[:2], N, dN)  # noqa: F821
+        for m in range(3):
+            s = out[2] * n0[m] - xg[m]
+            a0 = 0.0
+            a1 = 0.0
+            for a in range(k):
+                s += N[a] * x[3 * a + m]
+                a0 += dN[a, 0] * x[3 * a + m]
+                a1 += dN[a, 1] * x[3 * a + m]
+            r[m] = s
+            A[m, 0] = a0
+            A[m, 1] = a1
+            A[m, 2] = n0[m]
+        Ai = np.linalg.inv(A)
+        step = 0.0
+        for m in range(3):
+            d = Ai[m, 0] * r[0] + Ai[m, 1] * r[1] + Ai[m, 2] * r[2]
+            out[m] -= d
+            step = max(step, abs(d))
+        if step <= 1e-15:
+            break
+    SHAPE(out[:2], N, dN)  # noqa: F821
+    for m in range(3):
+        a0 = 0.0
+        a1 = 0.0
+        for a in range(k):
+            a0 += dN[a, 0] * x[3 * a + m]
+            a1 += dN[a, 1] * x[3 * a + m]
+        A[m, 0] = a0
+        A[m, 1] = a1
+        A[m, 2] = n0[m]
+    Ai = np.linalg.inv(A)
+    nc = dxg.shape[1]
+    rhs = np.empty((3, nc))
+    for m in range(3):
+        for j in range(nc):
+            rhs[m, j] = out[2] * dplane[3 + m, j] - dxg[m, j]
+        for a in range(k):
+            rhs[m, col + 3 * a + m] += N[a]
+    for m in range(3):
+        for j in range(nc):
+            dout[m, j] = -(Ai[m, 0] * rhs[0, j] + Ai[m, 1] * rhs[1, j] + Ai[m, 2] * rhs[2, j])
+
+
+def _instantiate(fn, name: str, subs: dict[str, str], doc: str) -> str:
+    src = textwrap.dedent(inspect.getsource(fn))
+    src = src.replace("  # pragma: no cover", "")
+    src = src.replace(fn.__name__, name, 1).replace("  # noqa: F821", "")
+    for key, value in subs.items():
+        src = src.replace(key, value)
+    head, body = src.split("\n", 1)
+    return f'@numba.njit(cache=True)\n{head}\n    """{doc}"""\n{body}\n'
+
+
+def drivers() -> str:
+    out = []
+    for f, k in FACETS.items():
+        out.append(
+            _instantiate(
+                _back_project_template,
+                f"_back_project_{f}",
+                {
+                    "SHAPE": f"shape_{f}",
+                    "XI0": "1.0 / 3.0" if k == 3 else "0.0",
+                    "FACET_NODES": str(k),
+                },  # fmt: skip
+                f"Back projection of a point along n0 onto a {f} facet: (xi, eta, alpha) and "
+                "their derivative w.r.t. the pair coordinates.",
+            )
+        )
+    for s, ks in FACETS.items():
+        for m, km in FACETS.items():
+            out.append(
+                _instantiate(
+                    _pair_moments_template,
+                    f"pair_moments_{s}_{m}",
+                    {
+                        "PLANE": f"plane_{s}",
+                        "POINT_MOMENTS": f"point_moments_{s}_{m}",
+                        "BACK_PROJECT_SLAVE": f"_back_project_{s}",
+                        "BACK_PROJECT_MASTER": f"_back_project_{m}",
+                        "SLAVE_NODES": str(ks),
+                        "MASTER_NODES": str(km),
+                    },
+                    f"Moments Me, De, Q of {s} slave / {m} master pairs on their clip polygons "
+                    "(val: (n, nv)) and their derivatives w.r.t. the 3 (ks + km) facet "
+                    "coordinates (jac: (n, nv, nc)).",
+                )
+            )
+    return "\n\n".join(out)
+
+
+def generate() -> dict[str, str]:
+    """Return ``{filename: text}`` of the generated modules (nothing is written)."""
+    digest = source_hash(Path(__file__), Path(__file__).with_name("_emit.py"))
+    ks = kernels()
+    return {
+        "mortar_facet3.py": render(
+            ks, GENERATOR, COMMAND, digest, twin=False, extra=drivers(),
+            imports=("import numpy as np",),
+        ),
+        "mortar_facet3_ref.py": render(ks, GENERATOR, COMMAND, digest, twin=True),
+    }  # fmt: skip
+
+
+def main() -> None:
+    OUT.mkdir(parents=True, exist_ok=True)
+    for name, text in generate().items():
+        (OUT / name).write_text(text)
+        print(f"wrote {OUT / name}")
+
+
+if __name__ == "__main__":
+    main()
