@@ -1,6 +1,6 @@
 """A 2D frictionless run compiles only its five kernels (four mortar kernels and the
-nested-dissection ordering), and a new process loads them from the numba cache instead of
-compiling again."""
+nested-dissection ordering), imports no 3D kernel module, and a new process loads them from
+the numba cache instead of compiling again."""
 
 import json
 import os
@@ -17,14 +17,18 @@ from tests.test_patch import make_problem
 pr, _, _ = make_problem(False)
 pr.solve()
 t1 = time.perf_counter()
-from mortar_contact.conditions import mortar_line2 as drv
-from mortar_contact.conditions._generated import mortar_line2 as gen
-from mortar_contact.solvers import ordering
-kernels = {"_assemble": drv._assemble, "_dissect": ordering._dissect}
-kernels.update({n: getattr(gen, n) for n in dir(gen) if hasattr(getattr(gen, n), "stats")})
+import sys
+kernels = {}
+for name, mod in list(sys.modules.items()):
+    if name.startswith("mortar_contact"):
+        for n in dir(mod):
+            f = getattr(mod, n)
+            if hasattr(f, "stats") and hasattr(f, "signatures"):
+                kernels[n] = f
 out = {n: [sum(f.stats.cache_hits.values()), sum(f.stats.cache_misses.values()),
            len(f.signatures)] for n, f in kernels.items()}
-print(json.dumps(dict(kernels=out, time=t1 - t0)))
+modules = sorted(n for n in sys.modules if n.startswith("mortar_contact"))
+print(json.dumps(dict(kernels=out, modules=modules, time=t1 - t0)))
 """
 
 
@@ -40,8 +44,10 @@ def test_second_process_loads_kernels_from_cache(tmp_path):
     second = _run(tmp_path)
     used = {"_assemble", "line2_pair_moments", "line2_dual_coefficients", "line2_nodal_normal",
             "_dissect"}  # fmt: skip
+    callees = {"_argsort", "_sift"}  # of _dissect, compiled with it
     compiled = {n for n, (_, _, nsig) in first["kernels"].items() if nsig > 0}
-    assert compiled == used  # nothing else is compiled by a 2D frictionless run
+    assert compiled - callees == used  # nothing else is compiled by a 2D frictionless run
+    assert not [m for m in first["modules"] if "3" in m.rsplit(".", 1)[-1]]  # no 3D module
     for name in used:
         hits, misses, nsig = first["kernels"][name]
         assert misses == 1 and hits == 0 and nsig == 1  # compiled once, one signature

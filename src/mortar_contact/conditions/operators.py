@@ -1,0 +1,350 @@
+"""Mortar operators D, M, the weighted gap and their linearisation, in 2D and 3D.
+
+For slave node :math:`j` with nodal normal :math:`n_j` (Popp, Gee, Wall 2009; Wohlmuth 2000):
+
+.. math::
+    D_{jj} = \\sum_e \\int_{\\gamma_e^{c}} N_j\\,dA,\\qquad
+    M_{jl} = \\sum_e \\int_{\\gamma_e^{c}} \\Phi_j\\,\\hat N_l\\,dA,\\qquad
+    \\tilde g_j = n_j\\cdot\\Big(\\sum_l M_{jl}\\,x_l - D_{jj}\\,x_j\\Big),
+
+where :math:`\\gamma_e^c` is the part of slave element :math:`e` covered by master facets
+and :math:`\\Phi_j = A_e N` is the dual basis built on that part,
+:math:`A_e = D_e M_e^{-1}` with :math:`(M_e)_{ik} = \\int N_i N_k`, :math:`(D_e)_{ii} = \\int
+N_i` (Popp et al. 2010, eq. 25), so D stays diagonal on partly covered elements. The
+contact force of multipliers :math:`\\lambda_j` (pressure, positive in compression) is
+:math:`f = B^T\\lambda` with :math:`B^T_{(j),j} = -D_{jj} n_j` on the slave node and
+:math:`B^T_{(l),j} = M_{jl} n_j` on the master nodes.
+
+The element assembler works on the pair moments of any facet type, laid out per pair as
+``[Me (ks x ks, row-major), De (ks), Q (ks x km, row-major)]`` with
+:math:`Q_{il} = \\int N_i \\hat N_l`, and their derivatives with respect to the
+``dim (ks + km)`` pair coordinates (slave nodes first). The linearisation includes the
+variation of D, M and of the integration domain and, optionally, of the nodal normals.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numba
+import numpy as np
+import scipy.sparse as sp
+
+
+@dataclass
+class MortarOperators:
+    """Mortar operators and their derivatives at one configuration.
+
+    ``D`` (n_slave,), ``gap`` (n_slave,) weighted gap, ``M`` (n_slave, n_master) csr,
+    ``G = d gap / d u`` (n_slave, n_dofs), ``Bt`` (n_dofs, n_slave) force per unit multiplier,
+    ``dD = d D / d u`` (n_slave, n_dofs), ``C = d (Bt lam) / d u`` at the given multipliers
+    (n_dofs, n_dofs), or None when no multipliers were given; ``Ds`` (n_slave, n_slave) the
+    slave block :math:`D_{jk}` (diagonal, equal to ``D``, for dual multipliers).
+    """
+
+    D: np.ndarray
+    gap: np.ndarray
+    M: sp.csr_matrix
+    G: sp.csr_matrix
+    Bt: sp.csr_matrix
+    dD: sp.csr_matrix
+    C: sp.csr_matrix | None
+    Ds: sp.csr_matrix
+
+
+@numba.njit(cache=True)
+def dual_coefficients(me, ks, a, da):
+    """Dual coefficients :math:`A = D_e M_e^{-1}` of every element from its moments
+    ``me = [Me (ks*ks), De (ks)]`` and their derivative
+    :math:`\\partial A_{ir}/\\partial (M_e)_{ab} = -A_{ia} (M_e^{-1})_{br}`,
+    :math:`\\partial A_{ir}/\\partial (D_e)_a = \\delta_{ia} (M_e^{-1})_{ar}`."""
+    nmom = ks * ks + ks
+    for e in range(me.shape[0]):
+        Me = np.empty((ks, ks))
+        for i in range(ks):
+            for k in range(ks):
+                Me[i, k] = me[e, i * ks + k]
+        Mi = np.linalg.inv(Me)
+        for i in range(ks):
+            for r in range(ks):
+                a[e, i, r] = me[e, ks * ks + i] * Mi[i, r]
+        for i in range(ks):
+            for r in range(ks):
+                row = i * ks + r
+                for c in range(nmom):
+                    da[e, row, c] = 0.0
+                for aa in range(ks):
+                    for b in range(ks):
+                        da[e, row, aa * ks + b] = -a[e, i, aa] * Mi[b, r]
+                da[e, row, ks * ks + i] = Mi[i, r]
+
+
+@numba.njit(cache=True)
+def _assemble(
+    dim, ks, km, ptr, p_mf, vals, jac, a, da, sf, mf, xs, xm, nrm, lam, s_dofs, m_dofs, with_c,
+    standard, D, gap, Mr, Mc, Mv, Gr, Gc, Gv, Br, Bc, Bv, dDr, dDc, dDv, Cr, Cc, Cv, Dsr, Dsc, Dsv,
+):  # fmt: skip
+    """Loop over slave elements: D, M, weighted gap and their derivatives as COO triplets."""
+    nc = dim * (ks + km)
+    kk2 = ks * ks
+    qoff = kk2 + ks
+    nmom = kk2 + ks
+    ids = 0
+    im = 0
+    ig = 0
+    ib = 0
+    idd = 0
+    ic = 0
+    kd = np.empty(nc * 8, dtype=np.int64)
+    dA = np.empty((nc * 8, ks, ks))
+    for e in range(ptr.shape[0] - 1):
+        p0 = ptr[e]
+        p1 = ptr[e + 1]
+        npair = p1 - p0
+        if npair == 0:
+            continue
+        nk = nc * npair
+        if kd.shape[0] < nk:
+            kd = np.empty(nk, dtype=np.int64)
+            dA = np.empty((nk, ks, ks))
+        # global DOF of each local coordinate (q, k) and dA/d(q, k)
+        for q in range(npair):
+            p = p0 + q
+            for k in range(nc):
+                if k < dim * ks:
+                    dof = s_dofs[sf[e, k // dim], k % dim]
+                else:
+                    dof = m_dofs[mf[p_mf[p], (k - dim * ks) // dim], k % dim]
+                kd[nc * q + k] = dof
+                for i in range(ks):
+                    for r in range(ks):
+                        s = 0.0
+                        for c in range(nmom):
+                            s += da[e, i * ks + r, c] * jac[p, c, k]
+                        dA[nc * q + k, i, r] = s
+        for i in range(ks):
+            j = sf[e, i]
+            lj = lam[j]
+            De = 0.0
+            for q in range(npair):
+                De += vals[p0 + q, kk2 + i]
+            D[j] += De
+            for q in range(npair):
+                for k in range(nc):
+                    dDr[idd] = j
+                    dDc[idd] = kd[nc * q + k]
+                    dDv[idd] = jac[p0 + q, kk2 + i, k]
+                    idd += 1
+            # slave part of the gap: -sum_k D_jk n_j . x_k; dual: D_jk = delta_jk De,
+            # standard: D_jk = int N_j N_k
+            for kk in range(ks if standard else 1):
+                if standard:
+                    inode = kk
+                    col = i * ks + kk
+                else:
+                    inode = i
+                    col = kk2 + i
+                kn = sf[e, inode]
+                w = 0.0
+                for q in range(npair):
+                    w += vals[p0 + q, col]
+                Dsr[ids] = j
+                Dsc[ids] = kn
+                Dsv[ids] = w
+                ids += 1
+                nxs = 0.0
+                for c in range(dim):
+                    nxs += nrm[j, c] * xs[kn, c]
+                gap[j] -= w * nxs
+                for c in range(dim):
+                    Gr[ig] = j
+                    Gc[ig] = s_dofs[kn, c]
+                    Gv[ig] = -w * nrm[j, c]
+                    ig += 1
+                    Br[ib] = s_dofs[kn, c]
+                    Bc[ib] = j
+                    Bv[ib] = -w * nrm[j, c]
+                    ib += 1
+                for q in range(npair):
+                    for k in range(nc):
+                        dd = jac[p0 + q, col, k]
+                        Gr[ig] = j
+                        Gc[ig] = kd[nc * q + k]
+                        Gv[ig] = -nxs * dd
+                        ig += 1
+                        if with_c:
+                            for c in range(dim):
+                                Cr[ic] = s_dofs[kn, c]
+                                Cc[ic] = kd[nc * q + k]
+                                Cv[ic] = -lj * nrm[j, c] * dd
+                                ic += 1
+            for pp in range(npair):
+                p = p0 + pp
+                for l in range(km):  # noqa: E741
+                    ml = mf[p_mf[p], l]
+                    mv = 0.0
+                    for r in range(ks):
+                        mv += a[e, i, r] * vals[p, qoff + r * km + l]
+                    Mr[im] = j
+                    Mc[im] = ml
+                    Mv[im] = mv
+                    im += 1
+                    nxm = 0.0
+                    for c in range(dim):
+                        nxm += nrm[j, c] * xm[ml, c]
+                    gap[j] += mv * nxm
+                    for c in range(dim):
+                        Gr[ig] = j
+                        Gc[ig] = m_dofs[ml, c]
+                        Gv[ig] = mv * nrm[j, c]
+                        ig += 1
+                        Br[ib] = m_dofs[ml, c]
+                        Bc[ib] = j
+                        Bv[ib] = mv * nrm[j, c]
+                        ib += 1
+                    for q in range(npair):
+                        for k in range(nc):
+                            qk = nc * q + k
+                            dm = 0.0
+                            for r in range(ks):
+                                dm += dA[qk, i, r] * vals[p, qoff + r * km + l]
+                            if q == pp:
+                                for r in range(ks):
+                                    dm += a[e, i, r] * jac[p, qoff + r * km + l, k]
+                            Gr[ig] = j
+                            Gc[ig] = kd[qk]
+                            Gv[ig] = nxm * dm
+                            ig += 1
+                            if with_c:
+                                for c in range(dim):
+                                    Cr[ic] = m_dofs[ml, c]
+                                    Cc[ic] = kd[qk]
+                                    Cv[ic] = lj * nrm[j, c] * dm
+                                    ic += 1
+    return im, ig, ib, idd, ic, ids
+
+
+def _counts(npair: np.ndarray, dim: int, ks: int, km: int, standard: bool) -> tuple[int, ...]:
+    """Triplet counts of M, G, B^T, dD, C and the slave block D_jk."""
+    P = npair.astype(np.int64)
+    P = P[P > 0]
+    nc = dim * (ks + km)
+    nk = ks if standard else 1  # slave nodes coupled to each multiplier in one element
+    n_m = int(np.sum(ks * km * P))
+    n_g = int(np.sum(ks * (nk * (dim + nc * P) + P * km * (dim + nc * P))))
+    n_b = int(np.sum(ks * (nk * dim + P * km * dim)))
+    n_d = int(np.sum(ks * nc * P))
+    n_c = int(np.sum(ks * (nk * dim * nc * P + P * km * dim * nc * P)))
+    n_s = int(ks * nk * P.shape[0])
+    return n_m, n_g, n_b, n_d, n_c, n_s
+
+
+def assemble_operators(
+    vals: np.ndarray,
+    jac: np.ndarray,
+    a: np.ndarray,
+    da: np.ndarray,
+    xs: np.ndarray,
+    xm: np.ndarray,
+    slave_facets: np.ndarray,
+    master_facets: np.ndarray,
+    pair_slave: np.ndarray,
+    pair_master: np.ndarray,
+    normals: np.ndarray,
+    s_dofs: np.ndarray,
+    m_dofs: np.ndarray,
+    n_dofs: int,
+    lam: np.ndarray | None,
+    standard: bool,
+) -> MortarOperators:
+    """Sum the pair moments into D, M, the weighted gap and their linearisation.
+
+    ``vals`` (n_pairs, nv) and ``jac`` (n_pairs, nv, nc) are the pair moments and their
+    derivatives, sorted by slave facet (``pair_slave`` non-decreasing); ``a`` (n_sf, ks, ks)
+    and ``da`` (n_sf, ks*ks, ks*ks + ks) the dual coefficients of every slave element and
+    their derivative with respect to its summed moments ``[Me, De]`` (identity and zero
+    for standard multipliers).
+    """
+    dim = xs.shape[1]
+    ks = slave_facets.shape[1]
+    km = master_facets.shape[1]
+    n_s = xs.shape[0]
+    n_sf = slave_facets.shape[0]
+    npair = np.bincount(pair_slave, minlength=n_sf)
+    ptr = np.concatenate([[0], np.cumsum(npair)]).astype(np.int64)
+    with_c = lam is not None
+    lam_arr = np.zeros(n_s) if lam is None else np.ascontiguousarray(lam, dtype=float)
+    n_m, n_g, n_b, n_d, n_c, n_ds = _counts(npair, dim, ks, km, standard)
+    if not with_c:
+        n_c = 0
+    D = np.zeros(n_s)
+    gap = np.zeros(n_s)
+    Mr, Mc, Mv = np.empty(n_m, np.int64), np.empty(n_m, np.int64), np.empty(n_m)
+    Gr, Gc, Gv = np.empty(n_g, np.int64), np.empty(n_g, np.int64), np.empty(n_g)
+    Br, Bc, Bv = np.empty(n_b, np.int64), np.empty(n_b, np.int64), np.empty(n_b)
+    dDr, dDc, dDv = np.empty(n_d, np.int64), np.empty(n_d, np.int64), np.empty(n_d)
+    Cr, Cc, Cv = np.empty(n_c, np.int64), np.empty(n_c, np.int64), np.empty(n_c)
+    Sr, Sc, Sv = np.empty(n_ds, np.int64), np.empty(n_ds, np.int64), np.empty(n_ds)
+    im, ig, ib, idd, ic, ids = _assemble(
+        dim, ks, km, ptr, np.ascontiguousarray(pair_master, dtype=np.int64),
+        np.ascontiguousarray(vals), np.ascontiguousarray(jac),
+        np.ascontiguousarray(a), np.ascontiguousarray(da),
+        np.ascontiguousarray(slave_facets, dtype=np.int64),
+        np.ascontiguousarray(master_facets, dtype=np.int64),
+        np.ascontiguousarray(xs, dtype=float), np.ascontiguousarray(xm, dtype=float),
+        np.ascontiguousarray(normals, dtype=float), lam_arr,
+        np.ascontiguousarray(s_dofs, dtype=np.int64), np.ascontiguousarray(m_dofs, dtype=np.int64),
+        with_c, standard, D, gap, Mr, Mc, Mv, Gr, Gc, Gv, Br, Bc, Bv, dDr, dDc, dDv, Cr, Cc, Cv,
+        Sr, Sc, Sv,
+    )  # fmt: skip
+    Ds = sp.csr_matrix((Sv[:ids], (Sr[:ids], Sc[:ids])), shape=(n_s, n_s))
+    M = sp.csr_matrix((Mv[:im], (Mr[:im], Mc[:im])), shape=(n_s, xm.shape[0]))
+    G = sp.csr_matrix((Gv[:ig], (Gr[:ig], Gc[:ig])), shape=(n_s, n_dofs))
+    Bt = sp.csr_matrix((Bv[:ib], (Br[:ib], Bc[:ib])), shape=(n_dofs, n_s))
+    dD = sp.csr_matrix((dDv[:idd], (dDr[:idd], dDc[:idd])), shape=(n_s, n_dofs))
+    C = sp.csr_matrix((Cv[:ic], (Cr[:ic], Cc[:ic])), shape=(n_dofs, n_dofs)) if with_c else None
+    return MortarOperators(D=D, gap=gap, M=M, G=G, Bt=Bt, dD=dD, C=C, Ds=Ds)
+
+
+def add_normal_variation(
+    mo: MortarOperators,
+    dn: sp.spmatrix,
+    xs: np.ndarray,
+    xm: np.ndarray,
+    lam: np.ndarray | None,
+    s_dofs: np.ndarray,
+    m_dofs: np.ndarray,
+) -> MortarOperators:
+    """Add the nodal-normal variation to ``G`` and ``C``.
+
+    ``dn`` (dim n_slave, n_dofs): derivative of the nodal normals, row ``dim j + c`` for
+    component c of :math:`n_j`. With the gap vector :math:`v_j = \\sum_l M_{jl} x_l -
+    \\sum_k D_{jk} x_k`: :math:`\\delta\\tilde g_j \\mathrel{+}= v_j\\cdot\\delta n_j` and
+    :math:`\\delta f \\mathrel{+}= \\lambda_j (-D_{jk}, M_{jl})\\,\\delta n_j`.
+    """
+    dim = xs.shape[1]
+    n_s = xs.shape[0]
+    n_dofs = mo.G.shape[1]
+    v = mo.M @ xm - mo.Ds @ xs  # (n_s, dim) gap vectors
+    rows = np.repeat(np.arange(n_s), dim)
+    cols = np.arange(n_s * dim)
+    V = sp.csr_matrix((v.ravel(), (rows, cols)), shape=(n_s, n_s * dim))
+    G = (mo.G + V @ dn).tocsr()
+    C = mo.C
+    if lam is not None and C is not None:
+        # B_n (n_dofs, dim n_s): -lam_j D_jk at (dof(k, c), dim j + c), lam_j M_jl at (dof(l, c), .)
+        Dc = mo.Ds.tocoo()
+        Mc = mo.M.tocoo()
+        comp = np.arange(dim)
+        r_s = s_dofs[Dc.col][:, comp].ravel()
+        c_s = (dim * Dc.row[:, None] + comp).ravel()
+        v_s = np.repeat(-lam[Dc.row] * Dc.data, dim)
+        r_m = m_dofs[Mc.col][:, comp].ravel()
+        c_m = (dim * Mc.row[:, None] + comp).ravel()
+        v_m = np.repeat(lam[Mc.row] * Mc.data, dim)
+        Bn = sp.csr_matrix(
+            (np.concatenate([v_s, v_m]), (np.concatenate([r_s, r_m]), np.concatenate([c_s, c_m]))),
+            shape=(n_dofs, n_s * dim),
+        )
+        C = (C + Bn @ dn).tocsr()
+    return MortarOperators(D=mo.D, gap=mo.gap, M=mo.M, G=G, Bt=mo.Bt, dD=mo.dD, C=C, Ds=mo.Ds)
