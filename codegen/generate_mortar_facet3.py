@@ -269,8 +269,28 @@ def point_moments_kernel(slave: str, master: str) -> Kernel:
     )
 
 
+def area_vector_kernel(facet: str) -> Kernel:
+    """Area vector of a facet (tri3: (x2 - x1) x (x3 - x1) / 2, quad4: (x3 - x1) x
+    (x4 - x2) / 2), the building block of the nodal normals, and its derivative."""
+    k = FACETS[facet]
+    x = _syms("x", 3 * k)
+    P = [_vec(x[3 * i : 3 * i + 3]) for i in range(k)]
+    if k == 3:
+        a = (P[1] - P[0]).cross(P[2] - P[0]) / 2
+    else:
+        a = (P[2] - P[0]).cross(P[3] - P[1]) / 2
+    return Kernel(
+        name=f"area_vector_{facet}",
+        doc=f"Area vector of {facet} facets and its derivative w.r.t. the facet coordinates.",
+        inputs=[("x", x)],
+        outputs=[("a", (3,), {(r,): a[r] for r in range(3)}),
+                 ("da", (3, 3 * k), _jacobian_entries(list(a), x))],  # fmt: skip
+    )
+
+
 def kernels() -> list[Kernel]:
-    ks = [shape_kernel(f) for f in FACETS]
+    ks = [area_vector_kernel(f) for f in FACETS]
+    ks += [shape_kernel(f) for f in FACETS]
     ks += [plane_kernel(f) for f in FACETS]
     ks += [project_kernel(), crossing_kernel(), cell_jacobian_kernel()]
     ks += [point_moments_kernel(s, m) for s in FACETS for m in FACETS]

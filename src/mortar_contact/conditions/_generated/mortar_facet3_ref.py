@@ -3,13 +3,140 @@
 Generator: codegen/generate_mortar_facet3.py
 Command: python -m codegen.generate_mortar_facet3
 sympy: 1.14.0
-Generator source hash: 7d50a02867c3e127
+Generator source hash: 702d3c26b7fe9015
 """
 
 # fmt: off
 
 
 import numpy
+
+def area_vector_tri3(x):
+    """Area vector of tri3 facets and its derivative w.r.t. the facet coordinates. (NumPy reference twin; returns the outputs)."""
+    n_rows = x.shape[0]
+    x0 = x[:, 0]
+    x1 = x[:, 1]
+    x2 = x[:, 2]
+    x3 = x[:, 3]
+    x4 = x[:, 4]
+    x5 = x[:, 5]
+    x6 = x[:, 6]
+    x7 = x[:, 7]
+    x8 = x[:, 8]
+    t0 = -x1 + x4
+    t1 = -1/2*x2 + (1/2)*x8
+    t2 = -x1 + x7
+    t3 = -x2 + x5
+    t4 = -x0 + x3
+    t5 = -x0 + x6
+    t6 = (1/2)*x5
+    t7 = -1/2*x8
+    t8 = t6 + t7
+    t9 = (1/2)*x4
+    t10 = -1/2*x7
+    t11 = t10 + t9
+    t12 = (1/2)*x2
+    t13 = t12 + t7
+    t14 = (1/2)*x1
+    t15 = t10 + t14
+    t16 = t12 - t6
+    t17 = t14 - t9
+    t18 = (1/2)*x3
+    t19 = -1/2*x6
+    t20 = t18 + t19
+    t21 = (1/2)*x0
+    t22 = t19 + t21
+    t23 = -t18 + t21
+    a = numpy.zeros((n_rows, 3))
+    da = numpy.zeros((n_rows, 3, 9))
+    a[:, 0] = t0*t1 - 1/2*t2*t3
+    a[:, 1] = -t1*t4 + (1/2)*t3*t5
+    a[:, 2] = -1/2*t0*t5 + (1/2)*t2*t4
+    da[:, 0, 1] = t8
+    da[:, 0, 2] = -t11
+    da[:, 0, 4] = -t13
+    da[:, 0, 5] = t15
+    da[:, 0, 7] = t16
+    da[:, 0, 8] = -t17
+    da[:, 1, 0] = -t8
+    da[:, 1, 2] = t20
+    da[:, 1, 3] = t13
+    da[:, 1, 5] = -t22
+    da[:, 1, 6] = -t16
+    da[:, 1, 8] = t23
+    da[:, 2, 0] = t11
+    da[:, 2, 1] = -t20
+    da[:, 2, 3] = -t15
+    da[:, 2, 4] = t22
+    da[:, 2, 6] = t17
+    da[:, 2, 7] = -t23
+    return a, da
+
+
+def area_vector_quad4(x):
+    """Area vector of quad4 facets and its derivative w.r.t. the facet coordinates. (NumPy reference twin; returns the outputs)."""
+    n_rows = x.shape[0]
+    x0 = x[:, 0]
+    x1 = x[:, 1]
+    x2 = x[:, 2]
+    x3 = x[:, 3]
+    x4 = x[:, 4]
+    x5 = x[:, 5]
+    x6 = x[:, 6]
+    x7 = x[:, 7]
+    x8 = x[:, 8]
+    x9 = x[:, 9]
+    x10 = x[:, 10]
+    x11 = x[:, 11]
+    t0 = -x1 + x7
+    t1 = (1/2)*x11 - 1/2*x5
+    t2 = x10 - x4
+    t3 = -x2 + x8
+    t4 = -x0 + x6
+    t5 = -x3 + x9
+    t6 = (1/2)*x11 - 1/2*x5
+    t7 = -t6
+    t8 = (1/2)*x10 - 1/2*x4
+    t9 = (1/2)*x2 - 1/2*x8
+    t10 = -t9
+    t11 = (1/2)*x1 - 1/2*x7
+    t12 = -t8
+    t13 = -t11
+    t14 = (1/2)*x3 - 1/2*x9
+    t15 = (1/2)*x0 - 1/2*x6
+    t16 = -t15
+    t17 = -t14
+    a = numpy.zeros((n_rows, 3))
+    da = numpy.zeros((n_rows, 3, 12))
+    a[:, 0] = t0*t1 - 1/2*t2*t3
+    a[:, 1] = -t1*t4 + (1/2)*t3*t5
+    a[:, 2] = -1/2*t0*t5 + (1/2)*t2*t4
+    da[:, 0, 1] = t7
+    da[:, 0, 2] = t8
+    da[:, 0, 4] = t10
+    da[:, 0, 5] = t11
+    da[:, 0, 7] = t6
+    da[:, 0, 8] = t12
+    da[:, 0, 10] = t9
+    da[:, 0, 11] = t13
+    da[:, 1, 0] = t6
+    da[:, 1, 2] = t14
+    da[:, 1, 3] = t9
+    da[:, 1, 5] = t16
+    da[:, 1, 6] = t7
+    da[:, 1, 8] = t17
+    da[:, 1, 9] = t10
+    da[:, 1, 11] = t15
+    da[:, 2, 0] = t12
+    da[:, 2, 1] = t17
+    da[:, 2, 3] = t13
+    da[:, 2, 4] = t15
+    da[:, 2, 6] = t8
+    da[:, 2, 7] = t14
+    da[:, 2, 9] = t11
+    da[:, 2, 10] = t16
+    return a, da
+
 
 def shape_tri3(q):
     """Shape functions N of tri3 at (xi, eta) and dN/d(xi, eta). (NumPy reference twin; returns the outputs)."""

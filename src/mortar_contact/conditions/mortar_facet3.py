@@ -1,0 +1,196 @@
+"""Dual-mortar operators of 3D facet contact (tri3 / quad4) and their linearisation.
+
+The pair moments :math:`M_e, D_e, Q` of every segmented (slave facet, master facet) pair are
+integrated on the cells of its clip polygon (``codegen/generate_mortar_facet3.py``) with a
+triangle rule exact for the integrands of flat facets: degree 2 for tri3 on tri3, degree 4
+when a quad4 takes part. Their derivatives include the variation of the auxiliary plane, of
+the clip polygon and of the back projection. :mod:`mortar_contact.conditions.operators` then
+builds the dual basis, D, M and the weighted gap.
+
+Nodal normals are the normalised sums of the adjacent facet area vectors,
+:math:`n_j = v_j/|v_j|,\\ v_j = \\sum_{e \\ni j} a_e`, with
+:math:`\\delta n_j = (I - n_j n_j^T)\\,\\delta v_j / |v_j|`.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import scipy.sparse as sp
+
+from mortar_contact.conditions._generated import mortar_facet3 as gen
+from mortar_contact.conditions.operators import (
+    MortarOperators,
+    add_normal_variation,
+    assemble_operators,
+    dual_coefficients,
+)
+from mortar_contact.segmentation.facet3 import Segmentation3D
+
+#: Covered fraction of a slave element below which it carries no dual basis.
+SLIVER = 1e-10
+
+FACET_NAMES = {3: "tri3", 4: "quad4"}
+
+# Symmetric triangle rules on the reference triangle {xi, eta >= 0, xi + eta <= 1}, weights
+# summing to 1/2: degree 2 (3 points) and degree 4 (6 points, Dunavant 1985).
+_A4 = (0.445948490915965, 0.091576213509771)
+_W4 = (0.223381589678011, 0.109951743655322)
+
+
+def _rule(degree: int) -> tuple[np.ndarray, np.ndarray]:
+    if degree <= 2:
+        p = np.array([[1 / 6, 1 / 6], [2 / 3, 1 / 6], [1 / 6, 2 / 3]])
+        return p, np.full(3, 1 / 6)
+    pts, w = [], []
+    for a, wa in zip(_A4, _W4, strict=True):
+        b = 1 - 2 * a
+        pts += [[a, a], [b, a], [a, b]]
+        w += [wa] * 3
+    w = np.array(w)
+    return np.array(pts), 0.5 * w / w.sum()
+
+
+def pair_moments(
+    xs_pairs: np.ndarray, xm_pairs: np.ndarray, seg: Segmentation3D
+) -> tuple[np.ndarray, np.ndarray]:
+    """Moments ``[Me (ks*ks), De (ks), Q (ks*km)]`` of every segmented pair and their
+    derivatives w.r.t. the ``3 (ks + km)`` pair coordinates.
+
+    ``xs_pairs`` (n, ks, 3), ``xm_pairs`` (n, km, 3): current coordinates of each pair.
+    """
+    n, ks = xs_pairs.shape[:2]
+    km = xm_pairs.shape[1]
+    kernel = getattr(gen, f"pair_moments_{FACET_NAMES[ks]}_{FACET_NAMES[km]}")
+    gp, gw = _rule(2 if ks == km == 3 else 4)
+    nv = ks * ks + ks + ks * km
+    vals = np.empty((n, nv))
+    jac = np.empty((n, nv, 3 * (ks + km)))
+    if n:
+        kernel(
+            np.ascontiguousarray(xs_pairs.reshape(n, -1)),
+            np.ascontiguousarray(xm_pairs.reshape(n, -1)),
+            seg.n_vertices, seg.kind, seg.a, seg.b, gp, gw, vals, jac,
+        )  # fmt: skip
+    return vals, jac
+
+
+def assemble_mortar_facet3(
+    xs: np.ndarray,
+    xm: np.ndarray,
+    slave_facets: np.ndarray,
+    master_facets: np.ndarray,
+    seg: Segmentation3D,
+    normals: np.ndarray,
+    s_dofs: np.ndarray,
+    m_dofs: np.ndarray,
+    n_dofs: int,
+    lam: np.ndarray | None = None,
+    normal_derivative: sp.spmatrix | None = None,
+    basis: str = "dual",
+) -> MortarOperators:
+    """Assemble D, M, the weighted gap and their linearisation of a 3D interface.
+
+    Parameters
+    ----------
+    xs, xm : (n_slave, 3), (n_master, 3)
+        Current coordinates of the slave and master surface nodes.
+    slave_facets, master_facets : (n_sf, 3 or 4), (n_mf, 3 or 4)
+        Facet connectivity into the node arrays.
+    seg : Segmentation3D
+        Clip polygons of the candidate pairs at ``xs``, ``xm``.
+    normals : (n_slave, 3)
+        Nodal normals.
+    s_dofs, m_dofs : (n_slave, 3), (n_master, 3)
+        Global DOFs of the surface nodes.
+    lam : (n_slave,), optional
+        Multipliers at which the force tangent ``C`` is evaluated.
+    normal_derivative : (3 n_slave, n_dofs) sparse, optional
+        Derivative of the nodal normals (:func:`nodal_normals`): adds the normal
+        variation to ``G`` and ``C``.
+    basis : ``"dual"`` or ``"standard"``
+    """
+    standard = basis == "standard"
+    order = np.argsort(seg.slave_facet, kind="stable")
+    ps = np.ascontiguousarray(seg.slave_facet[order])
+    pm = np.ascontiguousarray(seg.master_facet[order])
+    sub = Segmentation3D(
+        slave_facet=ps, master_facet=pm, n_vertices=seg.n_vertices[order],
+        vertices=seg.vertices[order], kind=seg.kind[order], a=seg.a[order], b=seg.b[order],
+        frame=seg.frame[order],
+    )  # fmt: skip
+    vals, jac = pair_moments(xs[slave_facets[ps]], xm[master_facets[pm]], sub)
+    ks = slave_facets.shape[1]
+    n_sf = slave_facets.shape[0]
+    nmom = ks * ks + ks
+    me = np.zeros((n_sf, nmom))
+    np.add.at(me, ps, vals[:, :nmom])
+    from mortar_contact.surface3d import facet_area_vectors
+
+    area = np.linalg.norm(facet_area_vectors(xs, slave_facets), axis=1)
+    covered = me[:, ks * ks :].sum(axis=1) > SLIVER * area
+    a = np.zeros((n_sf, ks, ks))
+    da = np.zeros((n_sf, ks * ks, nmom))
+    if standard:
+        a[:] = np.eye(ks)
+    elif covered.any():
+        ac = np.empty((int(covered.sum()), ks, ks))
+        dac = np.empty((int(covered.sum()), ks * ks, nmom))
+        dual_coefficients(np.ascontiguousarray(me[covered]), ks, ac, dac)
+        a[covered] = ac
+        da[covered] = dac
+    mo = assemble_operators(
+        vals, jac, a, da, xs, xm, slave_facets, master_facets, ps, pm, normals,
+        s_dofs, m_dofs, n_dofs, lam, standard,
+    )  # fmt: skip
+    if normal_derivative is not None:
+        lam_arr = None if lam is None else np.asarray(lam, dtype=float)
+        mo = add_normal_variation(mo, normal_derivative, xs, xm, lam_arr, s_dofs, m_dofs)
+    return mo
+
+
+def nodal_normals(
+    x: np.ndarray,
+    facets: np.ndarray,
+    dofs: np.ndarray | None = None,
+    n_dofs: int = 0,
+) -> tuple[np.ndarray, sp.csr_matrix | None]:
+    """Unit nodal normals of a tri3 / quad4 surface and, when ``dofs`` (n_nodes, 3) is
+    given, their derivative as a sparse (3 n_nodes, n_dofs) matrix (row 3 j + c)."""
+    n_f, k = facets.shape
+    a = np.empty((n_f, 3))
+    da = np.empty((n_f, 3, 3 * k))
+    getattr(gen, f"area_vector_{FACET_NAMES[k]}")(
+        np.ascontiguousarray(x[facets].reshape(n_f, -1)), a, da
+    )
+    n_nodes = x.shape[0]
+    v = np.zeros((n_nodes, 3))
+    for i in range(k):
+        np.add.at(v, facets[:, i], a)
+    nv = np.linalg.norm(v, axis=1)
+    n = v / nv[:, None]
+    if dofs is None:
+        return n, None
+    # dv_j / dx: every facet around j contributes da (3, 3k) at the DOFs of its nodes
+    rows, cols, vals = [], [], []
+    col = dofs[facets].reshape(n_f, 3 * k)  # coordinate 3 node + comp
+    for i in range(k):
+        j = facets[:, i]
+        rows.append(np.broadcast_to((3 * j)[:, None, None] + np.arange(3)[None, :, None], da.shape))
+        cols.append(np.broadcast_to(col[:, None, :], da.shape))
+        vals.append(da)
+    dv = sp.csr_matrix(
+        (
+            np.concatenate([q.ravel() for q in vals]),
+            (np.concatenate([q.ravel() for q in rows]), np.concatenate([q.ravel() for q in cols])),
+        ),
+        shape=(3 * n_nodes, n_dofs),
+    )
+    # projector (I - n n^T) / |v| per node, block diagonal
+    P = (np.eye(3)[None] - n[:, :, None] * n[:, None, :]) / nv[:, None, None]
+    r = (3 * np.arange(n_nodes)[:, None, None] + np.arange(3)[None, :, None]) * np.ones((1, 1, 3))
+    c = (3 * np.arange(n_nodes)[:, None, None] + np.arange(3)[None, None, :]) * np.ones((1, 3, 1))
+    Pm = sp.csr_matrix(
+        (P.ravel(), (r.ravel().astype(np.int64), c.ravel().astype(np.int64))),
+        shape=(3 * n_nodes, 3 * n_nodes),
+    )
+    return n, (Pm @ dv).tocsr()

@@ -1,0 +1,133 @@
+"""3D mortar operators: kernels against central differences, the assembled linearisation
+(G, C, dD) against central differences, and consistency of D and M."""
+
+import numpy as np
+import pytest
+
+from mortar_contact.conditions.mortar_facet3 import (
+    assemble_mortar_facet3,
+    nodal_normals,
+    pair_moments,
+)
+from mortar_contact.search import find_pairs
+from mortar_contact.segmentation.facet3 import segment_facets3
+
+
+def grid(n, lo, hi, z, tri, rng, amp, flip):
+    """Structured patch on [lo, hi]^2 at height z, interior nodes perturbed in 3D."""
+    g = np.linspace(lo, hi, n + 1)
+    X, Y = np.meshgrid(g, g, indexing="ij")
+    x = np.column_stack([X.ravel(), Y.ravel(), np.full(X.size, z)])
+    x += amp * rng.standard_normal(x.shape) * (hi - lo) / n
+    q = []
+    for i in range(n):
+        for j in range(n):
+            a, b = i * (n + 1) + j, (i + 1) * (n + 1) + j
+            q.append([a, b, b + 1, a + 1])
+    f = np.array(q)
+    if tri:
+        f = np.concatenate([f[:, [0, 1, 2]], f[:, [0, 2, 3]]])
+    if flip:
+        f = f[:, ::-1].copy()
+    return x, f
+
+
+def configuration(ks, km, seed):
+    rng = np.random.default_rng(seed)
+    xs, sf = grid(2, 0.0, 1.0, 0.0, ks == 3, rng, 0.06, False)  # normal +z
+    xm, mf = grid(3, -0.2, 1.3, 0.02, km == 3, rng, 0.05, True)  # faces the slave
+    return xs, sf, xm, mf
+
+
+def evaluate(xs, sf, xm, mf, u, s_dofs, m_dofs, n_dofs, lam, nv, basis):
+    X = xs + u[s_dofs]
+    Y = xm + u[m_dofs]
+    cs, cm = find_pairs(X, sf, Y, mf, 0.5)
+    seg = segment_facets3(X[sf[cs]], Y[mf[cm]], cs, cm)
+    if nv:
+        n, dn = nodal_normals(X, sf, s_dofs, n_dofs)
+    else:
+        n, dn = nodal_normals(xs, sf)
+    out = assemble_mortar_facet3(
+        X, Y, sf, mf, seg, n, s_dofs, m_dofs, n_dofs, lam=lam, normal_derivative=dn, basis=basis
+    )
+    return out, seg
+
+
+@pytest.mark.parametrize("ks, km", [(3, 3), (4, 4), (3, 4), (4, 3)])
+def test_pair_moments_match_finite_differences(ks, km):
+    rng = np.random.default_rng(ks * 7 + km)
+    n = 40
+
+    def poly(k, c, r, z):
+        th = np.arange(k) * 2 * np.pi / k + rng.uniform(-0.3, 0.3, k)
+        return np.column_stack(
+            [c[0] + r * np.cos(th), c[1] + r * np.sin(th), z + rng.normal(0, 0.05, k)]
+        )
+
+    xs = np.array([poly(ks, (0, 0), 1.0, 0.0) for _ in range(n)])
+    xm = np.array(
+        [poly(km, rng.uniform(-0.8, 0.8, 2), rng.uniform(0.5, 1.2), 0.05)[::-1] for _ in range(n)]
+    )
+    seg = segment_facets3(xs, xm, np.arange(n), np.arange(n))
+    k = seg.slave_facet
+    assert np.any(seg.kind == 2) and len(k) > 30  # edge crossings: partial overlaps
+    vals, jac = pair_moments(xs[k], xm[k], seg)
+    # sum of De is the clip-polygon area; Q rows sum to De (partition of unity)
+    np.testing.assert_allclose(vals[:, ks * ks : ks * ks + ks].sum(1), seg.polygon_areas(),
+                               rtol=1e-13)  # fmt: skip
+    Q = vals[:, ks * ks + ks :].reshape(-1, ks, km)
+    np.testing.assert_allclose(Q.sum(2), vals[:, ks * ks : ks * ks + ks], rtol=1e-12, atol=1e-15)
+    h = 1e-6
+    x = np.concatenate([xs[k].reshape(len(k), -1), xm[k].reshape(len(k), -1)], axis=1)
+    nc = 3 * (ks + km)
+    for j in range(nc):
+        e = np.zeros(nc)
+        e[j] = h
+        vp, _ = pair_moments((x + e)[:, : 3 * ks].reshape(-1, ks, 3),
+                             (x + e)[:, 3 * ks :].reshape(-1, km, 3), seg)  # fmt: skip
+        vm, _ = pair_moments((x - e)[:, : 3 * ks].reshape(-1, ks, 3),
+                             (x - e)[:, 3 * ks :].reshape(-1, km, 3), seg)  # fmt: skip
+        fd = (vp - vm) / (2 * h)
+        assert np.abs(fd - jac[:, :, j]).max() <= 1e-6 * np.abs(jac).max()
+
+
+@pytest.mark.parametrize("ks, km", [(3, 3), (4, 4), (3, 4), (4, 3)])
+@pytest.mark.parametrize("normal_variation", [False, True])
+@pytest.mark.parametrize("basis", ["dual", "standard"])
+def test_tangent_matches_finite_differences(ks, km, normal_variation, basis):
+    xs, sf, xm, mf = configuration(ks, km, seed=ks + 2 * km)
+    ns, nm = xs.shape[0], xm.shape[0]
+    s_dofs = np.arange(3 * ns).reshape(ns, 3)
+    m_dofs = 3 * ns + np.arange(3 * nm).reshape(nm, 3)
+    n_dofs = 3 * (ns + nm)
+    rng = np.random.default_rng(5)
+    lam = rng.uniform(0.2, 1.5, ns)
+    args = (xs, sf, xm, mf)
+    o, seg = evaluate(*args, np.zeros(n_dofs), s_dofs, m_dofs, n_dofs, lam, normal_variation,
+                      basis)  # fmt: skip
+    assert np.any(seg.kind == 2)
+    h = 1e-6
+    Gfd = np.zeros((ns, n_dofs))
+    Cfd = np.zeros((n_dofs, n_dofs))
+    Dfd = np.zeros((ns, n_dofs))
+    for k in range(n_dofs):
+        e = np.zeros(n_dofs)
+        e[k] = h
+        op, sp_ = evaluate(*args, e, s_dofs, m_dofs, n_dofs, lam, normal_variation, basis)
+        om, sm = evaluate(*args, -e, s_dofs, m_dofs, n_dofs, lam, normal_variation, basis)
+        np.testing.assert_array_equal(sp_.kind, sm.kind)  # same topology on both sides
+        Gfd[:, k] = (op.gap - om.gap) / (2 * h)
+        Cfd[:, k] = (op.Bt @ lam - om.Bt @ lam) / (2 * h)
+        Dfd[:, k] = (op.D - om.D) / (2 * h)
+    assert np.abs(Gfd - o.G.toarray()).max() <= 1e-6 * np.abs(Gfd).max()
+    assert np.abs(Cfd - o.C.toarray()).max() <= 1e-6 * np.abs(Cfd).max()
+    assert np.abs(Dfd - o.dD.toarray()).max() <= 1e-6 * np.abs(Dfd).max()
+    Ds = o.Ds.toarray()
+    np.testing.assert_allclose(Ds.sum(axis=1), o.D, rtol=1e-12)
+    # M reproduces constants: sum_l M_jl = D_jj (dual basis and master partition of unity)
+    covered = o.D > 1e-12
+    np.testing.assert_allclose(np.asarray(o.M.sum(axis=1)).ravel()[covered],
+                               Ds.sum(axis=1)[covered], rtol=1e-11)  # fmt: skip
+    if basis == "dual":
+        assert np.count_nonzero(Ds - np.diag(np.diag(Ds))) == 0
