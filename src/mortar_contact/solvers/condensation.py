@@ -51,10 +51,11 @@ def condense(
     """Condense the multipliers of the active slave nodes.
 
     ``A`` (n, n) sparse or dense, ``r`` (n,), ``Bt`` (n, n_slave), ``G`` (n_slave, n),
-    ``sdof`` (n_slave, 2) row indices of the slave node components in A (-1: fixed),
+    ``sdof`` (n_slave, dim) row indices of the slave node components in A (-1: fixed),
     ``row_scale`` (n_slave,) factor applied to the gap rows (conditioning only).
     """
     n = r.shape[0]
+    dim = sdof.shape[1]
     act = np.flatnonzero(active)
     free = sdof[act] >= 0
     d = normals[act] * free
@@ -66,34 +67,45 @@ def condense(
     delta = D[act] * dn
     rows = sdof[act]
     # ehat_j: d_j on the free components of slave node j, divided by D_jj (d_j . n_j)
-    er = np.repeat(np.arange(na), 2)[free.ravel()]
+    er = np.repeat(np.arange(na), dim)[free.ravel()]
     ec = rows.ravel()[free.ravel()]
     ev = (d / delta[:, None]).ravel()[free.ravel()]
     ehat = sp.csr_matrix((ev, (er, ec)), shape=(na, n))
     # B^T without the slave node's own rows (those are handled by the projection)
     Bta = Bt[:, act].tocoo()
     own = np.zeros(Bta.nnz, dtype=bool)
-    for c in range(2):
+    for c in range(dim):
         own |= Bta.row == rows[Bta.col, c]
     Bm = sp.csr_matrix((Bta.data[~own], (Bta.row[~own], Bta.col[~own])), shape=(n, na))
     N = (Bm @ ehat).tocsr()
-    # normal slot: the larger free component; tangential slot: the other free component
+    # normal slot: the largest free component; the other free components carry the
+    # tangential equations t . (row), with t an orthonormal basis of the free directions
+    # orthogonal to d (Gram-Schmidt of the unit vectors of those components)
     slot = np.argmax(np.abs(d), axis=1)
     row_n = rows[np.arange(na), slot]
-    other = rows[np.arange(na), 1 - slot]
-    has_t = other >= 0
-    t = np.stack([-d[:, 1], d[:, 0]], axis=1) / np.linalg.norm(d, axis=1)[:, None]
     keep = np.ones(n)
     keep[row_n] = 0.0
-    keep[other[has_t]] = 0.0
+    dh = d / np.linalg.norm(d, axis=1)[:, None]
+    tangents = []
+    for c in range(dim):
+        sel = free[:, c] & (slot != c)
+        t = -dh[:, c : c + 1] * dh
+        t[:, c] += 1.0
+        for tp in tangents:
+            t -= np.einsum("ij,ij->i", t, tp)[:, None] * tp
+        t *= sel[:, None] / np.maximum(np.linalg.norm(t, axis=1), 1e-300)[:, None]
+        tangents.append(t)
+        keep[rows[sel, c]] = 0.0
     qr = [np.flatnonzero(keep)]
     qc = [qr[0]]
     qv = [np.ones(qr[0].shape[0])]
-    for c in range(2):
-        sel = has_t & (rows[:, c] >= 0)
-        qr.append(other[sel])
-        qc.append(rows[sel, c])
-        qv.append(t[sel, c])
+    for c, t in enumerate(tangents):
+        sel = free[:, c] & (slot != c)
+        for c2 in range(dim):
+            s2 = sel & (rows[:, c2] >= 0)
+            qr.append(rows[s2, c])
+            qc.append(rows[s2, c2])
+            qv.append(t[s2, c2])
     Q = sp.csr_matrix((np.concatenate(qv), (np.concatenate(qr), np.concatenate(qc))), shape=(n, n))
     QT = (Q + N).tocsr()
     scale = row_scale[act]

@@ -31,7 +31,6 @@ from typing import TYPE_CHECKING
 import numpy as np
 import scipy.sparse as sp
 
-from mortar_contact.conditions.mortar_line2 import assemble_mortar_line2
 from mortar_contact.errors import ConvergenceError
 from mortar_contact.formulation import ALM
 from mortar_contact.search import find_pairs, penetrating_unpaired
@@ -43,7 +42,8 @@ if TYPE_CHECKING:
 
 log = logging.getLogger(__name__)
 
-#: A slave node with D_jj below this fraction of its tributary length carries no multiplier.
+#: A slave node with D_jj below this fraction of its tributary length (area in 3D) carries
+#: no multiplier.
 MIN_COVERAGE = 1e-10
 MAX_RESEARCH = 3
 #: Largest ALM parameter used in the NCP function, in units of E_min / h_j.
@@ -67,19 +67,53 @@ class _PairData:
     cand_s: np.ndarray
     cand_m: np.ndarray
     h: np.ndarray
+    w: np.ndarray
     eps: np.ndarray
     normals0: np.ndarray
-    stencil_nodes: np.ndarray
 
 
-def _nodal_normals(surface, xs: np.ndarray, with_derivative: bool):
+def _nodal_normals(surface, xs: np.ndarray, s_dofs: np.ndarray, n_dofs: int, derivative: bool):
+    """Nodal normals of a slave surface and, when asked, their derivative in the form the
+    dimension's assembler takes (2D: stencil arrays; 3D: a sparse matrix)."""
+    if xs.shape[1] == 3:
+        from mortar_contact.conditions.mortar_facet3 import nodal_normals
+
+        if derivative:
+            return nodal_normals(xs, surface.facets, s_dofs, n_dofs)
+        return nodal_normals(xs, surface.facets)[0], None
     from mortar_contact.conditions._generated import mortar_line2 as gen
 
     stencil, flags, nodes = surface.normal_stencil(xs)
     n = np.empty((xs.shape[0], 2))
     dn = np.empty((xs.shape[0], 2, 6))
     gen.line2_nodal_normal(np.ascontiguousarray(stencil), flags, n, dn)
-    return n, (dn if with_derivative else None), nodes
+    return n, ((dn, nodes) if derivative else None)
+
+
+def _operators(pd: _PairData, xs, xm, normals, nder, lam, n_dofs: int, basis: str):
+    """Segment the candidate pairs at the current coordinates and assemble the mortar
+    operators (2D line2 or 3D tri3 / quad4)."""
+    if xs.shape[1] == 3:
+        from mortar_contact.conditions.mortar_facet3 import assemble_mortar_facet3
+        from mortar_contact.segmentation.facet3 import segment_facets3
+
+        seg = segment_facets3(xs[pd.sf[pd.cand_s]], xm[pd.mf[pd.cand_m]], pd.cand_s, pd.cand_m)
+        return assemble_mortar_facet3(
+            xs, xm, pd.sf, pd.mf, seg, normals, pd.s_dofs, pd.m_dofs, n_dofs, lam=lam,
+            normal_derivative=nder, basis=basis,
+        )  # fmt: skip
+    from mortar_contact.conditions.mortar_line2 import assemble_mortar_line2
+
+    seg = segment_line2(xs[pd.sf[pd.cand_s]], xm[pd.mf[pd.cand_m]], pd.cand_s, pd.cand_m)
+    return assemble_mortar_line2(
+        xs, xm, pd.sf, pd.mf, seg.slave_facet, seg.master_facet, seg.case, normals,
+        pd.s_dofs, pd.m_dofs, n_dofs, lam=lam, normal_derivative=nder, basis=basis,
+    )  # fmt: skip
+
+
+def _tributary(surface, x: np.ndarray) -> np.ndarray:
+    """Integral of each nodal shape function over the surface (length in 2D, area in 3D)."""
+    return surface.tributary_areas(x) if x.shape[1] == 3 else surface.tributary_lengths(x)
 
 
 def _pair_data(problem, pair, u0: np.ndarray, radius: np.ndarray) -> _PairData:
@@ -88,7 +122,9 @@ def _pair_data(problem, pair, u0: np.ndarray, radius: np.ndarray) -> _PairData:
     m_nodes = problem.surface_nodes(pair.master)
     xs, xm = x[s_nodes], x[m_nodes]
     cs, cm = find_pairs(xs, pair.slave.facets, xm, pair.master.facets, radius)
-    h = pair.slave.tributary_lengths(problem.X[s_nodes])
+    w = _tributary(pair.slave, problem.X[s_nodes])
+    # a length per slave node: the tributary length in 2D, the local facet size in 3D
+    h = w if xs.shape[1] == 2 else pair.slave.element_sizes(problem.X[s_nodes])
     form = problem.formulation
     e_min = min(pair.slave.solid.material.E, pair.master.solid.material.E)
     h_elem = pair.slave.element_sizes(problem.X[s_nodes])
@@ -102,12 +138,12 @@ def _pair_data(problem, pair, u0: np.ndarray, radius: np.ndarray) -> _PairData:
         # follows the round-off and linearisation error of the gap instead of the pressure
         eps = np.minimum(eps, ALM_NCP_CAP * e_min / h_elem)
     x_normals = problem.X[s_nodes] if problem.settings.geometry == "reference" else xs
-    n0, _, nodes = _nodal_normals(pair.slave, x_normals, False)
+    s_dofs = problem.node_dofs[s_nodes]
+    n0, _ = _nodal_normals(pair.slave, x_normals, s_dofs, problem.n_dofs, False)
     return _PairData(
-        s_nodes=s_nodes, m_nodes=m_nodes,
-        s_dofs=problem.node_dofs[s_nodes], m_dofs=problem.node_dofs[m_nodes],
+        s_nodes=s_nodes, m_nodes=m_nodes, s_dofs=s_dofs, m_dofs=problem.node_dofs[m_nodes],
         sf=pair.slave.facets, mf=pair.master.facets, cand_s=cs, cand_m=cm,
-        h=h, eps=eps, normals0=n0, stencil_nodes=nodes,
+        h=h, w=w, eps=eps, normals0=n0,
     )  # fmt: skip
 
 
@@ -124,6 +160,7 @@ class _Contact:
     C: sp.csr_matrix
     sdofs: np.ndarray
     h: np.ndarray
+    w: np.ndarray
     eps: np.ndarray
 
 
@@ -139,19 +176,13 @@ def _evaluate_current(problem, pdata, pairs, u, lam, nv: bool = False) -> _Conta
     off = 0
     for pd, pair in zip(pdata, pairs, strict=True):
         xs, xm = x[pd.s_nodes], x[pd.m_nodes]
-        seg = segment_line2(xs[pd.sf[pd.cand_s]], xm[pd.mf[pd.cand_m]], pd.cand_s, pd.cand_m)
         if nv:
-            n, dn, nodes = _nodal_normals(pair.slave, xs, True)
-            nder = (dn, nodes)
+            n, nder = _nodal_normals(pair.slave, xs, pd.s_dofs, problem.n_dofs, True)
         else:
             n, nder = pd.normals0, None
         lam_p = lam[off : off + pd.s_nodes.shape[0]]
         off += pd.s_nodes.shape[0]
-        mo = assemble_mortar_line2(
-            xs, xm, pd.sf, pd.mf, seg.slave_facet, seg.master_facet, seg.case, n,
-            pd.s_dofs, pd.m_dofs, problem.n_dofs, lam=lam_p, normal_derivative=nder,
-            basis=problem.formulation.basis,
-        )  # fmt: skip
+        mo = _operators(pd, xs, xm, n, nder, lam_p, problem.n_dofs, problem.formulation.basis)
         parts.append((mo, n))
     return _Contact(
         D=np.concatenate([m.D for m, _ in parts]),
@@ -163,6 +194,7 @@ def _evaluate_current(problem, pdata, pairs, u, lam, nv: bool = False) -> _Conta
         C=sum((m.C for m, _ in parts[1:]), parts[0][0].C).tocsr(),
         sdofs=np.concatenate([pd.s_dofs for pd in pdata]),
         h=np.concatenate([pd.h for pd in pdata]),
+        w=np.concatenate([pd.w for pd in pdata]),
         eps=np.concatenate([pd.eps for pd in pdata]),
     )
 
@@ -183,7 +215,7 @@ def _evaluate_reference(problem, base, u) -> _Contact:
     return _Contact(
         D=c0.D, gap=c0.gap + B @ u, normals=c0.normals, Bt=c0.Bt, G=B,
         dD=sp.csr_matrix((c0.D.shape[0], n)), C=sp.csr_matrix((n, n)),
-        sdofs=c0.sdofs, h=c0.h, eps=c0.eps,
+        sdofs=c0.sdofs, h=c0.h, w=c0.w, eps=c0.eps,
     )  # fmt: skip
 
 
@@ -198,7 +230,8 @@ def search_radii(problem, u0: np.ndarray, u_target: np.ndarray) -> list[np.ndarr
         if problem.settings.search_radius is not None:
             out.append(np.full(p.slave.n_facets, float(problem.settings.search_radius)))
         else:
-            length = p.slave.facet_lengths(x[problem.surface_nodes(p.slave)])
+            xs = x[problem.surface_nodes(p.slave)]
+            length = p.slave.facet_sizes(xs) if xs.shape[1] == 3 else p.slave.facet_lengths(xs)
             out.append(2.0 * length + 2.0 * motion)
     return out
 
@@ -328,7 +361,7 @@ def _linear_predictor(problem, st: _State, solver, base) -> bool:
     if predict is None:
         return False
     c0, B = base
-    covered = c0.D > MIN_COVERAGE * c0.h
+    covered = c0.D > MIN_COVERAGE * c0.w
     form = problem.formulation
     compliance = None if isinstance(form, ALM) else np.where(covered, c0.D, 0.0) / c0.eps
     out = predict(c0, B, st.u, covered, compliance)
@@ -409,7 +442,7 @@ def _iterate(problem, pdata, st: _State, solver, load_factor, base, kinematics):
     passes = 0
     while True:
         c = _evaluate(problem, pdata, problem.pairs, st.u, st.lam, s.normal_variation, base)
-        covered = c.D > MIN_COVERAGE * c.h
+        covered = c.D > MIN_COVERAGE * c.w
         trial = _active_set(form, st.lam, c, covered, st.first, s.active_check_factor)
         st.first = False
         if s.mode == "nested" and frozen is None:

@@ -1,0 +1,85 @@
+"""3D mortar patch test: non-matching blocks (tet4 / hex8, tri3 and quad4 facets) under
+uniform pressure.
+
+The exact solution is the uniform uniaxial stress sigma_zz = -p (u = (nu p x / E,
+nu p y / E, -p (z + 1) / E)), which every discrete space contains; with dual multipliers
+(ALM) it is reproduced to round-off, and the multiplier is the uniform Cauchy pressure
+p / (1 + eps_xx)^2 on the deformed interface.
+"""
+
+import numpy as np
+import pytest
+import skfem
+
+import mortar_contact as mc
+
+E, NU, P = 1.0e3, 0.3, 7.0
+EXX = NU * P / E
+
+
+def block(z0, z1, n, kind):
+    M = {"tet": skfem.MeshTet, "hex": skfem.MeshHex}[kind]
+    g = np.linspace(0, 1, n + 1)
+    m = M.init_tensor(g, g, np.linspace(z0, z1, n + 1))
+    return m.with_boundaries({
+        "bottom": lambda x: np.isclose(x[2], z0),
+        "top": lambda x: np.isclose(x[2], z1),
+        "x0": lambda x: np.isclose(x[0], 0.0),
+        "y0": lambda x: np.isclose(x[1], 0.0),
+    })  # fmt: skip
+
+
+def solve(lower, upper, n_lower, n_upper, method="alm"):
+    lo = mc.Solid(block(-1, 0, n_lower, lower), E=E, nu=NU, name="lower")
+    up = mc.Solid(block(0, 1, n_upper, upper), E=E, nu=NU, name="upper")
+    bcs = [mc.DirichletBC(lo, "bottom", (2,))]
+    for s in (lo, up):
+        bcs += [mc.DirichletBC(s, "x0", (0,)), mc.DirichletBC(s, "y0", (1,))]
+    pr = mc.ContactProblem(
+        [lo, up],
+        [mc.ContactPair(slave=(up, "bottom"), master=(lo, "top"))],
+        dirichlet=bcs,
+        loads=[mc.TractionLoad(up, "top", (0.0, 0.0, -P))],
+        method=method,
+    )
+    r = pr.solve()
+    X = pr.X
+    u = r.u[pr.node_dofs]
+    ue = np.stack([EXX * X[:, 0], EXX * X[:, 1], -P / E * (X[:, 2] + 1)], axis=1)
+    return r, np.abs(u - ue).max() / np.abs(ue).max()
+
+
+CASES = [
+    ("tet", "tet", 3, 4),  # tri3 slave on tri3 master, finer slave
+    ("tet", "tet", 4, 3),  # coarser slave
+    ("hex", "hex", 3, 4),  # quad4 on quad4
+    ("hex", "hex", 4, 3),
+    ("tet", "hex", 3, 4),  # hex8 on tet4: quad4 slave on tri3 master
+    ("hex", "tet", 4, 3),  # tri3 slave on quad4 master
+]
+
+
+@pytest.mark.parametrize("lower, upper, n_lower, n_upper", CASES)
+def test_patch_alm_exact(lower, upper, n_lower, n_upper):
+    r, err = solve(lower, upper, n_lower, n_upper)
+    assert err < 1e-10
+    lam = r.multipliers[0][r.active[0]]
+    assert r.active[0].all()
+    np.testing.assert_allclose(lam, P / (1 + EXX) ** 2, rtol=1e-10)
+    # the nodal contact forces D_jj lam_j carry the load P * (deformed area)
+    np.testing.assert_allclose(np.sum(r.weights[0] * r.multipliers[0]), P, rtol=1e-10)
+
+
+@pytest.mark.parametrize("lower, upper, n_lower, n_upper", CASES[::2])
+def test_patch_penalty_within_its_error(lower, upper, n_lower, n_upper):
+    r, err = solve(lower, upper, n_lower, n_upper, method="penalty")
+    lam = r.multipliers[0][r.active[0]]
+    np.testing.assert_allclose(lam, P / (1 + EXX) ** 2, rtol=1e-8)
+    # the only error is the penetration lam / eps, eps = 100 E / h (h: mean facet edge
+    # length at the node), against the displacement scale 2 p / E
+    h = 1.0 / n_upper
+    expect = lam[0] / (100 * E / h) / (2 * P / E)
+    if upper == "hex":
+        assert err == pytest.approx(expect, rel=1e-6)
+    else:  # tet facets: mean edge length between h and sqrt(2) h
+        assert expect <= err <= np.sqrt(2) * expect
