@@ -111,7 +111,7 @@ def _normalize(v: np.ndarray) -> np.ndarray:
 
 
 def _ball_octant(n: int, rho0: float, growth: float) -> tuple[np.ndarray, np.ndarray]:
-    """Hexahedral mesh of the unit ball octant {w >= 0, |w| <= 1}, graded towards the pole
+    r"""Hexahedral mesh of the unit ball octant {w >= 0, |w| <= 1}, graded towards the pole
     e3 = (0, 0, 1).
 
     Four blocks (the O-grid of the ball octant): the cube [0, a]^3 at the centre,
