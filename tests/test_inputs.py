@@ -80,8 +80,8 @@ def test_bad_settings_and_method():
         mc.ALM(penalty=-3.0)
     with pytest.raises(ContactInputError, match="ALM field 'basis' = 'mixed'.*'dual', 'standard'"):
         mc.ALM(basis="mixed")
-    with pytest.raises(ContactInputError, match="'linear_solver'.*'interface'"):
-        mc.NewtonSettings(linear_solver="amg")
+    with pytest.raises(ContactInputError, match="'linear_solver'.*'interface', 'amg'"):
+        mc.NewtonSettings(linear_solver="pardiso")
 
 
 def test_step_that_does_not_converge_keeps_the_previous_state():

@@ -80,6 +80,7 @@ def box_shell_octant(n: int, rho0: float, length: float, growth: float = 1.5):
     a, b = a.ravel(), b.ravel()
     full = np.full_like(a, n)
     for axis in range(3):
+
         def corner(da, db, axis=axis):
             idx = [a + da, b + db]
             idx.insert(axis, full)

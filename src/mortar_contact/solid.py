@@ -123,10 +123,18 @@ class Solid:
         return self.basis.nodal_dofs.T.copy()
 
     def stiffness(self) -> sp.csr_matrix:
-        """Small-strain stiffness matrix (assembled once, then cached)."""
+        """Small-strain stiffness matrix (assembled once, then cached; P1 tetrahedra by
+        the kernel of :mod:`mortar_contact.elasticity`)."""
         if self._K is None:
             lam, mu = self.material.lame()
-            self._K = skfem.asm(linear_elasticity(lam, mu), self.basis).tocsr()
+            if isinstance(self.mesh, skfem.MeshTet1) and isinstance(
+                self.element.elem, skfem.ElementTetP1
+            ):
+                from mortar_contact.elasticity import tet4_stiffness
+
+                self._K = tet4_stiffness(self.mesh, self.basis.element_dofs, self.n_dofs, lam, mu)
+            else:
+                self._K = skfem.asm(linear_elasticity(lam, mu), self.basis).tocsr()
         return self._K
 
     def boundary_facets(self, boundary: str) -> np.ndarray:

@@ -172,7 +172,7 @@ def _assemble(
                         Gc[ig] = kd[nc * q + k]
                         Gv[ig] = -nxs * dd
                         ig += 1
-                        if with_c:
+                        if with_c and lj != 0.0:
                             for c in range(dim):
                                 Cr[ic] = s_dofs[kn, c]
                                 Cc[ic] = kd[nc * q + k]
@@ -215,7 +215,7 @@ def _assemble(
                             Gc[ig] = kd[qk]
                             Gv[ig] = nxm * dm
                             ig += 1
-                            if with_c:
+                            if with_c and lj != 0.0:
                                 for c in range(dim):
                                     Cr[ic] = m_dofs[ml, c]
                                     Cc[ic] = kd[qk]
@@ -224,9 +224,14 @@ def _assemble(
     return im, ig, ib, idd, ic, ids
 
 
-def _counts(npair: np.ndarray, dim: int, ks: int, km: int, standard: bool) -> tuple[int, ...]:
-    """Triplet counts of M, G, B^T, dD, C and the slave block D_jk."""
+def _counts(
+    npair: np.ndarray, dim: int, ks: int, km: int, standard: bool, loaded: np.ndarray
+) -> tuple[int, ...]:
+    """Triplet counts of M, G, B^T, dD, C and the slave block D_jk; ``loaded`` (n_sf,)
+    is the number of nodes of each slave element with a non-zero multiplier (only those
+    contribute to C)."""
     P = npair.astype(np.int64)
+    nl = loaded[P > 0].astype(np.int64)
     P = P[P > 0]
     nc = dim * (ks + km)
     nk = ks if standard else 1  # slave nodes coupled to each multiplier in one element
@@ -234,7 +239,7 @@ def _counts(npair: np.ndarray, dim: int, ks: int, km: int, standard: bool) -> tu
     n_g = int(np.sum(ks * (nk * (dim + nc * P) + P * km * (dim + nc * P))))
     n_b = int(np.sum(ks * (nk * dim + P * km * dim)))
     n_d = int(np.sum(ks * nc * P))
-    n_c = int(np.sum(ks * (nk * dim * nc * P + P * km * dim * nc * P)))
+    n_c = int(np.sum(nl * (nk * dim * nc * P + P * km * dim * nc * P)))
     n_s = int(ks * nk * P.shape[0])
     return n_m, n_g, n_b, n_d, n_c, n_s
 
@@ -274,7 +279,8 @@ def assemble_operators(
     ptr = np.concatenate([[0], np.cumsum(npair)]).astype(np.int64)
     with_c = lam is not None
     lam_arr = np.zeros(n_s) if lam is None else np.ascontiguousarray(lam, dtype=float)
-    n_m, n_g, n_b, n_d, n_c, n_ds = _counts(npair, dim, ks, km, standard)
+    loaded = np.count_nonzero(lam_arr[slave_facets] != 0.0, axis=1)
+    n_m, n_g, n_b, n_d, n_c, n_ds = _counts(npair, dim, ks, km, standard, loaded)
     if not with_c:
         n_c = 0
     D = np.zeros(n_s)
@@ -297,12 +303,16 @@ def assemble_operators(
         with_c, standard, D, gap, Mr, Mc, Mv, Gr, Gc, Gv, Br, Bc, Bv, dDr, dDc, dDv, Cr, Cc, Cv,
         Sr, Sc, Sv,
     )  # fmt: skip
-    Ds = sp.csr_matrix((Sv[:ids], (Sr[:ids], Sc[:ids])), shape=(n_s, n_s))
-    M = sp.csr_matrix((Mv[:im], (Mr[:im], Mc[:im])), shape=(n_s, xm.shape[0]))
-    G = sp.csr_matrix((Gv[:ig], (Gr[:ig], Gc[:ig])), shape=(n_s, n_dofs))
-    Bt = sp.csr_matrix((Bv[:ib], (Br[:ib], Bc[:ib])), shape=(n_dofs, n_s))
-    dD = sp.csr_matrix((dDv[:idd], (dDr[:idd], dDc[:idd])), shape=(n_s, n_dofs))
-    C = sp.csr_matrix((Cv[:ic], (Cr[:ic], Cc[:ic])), shape=(n_dofs, n_dofs)) if with_c else None
+
+    def csr(v, r, c, k, shape):
+        return sp.coo_matrix((v[:k], (r[:k], c[:k])), shape=shape).tocsr()
+
+    Ds = csr(Sv, Sr, Sc, ids, (n_s, n_s))
+    M = csr(Mv, Mr, Mc, im, (n_s, xm.shape[0]))
+    G = csr(Gv, Gr, Gc, ig, (n_s, n_dofs))
+    Bt = csr(Bv, Br, Bc, ib, (n_dofs, n_s))
+    dD = csr(dDv, dDr, dDc, idd, (n_s, n_dofs))
+    C = csr(Cv, Cr, Cc, ic, (n_dofs, n_dofs)) if with_c else None
     return MortarOperators(D=D, gap=gap, M=M, G=G, Bt=Bt, dD=dD, C=C, Ds=Ds)
 
 

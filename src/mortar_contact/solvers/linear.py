@@ -167,6 +167,20 @@ class DirectCondensed:
         return u
 
 
+#: 3D problems with more free DOFs than this use the AMG back end under "auto".
+AMG_MIN_DOFS = 20000
+
+
+def prefer_amg(problem) -> bool:
+    """AMG for large 3D problems with dual multipliers (sparse direct factorisations of 3D
+    stiffness matrices grow too fast in time and memory)."""
+    return (
+        problem.dim == 3
+        and problem.free.shape[0] > AMG_MIN_DOFS
+        and problem.formulation.basis == "dual"
+    )
+
+
 def make_linear_solver(problem) -> DirectCondensed | InterfaceSchur:
     """Back end for ``settings.linear_solver``; the interface factorisation is kept on the
     problem and reused by later steps (the bulk stiffness does not change).
@@ -180,10 +194,17 @@ def make_linear_solver(problem) -> DirectCondensed | InterfaceSchur:
     requested = problem.settings.linear_solver
     choice = requested
     if choice == "auto":
-        choice = "interface" if prefer_interface(problem) else "direct"
+        if prefer_amg(problem):
+            choice = "amg"
+        else:
+            choice = "interface" if prefer_interface(problem) else "direct"
     cache = problem._linear_solvers
     if choice not in cache:
-        if choice == "interface":
+        if choice == "amg":
+            from mortar_contact.solvers.krylov import KrylovAMG
+
+            cache[choice] = KrylovAMG(problem)
+        elif choice == "interface":
             try:
                 cache[choice] = InterfaceSchur(problem)
             except ReorderedError:

@@ -328,7 +328,9 @@ def _newton(problem, pdata, u_start, load_factor):
         base = _reference_base(problem, pdata, problem.pairs) if kinematics == "reference" else None
         if base is not None and _linear_predictor(problem, st, solver, base) and len(phases) > 1:
             continue
-        c, active = _iterate(problem, pdata, st, solver, load_factor, base, kinematics)
+        predictor = kinematics == "reference" and len(phases) > 1
+        c, active = _iterate(problem, pdata, st, solver, load_factor, base, kinematics,
+                             predictor)  # fmt: skip
     st.u = solver.complete(st.u)
     return st, active, c.D
 
@@ -422,7 +424,8 @@ def _penalty_step(solver, c, R, st, active, covered, max_passes: int = 20):
     return du, lam, active
 
 
-def _iterate(problem, pdata, st: _State, solver, load_factor, base, kinematics):
+def _iterate(problem, pdata, st: _State, solver, load_factor, base, kinematics,
+             predictor: bool = False):  # fmt: skip
     """Semi-smooth Newton (full or nested) with one kinematics until converged.
 
     The reference kinematics are linear: once a solve leaves the active set unchanged,
@@ -435,6 +438,8 @@ def _iterate(problem, pdata, st: _State, solver, load_factor, base, kinematics):
     f = load_factor * problem.external_force()
     unknowns = solver.dofs
     h_min = min(float(pd.h.min()) for pd in pdata) if pdata else 1.0
+    if hasattr(solver, "predicting"):
+        solver.predicting = predictor
     max_solves = s.max_iterations * (s.max_passes if s.mode == "nested" else 1)
     du_rel = np.inf
     frozen = None
@@ -483,8 +488,14 @@ def _iterate(problem, pdata, st: _State, solver, load_factor, base, kinematics):
         # round-off floor of the residual: a stiff body riding on a soft one carries a rigid
         # motion whose K u cancels only to eps |K| |u|
         floor = ROUNDOFF_FACTOR * np.finfo(float).eps * solver.residual_scale(st.u, c, st.lam)
-        res_ok = res <= max(s.tol_residual, floor / st.ref)
-        ok = res_ok and ng <= s.tol_gap and (linear or du_rel <= s.tol_displacement)
+        tol = s.tol_residual
+        if predictor:
+            # a predictor only starts the current-kinematics iteration: an iterative back end
+            # may stop it at its own (looser) tolerance
+            tol = max(tol, getattr(solver, "predictor_tolerance", 0.0))
+        res_ok = res <= max(tol, floor / st.ref)
+        tol_gap = max(s.tol_gap, tol) if predictor else s.tol_gap
+        ok = res_ok and ng <= tol_gap and (linear or du_rel <= s.tol_displacement)
         if s.mode == "full":
             if ok and changed == 0 and st.n_solves > 0:
                 return c, active

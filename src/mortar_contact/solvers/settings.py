@@ -32,9 +32,10 @@ class NewtonSettings:
         its length plus twice the largest prescribed displacement increment of the step.
     linear_solver : ``"interface"`` (bulk factorised once with the contact-surface DOFs
         last; Newton iterates on the dense interface system), ``"direct"`` (condensed sparse
-        system factorised in every iteration) or ``"auto"`` (interface when there are
-        contact pairs and at most min(2000, 4 sqrt(n_free)) free surface DOFs, direct
-        otherwise).
+        system factorised in every iteration), ``"amg"`` (GMRES with a smoothed aggregation
+        preconditioner, dual multipliers only) or ``"auto"`` (amg for 3D problems with more
+        than 20000 free DOFs and dual multipliers; else interface when there are contact
+        pairs and at most min(2000, 4 sqrt(n_free)) free surface DOFs; direct otherwise).
     """
 
     max_iterations: int = 30
@@ -59,10 +60,10 @@ class NewtonSettings:
                 f"NewtonSettings field 'geometry' = {self.geometry!r}: "
                 "allowed 'reference', 'current'"
             )
-        if self.linear_solver not in ("auto", "direct", "interface"):
+        if self.linear_solver not in ("auto", "direct", "interface", "amg"):
             raise ContactInputError(
                 f"NewtonSettings field 'linear_solver' = {self.linear_solver!r}: "
-                "allowed 'auto', 'direct', 'interface'"
+                "allowed 'auto', 'direct', 'interface', 'amg'"
             )
         for name in ("max_iterations", "max_passes"):
             v = getattr(self, name)

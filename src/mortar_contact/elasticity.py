@@ -1,0 +1,80 @@
+"""Small-strain elasticity stiffness of linear tetrahedra, assembled by a numba kernel.
+
+For a 4-node tetrahedron with barycentric gradients :math:`\\nabla\\lambda_a` (constant)
+and volume :math:`V`, the stiffness of node pair :math:`(a, b)` is
+
+.. math:: K^e_{(a,i),(b,j)} = V\\big(\\lambda\\,\\partial_i\\lambda_a\\,\\partial_j\\lambda_b
+          + \\mu\\,(\\nabla\\lambda_a\\cdot\\nabla\\lambda_b\\,\\delta_{ij}
+          + \\partial_j\\lambda_a\\,\\partial_i\\lambda_b)\\big),
+
+the same bilinear form as :func:`skfem.models.elasticity.linear_elasticity` with the exact
+one-point rule, written once per element instead of once per entry of the local matrix
+(the scikit-fem assembly of P1 tetrahedra is a budget item at 1e5 DOFs and above). The
+DOF of node a, component i is ``element_dofs[3 a + i]``, scikit-fem's vector ordering.
+"""
+
+from __future__ import annotations
+
+import numba
+import numpy as np
+import scipy.sparse as sp
+
+
+@numba.njit(cache=True)
+def tet4_stiffness_triplets(p, t, dofs, lam, mu, rows, cols, vals):
+    """COO triplets (144 per element) of the P1 tetrahedron stiffness."""
+    g = np.empty((4, 3))
+    for e in range(t.shape[1]):
+        x0 = p[:, t[0, e]]
+        J = np.empty((3, 3))
+        for k in range(3):
+            for c in range(3):
+                J[c, k] = p[c, t[k + 1, e]] - x0[c]
+        det = (J[0, 0] * (J[1, 1] * J[2, 2] - J[1, 2] * J[2, 1])
+               - J[0, 1] * (J[1, 0] * J[2, 2] - J[1, 2] * J[2, 0])
+               + J[0, 2] * (J[1, 0] * J[2, 1] - J[1, 1] * J[2, 0]))  # fmt: skip
+        # rows of J^-1 are the gradients of lambda_1..3
+        inv = np.empty((3, 3))
+        inv[0, 0] = J[1, 1] * J[2, 2] - J[1, 2] * J[2, 1]
+        inv[0, 1] = J[0, 2] * J[2, 1] - J[0, 1] * J[2, 2]
+        inv[0, 2] = J[0, 1] * J[1, 2] - J[0, 2] * J[1, 1]
+        inv[1, 0] = J[1, 2] * J[2, 0] - J[1, 0] * J[2, 2]
+        inv[1, 1] = J[0, 0] * J[2, 2] - J[0, 2] * J[2, 0]
+        inv[1, 2] = J[0, 2] * J[1, 0] - J[0, 0] * J[1, 2]
+        inv[2, 0] = J[1, 0] * J[2, 1] - J[1, 1] * J[2, 0]
+        inv[2, 1] = J[0, 1] * J[2, 0] - J[0, 0] * J[2, 1]
+        inv[2, 2] = J[0, 0] * J[1, 1] - J[0, 1] * J[1, 0]
+        for c in range(3):
+            s = 0.0
+            for k in range(3):
+                g[k + 1, c] = inv[k, c] / det
+                s += g[k + 1, c]
+            g[0, c] = -s
+        V = abs(det) / 6.0
+        base = 144 * e
+        for a in range(4):
+            for b in range(4):
+                gg = g[a, 0] * g[b, 0] + g[a, 1] * g[b, 1] + g[a, 2] * g[b, 2]
+                for i in range(3):
+                    for j in range(3):
+                        v = lam * g[a, i] * g[b, j] + mu * g[a, j] * g[b, i]
+                        if i == j:
+                            v += mu * gg
+                        k = base + 36 * a + 12 * i + 3 * b + j
+                        rows[k] = dofs[3 * a + i, e]
+                        cols[k] = dofs[3 * b + j, e]
+                        vals[k] = V * v
+
+
+def tet4_stiffness(mesh, element_dofs: np.ndarray, n_dofs: int, lam: float, mu: float):
+    """Assembled (n_dofs, n_dofs) CSR stiffness of a P1 tetrahedral mesh."""
+    n = mesh.t.shape[1]
+    rows = np.empty(144 * n, dtype=np.int64)
+    cols = np.empty(144 * n, dtype=np.int64)
+    vals = np.empty(144 * n)
+    tet4_stiffness_triplets(
+        np.ascontiguousarray(mesh.p, dtype=float), np.ascontiguousarray(mesh.t, dtype=np.int64),
+        np.ascontiguousarray(element_dofs, dtype=np.int64), float(lam), float(mu),
+        rows, cols, vals,
+    )  # fmt: skip
+    return sp.coo_matrix((vals, (rows, cols)), shape=(n_dofs, n_dofs)).tocsr()
