@@ -71,3 +71,25 @@ def test_hertz2d_floor_runs_on_the_smallest_level():
     (rec,) = hertz2d_floor.main(["--levels", "1"])
     # the exact pressure made nodal is not exact at the square-root edge
     assert 0.0 < rec["e_L2_force_floor"] < 0.1 and 0.0 < rec["e_L2_dual_floor"] < 0.1
+
+
+@pytest.mark.parametrize("kind", ["tet", "hex"])
+def test_hertz3d_smallest_builtin_level(kind):
+    from examples import hertz3d
+
+    (rec,) = hertz3d.main(["--levels", "1", "--kind", kind])
+    keys = (
+        "mesh method n_nodes n_dofs n_slave_nodes newton_iterations converged time_first_s "
+        "time_solve_s P_bottom P_top a p0 pmax e_p0 e_L2 a_h e_a e_p0_force e_L2_force"
+    )
+    assert set(keys.split()) <= set(rec)
+    assert rec["converged"] and rec["newton_iterations"] <= 8
+    assert rec["dP_rel"] < 1e-8
+    # Hertz: the approach 0.1 of the sphere's top gives a ~ 1 (a^2 / R is the approach of
+    # a half-space pair; the finite bodies and the loaded top make it somewhat smaller)
+    assert 0.9 < rec["a"] < 1.1
+    # coarse level (h_c = a / 2, two elements across the contact radius): peak within
+    # 5 %, e_L2 dominated by the nodes next to the contact edge, edge within one element
+    assert rec["e_p0"] < 0.05 and rec["e_L2"] < 0.2
+    assert abs(rec["a_h"] - rec["a"]) < rec["h_zone"]
+    assert rec["slave_facet_type"] == {"tet": "tri3", "hex": "quad4"}[kind]

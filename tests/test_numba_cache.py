@@ -18,16 +18,16 @@ pr, _, _ = make_problem(False)
 pr.solve()
 t1 = time.perf_counter()
 import sys
+modules = sorted(n for n in sys.modules if n.startswith("mortar_contact"))
 kernels = {}
 for name, mod in list(sys.modules.items()):
     if name.startswith("mortar_contact"):
-        for n in dir(mod):
+        for n in vars(mod):
             f = getattr(mod, n)
             if hasattr(f, "stats") and hasattr(f, "signatures"):
                 kernels[n] = f
 out = {n: [sum(f.stats.cache_hits.values()), sum(f.stats.cache_misses.values()),
            len(f.signatures)] for n, f in kernels.items()}
-modules = sorted(n for n in sys.modules if n.startswith("mortar_contact"))
 print(json.dumps(dict(kernels=out, modules=modules, time=t1 - t0)))
 """
 

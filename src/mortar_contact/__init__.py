@@ -26,7 +26,7 @@ _EXPORTS = {
     "ConvergenceError": "mortar_contact.errors",
     "ContactInputError": "mortar_contact.errors",
 }
-_SUBMODULES = {"meshing", "segmentation", "conditions", "search", "solvers"}
+_SUBMODULES = {"meshing", "meshing3d", "segmentation", "conditions", "search", "solvers"}
 
 __all__ = sorted(_EXPORTS) + sorted(_SUBMODULES)
 

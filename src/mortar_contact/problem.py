@@ -91,8 +91,11 @@ class StepResult:
     converged: bool = True
     #: active-set passes of the exact geometrically linear predictor (0 when not used)
     predictor_passes: int = 0
-    #: linear back end that solved the step (``"interface"`` or ``"direct"``)
+    #: linear back end that solved the step (``"interface"``, ``"direct"`` or ``"amg"``)
     linear_solver: str = ""
+    #: wall time (s) of the phases of the step: ``search``, ``segmentation``, ``kernels``
+    #: (mortar integrals and operator assembly), ``linear_solve``
+    timings: dict = field(default_factory=dict)
 
 
 class ContactProblem:

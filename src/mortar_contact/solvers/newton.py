@@ -25,6 +25,8 @@ without a pair are detected; the step is then repeated with a doubled search rad
 from __future__ import annotations
 
 import logging
+import time
+from collections import defaultdict
 from dataclasses import dataclass
 from typing import TYPE_CHECKING
 
@@ -90,25 +92,38 @@ def _nodal_normals(surface, xs: np.ndarray, s_dofs: np.ndarray, n_dofs: int, der
     return n, ((dn, nodes) if derivative else None)
 
 
+#: Wall time of the phases of the step being solved (search, segmentation, kernels,
+#: linear_solve), reset by ``solve_step``.
+_TIMINGS: dict = defaultdict(float)
+
+
 def _operators(pd: _PairData, xs, xm, normals, nder, lam, n_dofs: int, basis: str):
     """Segment the candidate pairs at the current coordinates and assemble the mortar
     operators (2D line2 or 3D tri3 / quad4)."""
+    t0 = time.perf_counter()
     if xs.shape[1] == 3:
         from mortar_contact.conditions.mortar_facet3 import assemble_mortar_facet3
         from mortar_contact.segmentation.facet3 import segment_facets3
 
         seg = segment_facets3(xs[pd.sf[pd.cand_s]], xm[pd.mf[pd.cand_m]], pd.cand_s, pd.cand_m)
-        return assemble_mortar_facet3(
+        t1 = time.perf_counter()
+        out = assemble_mortar_facet3(
             xs, xm, pd.sf, pd.mf, seg, normals, pd.s_dofs, pd.m_dofs, n_dofs, lam=lam,
             normal_derivative=nder, basis=basis,
         )  # fmt: skip
-    from mortar_contact.conditions.mortar_line2 import assemble_mortar_line2
+    else:
+        from mortar_contact.conditions.mortar_line2 import assemble_mortar_line2
 
-    seg = segment_line2(xs[pd.sf[pd.cand_s]], xm[pd.mf[pd.cand_m]], pd.cand_s, pd.cand_m)
-    return assemble_mortar_line2(
-        xs, xm, pd.sf, pd.mf, seg.slave_facet, seg.master_facet, seg.case, normals,
-        pd.s_dofs, pd.m_dofs, n_dofs, lam=lam, normal_derivative=nder, basis=basis,
-    )  # fmt: skip
+        seg = segment_line2(xs[pd.sf[pd.cand_s]], xm[pd.mf[pd.cand_m]], pd.cand_s, pd.cand_m)
+        t1 = time.perf_counter()
+        out = assemble_mortar_line2(
+            xs, xm, pd.sf, pd.mf, seg.slave_facet, seg.master_facet, seg.case, normals,
+            pd.s_dofs, pd.m_dofs, n_dofs, lam=lam, normal_derivative=nder, basis=basis,
+        )  # fmt: skip
+    t2 = time.perf_counter()
+    _TIMINGS["segmentation"] += t1 - t0
+    _TIMINGS["kernels"] += t2 - t1
+    return out
 
 
 def _tributary(surface, x: np.ndarray) -> np.ndarray:
@@ -121,7 +136,9 @@ def _pair_data(problem, pair, u0: np.ndarray, radius: np.ndarray) -> _PairData:
     s_nodes = problem.surface_nodes(pair.slave)
     m_nodes = problem.surface_nodes(pair.master)
     xs, xm = x[s_nodes], x[m_nodes]
+    t0 = time.perf_counter()
     cs, cm = find_pairs(xs, pair.slave.facets, xm, pair.master.facets, radius)
+    _TIMINGS["search"] += time.perf_counter() - t0
     w = _tributary(pair.slave, problem.X[s_nodes])
     # a length per slave node: the tributary length in 2D, the local facet size in 3D
     h = w if xs.shape[1] == 2 else pair.slave.element_sizes(problem.X[s_nodes])
@@ -240,6 +257,7 @@ def solve_step(problem, load_factor: float) -> StepResult:
     """Solve one load step; returns a StepResult or raises ConvergenceError."""
     from mortar_contact.problem import StepResult
 
+    _TIMINGS.clear()
     u0 = problem.u.copy()
     target = u0.copy()
     target[problem.fixed] = load_factor * problem.u_dirichlet[problem.fixed]
@@ -279,6 +297,7 @@ def solve_step(problem, load_factor: float) -> StepResult:
         newton_iterations=st.n_solves,
         predictor_passes=st.predictor_passes,
         linear_solver=st.linear_solver,
+        timings=dict(_TIMINGS),
         history=history,
         weights=[D[offs[k] : offs[k + 1]] for k in range(len(pdata))],
     )
@@ -322,7 +341,9 @@ def _newton(problem, pdata, u_start, load_factor):
     st = _State(u=u_start.copy(), lam=np.zeros(n_slave) if lam is None else lam, history=[])
     solver = make_linear_solver(problem)
     st.linear_solver = solver.name
+    t0 = time.perf_counter()
     solver.start(st.u, load_factor * problem.external_force())
+    _TIMINGS["linear_solve"] += time.perf_counter() - t0
     phases = ("reference", "current") if s.geometry == "current" else ("reference",)
     for kinematics in phases:
         base = _reference_base(problem, pdata, problem.pairs) if kinematics == "reference" else None
@@ -331,7 +352,9 @@ def _newton(problem, pdata, u_start, load_factor):
         predictor = kinematics == "reference" and len(phases) > 1
         c, active = _iterate(problem, pdata, st, solver, load_factor, base, kinematics,
                              predictor)  # fmt: skip
+    t0 = time.perf_counter()
     st.u = solver.complete(st.u)
+    _TIMINGS["linear_solve"] += time.perf_counter() - t0
     return st, active, c.D
 
 
@@ -366,7 +389,9 @@ def _linear_predictor(problem, st: _State, solver, base) -> bool:
     covered = c0.D > MIN_COVERAGE * c0.w
     form = problem.formulation
     compliance = None if isinstance(form, ALM) else np.where(covered, c0.D, 0.0) / c0.eps
+    t0 = time.perf_counter()
     out = predict(c0, B, st.u, covered, compliance)
+    _TIMINGS["linear_solve"] += time.perf_counter() - t0
     if out is None:
         return False
     u, lam, passes = out
@@ -513,6 +538,7 @@ def _iterate(problem, pdata, st: _State, solver, load_factor, base, kinematics,
                 f"no convergence in {st.n_solves} Newton iterations{_hint(problem, c)}",
                 st.history,
             )
+        t0 = time.perf_counter()
         try:
             if is_alm or linear or s.mode == "nested":
                 du, st.lam = solver.solve(c, R, st.lam, active, is_alm)
@@ -520,6 +546,7 @@ def _iterate(problem, pdata, st: _State, solver, load_factor, base, kinematics,
                 du, st.lam, active = _penalty_step(solver, c, R, st, active, covered)
         except ConvergenceError as exc:
             raise ConvergenceError(exc.reason + _hint(problem, c), st.history) from exc
+        _TIMINGS["linear_solve"] += time.perf_counter() - t0
         st.n_solves += 1
         solved_in_pass = True
         if not np.all(np.isfinite(du)):

@@ -1,0 +1,241 @@
+"""Hertz contact of a sphere on a block (3D, quarter model, frictionless).
+
+What it shows: 3D dual-mortar ALM (or penalty) contact of tri3 / quad4 facets on
+non-matching meshes, one load step, with the error against the Hertz solution and the wall
+time of every phase.
+
+Problem: quarter model of the lower half of a sphere (R = 10, centre (0, 0, R)) on the
+block [0, 40] x [0, 40] x [-40, 0], E = 200000, nu = 0.3 for both; symmetry planes x = 0
+and y = 0, block bottom fixed, the sphere's top face moved down by ``--approach``
+(default 0.1). Reference (Hertz): with F = 4 x the quarter-model reaction and
+``1/E* = 2 (1 - nu^2)/E``, ``a = (3 F R / (4 E*))^(1/3)``, ``p0 = 3 F / (2 pi a^2)`` and
+``p(r) = p0 sqrt(1 - r^2/a^2)``. Errors over the slave nodes: ``e_p0 = |max p_i - p0|/p0``,
+``e_L2`` weighted by the nodal areas over r_i <= 1.5 a, ``a_h`` the largest r_i with
+p_i > 1e-8 p0, ``e_a = |a_h - a|/a``; ``e_*`` use the nodal multiplier pressure
+``D_jj lam_j / A_j`` (ALM) or the nodal penalty pressure, ``e_*_force`` the
+force-consistent nodal pressure ``-f_i . n_i / A_i`` (f_i the nodal force of the sphere,
+n_i the reference sphere normal, A_i the nodal area).
+
+Usage::
+
+    python examples/hertz3d.py                          # built-in tet meshes, 3 levels
+    python examples/hertz3d.py --kind hex               # the same with hexahedra
+    python examples/hertz3d.py --mesh a.msh --method alm --repeat 3 --json out.json
+
+With ``--mesh`` the gmsh files hold both bodies with the physical groups ``sphere``,
+``block`` (volumes), ``sph_contact`` (slave), ``sph_top``, ``sph_symx``, ``sph_symy``,
+``block_contact`` (master), ``block_top_free``, ``block_symx``, ``block_symy``,
+``block_bottom``, ``block_sides``.
+
+``time_solve_s`` is the warm wall time of building the problem (basis, bulk assembly),
+search, segmentation and all Newton iterations (median of ``--repeat``; imports, mesh
+generation or reading, and JIT excluded). ``time_first_s`` is the first solve in the
+process, ``time_jit_s`` the difference. ``time_assembly_s`` is the bulk assembly;
+``time_search_s``, ``time_segmentation_s``, ``time_kernels_s`` (mortar integrals and
+operators) and ``time_linear_s`` (all linear solves) split the rest.
+"""
+
+from __future__ import annotations
+
+import argparse
+import contextlib
+import gc
+import io
+import json
+import statistics
+import sys
+import time
+from pathlib import Path
+
+import numpy as np
+
+import mortar_contact as mc
+
+R = 10.0
+E = 200000.0
+NU = 0.3
+APPROACH = 0.1
+E_STAR = 1.0 / (2.0 * (1.0 - NU**2) / E)
+#: built-in levels: contact-zone cell size h_c
+LEVELS = {1: 0.5, 2: 0.25, 3: 0.125}
+
+
+def build_problem(sphere, block, method, settings=None):
+    """Problem on one mesh per body (``block`` given) or one mesh holding both."""
+    if block is None:
+        s = mc.Solid(sphere, E=E, nu=NU)
+        ss = sb = s
+        solids = [s]
+    else:
+        ss = mc.Solid(sphere, E=E, nu=NU, name="sphere")
+        sb = mc.Solid(block, E=E, nu=NU, name="block")
+        solids = [ss, sb]
+    bcs = [
+        mc.DirichletBC(sb, "block_bottom"),
+        mc.DirichletBC(ss, "sph_symx", (0,)),
+        mc.DirichletBC(ss, "sph_symy", (1,)),
+        mc.DirichletBC(sb, "block_symx", (0,)),
+        mc.DirichletBC(sb, "block_symy", (1,)),
+        mc.DirichletBC(ss, "sph_top", (2,), -APPROACH),
+    ]
+    pair = mc.ContactPair(slave=(ss, "sph_contact"), master=(sb, "block_contact"))
+    return mc.ContactProblem(solids, [pair], bcs, method=method, settings=settings), ss, sb
+
+
+def hertz_errors(problem, result, ss, sb) -> dict:
+    """Reactions, the Hertz reference and the error measures."""
+    K = problem.stiffness()
+    fint = K @ result.u
+    bot = sb.boundary_dofs("block_bottom", (2,)) + problem.dof_offset[problem.solids.index(sb)]
+    top = ss.boundary_dofs("sph_top", (2,)) + problem.dof_offset[problem.solids.index(ss)]
+    P_bottom = 4.0 * float(fint[bot].sum())
+    P_top = -4.0 * float(fint[top].sum())
+    F = P_bottom
+    a = float((3 * F * R / (4 * E_STAR)) ** (1 / 3))
+    p0 = 3 * F / (2 * np.pi * a**2)
+    slave = problem.pairs[0].slave
+    X = problem.X[problem.surface_nodes(slave)]
+    w = slave.tributary_areas(X)
+    r = np.hypot(X[:, 0], X[:, 1])
+    p_mult = result.multipliers[0] * result.weights[0] / w
+    f_c = fint[problem.surface_dofs(slave)]
+    n_ref = (X - np.array([0.0, 0.0, R])) / R
+    p_force = -np.einsum("ij,ij->i", f_c, n_ref) / w
+    p_exact = p0 * np.sqrt(np.clip(1.0 - r**2 / a**2, 0.0, None))
+    sel = r <= 1.5 * a
+
+    def measures(p):
+        e_p0 = abs(float(p.max()) - p0) / p0
+        num = np.sum(w[sel] * (p[sel] - p_exact[sel]) ** 2)
+        e_l2 = float(np.sqrt(num / np.sum(w[sel] * p_exact[sel] ** 2)))
+        loaded = r[p > 1e-8 * p0]
+        a_h = float(loaded.max()) if loaded.size else 0.0
+        return e_p0, e_l2, a_h
+
+    e_p0, e_l2, a_h = measures(p_mult)
+    e_p0_f, e_l2_f, _ = measures(p_force)
+    # contact-zone element size: mean facet size of the slave nodes inside the zone
+    h_zone = float(slave.element_sizes(X)[r <= a].mean())
+    return dict(
+        P_bottom=P_bottom, P_top=P_top, dP_rel=abs(P_bottom - P_top) / abs(F), a=a, p0=p0,
+        pmax=float(p_mult.max()), e_p0=e_p0, e_L2=e_l2, a_h=a_h, e_a=abs(a_h - a) / a,
+        e_p0_force=e_p0_f, e_L2_force=e_l2_f, h_zone=h_zone, a_over_h=a / h_zone,
+        sum_wp=float(np.sum(w * p_mult)), slave_nodes_in_zone=int(sel.sum()),
+    )  # fmt: skip
+
+
+def _solve_once(meshes, method, settings):
+    t0 = time.perf_counter()
+    problem, ss, sb = build_problem(*meshes, method, settings)
+    problem.stiffness()
+    t_asm = time.perf_counter() - t0
+    result = problem.solve()
+    return problem, result, ss, sb, time.perf_counter() - t0, t_asm
+
+
+def run_case(load, method, repeat: int = 1, settings=None) -> dict:
+    meshes = load()
+    problem, result, ss, sb, t_first, _ = _solve_once(meshes, method, settings)
+    times, asm, phases = [], [], []
+    for _ in range(max(repeat, 1)):
+        del problem, result
+        gc.collect()
+        problem, result, ss, sb, t, t_asm = _solve_once(meshes, method, settings)
+        times.append(t)
+        asm.append(t_asm)
+        phases.append(result.timings)
+    k = int(np.argsort(times)[len(times) // 2])
+    solver = problem._linear_solvers.get(result.linear_solver)
+    rec = dict(
+        method=method if isinstance(method, str) else type(method).__name__.lower(),
+        n_nodes=int(problem.X.shape[0]), n_dofs=int(problem.n_dofs),
+        n_slave_nodes=int(problem.pairs[0].slave.n_nodes),
+        slave_facet_type=problem.pairs[0].slave.facet_type,
+        master_facet_type=problem.pairs[0].master.facet_type,
+        newton_iterations=int(result.newton_iterations), converged=bool(result.converged),
+        linear_solver=result.linear_solver,
+        time_first_s=t_first, time_solve_s=statistics.median(times),
+        time_assembly_s=asm[k],
+        time_search_s=phases[k].get("search", 0.0),
+        time_segmentation_s=phases[k].get("segmentation", 0.0),
+        time_kernels_s=phases[k].get("kernels", 0.0),
+        time_linear_s=phases[k].get("linear_solve", 0.0),
+        krylov_iterations=list(getattr(solver, "iterations", []))[-result.newton_iterations:],
+        amg_builds=int(getattr(solver, "builds", 0)),
+    )  # fmt: skip
+    rec["time_jit_s"] = max(t_first - rec["time_solve_s"], 0.0)
+    rec.update(hertz_errors(problem, result, ss, sb))
+    rec["residual_history"] = [h["res"] for h in result.history]
+    return rec
+
+
+def _loader(source):
+    if isinstance(source, tuple):
+        return lambda: mc.meshing3d.hertz3d_meshes(source[0], source[1])
+
+    def load():
+        import skfem
+
+        with contextlib.redirect_stdout(io.StringIO()):
+            import meshio
+
+            kind = meshio.read(source).cells[0].type
+        cls = skfem.MeshHex if "hexahedron" in kind else skfem.MeshTet
+        with contextlib.redirect_stdout(io.StringIO()):
+            return cls.load(source), None
+
+    return load
+
+
+def main(argv=None) -> list[dict]:
+    global APPROACH
+    ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    ap.add_argument("--mesh", nargs="+", help="gmsh .msh files (both bodies in one mesh)")
+    ap.add_argument("--method", default="alm", choices=["alm", "penalty"])
+    ap.add_argument("--kind", default="tet", choices=["tet", "hex"], help="built-in meshes")
+    ap.add_argument("--levels", type=int, nargs="+", default=sorted(LEVELS))
+    ap.add_argument("--h", type=float, nargs="+", help="built-in meshes of these h_c instead")
+    ap.add_argument("--approach", type=float, default=APPROACH)
+    ap.add_argument("--linear-solver", default="auto",
+                    choices=["auto", "direct", "amg", "interface"])  # fmt: skip
+    ap.add_argument("--repeat", type=int, default=1, help="median of N warm solves")
+    ap.add_argument("--json", help="write one record per mesh to this file")
+    args = ap.parse_args(argv)
+    if not (np.isfinite(args.approach) and args.approach > 0):
+        ap.error(f"--approach {args.approach}: must be a finite number > 0")
+    APPROACH = args.approach
+    if args.mesh:
+        cases = [(p, p) for p in args.mesh]
+    else:
+        hs = args.h or [LEVELS[k] for k in args.levels]
+        cases = [(f"builtin {args.kind} h_c={h:g}", (h, args.kind)) for h in hs]
+    settings = mc.NewtonSettings(linear_solver=args.linear_solver)
+    print(f"hertz3d, method={args.method}, approach d={APPROACH}")
+    print("its: Newton iterations; times in s (t_solve warm, incl. bulk assembly t_asm)")
+    print(f"{'mesh':>24} {'dofs':>7} {'a/h':>5} {'its':>3} {'t_first':>7} {'t_solve':>7} "
+          f"{'t_asm':>6} {'t_lin':>6} {'t_mortar':>8} {'e_p0':>6} {'e_L2':>6} {'e_a':>6} "
+          f"{'e_p0_f':>6} {'e_L2_f':>6}")  # fmt: skip
+    records = []
+    for name, source in cases:
+        rec = run_case(_loader(source), args.method, args.repeat, settings)
+        rec["mesh"] = str(name)
+        rec["approach"] = APPROACH
+        records.append(rec)
+        mortar = rec["time_search_s"] + rec["time_segmentation_s"] + rec["time_kernels_s"]
+        print(f"{Path(name).name:>24} {rec['n_dofs']:>7d} {rec['a_over_h']:>5.1f} "
+              f"{rec['newton_iterations']:>3d} {rec['time_first_s']:>7.2f} "
+              f"{rec['time_solve_s']:>7.2f} {rec['time_assembly_s']:>6.2f} "
+              f"{rec['time_linear_s']:>6.2f} {mortar:>8.2f} {100 * rec['e_p0']:>5.2f}% "
+              f"{100 * rec['e_L2']:>5.2f}% {100 * rec['e_a']:>5.2f}% "
+              f"{100 * rec['e_p0_force']:>5.2f}% {100 * rec['e_L2_force']:>5.2f}%")  # fmt: skip
+        if rec["krylov_iterations"]:
+            print(f"{'':>24} {rec['linear_solver']}: Krylov iterations "
+                  f"{rec['krylov_iterations']}, hierarchy builds {rec['amg_builds']}")  # fmt: skip
+    if args.json:
+        Path(args.json).write_text(json.dumps(records, indent=1))
+        print(f"wrote {args.json}")
+    return records
+
+
+if __name__ == "__main__":
+    main(sys.argv[1:])
