@@ -54,3 +54,29 @@ def test_second_process_loads_kernels_from_cache(tmp_path):
         hits, misses, nsig = second["kernels"][name]
         assert hits == 1 and misses == 0  # loaded from the cache
     print(f"first process {first['time']:.2f} s (compile), second {second['time']:.2f} s (cache)")
+
+
+SCRIPT_3D = """
+import json, sys
+from tests.test_patch3d import solve
+solve("tet", "tet", 2, 3)
+modules = sorted(n for n in sys.modules if n.startswith("mortar_contact"))
+compiled = []
+for name, mod in list(sys.modules.items()):
+    if name.startswith("mortar_contact"):
+        for n in vars(mod):
+            f = getattr(mod, n)
+            if hasattr(f, "signatures") and f.signatures:
+                compiled.append(n)
+print(json.dumps(dict(compiled=sorted(set(compiled)), modules=modules)))
+"""
+
+
+def test_tri_only_3d_run_compiles_no_quad_kernel(tmp_path):
+    env = dict(os.environ, NUMBA_CACHE_DIR=str(tmp_path), PYTHONPATH=str(ROOT))
+    out = subprocess.run([sys.executable, "-c", SCRIPT_3D], env=env, cwd=ROOT, check=True,
+                         capture_output=True, text=True).stdout  # fmt: skip
+    rec = json.loads(out.strip().splitlines()[-1])
+    assert "pair_moments_tri3_tri3" in rec["compiled"]
+    assert not [k for k in rec["compiled"] if "quad4" in k]
+    assert not [k for k in rec["compiled"] if k.startswith("line2")]  # nor a 2D kernel

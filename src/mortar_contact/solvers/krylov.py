@@ -1,5 +1,5 @@
-"""Iterative back end for large (3D) problems: Krylov solves preconditioned by smoothed
-aggregation AMG on the contact-coupled stiffness.
+"""Iterative back end for large (3D) problems: GMRES preconditioned by the bulk AMG
+hierarchy and an exact solve on the contact zone.
 
 The Newton system with dual multipliers is condensed as in
 :mod:`mortar_contact.solvers.condensation`, here in its elimination form. For every
@@ -15,15 +15,18 @@ the only multiplier acting on :math:`s_j`),
 
 with :math:`S^T v = v - B^T\\,\\mathrm{diag}(1/b)\\,v_{s}`. GMRES solves this system
 (matrix-free: one product with :math:`A = K - C` per iteration). Its right preconditioner
-is the exact solver of the same system with :math:`G \\to B` and :math:`A \\to K`, written
-as a multi-point constraint :math:`\\Delta u = T y + c`, :math:`T = S` (the slot DOF follows
-its master nodes), whose reduced operator :math:`\\hat K = T^T K T + I_s` is symmetric
-positive definite; one V-cycle of a smoothed aggregation hierarchy of :math:`\\hat K`
-(pyamg, rigid-body modes as near-null space, sparse direct coarse solve) approximates
-:math:`\\hat K^{-1}`. The hierarchy is kept while the active set stays the same and is
-rebuilt when it changes (or when GMRES needs many more iterations than after the last
-build). Penalty uses the same scheme with :math:`\\hat K = K + B_A^T\\,
-\\mathrm{diag}(\\varepsilon/D)\\,B_A`.
+is an approximate solver of the same system with :math:`G \\to B` and :math:`A \\to K`,
+written as a multi-point constraint :math:`\\Delta u = T y + c`, :math:`T = S` (the slot
+DOF follows its master nodes), whose reduced operator :math:`\\hat K = T^T K T + I_s` is
+symmetric positive definite. :math:`\\hat K` equals the bulk stiffness K away from the
+contact zone, so :math:`\\hat K^{-1}` is approximated by a symmetric multiplicative Schwarz
+step: an exact (sparse LU) solve on the contact zone :math:`Z` (the active slave nodes, their
+master nodes and ``ZONE_LAYERS`` layers of neighbours), one V-cycle of the smoothed
+aggregation hierarchy of K (pyamg, rigid-body modes as near-null space, sparse direct coarse
+solve), and the zone solve again. The hierarchy is built once per problem and reused by all
+Newton iterations and load steps; only the small zone factorisation follows the active set.
+Penalty uses the same scheme with :math:`\\hat K = K + B_A^T\\,\\mathrm{diag}(\\varepsilon/D)\\,
+B_A`.
 """
 
 from __future__ import annotations
@@ -49,11 +52,8 @@ RTOL_ACTIVE_SET_CHANGE = 1e-4
 RTOL_PREDICTOR = 1e-6
 MAX_ITERATIONS = 1000
 RESTART = 100
-#: The hierarchy is rebuilt when more than this fraction of the active nodes changed since
-#: it was built, or when GMRES needs more than REBUILD_ITERATIONS times the iterations of
-#: the first solve with it.
-REBUILD_FRACTION = 0.25
-REBUILD_ITERATIONS = 1.5
+#: Layers of neighbouring nodes added to the contact zone of the exact local solve.
+ZONE_LAYERS = 2
 
 
 def rigid_body_modes(problem) -> np.ndarray:
@@ -69,19 +69,79 @@ def rigid_body_modes(problem) -> np.ndarray:
             d = s.basis.element_dofs + problem.dof_offset[k]
             for c in range(dim):
                 comp[d[c::dim]] = c
-    x = X
     modes = [(comp == c).astype(float) for c in range(dim)]
     pairs = [(0, 1)] if dim == 2 else [(0, 1), (1, 2), (2, 0)]
     for a, b in pairs:  # rotation in the (a, b) plane: u_a = -x_b, u_b = x_a
         r = np.zeros(problem.n_dofs)
-        r[comp == a] = -x[comp == a, b]
-        r[comp == b] = x[comp == b, a]
+        r[comp == a] = -X[comp == a, b]
+        r[comp == b] = X[comp == b, a]
         modes.append(r)
     return np.stack(modes, axis=1)
 
 
+def floating_modes(problem) -> np.ndarray:
+    """(n_free, k) rigid-body modes of the solids that their Dirichlet conditions do not
+    hold (a body held only by contact), each supported on its own solid."""
+    modes = rigid_body_modes(problem)
+    fixed = np.zeros(problem.n_dofs, dtype=bool)
+    fixed[problem.fixed] = True
+    out = []
+    for k in range(len(problem.solids)):
+        lo, hi = problem.dof_offset[k], problem.dof_offset[k + 1]
+        m = modes[lo:hi]
+        scale = np.abs(m).max(axis=0)
+        m = m / np.where(scale > 0, scale, 1.0)
+        _, sv, vt = np.linalg.svd(m[fixed[lo:hi]], full_matrices=True)
+        sv = np.concatenate([sv, np.zeros(m.shape[1] - sv.shape[0])])
+        for v, sigma in zip(vt, sv, strict=True):
+            if sigma <= 1e-8 * max(np.sqrt(hi - lo), 1.0):
+                z = np.zeros(problem.n_dofs)
+                z[lo:hi] = m @ v
+                out.append(z[problem.free])
+    return np.stack(out, axis=1) if out else np.zeros((problem.free.shape[0], 0))
+
+
+class _ZoneSchwarz:
+    """Symmetric multiplicative Schwarz approximation of :math:`\\hat K^{-1}`: exact solve
+    on the zone, V-cycle of the bulk hierarchy (with a Galerkin correction in the
+    rigid-body modes of bodies held only by contact), exact solve on the zone."""
+
+    def __init__(self, Khat: sp.csr_matrix, zone: np.ndarray, vcycle, identity: np.ndarray,
+                 floating: np.ndarray):  # fmt: skip
+        self.Khat = Khat
+        self.zone = zone
+        self.lu = sla.splu(sp.csc_matrix(Khat[zone][:, zone]), permc_spec="MMD_AT_PLUS_A")
+        self.Kz = sp.csr_matrix(Khat[:, zone])  # columns of the zone (first residual)
+        self.vcycle = vcycle
+        self.identity = identity  # DOFs where Khat is the identity (eliminated slots)
+        self.Z = floating.copy()
+        self.Z[identity] = 0.0
+        self.KZ = Khat @ self.Z
+        self.E = self.Z.T @ self.KZ
+
+    def _coarse(self, y: np.ndarray, r: np.ndarray) -> np.ndarray:
+        """Galerkin correction in the floating modes; returns the updated residual."""
+        if not self.Z.shape[1]:
+            return r
+        a = np.linalg.solve(self.E, self.Z.T @ r)
+        y += self.Z @ a
+        return r - self.KZ @ a
+
+    def __call__(self, r: np.ndarray) -> np.ndarray:
+        y = np.zeros_like(r)
+        yz = self.lu.solve(r[self.zone])
+        y[self.zone] = yz
+        r = self._coarse(y, r - self.Kz @ yz)
+        z = self.vcycle(r)
+        z[self.identity] = r[self.identity]
+        y += z
+        r = self._coarse(y, r - self.Khat @ z)
+        y[self.zone] += self.lu.solve(r[self.zone])
+        return y
+
+
 class KrylovAMG(DirectCondensed):
-    """GMRES on the condensed system with a smoothed aggregation preconditioner."""
+    """GMRES on the condensed system with the bulk AMG hierarchy and a contact-zone solve."""
 
     name = "amg"
     predictor_tolerance = 10 * RTOL_PREDICTOR
@@ -94,46 +154,56 @@ class KrylovAMG(DirectCondensed):
                 "(basis='dual'); standard multipliers are solved by 'direct' or 'interface'"
             )
         self._modes = rigid_body_modes(problem)[problem.free]
+        self._floating = floating_modes(problem)
         self._ml = None
-        self._ml_active: np.ndarray | None = None
-        self._ml_iterations = 0
+        self._zone = None
+        self._zone_key: bytes | None = None
         self._last_active: np.ndarray | None = None
         #: set by the Newton driver while it iterates on the geometrically linear predictor
         self.predicting = False
-        #: GMRES iterations of every solve and the number of hierarchy builds
+        #: GMRES iterations of every solve, hierarchy builds and contact-zone sizes (DOFs)
         self.iterations: list[int] = []
         self.builds = 0
+        self.zone_sizes: list[int] = []
 
     # --- preconditioner --------------------------------------------------------------
-    def _stale(self, active: np.ndarray) -> bool:
-        """Whether the hierarchy must be (re)built for this active set."""
-        if self._ml is None or self._ml_active is None:
-            return True
-        if self._ml_active.shape != active.shape:
-            return True
-        changed = int(np.sum(self._ml_active != active))
-        if changed > REBUILD_FRACTION * max(int(active.sum()), 1):
-            return True
-        return bool(self.iterations) and self.iterations[-1] > REBUILD_ITERATIONS * max(
-            self._ml_iterations, 1
-        )
-
-    def _build(self, Khat: sp.csr_matrix, active: np.ndarray, modes: np.ndarray):
-        import pyamg
-
-        self._ml = pyamg.smoothed_aggregation_solver(
-            Khat, B=modes, coarse_solver="splu", max_coarse=2000,
-            strength=("symmetric", {"theta": 0.0}),
-            presmoother=("gauss_seidel", {"sweep": "forward"}),
-            postsmoother=("gauss_seidel", {"sweep": "backward"}),
-        )  # fmt: skip
-        self._ml_active = active.copy()
-        self._ml_iterations = 0
-        self.builds += 1
-        return self._ml
-
     def _vcycle(self, b: np.ndarray) -> np.ndarray:
+        if self._ml is None:
+            import pyamg
+
+            K = self.Kff
+            if self._floating.shape[1]:
+                # a body held only by contact: its bulk block is singular; a small shift on
+                # its DOFs keeps the hierarchy regular (the rigid modes are corrected exactly)
+                on = np.abs(self._floating).max(axis=1) > 0
+                K = (K + sp.diags(1e-6 * on * self.kdiag[self.problem.free])).tocsr()
+            self._ml = pyamg.smoothed_aggregation_solver(
+                K, B=self._modes, coarse_solver="splu", max_coarse=2000,
+                strength=("symmetric", {"theta": 0.0}),
+                presmoother=("gauss_seidel", {"sweep": "forward"}),
+                postsmoother=("gauss_seidel", {"sweep": "backward"}),
+            )  # fmt: skip
+            self.builds += 1
         return self._ml.solve(b, maxiter=1, tol=1e-300, cycle="V")
+
+    def _zone_solver(self, Khat_fn, coupled: np.ndarray, key: bytes, identity: np.ndarray):
+        """Schwarz preconditioner for the zone around the DOFs ``coupled`` (rebuilt when
+        ``key`` changes). ``Khat_fn()`` returns the reduced operator."""
+        if self._zone is None or key != self._zone_key:
+            self._vcycle(np.zeros(self.Kff.shape[0]))  # make sure the hierarchy exists
+            pattern = sp.csr_matrix(
+                (np.ones(self.Kff.nnz, dtype=np.int8), self.Kff.indices, self.Kff.indptr),
+                shape=self.Kff.shape,
+            )
+            mask = np.zeros(self.Kff.shape[0], dtype=bool)
+            mask[coupled] = True
+            for _ in range(ZONE_LAYERS):
+                mask |= (pattern @ mask.astype(np.int8)) > 0
+            zone = np.flatnonzero(mask)
+            self._zone = _ZoneSchwarz(Khat_fn(), zone, self._vcycle, identity, self._floating)
+            self._zone_key = key
+            self.zone_sizes.append(int(zone.size))
+        return self._zone
 
     def _tolerance(self, active: np.ndarray) -> float:
         loose = self._last_active is not None and (
@@ -154,14 +224,12 @@ class KrylovAMG(DirectCondensed):
             count[0] += 1
 
         scale = max(np.linalg.norm(rhs), 1e-300)
-        z, info = sla.gmres(op, rhs, rtol=rtol, atol=0.0, restart=RESTART,
-                            maxiter=MAX_ITERATIONS // RESTART + 1, callback=cb,
-                            callback_type="pr_norm")  # fmt: skip
+        z, _ = sla.gmres(op, rhs, rtol=rtol, atol=0.0, restart=RESTART,
+                         maxiter=MAX_ITERATIONS // RESTART + 1, callback=cb,
+                         callback_type="pr_norm")  # fmt: skip
         x = precond(z)
         rel = np.linalg.norm(matvec(x) - rhs) / scale
         self.iterations.append(count[0])
-        if self._ml_iterations == 0:
-            self._ml_iterations = count[0]
         if not np.isfinite(rel) or rel > 1e3 * rtol:
             raise ConvergenceError(
                 f"GMRES did not converge (relative residual {rel:.1e} after {count[0]} "
@@ -193,10 +261,13 @@ class KrylovAMG(DirectCondensed):
         Dsafe = np.where(active, c.D, 1.0)
         Ba = Bt[:, act].T.tocsr()
         rtol = self._tolerance(active)
-        if self._stale(active):
-            Khat = (self.Kff + Ba.T @ sp.diags(c.eps[act] / Dsafe[act]) @ Ba).tocsr()
-            self._build(Khat, active, self._modes)
-        return self._gmres(lambda x: Apen @ x, self._vcycle, -R[free], rtol)
+
+        def khat():
+            return (self.Kff + Ba.T @ sp.diags(c.eps[act] / Dsafe[act]) @ Ba).tocsr()
+
+        coupled = np.unique(Ba.indices)
+        zone = self._zone_solver(khat, coupled, b"p" + coupled.tobytes(), np.zeros(0, int))
+        return self._gmres(lambda x: Apen @ x, zone, -R[free], rtol)
 
     def _alm(self, A, c, R, lam, active, free):
         p = self.problem
@@ -209,23 +280,18 @@ class KrylovAMG(DirectCondensed):
         ok = np.abs(d[np.arange(act.size), slot]) > 1e-8
         act, slot = act[ok], slot[ok]
         sl = sdof[act, slot]
-        Bt = c.Bt[free]
-        Ba = Bt[:, act].T.tocsr()  # (na, n)
+        Ba = c.Bt[free][:, act].T.tocsr()  # (na, n)
         bj = np.asarray(Ba[np.arange(act.size), sl]).ravel()
         Ga = c.G[:, free][act].tocsr()
         scale = row_scale(self.kdiag, c)[act]
         r = -(R + c.Bt @ lam)[free]
-        # T = S = I + Delta, Delta[s_j, :] = -B_j / b_j
         inv_b = 1.0 / bj
-        Delta = (sp.csr_matrix((inv_b, (sl, np.arange(act.size))), shape=(n, act.size))
-                 @ Ba).tocsr() * -1.0  # fmt: skip
+        # T = S = I + Delta, Delta[s_j, :] = -B_j / b_j (the slot follows its masters)
+        Delta = -(sp.csr_matrix((inv_b, (sl, np.arange(act.size))), shape=(n, act.size)) @ Ba)
         T = (sp.identity(n, format="csr") + Delta).tocsr()
-        is_slot = np.zeros(n, dtype=bool)
-        is_slot[sl] = True
 
         def St(v):
-            w = v - Ba.T @ (v[sl] * inv_b)
-            return w
+            return v - Ba.T @ (v[sl] * inv_b)
 
         def matvec(x):
             w = St(A @ x)
@@ -235,19 +301,19 @@ class KrylovAMG(DirectCondensed):
         rhs = St(r)
         rhs[sl] = -scale * c.gap[act]
         rtol = self._tolerance(active)
-        if self._stale(active):
-            Khat = (T.T @ self.Kff @ T).tocsr()
-            Khat = (Khat + sp.csr_matrix((np.ones(sl.size), (sl, sl)), shape=(n, n))).tocsr()
-            modes = self._modes.copy()
-            modes[sl] = 0.0
-            self._build(Khat, active, modes)
+
+        def khat():
+            Kh = (T.T @ self.Kff @ T).tocsr()
+            return (Kh + sp.csr_matrix((np.ones(sl.size), (sl, sl)), shape=(n, n))).tocsr()
+
+        zone = self._zone_solver(khat, np.unique(Ba.indices), sl.tobytes(), sl)
         Ks = self.Kff[:, sl].tocsr()  # K c for c nonzero on the slots only
 
         def precond(b):
             cs = b[sl] / (scale * bj)
             ry = b - St(Ks @ cs)
             ry[sl] = 0.0
-            y = self._vcycle(ry)
+            y = zone(ry)
             y[sl] = 0.0
             out = T @ y
             out[sl] += cs
