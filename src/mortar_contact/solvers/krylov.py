@@ -42,7 +42,8 @@ from mortar_contact.solvers.linear import DirectCondensed, penalty_tangent, row_
 
 log = logging.getLogger(__name__)
 
-#: Relative residual of the condensed system at which GMRES stops.
+#: Tightest relative residual of the condensed system at which GMRES stops (solves of the
+#: current-kinematics iteration use the looser 0.1 tol_residual / residual when enough).
 RTOL = 1e-10
 #: Tolerance of solves whose active set differs from the previous solve's (the step is
 #: not the last one of the semi-smooth iteration, so its accuracy is not the final one).
@@ -161,6 +162,8 @@ class KrylovAMG(DirectCondensed):
         self._last_active: np.ndarray | None = None
         #: set by the Newton driver while it iterates on the geometrically linear predictor
         self.predicting = False
+        #: (relative Newton residual, its tolerance) of the iterate being corrected
+        self.newton_residual: tuple[float, float] | None = None
         #: GMRES iterations of every solve, hierarchy builds and contact-zone sizes (DOFs)
         self.iterations: list[int] = []
         self.builds = 0
@@ -212,7 +215,15 @@ class KrylovAMG(DirectCondensed):
         self._last_active = active.copy()
         if loose:
             return RTOL_ACTIVE_SET_CHANGE
-        return RTOL_PREDICTOR if self.predicting else RTOL
+        if self.predicting:
+            return RTOL_PREDICTOR
+        if self.newton_residual is not None:
+            # inexact Newton: the new residual is about rtol times the old one (plus the
+            # quadratic term), so 0.1 tol / res suffices to meet the tolerance next
+            res, tol = self.newton_residual
+            if np.isfinite(res) and res > 0:
+                return float(np.clip(0.1 * tol / res, RTOL, RTOL_ACTIVE_SET_CHANGE))
+        return RTOL
 
     def _gmres(self, matvec, precond, rhs: np.ndarray, rtol: float) -> np.ndarray:
         """Right-preconditioned restarted GMRES: solve (K P^-1) z = rhs, return P^-1 z."""

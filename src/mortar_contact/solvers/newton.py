@@ -538,6 +538,9 @@ def _iterate(problem, pdata, st: _State, solver, load_factor, base, kinematics,
                 f"no convergence in {st.n_solves} Newton iterations{_hint(problem, c)}",
                 st.history,
             )
+        if hasattr(solver, "newton_residual"):
+            # an iterative back end solves only as accurately as this iterate needs
+            solver.newton_residual = (res, tol)
         t0 = time.perf_counter()
         try:
             if is_alm or linear or s.mode == "nested":
