@@ -93,3 +93,40 @@ def test_hertz3d_smallest_builtin_level(kind):
     assert rec["e_p0"] < 0.05 and rec["e_L2"] < 0.2
     assert abs(rec["a_h"] - rec["a"]) < rec["h_zone"]
     assert rec["slave_facet_type"] == {"tet": "tri3", "hex": "quad4"}[kind]
+
+
+def _write_hertz3d_msh(path, h):
+    """Both built-in hertz3d bodies in one gmsh file with the named physical groups."""
+    import meshio
+
+    import mortar_contact as mc
+
+    s, b = mc.meshing3d.hertz3d_meshes(h, "tet")
+    pts = np.concatenate([s.p.T, b.p.T])
+    cells, phys, names, tag = [], [], {}, 1
+    for name, m, o in (("sphere", s, 0), ("block", b, s.p.shape[1])):
+        cells.append(("tetra", m.t.T + o))
+        phys.append(np.full(m.t.shape[1], tag))
+        names[name] = np.array([tag, 3])
+        tag += 1
+    for m, o in ((s, 0), (b, s.p.shape[1])):
+        for name, f in m.boundaries.items():
+            cells.append(("triangle", m.facets[:, f].T + o))
+            phys.append(np.full(len(f), tag))
+            names[name] = np.array([tag, 2])
+            tag += 1
+    mesh = meshio.Mesh(pts, cells, cell_data={"gmsh:physical": phys, "gmsh:geometrical": phys},
+                       field_data=names)  # fmt: skip
+    meshio.write(path, mesh, file_format="gmsh22", binary=False)
+
+
+def test_hertz3d_reads_gmsh_files_with_both_bodies(tmp_path):
+    from examples import hertz3d
+
+    path = tmp_path / "hertz3d.msh"
+    _write_hertz3d_msh(str(path), 0.5)
+    (from_file,) = hertz3d.main(["--mesh", str(path)])
+    (builtin,) = hertz3d.main(["--levels", "1"])
+    assert from_file["n_dofs"] == builtin["n_dofs"]
+    for key in ("P_bottom", "a", "p0", "e_p0", "e_L2", "a_h"):
+        assert from_file[key] == pytest.approx(builtin[key], rel=1e-8, abs=1e-12)
