@@ -10,15 +10,20 @@ import mortar_contact as mc
 from mortar_contact.solvers.krylov import rigid_body_modes
 
 
-def distorted_tets():
-    m = skfem.MeshTet.init_tensor(*(np.linspace(0, 1, 4),) * 3)
+def distorted(cls=skfem.MeshTet):
+    m = cls.init_tensor(*(np.linspace(0, 1, 4),) * 3)
     rng = np.random.default_rng(3)
     p = m.p + 0.05 * rng.standard_normal(m.p.shape)
-    return skfem.MeshTet(p, m.t)
+    return cls(p, m.t)
 
 
-def test_tet_kernel_matches_scikit_fem():
-    s = mc.Solid(distorted_tets(), E=7.0, nu=0.27)
+def distorted_tets():
+    return distorted(skfem.MeshTet)
+
+
+@pytest.mark.parametrize("cls", [skfem.MeshTet, skfem.MeshHex], ids=["tet4", "hex8"])
+def test_kernel_matches_scikit_fem(cls):
+    s = mc.Solid(distorted(cls), E=7.0, nu=0.27)
     lam, mu = s.material.lame()
     ref = skfem.asm(linear_elasticity(lam, mu), s.basis).tocsr()
     K = s.stiffness()

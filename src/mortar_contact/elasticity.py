@@ -1,4 +1,5 @@
-"""Small-strain elasticity stiffness of linear tetrahedra, assembled by a numba kernel.
+"""Small-strain elasticity stiffness of linear tetrahedra and trilinear hexahedra,
+assembled by numba kernels.
 
 For a 4-node tetrahedron with barycentric gradients :math:`\\nabla\\lambda_a` (constant)
 and volume :math:`V`, the stiffness of node pair :math:`(a, b)` is
@@ -9,8 +10,10 @@ and volume :math:`V`, the stiffness of node pair :math:`(a, b)` is
 
 the same bilinear form as :func:`skfem.models.elasticity.linear_elasticity` with the exact
 one-point rule, written once per element instead of once per entry of the local matrix
-(the scikit-fem assembly of P1 tetrahedra is a budget item at 1e5 DOFs and above). The
-DOF of node a, component i is ``element_dofs[3 a + i]``, scikit-fem's vector ordering.
+(the scikit-fem assembly of 3D elements is a budget item at 1e5 DOFs and above). The
+hexahedron uses the same form at the 2 x 2 x 2 Gauss points of scikit-fem's reference cube
+[0, 1]^3 with its node order. The DOF of node a, component i is ``element_dofs[3 a + i]``,
+scikit-fem's vector ordering.
 """
 
 from __future__ import annotations
@@ -64,6 +67,83 @@ def tet4_stiffness_triplets(p, t, dofs, lam, mu, rows, cols, vals):
                         rows[k] = dofs[3 * a + i, e]
                         cols[k] = dofs[3 * b + j, e]
                         vals[k] = V * v
+
+
+#: skfem's hexahedron node order as reference-cube corners
+_HEX_CORNERS = np.array([(0, 0, 0), (0, 0, 1), (0, 1, 0), (1, 0, 0), (0, 1, 1), (1, 0, 1),
+                         (1, 1, 0), (1, 1, 1)], dtype=np.float64)  # fmt: skip
+
+
+@numba.njit(cache=True)
+def hex8_stiffness_triplets(p, t, dofs, corners, lam, mu, rows, cols, vals):
+    """COO triplets (576 per element) of the trilinear hexahedron stiffness, 2x2x2 Gauss."""
+    g = np.array([0.5 - 0.5 / np.sqrt(3.0), 0.5 + 0.5 / np.sqrt(3.0)])
+    dN = np.empty((8, 3))
+    grad = np.empty((8, 3))
+    Ke = np.empty((24, 24))
+    for e in range(t.shape[1]):
+        Ke[:] = 0.0
+        for q0 in range(2):
+            for q1 in range(2):
+                for q2 in range(2):
+                    xi = (g[q0], g[q1], g[q2])
+                    for a in range(8):
+                        f = np.empty(3)
+                        df = np.empty(3)
+                        for c in range(3):
+                            if corners[a, c] == 1.0:
+                                f[c] = xi[c]
+                                df[c] = 1.0
+                            else:
+                                f[c] = 1.0 - xi[c]
+                                df[c] = -1.0
+                        dN[a, 0] = df[0] * f[1] * f[2]
+                        dN[a, 1] = f[0] * df[1] * f[2]
+                        dN[a, 2] = f[0] * f[1] * df[2]
+                    J = np.zeros((3, 3))  # J[c, k] = d x_c / d xi_k
+                    for a in range(8):
+                        for c in range(3):
+                            for k in range(3):
+                                J[c, k] += p[c, t[a, e]] * dN[a, k]
+                    Ji = np.linalg.inv(J)
+                    det = abs(np.linalg.det(J)) * 0.125
+                    for a in range(8):
+                        for c in range(3):
+                            s = 0.0
+                            for k in range(3):
+                                s += dN[a, k] * Ji[k, c]
+                            grad[a, c] = s
+                    for a in range(8):
+                        for b in range(8):
+                            gg = (grad[a, 0] * grad[b, 0] + grad[a, 1] * grad[b, 1]
+                                  + grad[a, 2] * grad[b, 2])  # fmt: skip
+                            for i in range(3):
+                                for j in range(3):
+                                    v = lam * grad[a, i] * grad[b, j] + mu * grad[a, j] * grad[b, i]
+                                    if i == j:
+                                        v += mu * gg
+                                    Ke[3 * a + i, 3 * b + j] += det * v
+        base = 576 * e
+        for r in range(24):
+            for c in range(24):
+                k = base + 24 * r + c
+                rows[k] = dofs[r, e]
+                cols[k] = dofs[c, e]
+                vals[k] = Ke[r, c]
+
+
+def hex8_stiffness(mesh, element_dofs: np.ndarray, n_dofs: int, lam: float, mu: float):
+    """Assembled (n_dofs, n_dofs) CSR stiffness of a trilinear hexahedral mesh."""
+    n = mesh.t.shape[1]
+    rows = np.empty(576 * n, dtype=np.int64)
+    cols = np.empty(576 * n, dtype=np.int64)
+    vals = np.empty(576 * n)
+    hex8_stiffness_triplets(
+        np.ascontiguousarray(mesh.p, dtype=float), np.ascontiguousarray(mesh.t, dtype=np.int64),
+        np.ascontiguousarray(element_dofs, dtype=np.int64), _HEX_CORNERS, float(lam), float(mu),
+        rows, cols, vals,
+    )  # fmt: skip
+    return sp.coo_matrix((vals, (rows, cols)), shape=(n_dofs, n_dofs)).tocsr()
 
 
 def tet4_stiffness(mesh, element_dofs: np.ndarray, n_dofs: int, lam: float, mu: float):

@@ -123,8 +123,8 @@ class Solid:
         return self.basis.nodal_dofs.T.copy()
 
     def stiffness(self) -> sp.csr_matrix:
-        """Small-strain stiffness matrix (assembled once, then cached; P1 tetrahedra by
-        the kernel of :mod:`mortar_contact.elasticity`)."""
+        """Small-strain stiffness matrix (assembled once, then cached; P1 tetrahedra and
+        Q1 hexahedra by the kernels of :mod:`mortar_contact.elasticity`)."""
         if self._K is None:
             lam, mu = self.material.lame()
             if isinstance(self.mesh, skfem.MeshTet1) and isinstance(
@@ -133,6 +133,12 @@ class Solid:
                 from mortar_contact.elasticity import tet4_stiffness
 
                 self._K = tet4_stiffness(self.mesh, self.basis.element_dofs, self.n_dofs, lam, mu)
+            elif isinstance(self.mesh, skfem.MeshHex1) and isinstance(
+                self.element.elem, skfem.ElementHex1
+            ):
+                from mortar_contact.elasticity import hex8_stiffness
+
+                self._K = hex8_stiffness(self.mesh, self.basis.element_dofs, self.n_dofs, lam, mu)
             else:
                 self._K = skfem.asm(linear_elasticity(lam, mu), self.basis).tocsr()
         return self._K
