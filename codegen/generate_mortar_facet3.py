@@ -283,8 +283,10 @@ def area_vector_kernel(facet: str) -> Kernel:
         name=f"area_vector_{facet}",
         doc=f"Area vector of {facet} facets and its derivative w.r.t. the facet coordinates.",
         inputs=[("x", x)],
-        outputs=[("a", (3,), {(r,): a[r] for r in range(3)}),
-                 ("da", (3, 3 * k), _jacobian_entries(list(a), x))],  # fmt: skip
+        outputs=[
+            ("a", (3,), {(r,): a[r] for r in range(3)}),
+            ("da", (3, 3 * k), _jacobian_entries(list(a), x)),
+        ],  # fmt: skip
     )
 
 
@@ -335,6 +337,8 @@ def _pair_moments_template(xs, xm, nvert, kind, va, vb, gp, gw, val, jac):  # pr
     pv = np.empty(nv)
     dpv = np.empty((nv, 5))
     cells = np.empty((8, 3), np.int64)
+    Aw = np.empty((3, 3))
+    rhs = np.empty((3, nc))
     for i in range(xs.shape[0]):
         val[i] = 0.0
         jac[i] = 0.0
@@ -418,13 +422,19 @@ def _pair_moments_template(xs, xm, nvert, kind, va, vb, gp, gw, val, jac):  # pr
                 dJ[j] = s
             for g in range(gw.shape[0]):
                 z = (1.0 - gp[g, 0] - gp[g, 1], gp[g, 0], gp[g, 1])
-                xg[:] = 0.0
-                dxg[:] = 0.0
-                for a in range(3):
-                    xg += z[a] * V[cells[ce, a]]
-                    dxg += z[a] * dV[cells[ce, a]]
-                BACK_PROJECT_SLAVE(xs[i], 0, n0, xg, dxg, dplane, xis, dxis, Ns, dNs)  # noqa: F821
-                BACK_PROJECT_MASTER(xm[i], 3 * ks, n0, xg, dxg, dplane, xim, dxim, Nm, dNm)  # noqa: F821
+                for m in range(3):
+                    xg[m] = 0.0
+                    for a in range(3):
+                        xg[m] += z[a] * V[cells[ce, a], m]
+                    for j in range(nc):
+                        s = 0.0
+                        for a in range(3):
+                            s += z[a] * dV[cells[ce, a], m, j]
+                        dxg[m, j] = s
+                BACK_PROJECT_SLAVE(xs[i], 0, n0, xg, dxg, dplane, xis, dxis, Ns, dNs, Aw, rhs)  # noqa: F821
+                BACK_PROJECT_MASTER(  # noqa: F821
+                    xm[i], 3 * ks, n0, xg, dxg, dplane, xim, dxim, Nm, dNm, Aw, rhs
+                )
                 q[0] = xis[0]
                 q[1] = xis[1]
                 q[2] = xim[0]
@@ -442,32 +452,34 @@ def _pair_moments_template(xs, xm, nvert, kind, va, vb, gp, gw, val, jac):  # pr
 
 
 # Solve sum_i N_i(xi) x_i + alpha n0 = xg for (xi, eta, alpha) by Newton, and its derivative
-# by the implicit function theorem.
-def _back_project_template(x, col, n0, xg, dxg, dplane, out, dout, N, dN):  # pragma: no cover
+# by the implicit function theorem. A (3, 3) and rhs (3, nc) are work arrays.
+def _back_project_template(x, col, n0, xg, dxg, dplane, out, dout, N, dN, A, rhs):  # noqa: E501  # pragma: no cover
     k = FACET_NODES  # noqa: F821
     out[0] = XI0  # noqa: F821
     out[1] = XI0  # noqa: F821
     out[2] = 0.0
-    A = np.empty((3, 3))
-    r = np.empty(3)
     for _ in range(30):
         SHAPE(out[:2], N, dN)  # noqa: F821
+        r0 = out[2] * n0[0] - xg[0]
+        r1 = out[2] * n0[1] - xg[1]
+        r2 = out[2] * n0[2] - xg[2]
         for m in range(3):
-            s = out[2] * n0[m] - xg[m]
             a0 = 0.0
             a1 = 0.0
             for a in range(k):
-                s += N[a] * x[3 * a + m]
                 a0 += dN[a, 0] * x[3 * a + m]
                 a1 += dN[a, 1] * x[3 * a + m]
-            r[m] = s
             A[m, 0] = a0
             A[m, 1] = a1
             A[m, 2] = n0[m]
-        Ai = np.linalg.inv(A)
+        for a in range(k):
+            r0 += N[a] * x[3 * a]
+            r1 += N[a] * x[3 * a + 1]
+            r2 += N[a] * x[3 * a + 2]
+        _inverse3(A)  # noqa: F821
         step = 0.0
         for m in range(3):
-            d = Ai[m, 0] * r[0] + Ai[m, 1] * r[1] + Ai[m, 2] * r[2]
+            d = A[m, 0] * r0 + A[m, 1] * r1 + A[m, 2] * r2
             out[m] -= d
             step = max(step, abs(d))
         if step <= 1e-15:
@@ -482,9 +494,8 @@ def _back_project_template(x, col, n0, xg, dxg, dplane, out, dout, N, dN):  # pr
         A[m, 0] = a0
         A[m, 1] = a1
         A[m, 2] = n0[m]
-    Ai = np.linalg.inv(A)
+    _inverse3(A)  # noqa: F821
     nc = dxg.shape[1]
-    rhs = np.empty((3, nc))
     for m in range(3):
         for j in range(nc):
             rhs[m, j] = out[2] * dplane[3 + m, j] - dxg[m, j]
@@ -492,12 +503,29 @@ def _back_project_template(x, col, n0, xg, dxg, dplane, out, dout, N, dN):  # pr
             rhs[m, col + 3 * a + m] += N[a]
     for m in range(3):
         for j in range(nc):
-            dout[m, j] = -(Ai[m, 0] * rhs[0, j] + Ai[m, 1] * rhs[1, j] + Ai[m, 2] * rhs[2, j])
+            dout[m, j] = -(A[m, 0] * rhs[0, j] + A[m, 1] * rhs[1, j] + A[m, 2] * rhs[2, j])
+
+
+# In-place inverse of a 3 x 3 matrix (adjugate over determinant).
+def _inverse3_template(A):  # pragma: no cover
+    c00 = A[1, 1] * A[2, 2] - A[1, 2] * A[2, 1]
+    c01 = A[0, 2] * A[2, 1] - A[0, 1] * A[2, 2]
+    c02 = A[0, 1] * A[1, 2] - A[0, 2] * A[1, 1]
+    c10 = A[1, 2] * A[2, 0] - A[1, 0] * A[2, 2]
+    c11 = A[0, 0] * A[2, 2] - A[0, 2] * A[2, 0]
+    c12 = A[0, 2] * A[1, 0] - A[0, 0] * A[1, 2]
+    c20 = A[1, 0] * A[2, 1] - A[1, 1] * A[2, 0]
+    c21 = A[0, 1] * A[2, 0] - A[0, 0] * A[2, 1]
+    c22 = A[0, 0] * A[1, 1] - A[0, 1] * A[1, 0]
+    det = A[0, 0] * c00 + A[0, 1] * c10 + A[0, 2] * c20
+    A[0, 0], A[0, 1], A[0, 2] = c00 / det, c01 / det, c02 / det
+    A[1, 0], A[1, 1], A[1, 2] = c10 / det, c11 / det, c12 / det
+    A[2, 0], A[2, 1], A[2, 2] = c20 / det, c21 / det, c22 / det
 
 
 def _instantiate(fn, name: str, subs: dict[str, str], doc: str) -> str:
     src = textwrap.dedent(inspect.getsource(fn))
-    src = src.replace("  # pragma: no cover", "")
+    src = src.replace("  # noqa: E501", "").replace("  # pragma: no cover", "")
     src = src.replace(fn.__name__, name, 1).replace("  # noqa: F821", "")
     for key, value in subs.items():
         src = src.replace(key, value)
@@ -506,7 +534,7 @@ def _instantiate(fn, name: str, subs: dict[str, str], doc: str) -> str:
 
 
 def drivers() -> str:
-    out = []
+    out = [_instantiate(_inverse3_template, "_inverse3", {}, "In-place inverse of a 3 x 3 matrix.")]
     for f, k in FACETS.items():
         out.append(
             _instantiate(

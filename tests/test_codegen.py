@@ -1,4 +1,4 @@
-"""The checked-in kernels are exactly what the generator emits today."""
+"""The checked-in kernels are exactly what the generators emit today."""
 
 from pathlib import Path
 
@@ -6,21 +6,23 @@ import pytest
 
 pytest.importorskip("sympy")
 
-from codegen import generate_mortar_line2  # noqa: E402
+from codegen import generate_mortar_facet3, generate_mortar_line2  # noqa: E402
 
-OUT = Path(generate_mortar_line2.OUT)
-
-
-def test_generated_kernels_are_up_to_date():
-    for name, text in generate_mortar_line2.generate().items():
-        checked_in = (OUT / name).read_text()
-        assert checked_in == text, (
-            f"{name} differs from the generator output; run {generate_mortar_line2.COMMAND}"
-        )
+GENERATORS = [generate_mortar_line2, generate_mortar_facet3]
 
 
-def test_header_names_generator_and_hash():
-    text = (OUT / "mortar_line2.py").read_text()
-    assert "DO NOT EDIT" in text
-    assert generate_mortar_line2.GENERATOR in text
-    assert "Generator source hash:" in text
+@pytest.mark.parametrize("gen", GENERATORS, ids=lambda g: g.__name__.rsplit(".", 1)[-1])
+def test_generated_kernels_are_up_to_date(gen):
+    out = Path(gen.OUT)
+    for name, text in gen.generate().items():
+        checked_in = (out / name).read_text()
+        assert checked_in == text, f"{name} differs from the generator output; run {gen.COMMAND}"
+
+
+@pytest.mark.parametrize("gen", GENERATORS, ids=lambda g: g.__name__.rsplit(".", 1)[-1])
+def test_header_names_generator_and_hash(gen):
+    for name in gen.generate():
+        text = (Path(gen.OUT) / name).read_text()
+        assert "DO NOT EDIT" in text
+        assert gen.GENERATOR in text
+        assert "Generator source hash:" in text

@@ -131,3 +131,30 @@ def test_tangent_matches_finite_differences(ks, km, normal_variation, basis):
                                Ds.sum(axis=1)[covered], rtol=1e-11)  # fmt: skip
     if basis == "dual":
         assert np.count_nonzero(Ds - np.diag(np.diag(Ds))) == 0
+
+
+def test_generated_pieces_match_their_numpy_twins():
+    sympy = pytest.importorskip("sympy")
+    del sympy
+    from codegen.generate_mortar_facet3 import kernels
+    from mortar_contact.conditions._generated import mortar_facet3 as gen
+    from mortar_contact.conditions._generated import mortar_facet3_ref as ref
+
+    rng = np.random.default_rng(11)
+    n = 20
+    for k in kernels():
+        ins = [rng.uniform(0.2, 0.8, (n, len(syms))) for _, syms in k.inputs]
+        twin = ref.__dict__[k.name](*ins)
+        twin = twin if isinstance(twin, tuple) else (twin,)
+        f = getattr(gen, k.name)
+        if k.pointwise:
+            for i in range(n):
+                outs = [np.empty(shape) for _, shape, _ in k.outputs]
+                f(*[a[i] for a in ins], *outs)
+                for o, t in zip(outs, twin, strict=True):
+                    np.testing.assert_allclose(o, t[i], rtol=1e-12, atol=1e-14)
+        else:
+            outs = [np.empty((n, *shape)) for _, shape, _ in k.outputs]
+            f(*ins, *outs)
+            for o, t in zip(outs, twin, strict=True):
+                np.testing.assert_allclose(o, t, rtol=1e-12, atol=1e-14)

@@ -39,53 +39,60 @@ SLAVE_NODE, MASTER_NODE, EDGE_CROSSING = 0, 1, 2
 
 
 @numba.njit(cache=True)
-def _frame(xs, ks):
-    """Auxiliary plane of a slave facet: centre, unit normal and an in-plane frame."""
-    x0 = np.zeros(3)
-    for i in range(ks):
-        for c in range(3):
-            x0[c] += xs[i, c] / ks
+def _frame(xs, ks, out):
+    """Auxiliary plane of a slave facet into ``out`` (4, 3): centre, unit normal and an
+    in-plane orthonormal frame (t1 along the first edge, t2 = n x t1)."""
+    for c in range(3):
+        s = 0.0
+        for i in range(ks):
+            s += xs[i, c]
+        out[0, c] = s / ks
     if ks == 3:
-        a = xs[1] - xs[0]
-        b = xs[2] - xs[0]
+        i0, i1, j0, j1 = 0, 1, 0, 2
     else:
-        a = xs[2] - xs[0]
-        b = xs[3] - xs[1]
-    n = np.array([a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]])
-    n /= np.sqrt(n[0] ** 2 + n[1] ** 2 + n[2] ** 2)
-    t = xs[1] - xs[0]
-    t -= (t[0] * n[0] + t[1] * n[1] + t[2] * n[2]) * n
-    t /= np.sqrt(t[0] ** 2 + t[1] ** 2 + t[2] ** 2)
-    s = np.array([n[1] * t[2] - n[2] * t[1], n[2] * t[0] - n[0] * t[2], n[0] * t[1] - n[1] * t[0]])
-    return x0, n, t, s
+        i0, i1, j0, j1 = 0, 2, 1, 3
+    a0 = xs[i1, 0] - xs[i0, 0]
+    a1 = xs[i1, 1] - xs[i0, 1]
+    a2 = xs[i1, 2] - xs[i0, 2]
+    b0 = xs[j1, 0] - xs[j0, 0]
+    b1 = xs[j1, 1] - xs[j0, 1]
+    b2 = xs[j1, 2] - xs[j0, 2]
+    n0 = a1 * b2 - a2 * b1
+    n1 = a2 * b0 - a0 * b2
+    n2 = a0 * b1 - a1 * b0
+    nn = np.sqrt(n0 * n0 + n1 * n1 + n2 * n2)
+    n0, n1, n2 = n0 / nn, n1 / nn, n2 / nn
+    t0 = xs[1, 0] - xs[0, 0]
+    t1 = xs[1, 1] - xs[0, 1]
+    t2 = xs[1, 2] - xs[0, 2]
+    tn = t0 * n0 + t1 * n1 + t2 * n2
+    t0, t1, t2 = t0 - tn * n0, t1 - tn * n1, t2 - tn * n2
+    tt = np.sqrt(t0 * t0 + t1 * t1 + t2 * t2)
+    t0, t1, t2 = t0 / tt, t1 / tt, t2 / tt
+    out[1, 0], out[1, 1], out[1, 2] = n0, n1, n2
+    out[2, 0], out[2, 1], out[2, 2] = t0, t1, t2
+    out[3, 0] = n1 * t2 - n2 * t1
+    out[3, 1] = n2 * t0 - n0 * t2
+    out[3, 2] = n0 * t1 - n1 * t0
+
+
+_CAP = 4 * MAX_VERTICES
 
 
 @numba.njit(cache=True)
-def _clip(P, ks, Q, km, tol, out_v, out_kind, out_a, out_b):
+def _clip(P, ks, Q, km, tol, out_v, out_kind, out_a, out_b, fbuf, ibuf):
     """Clip convex polygon Q (km vertices, counter-clockwise, master) by convex polygon P
     (ks vertices, counter-clockwise, slave), both in plane coordinates.
 
     Q's vertex k must be master node ``k`` of ``out``-numbering given by the caller. Every
     output vertex gets (kind, a, b): slave node a; master node a; or the crossing of slave
-    edge a (nodes a, a+1) with master edge b. Returns the vertex count.
+    edge a (nodes a, a+1) with master edge b. Returns the vertex count. ``fbuf`` (5, cap)
+    and ``ibuf`` (10, cap) are work arrays.
     """
-    cap = 4 * MAX_VERTICES
-    vx = np.empty(cap)
-    vy = np.empty(cap)
-    kind = np.empty(cap, np.int64)
-    va = np.empty(cap, np.int64)
-    vb = np.empty(cap, np.int64)
+    vx, vy, nx, ny, dist = fbuf[0], fbuf[1], fbuf[2], fbuf[3], fbuf[4]
+    kind, va, vb, nkind, na, nb = ibuf[0], ibuf[1], ibuf[2], ibuf[3], ibuf[4], ibuf[5]
     # label of the edge from vertex k to k+1: (0, i) slave edge i, (1, j) master edge j
-    lk = np.empty(cap, np.int64)
-    li = np.empty(cap, np.int64)
-    nx = np.empty(cap)
-    ny = np.empty(cap)
-    nkind = np.empty(cap, np.int64)
-    na = np.empty(cap, np.int64)
-    nb = np.empty(cap, np.int64)
-    nlk = np.empty(cap, np.int64)
-    nli = np.empty(cap, np.int64)
-    dist = np.empty(cap)
+    lk, li, nlk, nli = ibuf[6], ibuf[7], ibuf[8], ibuf[9]
     n = km
     for k in range(km):
         vx[k] = Q[k, 0]
@@ -177,24 +184,29 @@ def _clip(P, ks, Q, km, tol, out_v, out_kind, out_a, out_b):
 
 @numba.njit(cache=True)
 def _segment(xs, xm, ks, km, tol_rel, min_area, nvert, verts, kind, va, vb, frame):
+    fbuf = np.empty((5, _CAP))
+    ibuf = np.empty((10, _CAP), dtype=np.int64)
+    P = np.empty((ks, 2))
+    Q = np.empty((km, 2))
+    Qc = np.empty((km, 2))
+    order = np.empty(km, dtype=np.int64)
     for p in range(xs.shape[0]):
-        x0, n0, t1, t2 = _frame(xs[p], ks)
-        frame[p, 0] = x0
-        frame[p, 1] = n0
-        frame[p, 2] = t1
-        frame[p, 3] = t2
-        P = np.empty((ks, 2))
+        fr = frame[p]
+        _frame(xs[p], ks, fr)
         size = 0.0
         for i in range(ks):
-            d = xs[p, i] - x0
-            P[i, 0] = d[0] * t1[0] + d[1] * t1[1] + d[2] * t1[2]
-            P[i, 1] = d[0] * t2[0] + d[1] * t2[1] + d[2] * t2[2]
+            d0 = xs[p, i, 0] - fr[0, 0]
+            d1 = xs[p, i, 1] - fr[0, 1]
+            d2 = xs[p, i, 2] - fr[0, 2]
+            P[i, 0] = d0 * fr[2, 0] + d1 * fr[2, 1] + d2 * fr[2, 2]
+            P[i, 1] = d0 * fr[3, 0] + d1 * fr[3, 1] + d2 * fr[3, 2]
             size = max(size, np.sqrt(P[i, 0] ** 2 + P[i, 1] ** 2))
-        Q = np.empty((km, 2))
         for k in range(km):
-            d = xm[p, k] - x0
-            Q[k, 0] = d[0] * t1[0] + d[1] * t1[1] + d[2] * t1[2]
-            Q[k, 1] = d[0] * t2[0] + d[1] * t2[1] + d[2] * t2[2]
+            d0 = xm[p, k, 0] - fr[0, 0]
+            d1 = xm[p, k, 1] - fr[0, 1]
+            d2 = xm[p, k, 2] - fr[0, 2]
+            Q[k, 0] = d0 * fr[2, 0] + d1 * fr[2, 1] + d2 * fr[2, 2]
+            Q[k, 1] = d0 * fr[3, 0] + d1 * fr[3, 1] + d2 * fr[3, 2]
         area_s = 0.0
         area_m = 0.0
         for i in range(ks):
@@ -207,14 +219,13 @@ def _segment(xs, xm, ks, km, tol_rel, min_area, nvert, verts, kind, va, vb, fram
         if abs(area_m) <= min_area * area_s:
             continue  # master facet seen edge-on from the slave plane
         # the master polygon runs clockwise in the slave frame (opposed normals): reverse it
-        order = np.arange(km)
-        if area_m < 0.0:
-            order = order[::-1].copy()
-        Qc = np.empty((km, 2))
         for k in range(km):
-            Qc[k] = Q[order[k]]
+            order[k] = km - 1 - k if area_m < 0.0 else k
+        for k in range(km):
+            Qc[k, 0] = Q[order[k], 0]
+            Qc[k, 1] = Q[order[k], 1]
         out_v = verts[p]
-        m = _clip(P, ks, Qc, km, tol_rel * size, out_v, kind[p], va[p], vb[p])
+        m = _clip(P, ks, Qc, km, tol_rel * size, out_v, kind[p], va[p], vb[p], fbuf, ibuf)
         if m < 0:
             nvert[p] = -1
             continue

@@ -3,7 +3,7 @@
 Generator: codegen/generate_mortar_facet3.py
 Command: python -m codegen.generate_mortar_facet3
 sympy: 1.14.0
-Generator source hash: 702d3c26b7fe9015
+Generator source hash: b9fd6ceb4eb74978
 """
 
 # fmt: off
@@ -1787,32 +1787,53 @@ def point_moments_quad4_quad4(q, val, dval):
 
 
 @numba.njit(cache=True)
-def _back_project_tri3(x, col, n0, xg, dxg, dplane, out, dout, N, dN):
+def _inverse3(A):
+    """In-place inverse of a 3 x 3 matrix."""
+    c00 = A[1, 1] * A[2, 2] - A[1, 2] * A[2, 1]
+    c01 = A[0, 2] * A[2, 1] - A[0, 1] * A[2, 2]
+    c02 = A[0, 1] * A[1, 2] - A[0, 2] * A[1, 1]
+    c10 = A[1, 2] * A[2, 0] - A[1, 0] * A[2, 2]
+    c11 = A[0, 0] * A[2, 2] - A[0, 2] * A[2, 0]
+    c12 = A[0, 2] * A[1, 0] - A[0, 0] * A[1, 2]
+    c20 = A[1, 0] * A[2, 1] - A[1, 1] * A[2, 0]
+    c21 = A[0, 1] * A[2, 0] - A[0, 0] * A[2, 1]
+    c22 = A[0, 0] * A[1, 1] - A[0, 1] * A[1, 0]
+    det = A[0, 0] * c00 + A[0, 1] * c10 + A[0, 2] * c20
+    A[0, 0], A[0, 1], A[0, 2] = c00 / det, c01 / det, c02 / det
+    A[1, 0], A[1, 1], A[1, 2] = c10 / det, c11 / det, c12 / det
+    A[2, 0], A[2, 1], A[2, 2] = c20 / det, c21 / det, c22 / det
+
+
+
+@numba.njit(cache=True)
+def _back_project_tri3(x, col, n0, xg, dxg, dplane, out, dout, N, dN, A, rhs):
     """Back projection of a point along n0 onto a tri3 facet: (xi, eta, alpha) and their derivative w.r.t. the pair coordinates."""
     k = 3
     out[0] = 1.0 / 3.0
     out[1] = 1.0 / 3.0
     out[2] = 0.0
-    A = np.empty((3, 3))
-    r = np.empty(3)
     for _ in range(30):
         shape_tri3(out[:2], N, dN)
+        r0 = out[2] * n0[0] - xg[0]
+        r1 = out[2] * n0[1] - xg[1]
+        r2 = out[2] * n0[2] - xg[2]
         for m in range(3):
-            s = out[2] * n0[m] - xg[m]
             a0 = 0.0
             a1 = 0.0
             for a in range(k):
-                s += N[a] * x[3 * a + m]
                 a0 += dN[a, 0] * x[3 * a + m]
                 a1 += dN[a, 1] * x[3 * a + m]
-            r[m] = s
             A[m, 0] = a0
             A[m, 1] = a1
             A[m, 2] = n0[m]
-        Ai = np.linalg.inv(A)
+        for a in range(k):
+            r0 += N[a] * x[3 * a]
+            r1 += N[a] * x[3 * a + 1]
+            r2 += N[a] * x[3 * a + 2]
+        _inverse3(A)
         step = 0.0
         for m in range(3):
-            d = Ai[m, 0] * r[0] + Ai[m, 1] * r[1] + Ai[m, 2] * r[2]
+            d = A[m, 0] * r0 + A[m, 1] * r1 + A[m, 2] * r2
             out[m] -= d
             step = max(step, abs(d))
         if step <= 1e-15:
@@ -1827,9 +1848,8 @@ def _back_project_tri3(x, col, n0, xg, dxg, dplane, out, dout, N, dN):
         A[m, 0] = a0
         A[m, 1] = a1
         A[m, 2] = n0[m]
-    Ai = np.linalg.inv(A)
+    _inverse3(A)
     nc = dxg.shape[1]
-    rhs = np.empty((3, nc))
     for m in range(3):
         for j in range(nc):
             rhs[m, j] = out[2] * dplane[3 + m, j] - dxg[m, j]
@@ -1837,37 +1857,39 @@ def _back_project_tri3(x, col, n0, xg, dxg, dplane, out, dout, N, dN):
             rhs[m, col + 3 * a + m] += N[a]
     for m in range(3):
         for j in range(nc):
-            dout[m, j] = -(Ai[m, 0] * rhs[0, j] + Ai[m, 1] * rhs[1, j] + Ai[m, 2] * rhs[2, j])
+            dout[m, j] = -(A[m, 0] * rhs[0, j] + A[m, 1] * rhs[1, j] + A[m, 2] * rhs[2, j])
 
 
 
 @numba.njit(cache=True)
-def _back_project_quad4(x, col, n0, xg, dxg, dplane, out, dout, N, dN):
+def _back_project_quad4(x, col, n0, xg, dxg, dplane, out, dout, N, dN, A, rhs):
     """Back projection of a point along n0 onto a quad4 facet: (xi, eta, alpha) and their derivative w.r.t. the pair coordinates."""
     k = 4
     out[0] = 0.0
     out[1] = 0.0
     out[2] = 0.0
-    A = np.empty((3, 3))
-    r = np.empty(3)
     for _ in range(30):
         shape_quad4(out[:2], N, dN)
+        r0 = out[2] * n0[0] - xg[0]
+        r1 = out[2] * n0[1] - xg[1]
+        r2 = out[2] * n0[2] - xg[2]
         for m in range(3):
-            s = out[2] * n0[m] - xg[m]
             a0 = 0.0
             a1 = 0.0
             for a in range(k):
-                s += N[a] * x[3 * a + m]
                 a0 += dN[a, 0] * x[3 * a + m]
                 a1 += dN[a, 1] * x[3 * a + m]
-            r[m] = s
             A[m, 0] = a0
             A[m, 1] = a1
             A[m, 2] = n0[m]
-        Ai = np.linalg.inv(A)
+        for a in range(k):
+            r0 += N[a] * x[3 * a]
+            r1 += N[a] * x[3 * a + 1]
+            r2 += N[a] * x[3 * a + 2]
+        _inverse3(A)
         step = 0.0
         for m in range(3):
-            d = Ai[m, 0] * r[0] + Ai[m, 1] * r[1] + Ai[m, 2] * r[2]
+            d = A[m, 0] * r0 + A[m, 1] * r1 + A[m, 2] * r2
             out[m] -= d
             step = max(step, abs(d))
         if step <= 1e-15:
@@ -1882,9 +1904,8 @@ def _back_project_quad4(x, col, n0, xg, dxg, dplane, out, dout, N, dN):
         A[m, 0] = a0
         A[m, 1] = a1
         A[m, 2] = n0[m]
-    Ai = np.linalg.inv(A)
+    _inverse3(A)
     nc = dxg.shape[1]
-    rhs = np.empty((3, nc))
     for m in range(3):
         for j in range(nc):
             rhs[m, j] = out[2] * dplane[3 + m, j] - dxg[m, j]
@@ -1892,7 +1913,7 @@ def _back_project_quad4(x, col, n0, xg, dxg, dplane, out, dout, N, dN):
             rhs[m, col + 3 * a + m] += N[a]
     for m in range(3):
         for j in range(nc):
-            dout[m, j] = -(Ai[m, 0] * rhs[0, j] + Ai[m, 1] * rhs[1, j] + Ai[m, 2] * rhs[2, j])
+            dout[m, j] = -(A[m, 0] * rhs[0, j] + A[m, 1] * rhs[1, j] + A[m, 2] * rhs[2, j])
 
 
 
@@ -1933,6 +1954,8 @@ def pair_moments_tri3_tri3(xs, xm, nvert, kind, va, vb, gp, gw, val, jac):
     pv = np.empty(nv)
     dpv = np.empty((nv, 5))
     cells = np.empty((8, 3), np.int64)
+    Aw = np.empty((3, 3))
+    rhs = np.empty((3, nc))
     for i in range(xs.shape[0]):
         val[i] = 0.0
         jac[i] = 0.0
@@ -2016,13 +2039,19 @@ def pair_moments_tri3_tri3(xs, xm, nvert, kind, va, vb, gp, gw, val, jac):
                 dJ[j] = s
             for g in range(gw.shape[0]):
                 z = (1.0 - gp[g, 0] - gp[g, 1], gp[g, 0], gp[g, 1])
-                xg[:] = 0.0
-                dxg[:] = 0.0
-                for a in range(3):
-                    xg += z[a] * V[cells[ce, a]]
-                    dxg += z[a] * dV[cells[ce, a]]
-                _back_project_tri3(xs[i], 0, n0, xg, dxg, dplane, xis, dxis, Ns, dNs)
-                _back_project_tri3(xm[i], 3 * ks, n0, xg, dxg, dplane, xim, dxim, Nm, dNm)
+                for m in range(3):
+                    xg[m] = 0.0
+                    for a in range(3):
+                        xg[m] += z[a] * V[cells[ce, a], m]
+                    for j in range(nc):
+                        s = 0.0
+                        for a in range(3):
+                            s += z[a] * dV[cells[ce, a], m, j]
+                        dxg[m, j] = s
+                _back_project_tri3(xs[i], 0, n0, xg, dxg, dplane, xis, dxis, Ns, dNs, Aw, rhs)
+                _back_project_tri3(
+                    xm[i], 3 * ks, n0, xg, dxg, dplane, xim, dxim, Nm, dNm, Aw, rhs
+                )
                 q[0] = xis[0]
                 q[1] = xis[1]
                 q[2] = xim[0]
@@ -2077,6 +2106,8 @@ def pair_moments_tri3_quad4(xs, xm, nvert, kind, va, vb, gp, gw, val, jac):
     pv = np.empty(nv)
     dpv = np.empty((nv, 5))
     cells = np.empty((8, 3), np.int64)
+    Aw = np.empty((3, 3))
+    rhs = np.empty((3, nc))
     for i in range(xs.shape[0]):
         val[i] = 0.0
         jac[i] = 0.0
@@ -2160,13 +2191,19 @@ def pair_moments_tri3_quad4(xs, xm, nvert, kind, va, vb, gp, gw, val, jac):
                 dJ[j] = s
             for g in range(gw.shape[0]):
                 z = (1.0 - gp[g, 0] - gp[g, 1], gp[g, 0], gp[g, 1])
-                xg[:] = 0.0
-                dxg[:] = 0.0
-                for a in range(3):
-                    xg += z[a] * V[cells[ce, a]]
-                    dxg += z[a] * dV[cells[ce, a]]
-                _back_project_tri3(xs[i], 0, n0, xg, dxg, dplane, xis, dxis, Ns, dNs)
-                _back_project_quad4(xm[i], 3 * ks, n0, xg, dxg, dplane, xim, dxim, Nm, dNm)
+                for m in range(3):
+                    xg[m] = 0.0
+                    for a in range(3):
+                        xg[m] += z[a] * V[cells[ce, a], m]
+                    for j in range(nc):
+                        s = 0.0
+                        for a in range(3):
+                            s += z[a] * dV[cells[ce, a], m, j]
+                        dxg[m, j] = s
+                _back_project_tri3(xs[i], 0, n0, xg, dxg, dplane, xis, dxis, Ns, dNs, Aw, rhs)
+                _back_project_quad4(
+                    xm[i], 3 * ks, n0, xg, dxg, dplane, xim, dxim, Nm, dNm, Aw, rhs
+                )
                 q[0] = xis[0]
                 q[1] = xis[1]
                 q[2] = xim[0]
@@ -2221,6 +2258,8 @@ def pair_moments_quad4_tri3(xs, xm, nvert, kind, va, vb, gp, gw, val, jac):
     pv = np.empty(nv)
     dpv = np.empty((nv, 5))
     cells = np.empty((8, 3), np.int64)
+    Aw = np.empty((3, 3))
+    rhs = np.empty((3, nc))
     for i in range(xs.shape[0]):
         val[i] = 0.0
         jac[i] = 0.0
@@ -2304,13 +2343,19 @@ def pair_moments_quad4_tri3(xs, xm, nvert, kind, va, vb, gp, gw, val, jac):
                 dJ[j] = s
             for g in range(gw.shape[0]):
                 z = (1.0 - gp[g, 0] - gp[g, 1], gp[g, 0], gp[g, 1])
-                xg[:] = 0.0
-                dxg[:] = 0.0
-                for a in range(3):
-                    xg += z[a] * V[cells[ce, a]]
-                    dxg += z[a] * dV[cells[ce, a]]
-                _back_project_quad4(xs[i], 0, n0, xg, dxg, dplane, xis, dxis, Ns, dNs)
-                _back_project_tri3(xm[i], 3 * ks, n0, xg, dxg, dplane, xim, dxim, Nm, dNm)
+                for m in range(3):
+                    xg[m] = 0.0
+                    for a in range(3):
+                        xg[m] += z[a] * V[cells[ce, a], m]
+                    for j in range(nc):
+                        s = 0.0
+                        for a in range(3):
+                            s += z[a] * dV[cells[ce, a], m, j]
+                        dxg[m, j] = s
+                _back_project_quad4(xs[i], 0, n0, xg, dxg, dplane, xis, dxis, Ns, dNs, Aw, rhs)
+                _back_project_tri3(
+                    xm[i], 3 * ks, n0, xg, dxg, dplane, xim, dxim, Nm, dNm, Aw, rhs
+                )
                 q[0] = xis[0]
                 q[1] = xis[1]
                 q[2] = xim[0]
@@ -2365,6 +2410,8 @@ def pair_moments_quad4_quad4(xs, xm, nvert, kind, va, vb, gp, gw, val, jac):
     pv = np.empty(nv)
     dpv = np.empty((nv, 5))
     cells = np.empty((8, 3), np.int64)
+    Aw = np.empty((3, 3))
+    rhs = np.empty((3, nc))
     for i in range(xs.shape[0]):
         val[i] = 0.0
         jac[i] = 0.0
@@ -2448,13 +2495,19 @@ def pair_moments_quad4_quad4(xs, xm, nvert, kind, va, vb, gp, gw, val, jac):
                 dJ[j] = s
             for g in range(gw.shape[0]):
                 z = (1.0 - gp[g, 0] - gp[g, 1], gp[g, 0], gp[g, 1])
-                xg[:] = 0.0
-                dxg[:] = 0.0
-                for a in range(3):
-                    xg += z[a] * V[cells[ce, a]]
-                    dxg += z[a] * dV[cells[ce, a]]
-                _back_project_quad4(xs[i], 0, n0, xg, dxg, dplane, xis, dxis, Ns, dNs)
-                _back_project_quad4(xm[i], 3 * ks, n0, xg, dxg, dplane, xim, dxim, Nm, dNm)
+                for m in range(3):
+                    xg[m] = 0.0
+                    for a in range(3):
+                        xg[m] += z[a] * V[cells[ce, a], m]
+                    for j in range(nc):
+                        s = 0.0
+                        for a in range(3):
+                            s += z[a] * dV[cells[ce, a], m, j]
+                        dxg[m, j] = s
+                _back_project_quad4(xs[i], 0, n0, xg, dxg, dplane, xis, dxis, Ns, dNs, Aw, rhs)
+                _back_project_quad4(
+                    xm[i], 3 * ks, n0, xg, dxg, dplane, xim, dxim, Nm, dNm, Aw, rhs
+                )
                 q[0] = xis[0]
                 q[1] = xis[1]
                 q[2] = xim[0]
