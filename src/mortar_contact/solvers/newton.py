@@ -303,16 +303,17 @@ def solve_step(problem, load_factor: float) -> StepResult:
     )
 
 
-def _active_set(form, lam, c: _Contact, covered, first: bool, check: float):
+def _active_set(form, lam, c: _Contact, covered, first: bool, check: float, motion: float = 0.0):
     """Active set from the NCP function; in the first iteration of a step, nodes whose
-    nodal gap is below ``check * h_j`` are predicted active (closed or touching)."""
+    nodal gap is below ``check * h_j`` or below the step's largest prescribed motion are
+    predicted active (the semi-smooth iteration then releases the ones in tension)."""
     nodal_gap = np.where(covered, c.gap / np.where(covered, c.D, 1.0), 0.0)
     if isinstance(form, ALM):
         act = form.scale_factor * lam - c.eps * nodal_gap > 0
     else:
         act = nodal_gap < 0
     if first:
-        act |= nodal_gap <= check * c.h
+        act |= nodal_gap <= np.maximum(check * c.h, motion)
     return covered & act
 
 
@@ -327,6 +328,8 @@ class _State:
     predictor_passes: int = 0
     linear_solver: str = ""
     first: bool = True
+    #: largest prescribed displacement increment of the step (first active-set guess)
+    motion: float = 0.0
     active_prev: np.ndarray | None = None
     ref: float | None = None
 
@@ -339,6 +342,8 @@ def _newton(problem, pdata, u_start, load_factor):
     n_slave = sum(p.s_nodes.shape[0] for p in pdata)
     lam = np.concatenate(problem.multipliers) if isinstance(problem.formulation, ALM) else None
     st = _State(u=u_start.copy(), lam=np.zeros(n_slave) if lam is None else lam, history=[])
+    du = (u_start - problem.u)[problem.fixed]
+    st.motion = float(np.abs(du).max()) if du.size else 0.0
     solver = make_linear_solver(problem)
     st.linear_solver = solver.name
     t0 = time.perf_counter()
@@ -473,7 +478,8 @@ def _iterate(problem, pdata, st: _State, solver, load_factor, base, kinematics,
     while True:
         c = _evaluate(problem, pdata, problem.pairs, st.u, st.lam, s.normal_variation, base)
         covered = c.D > MIN_COVERAGE * c.w
-        trial = _active_set(form, st.lam, c, covered, st.first, s.active_check_factor)
+        trial = _active_set(form, st.lam, c, covered, st.first, s.active_check_factor,
+                            st.motion)  # fmt: skip
         st.first = False
         if s.mode == "nested" and frozen is None:
             frozen = trial
