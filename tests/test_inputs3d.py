@@ -1,0 +1,53 @@
+"""3D input validation and the Newton rate on a 3D contact problem."""
+
+import numpy as np
+import pytest
+import skfem
+
+import mortar_contact as mc
+from mortar_contact.errors import ContactInputError
+
+
+def cube():
+    m = skfem.MeshTet.init_tensor(*(np.linspace(0, 1, 3),) * 3)
+    return m.with_boundaries({"top": lambda x: np.isclose(x[2], 1.0),
+                              "bottom": lambda x: np.isclose(x[2], 0.0)})  # fmt: skip
+
+
+def test_p2_tetrahedra_refused_on_contact_surfaces():
+    s = mc.Solid(cube(), skfem.ElementTetP2(), E=1.0, nu=0.3)
+    with pytest.raises(ContactInputError, match="'top'.*ElementTetP2.*ElementTetP1, ElementHex1"):
+        mc.Surface(s, "top")
+
+
+def test_traction_needs_three_components_in_3d():
+    s = mc.Solid(cube(), E=1.0, nu=0.3)
+    with pytest.raises(ContactInputError, match="'traction'.*3 finite numbers"):
+        mc.TractionLoad(s, "top", (0.0, -1.0))
+
+
+def test_component_index_checked_in_3d():
+    s = mc.Solid(cube(), E=1.0, nu=0.3)
+    with pytest.raises(ContactInputError, match=r"'components': 3; allowed 0 \(x\), 1 \(y\), 2 \(z\)"):
+        mc.ContactProblem(s, [], dirichlet=[mc.DirichletBC(s, "bottom", (3,))])
+
+
+def test_mixed_dimensions_refused():
+    s3 = mc.Solid(cube(), E=1.0, nu=0.3)
+    s2 = mc.Solid(skfem.MeshTri(), E=1.0, nu=0.3)
+    with pytest.raises(ContactInputError, match="mixed dimensions"):
+        mc.ContactProblem([s3, s2], [])
+
+
+def test_quadratic_convergence_on_the_coarse_sphere():
+    from examples.hertz3d import build_problem
+
+    sphere, block = mc.meshing3d.hertz3d_meshes(0.5, "tet")
+    pr, _, _ = build_problem(sphere, block, "alm",
+                             settings=mc.NewtonSettings(linear_solver="direct"))  # fmt: skip
+    r = pr.solve()
+    res = [h["res"] for h in r.history if h["kinematics"] == "current"]
+    assert len(res) >= 3 and res[-1] < 1e-12
+    # once the active set is fixed: r_{k+1} <= C r_k^2 (C = 10 covers the scaling)
+    for r0, r1 in zip(res[:-1], res[1:], strict=True):
+        assert r1 <= max(10.0 * r0**2, 1e-13)
