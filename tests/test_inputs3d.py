@@ -28,7 +28,8 @@ def test_traction_needs_three_components_in_3d():
 
 def test_component_index_checked_in_3d():
     s = mc.Solid(cube(), E=1.0, nu=0.3)
-    with pytest.raises(ContactInputError, match=r"'components': 3; allowed 0 \(x\), 1 \(y\), 2 \(z\)"):
+    allowed = r"'components': 3; allowed 0 \(x\), 1 \(y\), 2 \(z\)"
+    with pytest.raises(ContactInputError, match=allowed):
         mc.ContactProblem(s, [], dirichlet=[mc.DirichletBC(s, "bottom", (3,))])
 
 
