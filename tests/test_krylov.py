@@ -1,5 +1,6 @@
-"""The AMG back end: the same Newton iterates as the direct solver (patch tests and a
-coarse Hertz sphere), and clear errors where it does not apply."""
+"""The AMG back end (and the interface back end in 3D): the same Newton iterates as the
+direct solver (patch tests and a coarse Hertz sphere), and clear errors where it does not
+apply."""
 
 import numpy as np
 import pytest
@@ -25,10 +26,11 @@ def patch(lower, upper, n_lower, n_upper, solver, method="alm"):
     return pr, pr.solve()
 
 
+@pytest.mark.parametrize("solver", ["amg", "interface"])
 @pytest.mark.parametrize("lower, upper", [("tet", "tet"), ("hex", "hex"), ("tet", "hex")])
-def test_patch_exact_with_amg(lower, upper):
-    pr, r = patch(lower, upper, 3, 4, "amg")
-    assert r.linear_solver == "amg"
+def test_patch_exact_with_amg_and_interface(lower, upper, solver):
+    pr, r = patch(lower, upper, 3, 4, solver)
+    assert r.linear_solver == solver
     X = pr.X
     u = r.u[pr.node_dofs]
     ue = np.stack([EXX * X[:, 0], EXX * X[:, 1], -P / E * (X[:, 2] + 1)], axis=1)
@@ -43,17 +45,18 @@ def test_amg_matches_direct_on_a_coarse_sphere(method):
 
     sphere, block_ = mc.meshing3d.hertz3d_meshes(0.5, "tet")
     out = {}
-    for solver in ("direct", "amg"):
+    for solver in ("direct", "amg", "interface"):
         pr, _, _ = build_problem(sphere, block_, method,
                                  settings=mc.NewtonSettings(linear_solver=solver))  # fmt: skip
         r = pr.solve()
         assert r.linear_solver == solver
         out[solver] = (r.u, r.multipliers[0], r.active[0])
-    np.testing.assert_array_equal(out["direct"][2], out["amg"][2])
     scale = np.abs(out["direct"][0]).max()
-    assert np.abs(out["direct"][0] - out["amg"][0]).max() <= 1e-7 * scale
     lam = out["direct"][1]
-    assert np.abs(lam - out["amg"][1]).max() <= 1e-6 * lam.max()
+    for solver in ("amg", "interface"):
+        np.testing.assert_array_equal(out["direct"][2], out[solver][2])
+        assert np.abs(out["direct"][0] - out[solver][0]).max() <= 1e-7 * scale
+        assert np.abs(lam - out[solver][1]).max() <= 1e-6 * lam.max()
 
 
 def test_amg_refuses_standard_multipliers():
