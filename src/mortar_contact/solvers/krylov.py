@@ -51,6 +51,9 @@ RTOL_ACTIVE_SET_CHANGE = 1e-4
 #: Tolerance of the solves of the geometrically linear predictor, and the Newton residual
 #: at which the predictor hands over to the current kinematics.
 RTOL_PREDICTOR = 1e-6
+#: Tolerance of the predictor's solves whose active set just changed: they only move the
+#: state towards the next active-set test.
+RTOL_PREDICTOR_CHANGE = 1e-2
 MAX_ITERATIONS = 1000
 RESTART = 100
 #: Layers of neighbouring nodes added to the contact zone of the exact local solve.
@@ -214,7 +217,7 @@ class KrylovAMG(DirectCondensed):
         )
         self._last_active = active.copy()
         if loose:
-            return RTOL_ACTIVE_SET_CHANGE
+            return RTOL_PREDICTOR_CHANGE if self.predicting else RTOL_ACTIVE_SET_CHANGE
         if self.predicting:
             return RTOL_PREDICTOR
         if self.newton_residual is not None:
