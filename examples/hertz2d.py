@@ -54,16 +54,20 @@ LEVELS = {1: 0.25, 2: 0.125, 3: 0.0625}
 BASIS = "dual"
 
 
+def body_solids(first, second, names: tuple[str, str], E: float, nu: float):
+    """``(solids, first solid, second solid)``: one Solid for a mesh holding both bodies
+    (``second`` is None), else one Solid per mesh."""
+    if second is None:
+        s = mc.Solid(first, E=E, nu=nu)
+        return [s], s, s
+    a = mc.Solid(first, E=E, nu=nu, name=names[0])
+    b = mc.Solid(second, E=E, nu=nu, name=names[1])
+    return [a, b], a, b
+
+
 def build_problem(cyl, block, method: str, settings=None):
     """Problem on one mesh holding both bodies (cyl is block) or on one mesh per body."""
-    if block is None:
-        s = mc.Solid(cyl, E=E, nu=NU)
-        sc = sb = s
-        solids = [s]
-    else:
-        sc = mc.Solid(cyl, E=E, nu=NU, name="cylinder")
-        sb = mc.Solid(block, E=E, nu=NU, name="block")
-        solids = [sc, sb]
+    solids, sc, sb = body_solids(cyl, block, ("cylinder", "block"), E, NU)
     bcs = [
         mc.DirichletBC(sb, "block_bottom"),
         mc.DirichletBC(sc, "cyl_sym", (0,)),

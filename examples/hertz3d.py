@@ -49,7 +49,11 @@ from pathlib import Path
 
 import numpy as np
 
-import mortar_contact as mc
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+
+import hertz2d  # noqa: E402  (the body set-up)
+
+import mortar_contact as mc  # noqa: E402
 
 R = 10.0
 E = 200000.0
@@ -62,14 +66,7 @@ LEVELS = {1: 0.5, 2: 0.25, 3: 0.125}
 
 def build_problem(sphere, block, method, settings=None):
     """Problem on one mesh per body (``block`` given) or one mesh holding both."""
-    if block is None:
-        s = mc.Solid(sphere, E=E, nu=NU)
-        ss = sb = s
-        solids = [s]
-    else:
-        ss = mc.Solid(sphere, E=E, nu=NU, name="sphere")
-        sb = mc.Solid(block, E=E, nu=NU, name="block")
-        solids = [ss, sb]
+    solids, ss, sb = hertz2d.body_solids(sphere, block, ("sphere", "block"), E, NU)
     bcs = [
         mc.DirichletBC(sb, "block_bottom"),
         mc.DirichletBC(ss, "sph_symx", (0,)),

@@ -132,15 +132,16 @@ def hex8_stiffness_triplets(p, t, dofs, corners, lam, mu, rows, cols, vals):
                 vals[k] = Ke[r, c]
 
 
-def hex8_stiffness(mesh, element_dofs: np.ndarray, n_dofs: int, lam: float, mu: float):
-    """Assembled (n_dofs, n_dofs) CSR stiffness of a trilinear hexahedral mesh."""
+def _assembled(kernel, mesh, element_dofs, n_dofs, lam, mu, *extra):
+    """CSR matrix from a kernel that writes (dofs per element)^2 COO triplets per element."""
     n = mesh.t.shape[1]
-    rows = np.empty(576 * n, dtype=np.int64)
-    cols = np.empty(576 * n, dtype=np.int64)
-    vals = np.empty(576 * n)
-    hex8_stiffness_triplets(
+    m = element_dofs.shape[0] ** 2 * n
+    rows = np.empty(m, dtype=np.int64)
+    cols = np.empty(m, dtype=np.int64)
+    vals = np.empty(m)
+    kernel(
         np.ascontiguousarray(mesh.p, dtype=float), np.ascontiguousarray(mesh.t, dtype=np.int64),
-        np.ascontiguousarray(element_dofs, dtype=np.int64), _HEX_CORNERS, float(lam), float(mu),
+        np.ascontiguousarray(element_dofs, dtype=np.int64), *extra, float(lam), float(mu),
         rows, cols, vals,
     )  # fmt: skip
     return sp.coo_matrix((vals, (rows, cols)), shape=(n_dofs, n_dofs)).tocsr()
@@ -148,13 +149,9 @@ def hex8_stiffness(mesh, element_dofs: np.ndarray, n_dofs: int, lam: float, mu: 
 
 def tet4_stiffness(mesh, element_dofs: np.ndarray, n_dofs: int, lam: float, mu: float):
     """Assembled (n_dofs, n_dofs) CSR stiffness of a P1 tetrahedral mesh."""
-    n = mesh.t.shape[1]
-    rows = np.empty(144 * n, dtype=np.int64)
-    cols = np.empty(144 * n, dtype=np.int64)
-    vals = np.empty(144 * n)
-    tet4_stiffness_triplets(
-        np.ascontiguousarray(mesh.p, dtype=float), np.ascontiguousarray(mesh.t, dtype=np.int64),
-        np.ascontiguousarray(element_dofs, dtype=np.int64), float(lam), float(mu),
-        rows, cols, vals,
-    )  # fmt: skip
-    return sp.coo_matrix((vals, (rows, cols)), shape=(n_dofs, n_dofs)).tocsr()
+    return _assembled(tet4_stiffness_triplets, mesh, element_dofs, n_dofs, lam, mu)
+
+
+def hex8_stiffness(mesh, element_dofs: np.ndarray, n_dofs: int, lam: float, mu: float):
+    """Assembled (n_dofs, n_dofs) CSR stiffness of a trilinear hexahedral mesh."""
+    return _assembled(hex8_stiffness_triplets, mesh, element_dofs, n_dofs, lam, mu, _HEX_CORNERS)

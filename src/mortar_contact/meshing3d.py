@@ -31,21 +31,10 @@ _HEX_CORNERS = [(0, 0, 0), (0, 0, 1), (0, 1, 0), (1, 0, 0), (0, 1, 1), (1, 0, 1)
                 (1, 1, 1)]  # fmt: skip
 
 
-def kuhn_tetrahedra(t: np.ndarray, parity: np.ndarray | None = None) -> np.ndarray:
+def kuhn_tetrahedra(t: np.ndarray) -> np.ndarray:
     """Six tetrahedra (4, 6 n) of every skfem-ordered hexahedron (8, n): for each order of
-    the three local axes, the path (0,0,0) -> e_a -> e_a + e_b -> (1,1,1).
-
-    ``parity`` (3, n): parity of the cell index along each local axis; the local frame is
-    reflected along the odd axes, which alternates the face diagonals (no preferred
-    direction) and keeps neighbouring cells conforming.
-    """
+    the three local axes, the path (0,0,0) -> e_a -> e_a + e_b -> (1,1,1)."""
     index = {c: k for k, c in enumerate(_HEX_CORNERS)}
-    n = t.shape[1]
-    flip = np.zeros((3, n), dtype=np.int64) if parity is None else np.asarray(parity) % 2
-    # node of local corner c in every cell, after reflection
-    corner = np.empty((2, 2, 2, n), dtype=t.dtype)
-    for c in _HEX_CORNERS:
-        corner[c] = t[index[c]]
     tets = []
     for perm in itertools.permutations(range(3)):
         path = [np.zeros(3, dtype=int)]
@@ -53,19 +42,14 @@ def kuhn_tetrahedra(t: np.ndarray, parity: np.ndarray | None = None) -> np.ndarr
             nxt = path[-1].copy()
             nxt[axis] = 1
             path.append(nxt)
-        verts = []
-        for c in path:
-            cc = np.asarray(c)[:, None] ^ flip  # (3, n)
-            verts.append(corner[cc[0], cc[1], cc[2], np.arange(n)])
-        tets.append(np.stack(verts))
+        tets.append(np.stack([t[index[tuple(int(v) for v in c)]] for c in path]))
     return np.concatenate(tets, axis=1)
 
 
 def box_shell_octant(n: int, rho0: float, length: float, growth: float = 1.5):
     """Hexahedral mesh of ``[0, length]^3`` graded towards the origin.
 
-    Returns ``(p, t, parity)``: points (3, n_p), skfem-ordered hexahedra (8, n_t) and
-    the parity (3, n_t) of each cell's index along its local axes.
+    Returns ``(p, t)``: points (3, n_p) and skfem-ordered hexahedra (8, n_t).
     """
     g = np.linspace(0.0, rho0, n + 1)
     I, J, K = np.meshgrid(np.arange(n + 1), np.arange(n + 1), np.arange(n + 1), indexing="ij")
@@ -76,9 +60,8 @@ def box_shell_octant(n: int, rho0: float, length: float, growth: float = 1.5):
     i, j, k = np.meshgrid(np.arange(n), np.arange(n), np.arange(n), indexing="ij")
     i, j, k = i.ravel(), j.ravel(), k.ravel()
     hexes.append(np.stack([core_id[i + a, j + b, k + c] for a, b, c in _HEX_CORNERS]))
-    parity = [np.stack([i % 2, j % 2, k % 2])]
     if length <= rho0 * (1 + 1e-12):
-        return pts[0], np.concatenate(hexes, axis=1), np.concatenate(parity, axis=1)
+        return pts[0], np.concatenate(hexes, axis=1)
     # core-surface nodes (max index = n) and their order on every shell
     on_surface = np.maximum(np.maximum(I, J), K) == n
     surf_id = -np.ones(core_id.shape, dtype=np.int64)
@@ -116,12 +99,11 @@ def box_shell_octant(n: int, rho0: float, length: float, growth: float = 1.5):
                     nodes[(da, db, 0)] = lo
                     nodes[(da, db, 1)] = hi
             hexes.append(np.stack([nodes[c] for c in _HEX_CORNERS]))
-            parity.append(np.stack([a % 2, b % 2, np.full_like(a, layer % 2)]))
-    return np.concatenate(pts, axis=1), np.concatenate(hexes, axis=1), np.concatenate(parity, 1)
+    return np.concatenate(pts, axis=1), np.concatenate(hexes, axis=1)
 
 
-def _structured_block(n: int) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """Uniform n^3 hexahedral grid of [0, 1]^3: points, hexahedra and cell parities."""
+def _structured_block(n: int) -> tuple[np.ndarray, np.ndarray]:
+    """Uniform n^3 hexahedral grid of [0, 1]^3: points (3, (n+1)^3), hexahedra (8, n^3)."""
     return box_shell_octant(n, 1.0, 1.0)
 
 
@@ -129,7 +111,7 @@ def _normalize(v: np.ndarray) -> np.ndarray:
     return v / np.linalg.norm(v, axis=0)
 
 
-def _ball_octant(n: int, rho0: float, growth: float):
+def _ball_octant(n: int, rho0: float, growth: float) -> tuple[np.ndarray, np.ndarray]:
     r"""Hexahedral mesh of the unit ball octant {w >= 0, |w| <= 1}, graded towards the pole
     e3 = (0, 0, 1).
 
@@ -152,14 +134,13 @@ def _ball_octant(n: int, rho0: float, growth: float):
 
     # axis i, the axes of the block parameters s and t (as in the derivation above)
     frames = {2: (0, 1), 0: (2, 1), 1: (2, 0)}
-    pts, hexes, parities, offset = [], [], [], 0
+    pts, hexes, offset = [], [], 0
     for axis in (2, 0, 1):
         j, k = frames[axis]
         if axis == 2:
-            q, t, par = box_shell_octant(n, rho0, 1.0, growth)
+            q, t = box_shell_octant(n, rho0, 1.0, growth)
         else:
-            q, t, par = _structured_block(n)
-        parities.append(par)
+            q, t = _structured_block(n)
         s_, t_, z_ = q
         inner = np.zeros((3, q.shape[1]))
         inner[axis] = a
@@ -173,14 +154,10 @@ def _ball_octant(n: int, rho0: float, growth: float):
         pts.append(z_[None] * inner + (1 - z_)[None] * outer)
         hexes.append(t + offset)
         offset += q.shape[1]
-    q, t, par = _structured_block(n)
+    q, t = _structured_block(n)
     pts.append(a * q)
     hexes.append(t + offset)
-    parities.append(par)
-    p = np.concatenate(pts, axis=1)
-    tt = np.concatenate(hexes, axis=1)
-    p, tt = _merge_nodes(p, tt)
-    return p, tt, np.concatenate(parities, axis=1)
+    return _merge_nodes(np.concatenate(pts, axis=1), np.concatenate(hexes, axis=1))
 
 
 def _merge_nodes(p: np.ndarray, t: np.ndarray, tol: float = 1e-10) -> tuple[np.ndarray, np.ndarray]:
@@ -218,16 +195,15 @@ def hertz3d_meshes(
     n = max(2, int(round(core / h_c)))
     # near the pole the pole block maps unit parameter lengths to R / sqrt(2) (tangential
     # and in depth), so a core of core sqrt(2) / R in parameters has cells of size h_c
-    ws, ts, par_s = _ball_octant(n, np.sqrt(2.0) * core / R, growth)
+    ws, ts = _ball_octant(n, np.sqrt(2.0) * core / R, growth)
     sphere = skfem.MeshHex(np.stack([R * ws[0], R * ws[1], R - R * ws[2]]), ts)
-    pb, tb, par_b = box_shell_octant(n, core, L, growth)
+    pb, tb = box_shell_octant(n, core, L, growth)
     pb = pb * np.array([[1.0], [1.0], [-1.0]])
     block = skfem.MeshHex(pb, tb)
     if kind == "tet":
-        # one diagonal direction throughout: the alternating split (parities) gives
+        # one diagonal direction throughout: a split that alternates the diagonals gives
         # contact-surface nodes of valence 4 and 8, whose nodal pressures then alternate
         # by about (h / a)^2 (measured: e_L2 10 % against 5.8 % at a / h = 3.5)
-        del par_s, par_b
         sphere = skfem.MeshTet(sphere.p, kuhn_tetrahedra(sphere.t))
         block = skfem.MeshTet(block.p, kuhn_tetrahedra(block.t))
     tol = 1e-9 * R

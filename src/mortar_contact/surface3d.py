@@ -149,23 +149,3 @@ class Surface3D:
             np.add.at(s, self.facets[:, i], edge)
             np.add.at(count, self.facets[:, i], 1.0)
         return s / np.maximum(count, 1.0)
-
-    def nodal_normals(self, x: np.ndarray) -> np.ndarray:
-        """Unit nodal normals: normalised sum of the adjacent facet area vectors."""
-        a = facet_area_vectors(x, self.facets)
-        v = np.zeros((self.n_nodes, 3))
-        for i in range(self.nodes_per_facet):
-            np.add.at(v, self.facets[:, i], a)
-        return v / np.linalg.norm(v, axis=1)[:, None]
-
-
-def nodal_tangents(normals: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """Orthonormal tangents :math:`(t_1, t_2)` with :math:`t_1\\times t_2 = n`:
-    :math:`t_1` is the projection of the global axis least aligned with :math:`n`."""
-    n = np.asarray(normals, dtype=float)
-    axis = np.argmin(np.abs(n), axis=1)
-    e = np.zeros_like(n)
-    e[np.arange(n.shape[0]), axis] = 1.0
-    t1 = e - np.einsum("ij,ij->i", e, n)[:, None] * n
-    t1 /= np.linalg.norm(t1, axis=1)[:, None]
-    return t1, np.cross(n, t1)

@@ -149,14 +149,14 @@ def _clip(P, ks, Q, km, tol, out_v, out_kind, out_a, out_b, fbuf, ibuf):
                 nli[m] = li[k1]
                 m += 1
         n = m
-        for k in range(n):
-            vx[k] = nx[k]
-            vy[k] = ny[k]
-            kind[k] = nkind[k]
-            va[k] = na[k]
-            vb[k] = nb[k]
-            lk[k] = nlk[k]
-            li[k] = nli[k]
+        # the clipped polygon becomes the subject of the next slave edge
+        vx, nx = nx, vx
+        vy, ny = ny, vy
+        kind, nkind = nkind, kind
+        va, na = na, va
+        vb, nb = nb, vb
+        lk, nlk = nlk, lk
+        li, nli = nli, li
     # merge vertices closer than tol (keep the first of a run), also across the wrap
     m = 0
     for k in range(n):

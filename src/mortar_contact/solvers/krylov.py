@@ -83,10 +83,10 @@ def rigid_body_modes(problem) -> np.ndarray:
     return np.stack(modes, axis=1)
 
 
-def floating_modes(problem) -> np.ndarray:
+def floating_modes(problem, modes: np.ndarray) -> np.ndarray:
     """(n_free, k) rigid-body modes of the solids that their Dirichlet conditions do not
-    hold (a body held only by contact), each supported on its own solid."""
-    modes = rigid_body_modes(problem)
+    hold (a body held only by contact), each supported on its own solid; ``modes`` are the
+    (n_dofs, 3 or 6) :func:`rigid_body_modes`."""
     fixed = np.zeros(problem.n_dofs, dtype=bool)
     fixed[problem.fixed] = True
     out = []
@@ -157,11 +157,14 @@ class KrylovAMG(DirectCondensed):
                 "NewtonSettings field 'linear_solver' = 'amg': needs dual multipliers "
                 "(basis='dual'); standard multipliers are solved by 'direct' or 'interface'"
             )
-        self._modes = rigid_body_modes(problem)[problem.free]
-        self._floating = floating_modes(problem)
+        modes = rigid_body_modes(problem)
+        self._modes = modes[problem.free]
+        self._floating = floating_modes(problem, modes)
         self._ml = None
         self._zone = None
         self._zone_key: bytes | None = None
+        self._pattern: sp.csr_matrix | None = None
+        self._slot_columns: tuple[bytes, sp.csr_matrix] | None = None
         self._last_active: np.ndarray | None = None
         #: set by the Newton driver while it iterates on the geometrically linear predictor
         self.predicting = False
@@ -197,14 +200,15 @@ class KrylovAMG(DirectCondensed):
         ``key`` changes). ``Khat_fn()`` returns the reduced operator."""
         if self._zone is None or key != self._zone_key:
             self._vcycle(np.zeros(self.Kff.shape[0]))  # make sure the hierarchy exists
-            pattern = sp.csr_matrix(
-                (np.ones(self.Kff.nnz, dtype=np.int8), self.Kff.indices, self.Kff.indptr),
-                shape=self.Kff.shape,
-            )
+            if self._pattern is None:
+                K = self.Kff
+                self._pattern = sp.csr_matrix(
+                    (np.ones(K.nnz, dtype=np.int8), K.indices, K.indptr), shape=K.shape
+                )
             mask = np.zeros(self.Kff.shape[0], dtype=bool)
             mask[coupled] = True
             for _ in range(ZONE_LAYERS):
-                mask |= (pattern @ mask.astype(np.int8)) > 0
+                mask |= (self._pattern @ mask.astype(np.int8)) > 0
             zone = np.flatnonzero(mask)
             self._zone = _ZoneSchwarz(Khat_fn(), zone, self._vcycle, identity, self._floating)
             self._zone_key = key
@@ -259,7 +263,8 @@ class KrylovAMG(DirectCondensed):
     ) -> tuple[np.ndarray, np.ndarray]:
         p = self.problem
         free = p.free
-        A = (self.Kff - c.C[free][:, free]).tocsr()
+        # the geometrically linear predictor has no geometric stiffness: A is K itself
+        A = self.Kff if c.C.nnz == 0 else (self.Kff - c.C[free][:, free]).tocsr()
         du = np.zeros(p.n_dofs)
         if not is_alm:
             du[free] = self._penalty(A, c, R, active, free)
@@ -320,8 +325,12 @@ class KrylovAMG(DirectCondensed):
             Kh = (T.T @ self.Kff @ T).tocsr()
             return (Kh + sp.csr_matrix((np.ones(sl.size), (sl, sl)), shape=(n, n))).tocsr()
 
-        zone = self._zone_solver(khat, np.unique(Ba.indices), sl.tobytes(), sl)
-        Ks = self.Kff[:, sl].tocsr()  # K c for c nonzero on the slots only
+        key = sl.tobytes()
+        zone = self._zone_solver(khat, np.unique(Ba.indices), key, sl)
+        if self._slot_columns is None or self._slot_columns[0] != key:
+            # K c for c nonzero on the slots only
+            self._slot_columns = (key, self.Kff[:, sl].tocsr())
+        Ks = self._slot_columns[1]
 
         def precond(b):
             cs = b[sl] / (scale * bj)
