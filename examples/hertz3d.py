@@ -62,6 +62,9 @@ APPROACH = 0.1
 E_STAR = 1.0 / (2.0 * (1.0 - NU**2) / E)
 #: built-in levels: contact-zone cell size h_c
 LEVELS = {1: 0.5, 2: 0.25, 3: 0.125}
+#: built-in meshes: core cube edge and shell growth (see mortar_contact.meshing3d)
+CORE = 2.0
+GROWTH = 1.5
 
 
 def build_problem(sphere, block, method, settings=None):
@@ -166,9 +169,9 @@ def run_case(load, method, repeat: int = 1, settings=None) -> dict:
     return rec
 
 
-def _loader(source):
+def _loader(source, **grading):
     if isinstance(source, tuple):
-        return lambda: mc.meshing3d.hertz3d_meshes(source[0], source[1])
+        return lambda: mc.meshing3d.hertz3d_meshes(source[0], source[1], **grading)
 
     def load():
         import skfem
@@ -192,6 +195,18 @@ def main(argv=None) -> list[dict]:
     ap.add_argument("--kind", default="tet", choices=["tet", "hex"], help="built-in meshes")
     ap.add_argument("--levels", type=int, nargs="+", default=sorted(LEVELS))
     ap.add_argument("--h", type=float, nargs="+", help="built-in meshes of these h_c instead")
+    ap.add_argument(
+        "--core",
+        type=float,
+        default=CORE,
+        help="built-in meshes: edge of the uniform core cube around the contact",
+    )
+    ap.add_argument(
+        "--growth",
+        type=float,
+        default=GROWTH,
+        help="built-in meshes: radial / tangential cell size outside the core",
+    )
     ap.add_argument("--approach", type=float, default=APPROACH)
     ap.add_argument("--linear-solver", default="auto",
                     choices=["auto", "direct", "amg", "interface"])  # fmt: skip
@@ -214,7 +229,8 @@ def main(argv=None) -> list[dict]:
           f"{'e_p0_f':>6} {'e_L2_f':>6}")  # fmt: skip
     records = []
     for name, source in cases:
-        rec = run_case(_loader(source), args.method, args.repeat, settings)
+        load = _loader(source, core=args.core, growth=args.growth)
+        rec = run_case(load, args.method, args.repeat, settings)
         rec["mesh"] = str(name)
         rec["approach"] = APPROACH
         records.append(rec)

@@ -130,3 +130,17 @@ def test_hertz3d_reads_gmsh_files_with_both_bodies(tmp_path):
     assert from_file["n_dofs"] == builtin["n_dofs"]
     for key in ("P_bottom", "a", "p0", "e_p0", "e_L2", "a_h"):
         assert from_file[key] == pytest.approx(builtin[key], rel=1e-8, abs=1e-12)
+
+
+def test_hertz3d_bulk_floor_hex_has_no_plane_bias():
+    from examples import hertz3d_bulk
+
+    tet, hex_ = hertz3d_bulk.main(["--h", "0.25", "--kind", "tet", "hex"])
+    # Q1 reactions under the Hertz indentation are the same on the symmetry planes and
+    # inside (measured 0.11 %), within 5 % of the half-space pressure at a / h = 4 (the
+    # finite block reads high); the P1 tetrahedra of the same mesh show a plane bias of
+    # several per cent, the floor hertz3d inherits with tetrahedra
+    assert abs(hex_["bias"]) < 0.005
+    assert 0.0 < hex_["inside"]["mean"] < 0.05 and 0.0 < hex_["plane"]["mean"] < 0.05
+    assert tet["bias"] < -0.03
+    assert hex_["n_dofs"] == tet["n_dofs"] and tet["plane"]["n"] > 0 and tet["inside"]["n"] > 0
