@@ -155,7 +155,7 @@ def run_case(load, method, repeat: int = 1, settings=None) -> dict:
         newton_iterations=int(result.newton_iterations), converged=bool(result.converged),
         linear_solver=result.linear_solver,
         time_first_s=t_first, time_solve_s=statistics.median(times),
-        time_assembly_s=asm[k],
+        time_solve_runs_s=times, time_assembly_s=asm[k],
         time_search_s=phases[k].get("search", 0.0),
         time_segmentation_s=phases[k].get("segmentation", 0.0),
         time_kernels_s=phases[k].get("kernels", 0.0),

@@ -6,6 +6,8 @@ from pathlib import Path
 import numpy as np
 import pytest
 
+import mortar_contact as mc
+
 ROOT = Path(__file__).resolve().parent.parent
 
 
@@ -99,8 +101,6 @@ def _write_hertz3d_msh(path, h):
     """Both built-in hertz3d bodies in one gmsh file with the named physical groups."""
     import meshio
 
-    import mortar_contact as mc
-
     s, b = mc.meshing3d.hertz3d_meshes(h, "tet")
     pts = np.concatenate([s.p.T, b.p.T])
     cells, phys, names, tag = [], [], {}, 1
@@ -144,3 +144,18 @@ def test_hertz3d_bulk_floor_hex_has_no_plane_bias():
     assert 0.0 < hex_["inside"]["mean"] < 0.05 and 0.0 < hex_["plane"]["mean"] < 0.05
     assert tet["bias"] < -0.03
     assert hex_["n_dofs"] == tet["n_dofs"] and tet["plane"]["n"] > 0 and tet["inside"]["n"] > 0
+
+
+def test_hertz3d_first_active_set_is_the_hertz_zone():
+    """Half the prescribed approach bounds the first active set (g0(a) = delta / 2 for a
+    Hertz contact): on the h_c = 0.25 sphere the geometrically linear predictor needs no
+    active-set change, and the step takes one predictor and two current iterations."""
+    from examples import hertz3d
+
+    problem, ss, sb = hertz3d.build_problem(*mc.meshing3d.hertz3d_meshes(0.25, "tet"), "alm")
+    result = problem.solve()
+    assert result.converged
+    reference = [h for h in result.history if h["kinematics"] == "reference"]
+    assert len(reference) == 2 and reference[1]["n_changed"] == 0
+    assert reference[0]["n_active"] == reference[1]["n_active"] > 0
+    assert result.newton_iterations == 3

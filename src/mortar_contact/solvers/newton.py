@@ -304,16 +304,21 @@ def solve_step(problem, load_factor: float) -> StepResult:
 
 
 def _active_set(form, lam, c: _Contact, covered, first: bool, check: float, motion: float = 0.0):
-    """Active set from the NCP function; in the first iteration of a step, nodes whose
-    nodal gap is below ``check * h_j`` or below the step's largest prescribed motion are
-    predicted active (the semi-smooth iteration then releases the ones in tension)."""
+    r"""Active set from the NCP function; in the first iteration of a step, nodes whose
+    nodal gap is below ``check * h_j`` or below half the step's largest prescribed motion
+    ``delta`` are predicted active (the semi-smooth iteration then corrects the guess).
+
+    Half the motion is where a smooth contact ends: two elastic bodies with the gap
+    :math:`g_0 = r^2 / (2R)` pressed together by the approach :math:`\delta` touch up to
+    :math:`a^2 = R\delta` (Hertz), where :math:`g_0(a) = \delta / 2`. Flat contacts
+    (:math:`g_0 = 0`) are predicted active by either bound."""
     nodal_gap = np.where(covered, c.gap / np.where(covered, c.D, 1.0), 0.0)
     if isinstance(form, ALM):
         act = form.scale_factor * lam - c.eps * nodal_gap > 0
     else:
         act = nodal_gap < 0
     if first:
-        act |= nodal_gap <= np.maximum(check * c.h, motion)
+        act |= nodal_gap <= np.maximum(check * c.h, 0.5 * motion)
     return covered & act
 
 

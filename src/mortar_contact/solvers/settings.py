@@ -27,7 +27,8 @@ class NewtonSettings:
         (geometrically linear; the patch test is then exact also for dissimilar materials,
         but the material pairing along tilted slave normals costs O(d/R) on curved slaves).
     active_check_factor : in the first iteration of a step, slave nodes with a nodal gap
-        below this fraction of their element size are predicted active.
+        below this fraction of their element size, or below half the step's largest
+        prescribed displacement increment, are predicted active.
     search_radius : one radius for all slave segments; None gives each slave segment twice
         its length plus twice the largest prescribed displacement increment of the step.
     linear_solver : ``"interface"`` (bulk factorised once with the contact-surface DOFs
