@@ -60,8 +60,8 @@ E = 200000.0
 NU = 0.3
 APPROACH = 0.1
 E_STAR = 1.0 / (2.0 * (1.0 - NU**2) / E)
-#: built-in levels: contact-zone cell size h_c
-LEVELS = {1: 0.5, 2: 0.25, 3: 0.125}
+#: built-in levels: contact-zone cell size h_c (the finest has a / h_c = 8.6)
+LEVELS = {1: 0.5, 2: 0.25, 3: 0.1}
 #: built-in meshes: core cube edge and shell growth (see mortar_contact.meshing3d)
 CORE = 2.0
 GROWTH = 1.5

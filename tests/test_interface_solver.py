@@ -84,6 +84,11 @@ def test_lcp_against_enumeration():
             if np.all(x >= -1e-12) and np.all(w >= -1e-12):
                 break
         np.testing.assert_allclose(lam, x, atol=1e-12)
+        # the solution is unique: any start set reaches it
+        for start in (np.ones(n, bool), np.zeros(n, bool), rng.random(n) < 0.5):
+            lam_s, _, ok_s = solve_lcp(M, q, start=start)
+            assert ok_s
+            np.testing.assert_allclose(lam_s, x, atol=1e-12)
 
 
 def test_interface_handles_a_body_held_only_by_contact():

@@ -17,20 +17,23 @@ from __future__ import annotations
 import numpy as np
 
 
-def solve_lcp(M: np.ndarray, q: np.ndarray, max_passes: int = 100) -> tuple[np.ndarray, int, bool]:
+def solve_lcp(
+    M: np.ndarray, q: np.ndarray, max_passes: int = 100, start: np.ndarray | None = None
+) -> tuple[np.ndarray, int, bool]:
     """Primal-dual active set for ``w = q + M lam``; returns ``(lam, passes, converged)``.
 
     Active set update :math:`\\mathcal A = \\{j : \\lambda_j - c_j w_j > 0\\}` with the
-    diagonal scaling :math:`c_j = 1/M_{jj}`; stops when the set repeats. The start is the
-    set of nodes that penetrate in the contact-free state. A singular active block
-    (dependent constraints) or ``max_passes`` without a repeat gives ``converged=False``.
+    diagonal scaling :math:`c_j = 1/M_{jj}`; stops when the set repeats. The start is
+    ``start`` (boolean), by default the set of nodes that penetrate in the contact-free
+    state (q < 0). A singular active block (dependent constraints) or ``max_passes``
+    without a repeat gives ``converged=False``.
     """
     n = q.shape[0]
     lam = np.zeros(n)
     if n == 0:
         return lam, 0, True
     c = 1.0 / np.diag(M)
-    active = q < 0
+    active = q < 0 if start is None else np.asarray(start, dtype=bool).copy()
     for k in range(1, max_passes + 1):
         lam = np.zeros(n)
         a = np.flatnonzero(active)
