@@ -59,6 +59,45 @@ def test_amg_matches_direct_on_a_coarse_sphere(method):
         assert np.abs(lam - out[solver][1]).max() <= 1e-6 * lam.max()
 
 
+def test_amg_with_a_stiff_penalty_matches_direct():
+    """A penalty of 1e6 E/h: the penalty passes of each correction stop when a set repeats
+    (inexact solves make them cycle otherwise), and the AMG iterates reach the direct
+    solution and its active set."""
+    from examples.hertz3d import build_problem
+
+    sphere, block_ = mc.meshing3d.hertz3d_meshes(0.5, "tet")
+    out = {}
+    for solver in ("direct", "amg"):
+        pr, _, _ = build_problem(sphere, block_, mc.Penalty(penalty_factor=1e6),
+                                 settings=mc.NewtonSettings(linear_solver=solver))  # fmt: skip
+        r = pr.solve()
+        assert r.converged and r.linear_solver == solver
+        out[solver] = r
+    d, a = out["direct"], out["amg"]
+    np.testing.assert_array_equal(d.active[0], a.active[0])
+    assert np.abs(d.u - a.u).max() <= 1e-7 * np.abs(d.u).max()
+    lam = d.multipliers[0]
+    assert np.abs(lam - a.multipliers[0]).max() <= 1e-5 * lam.max()
+
+
+def test_a_growing_residual_stops_the_step_and_keeps_the_state():
+    """Penalty 1e8 E/h is beyond double precision: the residual grows from iteration to
+    iteration, the step stops after three growths with the penalty hint, and the
+    problem keeps its last converged (here initial) state."""
+    from examples.hertz3d import build_problem
+    from mortar_contact.errors import ConvergenceError
+
+    sphere, block_ = mc.meshing3d.hertz3d_meshes(0.5, "tet")
+    pr, _, _ = build_problem(sphere, block_, mc.Penalty(penalty_factor=1e8),
+                             settings=mc.NewtonSettings(linear_solver="direct"))  # fmt: skip
+    with pytest.raises(ConvergenceError, match="grew in 3 successive.*penalty 1e\\+08") as exc:
+        pr.solve()
+    res = [h["res"] for h in exc.value.history]
+    assert all(res[-k] > 2.0 * res[-k - 1] for k in (1, 2, 3))
+    assert len(res) <= 12
+    assert not np.any(pr.u)
+
+
 def test_amg_refuses_standard_multipliers():
     with pytest.raises(ContactInputError, match="'amg'.*dual"):
         patch("tet", "tet", 2, 3, "amg", method=mc.ALM(basis="standard"))

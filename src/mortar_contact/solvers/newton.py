@@ -52,6 +52,10 @@ MAX_RESEARCH = 3
 ALM_NCP_CAP = 1e4
 #: A relative force residual above this stops the step as diverged.
 DIVERGED = 1e8
+#: The step stops as diverged when the residual grows by more than GROWTH_FACTOR in this
+#: many successive iterations of one kinematics phase.
+GROWTH_LIMIT = 3
+GROWTH_FACTOR = 2.0
 #: The force residual counts as converged below this many eps |K| |u| (round-off level).
 ROUNDOFF_FACTOR = 1e3
 
@@ -442,10 +446,11 @@ def _penalty_step(solver, c, R, st, active, covered, max_passes: int = 20):
     change, and the plain semi-smooth step cycles. Here the step is repeated (dense and
     cheap on the interface) until the linear model
     :math:`\\lambda_j + L_j\\Delta u > 0` on the active set and
-    :math:`\\tilde g_j + G_j\\Delta u \\ge 0` off it hold.
+    :math:`\\tilde g_j + G_j\\Delta u \\ge 0` off it hold, or until a set repeats.
     """
     Dsafe = np.where(covered, c.D, 1.0)
     lam0 = np.where(covered, -c.eps * c.gap / Dsafe, 0.0)
+    seen = {active.tobytes()}
     for _ in range(max_passes):
         lam = np.where(active, lam0, 0.0)
         R_a = R + c.Bt @ (st.lam - lam)  # residual with this active set's pressure
@@ -453,8 +458,11 @@ def _penalty_step(solver, c, R, st, active, covered, max_passes: int = 20):
         gap_new = (c.gap + c.G @ du) / Dsafe
         lam_new = lam0 - c.eps * (c.G @ du) / Dsafe + c.eps * c.gap / Dsafe**2 * (c.dD @ du)
         new = covered & np.where(active, lam_new > 0, gap_new < 0)
-        if np.array_equal(new, active):
+        if new.tobytes() in seen:
+            # settled, or cycling between sets (an iterative back end solves each pass only
+            # to its tolerance): the outer iteration continues from this pass
             break
+        seen.add(new.tobytes())
         active = new
     return du, lam, active
 
@@ -480,6 +488,7 @@ def _iterate(problem, pdata, st: _State, solver, load_factor, base, kinematics,
     frozen = None
     solved_in_pass = False
     passes = 0
+    growth, res_prev = 0, np.inf
     while True:
         c = _evaluate(problem, pdata, problem.pairs, st.u, st.lam, s.normal_variation, base)
         covered = c.D > MIN_COVERAGE * c.w
@@ -519,6 +528,15 @@ def _iterate(problem, pdata, st: _State, solver, load_factor, base, kinematics,
         if res > DIVERGED:
             raise ConvergenceError(
                 f"diverged: residual {res:.1e} times the reference force{_hint(problem, c)}",
+                st.history,
+            )
+        growth = growth + 1 if res > GROWTH_FACTOR * res_prev else 0
+        res_prev = res
+        if growth >= GROWTH_LIMIT:
+            grown = ", ".join(f"{h['res']:.1e}" for h in st.history[-GROWTH_LIMIT - 1 :])
+            raise ConvergenceError(
+                f"diverged: the residual grew in {GROWTH_LIMIT} successive iterations "
+                f"({grown}){_hint(problem, c)}",
                 st.history,
             )
         # round-off floor of the residual: a stiff body riding on a soft one carries a rigid
