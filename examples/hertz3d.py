@@ -20,6 +20,7 @@ Usage::
 
     python examples/hertz3d.py                          # built-in tet meshes, 3 levels
     python examples/hertz3d.py --kind hex               # the same with hexahedra
+    python examples/hertz3d.py --h 0.1 0.07 --core 1.5 --growth 3   # other built-in grading
     python examples/hertz3d.py --mesh a.msh --method alm --repeat 3 --json out.json
 
 With ``--mesh`` the gmsh files hold both bodies with the physical groups ``sphere``,
