@@ -30,6 +30,27 @@ def test_kernel_matches_scikit_fem(cls):
     assert abs(K - ref).max() <= 1e-13 * abs(ref).max()
 
 
+@pytest.mark.parametrize("cls", [skfem.MeshTet, skfem.MeshHex], ids=["tet4", "hex8"])
+def test_assembly_with_any_dof_numbering(cls):
+    """Interleaved DOFs take the node-block assembly, others the COO one: a permuted
+    numbering gives the permuted matrix; the node pattern holds every element pair."""
+    from mortar_contact import elasticity
+
+    s = mc.Solid(distorted(cls), E=7.0, nu=0.27)
+    lam, mu = s.material.lame()
+    K = s.stiffness()
+    perm = np.random.default_rng(5).permutation(s.n_dofs)
+    assemble = elasticity.tet4_stiffness if cls is skfem.MeshTet else elasticity.hex8_stiffness
+    Kp = assemble(s.mesh, perm[s.basis.element_dofs], s.n_dofs, lam, mu)
+    assert abs(Kp[perm][:, perm] - K).max() <= 1e-15 * abs(K).max()
+    indptr, indices = elasticity.node_pattern(s.mesh.t.astype(np.int64), s.n_nodes)
+    t = s.mesh.t
+    pairs = {(int(a), int(b)) for e in range(t.shape[1]) for a in t[:, e] for b in t[:, e]}
+    found = {(i, int(j)) for i in range(s.n_nodes) for j in indices[indptr[i] : indptr[i + 1]]}
+    assert found == pairs
+    assert all(np.all(np.diff(indices[indptr[i] : indptr[i + 1]]) > 0) for i in range(s.n_nodes))
+
+
 @pytest.mark.parametrize("mesh", ["tet", "hex"])
 def test_rigid_body_modes_are_in_the_kernel(mesh):
     m = distorted_tets() if mesh == "tet" else skfem.MeshHex().refined(2)

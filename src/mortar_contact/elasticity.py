@@ -132,19 +132,116 @@ def hex8_stiffness_triplets(p, t, dofs, corners, lam, mu, rows, cols, vals):
                 vals[k] = Ke[r, c]
 
 
+@numba.njit(cache=True)
+def node_pattern(t, n_nodes):
+    """Node adjacency of the elements ``t`` (nodes per element, n): CSR ``(indptr,
+    indices)`` with the sorted neighbours of every node, itself included."""
+    k, n = t.shape
+    count = np.zeros(n_nodes + 1, dtype=np.int64)
+    for e in range(n):
+        for a in range(k):
+            count[t[a, e] + 1] += 1
+    for i in range(n_nodes):
+        count[i + 1] += count[i]
+    elems = np.empty(k * n, dtype=np.int64)
+    fill = count[:-1].copy()
+    for e in range(n):
+        for a in range(k):
+            elems[fill[t[a, e]]] = e
+            fill[t[a, e]] += 1
+    mark = -np.ones(n_nodes, dtype=np.int64)
+    indptr = np.zeros(n_nodes + 1, dtype=np.int64)
+    # first pass: the number of neighbours; second pass: the sorted neighbours
+    for i in range(n_nodes):
+        c = 0
+        for q in range(count[i], count[i + 1]):
+            for a in range(k):
+                b = t[a, elems[q]]
+                if mark[b] != i:
+                    mark[b] = i
+                    c += 1
+        indptr[i + 1] = indptr[i] + c
+    indices = np.empty(indptr[-1], dtype=np.int64)
+    mark[:] = -1
+    for i in range(n_nodes):
+        c = indptr[i]
+        for q in range(count[i], count[i + 1]):
+            for a in range(k):
+                b = t[a, elems[q]]
+                if mark[b] != i:
+                    mark[b] = i
+                    # insertion into the sorted row
+                    j = c
+                    while j > indptr[i] and indices[j - 1] > b:
+                        indices[j] = indices[j - 1]
+                        j -= 1
+                    indices[j] = b
+                    c += 1
+    return indptr, indices
+
+
+@numba.njit(cache=True)
+def block_sum(t, vals, indptr, indices, dim):
+    """Sum the element matrices ``vals`` (element e at ``vals[e m^2 + m r + c]``, m = dim
+    nodes per element, r = dim a + i the DOF of local node a, component i) into the
+    (dim x dim) blocks of the node pattern ``(indptr, indices)``."""
+    k, n = t.shape
+    m = dim * k
+    data = np.zeros((indices.shape[0], dim, dim))
+    for e in range(n):
+        base = m * m * e
+        for a in range(k):
+            row = t[a, e]
+            for b in range(k):
+                col = t[b, e]
+                lo, hi = indptr[row], indptr[row + 1] - 1
+                while lo < hi:  # binary search of col in the sorted row
+                    mid = (lo + hi) // 2
+                    if indices[mid] < col:
+                        lo = mid + 1
+                    else:
+                        hi = mid
+                for i in range(dim):
+                    for j in range(dim):
+                        data[lo, i, j] += vals[base + m * (dim * a + i) + dim * b + j]
+    return data
+
+
 def _assembled(kernel, mesh, element_dofs, n_dofs, lam, mu, *extra):
-    """CSR matrix from a kernel that writes (dofs per element)^2 COO triplets per element."""
+    """CSR matrix from a kernel that writes (dofs per element)^2 COO triplets per element.
+
+    With scikit-fem's vertex-interleaved DOFs (DOF ``dim * node + i``) the element
+    matrices are summed into the 3 x 3 blocks of the node adjacency
+    (:func:`node_pattern`, :func:`block_sum`), which avoids sorting the triplets;
+    otherwise through a COO matrix.
+    """
     n = mesh.t.shape[1]
     m = element_dofs.shape[0] ** 2 * n
     rows = np.empty(m, dtype=np.int64)
     cols = np.empty(m, dtype=np.int64)
     vals = np.empty(m)
+    t = np.ascontiguousarray(mesh.t, dtype=np.int64)
     kernel(
-        np.ascontiguousarray(mesh.p, dtype=float), np.ascontiguousarray(mesh.t, dtype=np.int64),
+        np.ascontiguousarray(mesh.p, dtype=float), t,
         np.ascontiguousarray(element_dofs, dtype=np.int64), *extra, float(lam), float(mu),
         rows, cols, vals,
     )  # fmt: skip
-    return sp.coo_matrix((vals, (rows, cols)), shape=(n_dofs, n_dofs)).tocsr()
+    dim = element_dofs.shape[0] // t.shape[0]
+    n_nodes = mesh.p.shape[1]
+    interleaved = (
+        n_dofs == dim * n_nodes
+        and element_dofs.shape[0] == dim * t.shape[0]
+        and np.array_equal(element_dofs, (dim * t[:, None, :] + np.arange(dim)[None, :, None])
+                           .reshape(-1, n))
+    )  # fmt: skip
+    if not interleaved:
+        return sp.coo_matrix((vals, (rows, cols)), shape=(n_dofs, n_dofs)).tocsr()
+    del rows, cols
+    indptr, indices = node_pattern(t, n_nodes)
+    data = block_sum(t, vals, indptr, indices, dim)
+    K = sp.bsr_matrix((data, indices, indptr), shape=(n_dofs, n_dofs)).tocsr()
+    K.has_sorted_indices = True
+    return K
 
 
 def tet4_stiffness(mesh, element_dofs: np.ndarray, n_dofs: int, lam: float, mu: float):
