@@ -30,6 +30,8 @@ import numba
 import numpy as np
 import scipy.sparse as sp
 
+from mortar_contact.sparse import csr_from_triplets
+
 
 @dataclass
 class MortarOperators:
@@ -305,7 +307,7 @@ def assemble_operators(
     )  # fmt: skip
 
     def csr(v, r, c, k, shape):
-        return sp.coo_matrix((v[:k], (r[:k], c[:k])), shape=shape).tocsr()
+        return csr_from_triplets(v[:k], r[:k], c[:k], shape)
 
     Ds = csr(Sv, Sr, Sc, ids, (n_s, n_s))
     M = csr(Mv, Mr, Mc, im, (n_s, xm.shape[0]))
