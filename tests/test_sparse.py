@@ -8,7 +8,10 @@ from mortar_contact.sparse import csr_from_triplets
 
 
 @pytest.mark.parametrize("n_rows, n_cols, m", [(4, 6, 0), (1, 1, 5), (30, 20, 400), (500, 7, 3000)])
-def test_csr_from_triplets_equals_scipy(n_rows, n_cols, m):
+def test_csr_from_triplets_equals_scipy(n_rows, n_cols, m, monkeypatch):
+    from mortar_contact import sparse
+
+    monkeypatch.setattr(sparse, "MIN_TRIPLETS", 0)  # the numba path also for small inputs
     rng = np.random.default_rng(n_rows + m)
     r = rng.integers(0, n_rows, m)
     c = rng.integers(0, n_cols, m)
