@@ -24,8 +24,9 @@ import scipy.sparse as sp
 
 
 @numba.njit(cache=True)
-def tet4_stiffness_triplets(p, t, dofs, lam, mu, rows, cols, vals):
-    """COO triplets (144 per element) of the P1 tetrahedron stiffness."""
+def tet4_element_matrices(p, t, lam, mu, Ke):
+    """Element stiffness matrices ``Ke`` (n, 12, 12) of P1 tetrahedra, local DOF
+    ``3 a + i`` for node a, component i."""
     g = np.empty((4, 3))
     for e in range(t.shape[1]):
         x0 = p[:, t[0, e]]
@@ -54,7 +55,6 @@ def tet4_stiffness_triplets(p, t, dofs, lam, mu, rows, cols, vals):
                 s += g[k + 1, c]
             g[0, c] = -s
         V = abs(det) / 6.0
-        base = 144 * e
         for a in range(4):
             for b in range(4):
                 gg = g[a, 0] * g[b, 0] + g[a, 1] * g[b, 1] + g[a, 2] * g[b, 2]
@@ -63,10 +63,7 @@ def tet4_stiffness_triplets(p, t, dofs, lam, mu, rows, cols, vals):
                         v = lam * g[a, i] * g[b, j] + mu * g[a, j] * g[b, i]
                         if i == j:
                             v += mu * gg
-                        k = base + 36 * a + 12 * i + 3 * b + j
-                        rows[k] = dofs[3 * a + i, e]
-                        cols[k] = dofs[3 * b + j, e]
-                        vals[k] = V * v
+                        Ke[e, 3 * a + i, 3 * b + j] = V * v
 
 
 #: skfem's hexahedron node order as reference-cube corners
@@ -75,14 +72,14 @@ _HEX_CORNERS = np.array([(0, 0, 0), (0, 0, 1), (0, 1, 0), (1, 0, 0), (0, 1, 1), 
 
 
 @numba.njit(cache=True)
-def hex8_stiffness_triplets(p, t, dofs, corners, lam, mu, rows, cols, vals):
-    """COO triplets (576 per element) of the trilinear hexahedron stiffness, 2x2x2 Gauss."""
+def hex8_element_matrices(p, t, corners, lam, mu, Ke):
+    """Element stiffness matrices ``Ke`` (n, 24, 24) of trilinear hexahedra, 2x2x2 Gauss,
+    local DOF ``3 a + i`` for node a, component i."""
     g = np.array([0.5 - 0.5 / np.sqrt(3.0), 0.5 + 0.5 / np.sqrt(3.0)])
     dN = np.empty((8, 3))
     grad = np.empty((8, 3))
-    Ke = np.empty((24, 24))
     for e in range(t.shape[1]):
-        Ke[:] = 0.0
+        Ke[e] = 0.0
         for q0 in range(2):
             for q1 in range(2):
                 for q2 in range(2):
@@ -122,14 +119,7 @@ def hex8_stiffness_triplets(p, t, dofs, corners, lam, mu, rows, cols, vals):
                                     v = lam * grad[a, i] * grad[b, j] + mu * grad[a, j] * grad[b, i]
                                     if i == j:
                                         v += mu * gg
-                                    Ke[3 * a + i, 3 * b + j] += det * v
-        base = 576 * e
-        for r in range(24):
-            for c in range(24):
-                k = base + 24 * r + c
-                rows[k] = dofs[r, e]
-                cols[k] = dofs[c, e]
-                vals[k] = Ke[r, c]
+                                    Ke[e, 3 * a + i, 3 * b + j] += det * v
 
 
 @numba.njit(cache=True)
@@ -181,15 +171,13 @@ def node_pattern(t, n_nodes):
 
 
 @numba.njit(cache=True)
-def block_sum(t, vals, indptr, indices, dim):
-    """Sum the element matrices ``vals`` (element e at ``vals[e m^2 + m r + c]``, m = dim
-    nodes per element, r = dim a + i the DOF of local node a, component i) into the
-    (dim x dim) blocks of the node pattern ``(indptr, indices)``."""
+def block_sum(t, Ke, indptr, indices, dim):
+    """Sum the element matrices ``Ke`` (n, m, m), m = dim x nodes per element, local DOF
+    ``dim a + i`` of node a, component i, into the (dim x dim) blocks of the node pattern
+    ``(indptr, indices)``."""
     k, n = t.shape
-    m = dim * k
     data = np.zeros((indices.shape[0], dim, dim))
     for e in range(n):
-        base = m * m * e
         for a in range(k):
             row = t[a, e]
             for b in range(k):
@@ -203,52 +191,45 @@ def block_sum(t, vals, indptr, indices, dim):
                         hi = mid
                 for i in range(dim):
                     for j in range(dim):
-                        data[lo, i, j] += vals[base + m * (dim * a + i) + dim * b + j]
+                        data[lo, i, j] += Ke[e, dim * a + i, dim * b + j]
     return data
 
 
 def _assembled(kernel, mesh, element_dofs, n_dofs, lam, mu, *extra):
-    """CSR matrix from a kernel that writes (dofs per element)^2 COO triplets per element.
+    """CSR matrix of the element matrices ``Ke`` (n, m, m) that ``kernel`` writes.
 
-    With scikit-fem's vertex-interleaved DOFs (DOF ``dim * node + i``) the element
-    matrices are summed into the 3 x 3 blocks of the node adjacency
-    (:func:`node_pattern`, :func:`block_sum`), which avoids sorting the triplets;
-    otherwise through a COO matrix.
+    With scikit-fem's vertex-interleaved DOFs (DOF ``dim * node + i``) they are summed into
+    the dim x dim blocks of the node adjacency (:func:`node_pattern`, :func:`block_sum`),
+    which avoids sorting m^2 n triplets; any other numbering goes through a COO matrix.
     """
-    n = mesh.t.shape[1]
-    m = element_dofs.shape[0] ** 2 * n
-    rows = np.empty(m, dtype=np.int64)
-    cols = np.empty(m, dtype=np.int64)
-    vals = np.empty(m)
     t = np.ascontiguousarray(mesh.t, dtype=np.int64)
-    kernel(
-        np.ascontiguousarray(mesh.p, dtype=float), t,
-        np.ascontiguousarray(element_dofs, dtype=np.int64), *extra, float(lam), float(mu),
-        rows, cols, vals,
-    )  # fmt: skip
-    dim = element_dofs.shape[0] // t.shape[0]
+    m, n = element_dofs.shape
+    Ke = np.empty((n, m, m))
+    kernel(np.ascontiguousarray(mesh.p, dtype=float), t, *extra, float(lam), float(mu), Ke)
+    dim = m // t.shape[0]
     n_nodes = mesh.p.shape[1]
     interleaved = (
         n_dofs == dim * n_nodes
-        and element_dofs.shape[0] == dim * t.shape[0]
         and np.array_equal(element_dofs, (dim * t[:, None, :] + np.arange(dim)[None, :, None])
                            .reshape(-1, n))
     )  # fmt: skip
     if not interleaved:
-        return sp.coo_matrix((vals, (rows, cols)), shape=(n_dofs, n_dofs)).tocsr()
-    del rows, cols
+        dofs = element_dofs.T
+        rows = np.broadcast_to(dofs[:, :, None], Ke.shape).ravel()
+        cols = np.broadcast_to(dofs[:, None, :], Ke.shape).ravel()
+        return sp.coo_matrix((Ke.ravel(), (rows, cols)), shape=(n_dofs, n_dofs)).tocsr()
     indptr, indices = node_pattern(t, n_nodes)
-    data = block_sum(t, vals, indptr, indices, dim)
-    K = sp.bsr_matrix((data, indices, indptr), shape=(n_dofs, n_dofs)).tocsr()
+    K = sp.bsr_matrix((block_sum(t, Ke, indptr, indices, dim), indices, indptr),
+                      shape=(n_dofs, n_dofs)).tocsr()  # fmt: skip
     K.has_sorted_indices = True
     return K
 
 
 def tet4_stiffness(mesh, element_dofs: np.ndarray, n_dofs: int, lam: float, mu: float):
     """Assembled (n_dofs, n_dofs) CSR stiffness of a P1 tetrahedral mesh."""
-    return _assembled(tet4_stiffness_triplets, mesh, element_dofs, n_dofs, lam, mu)
+    return _assembled(tet4_element_matrices, mesh, element_dofs, n_dofs, lam, mu)
 
 
 def hex8_stiffness(mesh, element_dofs: np.ndarray, n_dofs: int, lam: float, mu: float):
     """Assembled (n_dofs, n_dofs) CSR stiffness of a trilinear hexahedral mesh."""
-    return _assembled(hex8_stiffness_triplets, mesh, element_dofs, n_dofs, lam, mu, _HEX_CORNERS)
+    return _assembled(hex8_element_matrices, mesh, element_dofs, n_dofs, lam, mu, _HEX_CORNERS)
