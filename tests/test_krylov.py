@@ -7,22 +7,12 @@ import pytest
 
 import mortar_contact as mc
 from mortar_contact.errors import ContactInputError
-from tests.test_patch3d import EXX, P, block
-
-E, NU = 1.0e3, 0.3
+from tests.test_patch3d import EXX, E, P, patch_problem
 
 
 def patch(lower, upper, n_lower, n_upper, solver, method="alm"):
-    lo = mc.Solid(block(-1, 0, n_lower, lower), E=E, nu=NU, name="lower")
-    up = mc.Solid(block(0, 1, n_upper, upper), E=E, nu=NU, name="upper")
-    bcs = [mc.DirichletBC(lo, "bottom", (2,))]
-    for s in (lo, up):
-        bcs += [mc.DirichletBC(s, "x0", (0,)), mc.DirichletBC(s, "y0", (1,))]
-    pr = mc.ContactProblem(
-        [lo, up], [mc.ContactPair(slave=(up, "bottom"), master=(lo, "top"))], dirichlet=bcs,
-        loads=[mc.TractionLoad(up, "top", (0.0, 0.0, -P))], method=method,
-        settings=mc.NewtonSettings(linear_solver=solver),
-    )  # fmt: skip
+    pr = patch_problem(lower, upper, n_lower, n_upper, method,
+                       settings=mc.NewtonSettings(linear_solver=solver))  # fmt: skip
     return pr, pr.solve()
 
 

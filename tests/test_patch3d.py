@@ -29,7 +29,9 @@ def block(z0, z1, n, kind):
     })  # fmt: skip
 
 
-def solve(lower, upper, n_lower, n_upper, method="alm"):
+def patch_problem(lower, upper, n_lower, n_upper, method="alm", settings=None):
+    """The two blocks, lower (master) fixed in z at its bottom, rollers at x = 0, y = 0,
+    pressure P on the upper top."""
     lo = mc.Solid(block(-1, 0, n_lower, lower), E=E, nu=NU, name="lower")
     up = mc.Solid(block(0, 1, n_upper, upper), E=E, nu=NU, name="upper")
     bcs = [mc.DirichletBC(lo, "bottom", (2,))]
@@ -41,7 +43,13 @@ def solve(lower, upper, n_lower, n_upper, method="alm"):
         dirichlet=bcs,
         loads=[mc.TractionLoad(up, "top", (0.0, 0.0, -P))],
         method=method,
+        settings=settings,
     )
+    return pr
+
+
+def solve(lower, upper, n_lower, n_upper, method="alm"):
+    pr = patch_problem(lower, upper, n_lower, n_upper, method)
     r = pr.solve()
     X = pr.X
     u = r.u[pr.node_dofs]
