@@ -23,7 +23,6 @@ from __future__ import annotations
 
 import argparse
 import gc
-import json
 import statistics
 import sys
 import time
@@ -110,9 +109,7 @@ def main(argv=None) -> list[dict]:
         print(f"{rec['h_c']:>7.4f} {rec['n_dofs']:>7d} {its:>6} {rec['time_first_s']:>8.3f} "
               f"{rec['time_solve_s']:>8.3f} {rec['a'] / r_eff:>6.3f} "
               f"{hertz2d.error_columns(rec)} {rec['dP_rel']:>8.1e}")  # fmt: skip
-    if args.json:
-        Path(args.json).write_text(json.dumps(records, indent=1))
-        print(f"wrote {args.json}")
+    hertz2d.write_records(args.json, records)
     return records
 
 

@@ -238,6 +238,13 @@ def peak_memory_mb(path, method) -> tuple[float, float]:
     return out
 
 
+def write_records(path: str | None, records: list[dict]) -> None:
+    """``--json``: one record per mesh, written to ``path`` (nothing when None)."""
+    if path:
+        Path(path).write_text(json.dumps(records, indent=1))
+        print(f"wrote {path}")
+
+
 def _loader(path):
     """Mesh loader: a .msh path, a built-in h_c, or (h_c, quad) for built-in quads."""
     if isinstance(path, float):
@@ -317,9 +324,7 @@ def main(argv=None) -> list[dict]:
         if args.memory:
             print(f"{'':>26} peak memory {rec['peak_memory_mb']:.0f} MiB "
                   f"(solve {rec['solve_memory_mb']:.0f} MiB)")  # fmt: skip
-    if args.json:
-        Path(args.json).write_text(json.dumps(records, indent=1))
-        print(f"wrote {args.json}")
+    write_records(args.json, records)
     return records
 
 

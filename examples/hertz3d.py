@@ -42,7 +42,6 @@ import argparse
 import contextlib
 import gc
 import io
-import json
 import statistics
 import sys
 import time
@@ -245,9 +244,7 @@ def main(argv=None) -> list[dict]:
         if rec["krylov_iterations"]:
             print(f"{'':>24} {rec['linear_solver']}: Krylov iterations "
                   f"{rec['krylov_iterations']}, hierarchy builds {rec['amg_builds']}")  # fmt: skip
-    if args.json:
-        Path(args.json).write_text(json.dumps(records, indent=1))
-        print(f"wrote {args.json}")
+    hertz2d.write_records(args.json, records)
     return records
 
 

@@ -25,14 +25,17 @@ Usage::
 from __future__ import annotations
 
 import argparse
-import json
 import sys
 import time
 from pathlib import Path
 
 import numpy as np
 
-import mortar_contact as mc
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+
+import hertz2d  # noqa: E402  (the record writer)
+
+import mortar_contact as mc  # noqa: E402
 
 E, NU, R, A = 200000.0, 0.3, 10.0, 1.0
 
@@ -115,9 +118,7 @@ def main(argv=None) -> list[dict]:
                   f"{rec['time_solve_s']:>6.1f} {100 * pl['mean']:>+9.2f}% "
                   f"{100 * ins['mean']:>+10.2f}% {100 * ins['min']:>+7.2f}.."
                   f"{100 * ins['max']:<+7.2f} {100 * rec['bias']:>+6.2f}%")  # fmt: skip
-    if args.json:
-        Path(args.json).write_text(json.dumps(records, indent=1))
-        print(f"wrote {args.json}")
+    hertz2d.write_records(args.json, records)
     return records
 
 
