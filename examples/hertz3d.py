@@ -82,6 +82,68 @@ def build_problem(sphere, block, method, settings=None):
     return mc.ContactProblem(solids, [pair], bcs, method=method, settings=settings), ss, sb
 
 
+def _facet_rule(k: int, level: int = 8) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Quadrature on the reference tri3 / quad4 facet, split into ``level^2`` sub-cells
+    (6-point triangle rule, 3 x 3 Gauss on squares): shape values (nq, k), their
+    parametric derivatives (nq, k, 2) and weights (nq,)."""
+    if k == 3:
+        a, b = 0.445948490915965, 0.091576213509771
+        base = np.array([[a, a], [1 - 2 * a, a], [a, 1 - 2 * a], [b, b], [1 - 2 * b, b],
+                         [b, 1 - 2 * b]])  # fmt: skip
+        bw = np.array([0.223381589678011] * 3 + [0.109951743655322] * 3) / 2
+        pts, wts = [], []
+        for i in range(level):
+            for j in range(level - i):
+                cells = [((i, j), (i + 1, j), (i, j + 1))]
+                if i + j + 1 < level:
+                    cells.append(((i + 1, j), (i + 1, j + 1), (i, j + 1)))
+                for c in cells:
+                    v = np.array(c, dtype=float) / level
+                    pts.append(v[0] + base @ np.stack([v[1] - v[0], v[2] - v[0]]))
+                    wts.append(bw / level**2)
+        q, w = np.concatenate(pts), np.concatenate(wts)
+        N = np.stack([1 - q[:, 0] - q[:, 1], q[:, 0], q[:, 1]], axis=1)
+        dN = np.broadcast_to(np.array([[-1.0, -1.0], [1.0, 0.0], [0.0, 1.0]]), (q.shape[0], 3, 2))
+        return N, np.array(dN), w
+    g = np.array([-np.sqrt(0.6), 0.0, np.sqrt(0.6)])
+    gw = np.array([5.0, 8.0, 5.0]) / 9.0
+    edges = np.linspace(-1.0, 1.0, level + 1)
+    s = np.concatenate([0.5 * (edges[i] + edges[i + 1]) + g / level for i in range(level)])
+    ws = np.tile(gw / level, level)
+    xi, eta = (v.ravel() for v in np.meshgrid(s, s, indexing="ij"))
+    w = np.outer(ws, ws).ravel()
+    sx, sy = np.array([-1.0, 1.0, 1.0, -1.0]), np.array([-1.0, -1.0, 1.0, 1.0])
+    N = 0.25 * (1 + sx * xi[:, None]) * (1 + sy * eta[:, None])
+    dN = np.stack([0.25 * sx * (1 + sy * eta[:, None]), 0.25 * sy * (1 + sx * xi[:, None])], -1)
+    return N, dN, w
+
+
+def nodal_projections(X: np.ndarray, facets: np.ndarray, p) -> tuple[np.ndarray, np.ndarray]:
+    r"""Nodal values of a surface field ``p(x)`` the way the discrete pressures are read.
+
+    ``X`` (n, 3) surface nodes, ``facets`` (n_f, 3 or 4), ``p`` a function of (..., 3)
+    points. Returns the force-consistent values :math:`\int p N_j / \int N_j` and the
+    dual-multiplier coefficients :math:`\int p \psi_j / \int N_j`, with
+    :math:`\psi = A_e N`, :math:`A_e = D_e M_e^{-1}` on every facet (the biorthogonal
+    projection onto the nodal space; exact for fields linear in x).
+    """
+    N, dN, w = _facet_rule(facets.shape[1])
+    xe = X[facets]  # (n_f, k, 3)
+    x = np.einsum("qk,fkc->fqc", N, xe)
+    jac = np.einsum("qka,fkc->fqac", dN, xe)
+    dA = np.linalg.norm(np.cross(jac[:, :, 0], jac[:, :, 1]), axis=-1) * w  # (n_f, nq)
+    pv = p(x)
+    Me = np.einsum("fq,qi,qj->fij", dA, N, N)
+    De = np.einsum("fq,qi->fi", dA, N)
+    A = De[:, :, None] * np.linalg.inv(Me)
+    psi = np.einsum("fij,qj->fqi", A, N)
+    num_f, num_d, den = (np.zeros(X.shape[0]) for _ in range(3))
+    np.add.at(num_f, facets, np.einsum("fq,fq,qi->fi", dA, pv, N))
+    np.add.at(num_d, facets, np.einsum("fq,fq,fqi->fi", dA, pv, psi))
+    np.add.at(den, facets, De)
+    return num_f / den, num_d / den
+
+
 def hertz_errors(problem, result, ss, sb) -> dict:
     """Reactions, the Hertz reference and the error measures."""
     K = problem.stiffness()
@@ -114,12 +176,18 @@ def hertz_errors(problem, result, ss, sb) -> dict:
 
     e_p0, e_l2, a_h = measures(p_mult)
     e_p0_f, e_l2_f, _ = measures(p_force)
+    # representation floor: the exact Hertz pressure read as nodal values in both ways
+    floor_f, floor_d = nodal_projections(
+        X, slave.facets,
+        lambda x: p0 * np.sqrt(np.clip(1.0 - (x[..., 0] ** 2 + x[..., 1] ** 2) / a**2, 0.0, None)),
+    )  # fmt: skip
     # contact-zone element size: mean facet size of the slave nodes inside the zone
     h_zone = float(slave.element_sizes(X)[r <= a].mean())
     return dict(
         P_bottom=P_bottom, P_top=P_top, dP_rel=abs(P_bottom - P_top) / abs(F), a=a, p0=p0,
         pmax=float(p_mult.max()), e_p0=e_p0, e_L2=e_l2, a_h=a_h, e_a=abs(a_h - a) / a,
-        e_p0_force=e_p0_f, e_L2_force=e_l2_f, h_zone=h_zone, a_over_h=a / h_zone,
+        e_p0_force=e_p0_f, e_L2_force=e_l2_f, e_L2_floor_dual=measures(floor_d)[1],
+        e_L2_floor_force=measures(floor_f)[1], h_zone=h_zone, a_over_h=a / h_zone,
         sum_wp=float(np.sum(w * p_mult)), slave_nodes_in_zone=int(sel.sum()),
     )  # fmt: skip
 
@@ -226,7 +294,7 @@ def main(argv=None) -> list[dict]:
     print("its: Newton iterations; times in s (t_solve warm, incl. bulk assembly t_asm)")
     print(f"{'mesh':>24} {'dofs':>7} {'a/h':>5} {'its':>3} {'t_first':>7} {'t_solve':>7} "
           f"{'t_asm':>6} {'t_lin':>6} {'t_mortar':>8} {'e_p0':>6} {'e_L2':>6} {'e_a':>6} "
-          f"{'e_p0_f':>6} {'e_L2_f':>6}")  # fmt: skip
+          f"{'e_p0_f':>6} {'e_L2_f':>6} {'floor':>6}")  # fmt: skip
     records = []
     for name, source in cases:
         load = _loader(source, core=args.core, growth=args.growth)
@@ -240,7 +308,8 @@ def main(argv=None) -> list[dict]:
               f"{rec['time_solve_s']:>7.2f} {rec['time_assembly_s']:>6.2f} "
               f"{rec['time_linear_s']:>6.2f} {mortar:>8.2f} {100 * rec['e_p0']:>5.2f}% "
               f"{100 * rec['e_L2']:>5.2f}% {100 * rec['e_a']:>5.2f}% "
-              f"{100 * rec['e_p0_force']:>5.2f}% {100 * rec['e_L2_force']:>5.2f}%")  # fmt: skip
+              f"{100 * rec['e_p0_force']:>5.2f}% {100 * rec['e_L2_force']:>5.2f}% "
+              f"{100 * rec['e_L2_floor_dual']:>5.2f}%")  # fmt: skip
         if rec["krylov_iterations"]:
             print(f"{'':>24} {rec['linear_solver']}: Krylov iterations "
                   f"{rec['krylov_iterations']}, hierarchy builds {rec['amg_builds']}")  # fmt: skip

@@ -95,6 +95,28 @@ def test_hertz3d_smallest_builtin_level(kind):
     assert rec["e_p0"] < 0.05 and rec["e_L2"] < 0.2
     assert abs(rec["a_h"] - rec["a"]) < rec["h_zone"]
     assert rec["slave_facet_type"] == {"tet": "tri3", "hex": "quad4"}[kind]
+    # the exact pressure read as nodal values is not exact at the square-root edge either
+    assert 0.01 < rec["e_L2_floor_dual"] < 0.2 and 0.01 < rec["e_L2_floor_force"] < 0.3
+
+
+@pytest.mark.parametrize("kind", ["tet", "hex"])
+def test_hertz3d_nodal_projections_are_exact_for_linear_fields(kind):
+    """The dual coefficients of a field linear in x are its nodal values (tri3 and the
+    isoparametric quad4); the force-consistent values are exact for constants only."""
+    from examples import hertz3d
+
+    problem, _, _ = hertz3d.build_problem(*mc.meshing3d.hertz3d_meshes(0.5, kind), "alm")
+    slave = problem.pairs[0].slave
+    X = problem.X[problem.surface_nodes(slave)]
+
+    def linear(x):
+        return 1.0 + 0.3 * x[..., 0] - 0.2 * x[..., 1] + 0.1 * x[..., 2]
+
+    force, dual = hertz3d.nodal_projections(X, slave.facets, linear)
+    assert np.abs(dual - linear(X)).max() < 1e-12
+    assert np.abs(force - linear(X)).max() > 1e-2  # averages over the node's support
+    const, _ = hertz3d.nodal_projections(X, slave.facets, lambda x: 2.0 + 0.0 * x[..., 0])
+    assert np.abs(const - 2.0).max() < 1e-12
 
 
 def _write_hertz3d_msh(path, h):
