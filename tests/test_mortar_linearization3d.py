@@ -158,3 +158,42 @@ def test_generated_pieces_match_their_numpy_twins():
             f(*ins, *outs)
             for o, t in zip(outs, twin, strict=True):
                 np.testing.assert_allclose(o, t, rtol=1e-12, atol=1e-14)
+
+
+@pytest.mark.parametrize("ks, km", [(3, 3), (4, 3)])
+@pytest.mark.parametrize("normal_variation", [False, True])
+def test_derivative_rows_built_later_equal_the_full_build(ks, km, normal_variation):
+    """G and dD assembled first with no rows, then completed for a node subset (as the
+    Newton iteration does once the active set is known), equal the rows of the full
+    build; the other rows stay empty, and D, gap, M, B^T and C do not depend on it."""
+    from mortar_contact.conditions.operators import with_derivative_rows
+
+    xs, sf, xm, mf = configuration(ks, km, seed=3 * ks + km)
+    ns, nm = xs.shape[0], xm.shape[0]
+    s_dofs = np.arange(3 * ns).reshape(ns, 3)
+    m_dofs = 3 * ns + np.arange(3 * nm).reshape(nm, 3)
+    n_dofs = 3 * (ns + nm)
+    lam = np.random.default_rng(1).uniform(0.2, 1.5, ns)
+    lam[::3] = 0.0
+    cs, cm = find_pairs(xs, sf, xm, mf, 0.5)
+    seg = segment_facets3(xs[sf[cs]], xm[mf[cm]], cs, cm)
+    n, dn = nodal_normals(xs, sf, s_dofs, n_dofs) if normal_variation else (
+        nodal_normals(xs, sf)[0], None)  # fmt: skip
+    kw = dict(lam=lam, normal_derivative=dn)
+    full = assemble_mortar_facet3(xs, xm, sf, mf, seg, n, s_dofs, m_dofs, n_dofs, **kw)
+    none = assemble_mortar_facet3(xs, xm, sf, mf, seg, n, s_dofs, m_dofs, n_dofs,
+                                  rows=np.zeros(ns, dtype=bool), **kw)  # fmt: skip
+    assert none.G.nnz == 0 and none.dD.nnz == 0
+    rows = np.zeros(ns, dtype=bool)
+    rows[[1, 4, ns - 1]] = True
+    part = with_derivative_rows(none, rows)
+    for name in ("G", "dD"):
+        a, b = getattr(full, name).toarray(), getattr(part, name).toarray()
+        np.testing.assert_allclose(b[rows], a[rows], rtol=1e-13, atol=1e-15)
+        assert not b[~rows].any()
+    for name in ("M", "Bt", "C", "Ds"):
+        np.testing.assert_array_equal(getattr(part, name).toarray(), getattr(full, name).toarray())
+    np.testing.assert_array_equal(part.gap, full.gap)
+    np.testing.assert_array_equal(part.D, full.D)
+    # a state built with all rows is returned as it is
+    assert with_derivative_rows(full, rows) is full

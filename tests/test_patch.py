@@ -137,3 +137,39 @@ def test_stiff_slave_on_soft_master_converges_at_round_off(solver):
     ue[n1:] = np.stack([NU * P * (1 + NU) / 1e9 * X[n1:, 0], e1 + e2 * X[n1:, 1]], axis=1)
     # condition number ~1e6 x mesh: exact to ~1e-8 instead of 1e-10
     assert np.abs(u - ue).max() < 1e-7 * np.abs(ue).max()
+
+
+def test_pairs_missed_by_the_search_are_added_and_the_step_repeated(monkeypatch, caplog):
+    """The upper block slides left by 0.04 while pressed. With no reach along the surface
+    the search at the start of the step misses master segments that the slid slave
+    segments overlap; the step is repeated with them and gives the answer of the default
+    search."""
+    from mortar_contact.solvers import newton
+
+    def build():
+        lo = mc.Solid(block(-1, 0, 5, 4, False), E=E, nu=NU, name="lower")
+        up = mc.Solid(block(0, 1, 7, 6, False), E=E, nu=NU, name="upper")
+        return mc.ContactProblem(
+            [lo, up],
+            [mc.ContactPair(slave=(up, "bottom"), master=(lo, "top"))],
+            dirichlet=[
+                mc.DirichletBC(lo, "bottom", (1,)),
+                mc.DirichletBC(lo, "left", (0,)),
+                mc.DirichletBC(up, "left", (0,), -0.04),
+            ],  # fmt: skip
+            loads=[mc.TractionLoad(up, "top", (0.0, -P))],
+        )
+
+    reference = build().solve()
+    search = newton.search_radii
+
+    def no_margin(problem, u0, u_target):
+        return [(r, np.zeros_like(m)) for r, m in search(problem, u0, u_target)]
+
+    monkeypatch.setattr(newton, "search_radii", no_margin)
+    with caplog.at_level("WARNING", logger="mortar_contact.solvers.newton"):
+        repeated = build().solve()
+    assert "not candidates; step repeated" in caplog.text
+    assert repeated.converged
+    scale = np.abs(reference.u).max()
+    np.testing.assert_allclose(repeated.u, reference.u, rtol=0, atol=1e-10 * scale)

@@ -12,7 +12,7 @@ def chain(x, y):
     return pts, facets
 
 
-def brute_force(xs, sf, xm, mf, radius):
+def brute_force(xs, sf, xm, mf, radius, margin=None):
     """Same criteria as find_pairs, checked for every slave/master segment pair."""
     radius = np.broadcast_to(radius, (sf.shape[0],))
     out = set()
@@ -22,11 +22,13 @@ def brute_force(xs, sf, xm, mf, radius):
         lo_s, hi_s = np.minimum(xs[a], xs[b]), np.maximum(xs[a], xs[b])
         mid = 0.5 * (lo_s + hi_s)
         r = radius[i]
+        # reach r along the normal and the margin along the segment (or r everywhere)
+        grow = r if margin is None else r * np.abs(ns) + margin * np.abs(ns[::-1])
         for k, (c, d) in enumerate(mf):
             tm = xm[d] - xm[c]
             nm = np.array([tm[1], -tm[0]]) / np.linalg.norm(tm)
             lo_m, hi_m = np.minimum(xm[c], xm[d]), np.maximum(xm[c], xm[d])
-            if np.any(lo_s - r > hi_m) or np.any(lo_m > hi_s + r) or ns @ nm >= 0:
+            if np.any(lo_s - grow > hi_m) or np.any(lo_m > hi_s + grow) or ns @ nm >= 0:
                 continue
             h = [(xm[c] - mid) @ ns, (xm[d] - mid) @ ns]
             if min(h) <= r and max(h) >= -r:
@@ -47,6 +49,11 @@ def test_tree_search_equals_brute_force(seed):
     got = set(zip(cs.tolist(), cm.tolist(), strict=True))
     assert got == brute_force(xs, sf, xm, mf, radius)
     assert len(got) > 0
+    # a smaller reach along the surface than across it: a subset, still exact
+    cs, cm = find_pairs(xs, sf, xm, mf, radius, margin=0.05)
+    thin = set(zip(cs.tolist(), cm.tolist(), strict=True))
+    assert thin == brute_force(xs, sf, xm, mf, radius, margin=0.05)
+    assert 0 < len(thin) < len(got)
 
 
 def test_radius_and_orientation_decide():

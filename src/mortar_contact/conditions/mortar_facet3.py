@@ -87,6 +87,7 @@ def assemble_mortar_facet3(
     lam: np.ndarray | None = None,
     normal_derivative: sp.spmatrix | None = None,
     basis: str = "dual",
+    rows: np.ndarray | None = None,
 ) -> MortarOperators:
     """Assemble D, M, the weighted gap and their linearisation of a 3D interface.
 
@@ -108,6 +109,9 @@ def assemble_mortar_facet3(
         Derivative of the nodal normals (:func:`nodal_normals`): adds the normal
         variation to ``G`` and ``C``.
     basis : ``"dual"`` or ``"standard"``
+    rows : (n_slave,) bool, optional
+        Slave nodes whose rows of ``G`` and ``dD`` are assembled (default all; see
+        :func:`~mortar_contact.conditions.operators.with_derivative_rows`).
     """
     standard = basis == "standard"
     order = np.argsort(seg.slave_facet, kind="stable")
@@ -140,7 +144,7 @@ def assemble_mortar_facet3(
         da[covered] = dac
     mo = assemble_operators(
         vals, jac, a, da, xs, xm, slave_facets, master_facets, ps, pm, normals,
-        s_dofs, m_dofs, n_dofs, lam, standard,
+        s_dofs, m_dofs, n_dofs, lam, standard, rows=rows,
     )  # fmt: skip
     if normal_derivative is not None:
         lam_arr = None if lam is None else np.asarray(lam, dtype=float)

@@ -56,6 +56,7 @@ def assemble_mortar_line2(
     lam: np.ndarray | None = None,
     normal_derivative: tuple[np.ndarray, np.ndarray] | None = None,
     basis: str = "dual",
+    rows: np.ndarray | None = None,
 ) -> MortarLine2:
     """Assemble D, M, the weighted gap and their linearisation.
 
@@ -80,6 +81,9 @@ def assemble_mortar_line2(
     basis : ``"dual"`` (biorthogonal multipliers, D diagonal) or ``"standard"``
         (:math:`\\Phi_j = N_j`: :math:`D_{jk} = \\int N_j N_k`, :math:`M_{jl} = \\int N_j
         \\hat N_l`; ``D`` then holds the row sums :math:`\\int N_j` and ``Ds`` the matrix).
+    rows : (n_slave,) bool, optional
+        Slave nodes whose rows of ``G`` and ``dD`` are assembled (default all; see
+        :func:`~mortar_contact.conditions.operators.with_derivative_rows`).
     """
     standard = basis == "standard"
     order = np.argsort(pair_slave, kind="stable")
@@ -117,7 +121,7 @@ def assemble_mortar_line2(
         )  # fmt: skip
     mo = assemble_operators(
         vals[:, _LAYOUT], jac[:, _LAYOUT], a, da, xs, xm, slave_facets, master_facets,
-        pair_slave, pair_master, normals, s_dofs, m_dofs, n_dofs, lam, standard,
+        pair_slave, pair_master, normals, s_dofs, m_dofs, n_dofs, lam, standard, rows=rows,
     )  # fmt: skip
     if normal_derivative is not None:
         dn, stencil = normal_derivative

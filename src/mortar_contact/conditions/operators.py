@@ -24,7 +24,8 @@ variation of D, M and of the integration domain and, optionally, of the nodal no
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from collections.abc import Callable
+from dataclasses import dataclass, replace
 
 import numba
 import numpy as np
@@ -52,6 +53,21 @@ class MortarOperators:
     dD: sp.csr_matrix
     C: sp.csr_matrix | None
     Ds: sp.csr_matrix
+    #: slave nodes whose rows of ``G`` and ``dD`` were assembled (None: all)
+    rows: np.ndarray | None = None
+    #: builds ``(G, dD)`` with the rows of a given slave-node mask from the stored moments
+    derivatives: Callable[[np.ndarray], tuple[sp.csr_matrix, sp.csr_matrix]] | None = None
+
+
+def with_derivative_rows(mo: MortarOperators, rows: np.ndarray) -> MortarOperators:
+    """``mo`` with the rows of ``G`` and ``dD`` of (at least) the slave nodes ``rows``
+    (boolean mask). Only these rows enter a Newton system whose constraints are the
+    active nodes, so they are built once that set is known."""
+    if mo.rows is None or not np.any(rows & ~mo.rows):
+        return mo
+    want = rows | mo.rows
+    G, dD = mo.derivatives(want)
+    return replace(mo, G=G, dD=dD, rows=want)
 
 
 @numba.njit(cache=True)
@@ -84,9 +100,13 @@ def dual_coefficients(me, ks, a, da):
 @numba.njit(cache=True)
 def _assemble(
     dim, ks, km, ptr, p_mf, vals, jac, a, da, sf, mf, xs, xm, nrm, lam, s_dofs, m_dofs, with_c,
-    standard, D, gap, Mr, Mc, Mv, Gr, Gc, Gv, Br, Bc, Bv, dDr, dDc, dDv, Cr, Cc, Cv, Dsr, Dsc, Dsv,
+    standard, rows, with_ops, D, gap, Mr, Mc, Mv, Gr, Gc, Gv, Br, Bc, Bv, dDr, dDc, dDv, Cr, Cc,
+    Cv, Dsr, Dsc, Dsv,
 ):  # fmt: skip
-    """Loop over slave elements: D, M, weighted gap and their derivatives as COO triplets."""
+    """Loop over slave elements: D, M, weighted gap and their derivatives as COO triplets.
+
+    The rows of ``G`` and ``dD`` are written only for the slave nodes with ``rows[j]``;
+    ``M``, ``B^T`` and ``D_jk`` only when ``with_ops``."""
     nc = dim * (ks + km)
     kk2 = ks * ks
     qoff = kk2 + ks
@@ -109,6 +129,11 @@ def _assemble(
         if kd.shape[0] < nk:
             kd = np.empty(nk, dtype=np.int64)
             dA = np.empty((nk, ks, ks))
+        # derivatives are needed for a row of G / dD or a loaded node of C
+        deriv = False
+        for i in range(ks):
+            if rows[sf[e, i]] or (with_c and lam[sf[e, i]] != 0.0):
+                deriv = True
         # global DOF of each local coordinate (q, k) and dA/d(q, k)
         for q in range(npair):
             p = p0 + q
@@ -118,6 +143,8 @@ def _assemble(
                 else:
                     dof = m_dofs[mf[p_mf[p], (k - dim * ks) // dim], k % dim]
                 kd[nc * q + k] = dof
+                if not deriv:
+                    continue
                 for i in range(ks):
                     for r in range(ks):
                         s = 0.0
@@ -126,17 +153,19 @@ def _assemble(
                         dA[nc * q + k, i, r] = s
         for i in range(ks):
             j = sf[e, i]
-            lj = lam[j]
+            lj = lam[j] if with_c else 0.0
+            rj = rows[j]
             De = 0.0
             for q in range(npair):
                 De += vals[p0 + q, kk2 + i]
             D[j] += De
-            for q in range(npair):
-                for k in range(nc):
-                    dDr[idd] = j
-                    dDc[idd] = kd[nc * q + k]
-                    dDv[idd] = jac[p0 + q, kk2 + i, k]
-                    idd += 1
+            if rj:
+                for q in range(npair):
+                    for k in range(nc):
+                        dDr[idd] = j
+                        dDc[idd] = kd[nc * q + k]
+                        dDv[idd] = jac[p0 + q, kk2 + i, k]
+                        idd += 1
             # slave part of the gap: -sum_k D_jk n_j . x_k; dual: D_jk = delta_jk De,
             # standard: D_jk = int N_j N_k
             for kk in range(ks if standard else 1):
@@ -150,31 +179,37 @@ def _assemble(
                 w = 0.0
                 for q in range(npair):
                     w += vals[p0 + q, col]
-                Dsr[ids] = j
-                Dsc[ids] = kn
-                Dsv[ids] = w
-                ids += 1
+                if with_ops:
+                    Dsr[ids] = j
+                    Dsc[ids] = kn
+                    Dsv[ids] = w
+                    ids += 1
                 nxs = 0.0
                 for c in range(dim):
                     nxs += nrm[j, c] * xs[kn, c]
                 gap[j] -= w * nxs
                 for c in range(dim):
-                    Gr[ig] = j
-                    Gc[ig] = s_dofs[kn, c]
-                    Gv[ig] = -w * nrm[j, c]
-                    ig += 1
-                    Br[ib] = s_dofs[kn, c]
-                    Bc[ib] = j
-                    Bv[ib] = -w * nrm[j, c]
-                    ib += 1
+                    if rj:
+                        Gr[ig] = j
+                        Gc[ig] = s_dofs[kn, c]
+                        Gv[ig] = -w * nrm[j, c]
+                        ig += 1
+                    if with_ops:
+                        Br[ib] = s_dofs[kn, c]
+                        Bc[ib] = j
+                        Bv[ib] = -w * nrm[j, c]
+                        ib += 1
+                if not (rj or lj != 0.0):
+                    continue
                 for q in range(npair):
                     for k in range(nc):
                         dd = jac[p0 + q, col, k]
-                        Gr[ig] = j
-                        Gc[ig] = kd[nc * q + k]
-                        Gv[ig] = -nxs * dd
-                        ig += 1
-                        if with_c and lj != 0.0:
+                        if rj:
+                            Gr[ig] = j
+                            Gc[ig] = kd[nc * q + k]
+                            Gv[ig] = -nxs * dd
+                            ig += 1
+                        if lj != 0.0:
                             for c in range(dim):
                                 Cr[ic] = s_dofs[kn, c]
                                 Cc[ic] = kd[nc * q + k]
@@ -187,23 +222,28 @@ def _assemble(
                     mv = 0.0
                     for r in range(ks):
                         mv += a[e, i, r] * vals[p, qoff + r * km + l]
-                    Mr[im] = j
-                    Mc[im] = ml
-                    Mv[im] = mv
-                    im += 1
+                    if with_ops:
+                        Mr[im] = j
+                        Mc[im] = ml
+                        Mv[im] = mv
+                        im += 1
                     nxm = 0.0
                     for c in range(dim):
                         nxm += nrm[j, c] * xm[ml, c]
                     gap[j] += mv * nxm
                     for c in range(dim):
-                        Gr[ig] = j
-                        Gc[ig] = m_dofs[ml, c]
-                        Gv[ig] = mv * nrm[j, c]
-                        ig += 1
-                        Br[ib] = m_dofs[ml, c]
-                        Bc[ib] = j
-                        Bv[ib] = mv * nrm[j, c]
-                        ib += 1
+                        if rj:
+                            Gr[ig] = j
+                            Gc[ig] = m_dofs[ml, c]
+                            Gv[ig] = mv * nrm[j, c]
+                            ig += 1
+                        if with_ops:
+                            Br[ib] = m_dofs[ml, c]
+                            Bc[ib] = j
+                            Bv[ib] = mv * nrm[j, c]
+                            ib += 1
+                    if not (rj or lj != 0.0):
+                        continue
                     for q in range(npair):
                         for k in range(nc):
                             qk = nc * q + k
@@ -213,11 +253,12 @@ def _assemble(
                             if q == pp:
                                 for r in range(ks):
                                     dm += a[e, i, r] * jac[p, qoff + r * km + l, k]
-                            Gr[ig] = j
-                            Gc[ig] = kd[qk]
-                            Gv[ig] = nxm * dm
-                            ig += 1
-                            if with_c and lj != 0.0:
+                            if rj:
+                                Gr[ig] = j
+                                Gc[ig] = kd[qk]
+                                Gv[ig] = nxm * dm
+                                ig += 1
+                            if lj != 0.0:
                                 for c in range(dim):
                                     Cr[ic] = m_dofs[ml, c]
                                     Cc[ic] = kd[qk]
@@ -227,22 +268,25 @@ def _assemble(
 
 
 def _counts(
-    npair: np.ndarray, dim: int, ks: int, km: int, standard: bool, loaded: np.ndarray
-) -> tuple[int, ...]:
+    npair: np.ndarray, dim: int, ks: int, km: int, standard: bool, loaded: np.ndarray,
+    nrows: np.ndarray, with_ops: bool,
+) -> tuple[int, ...]:  # fmt: skip
     """Triplet counts of M, G, B^T, dD, C and the slave block D_jk; ``loaded`` (n_sf,)
     is the number of nodes of each slave element with a non-zero multiplier (only those
-    contribute to C)."""
+    contribute to C), ``nrows`` the number with a row of G and dD."""
     P = npair.astype(np.int64)
     nl = loaded[P > 0].astype(np.int64)
+    nr = nrows[P > 0].astype(np.int64)
     P = P[P > 0]
     nc = dim * (ks + km)
     nk = ks if standard else 1  # slave nodes coupled to each multiplier in one element
-    n_m = int(np.sum(ks * km * P))
-    n_g = int(np.sum(ks * (nk * (dim + nc * P) + P * km * (dim + nc * P))))
-    n_b = int(np.sum(ks * (nk * dim + P * km * dim)))
-    n_d = int(np.sum(ks * nc * P))
+    ops = int(with_ops)
+    n_m = ops * int(np.sum(ks * km * P))
+    n_g = int(np.sum(nr * (nk * (dim + nc * P) + P * km * (dim + nc * P))))
+    n_b = ops * int(np.sum(ks * (nk * dim + P * km * dim)))
+    n_d = int(np.sum(nr * nc * P))
     n_c = int(np.sum(nl * (nk * dim * nc * P + P * km * dim * nc * P)))
-    n_s = int(ks * nk * P.shape[0])
+    n_s = ops * int(ks * nk * P.shape[0])
     return n_m, n_g, n_b, n_d, n_c, n_s
 
 
@@ -263,6 +307,7 @@ def assemble_operators(
     n_dofs: int,
     lam: np.ndarray | None,
     standard: bool,
+    rows: np.ndarray | None = None,
 ) -> MortarOperators:
     """Sum the pair moments into D, M, the weighted gap and their linearisation.
 
@@ -270,7 +315,9 @@ def assemble_operators(
     derivatives, sorted by slave facet (``pair_slave`` non-decreasing); ``a`` (n_sf, ks, ks)
     and ``da`` (n_sf, ks*ks, ks*ks + ks) the dual coefficients of every slave element and
     their derivative with respect to its summed moments ``[Me, De]`` (identity and zero
-    for standard multipliers).
+    for standard multipliers). ``rows`` (n_slave,) bool restricts the rows of ``G`` and
+    ``dD`` to those slave nodes (the others are zero; :func:`with_derivative_rows` adds
+    them later).
     """
     dim = xs.shape[1]
     ks = slave_facets.shape[1]
@@ -281,41 +328,51 @@ def assemble_operators(
     ptr = np.concatenate([[0], np.cumsum(npair)]).astype(np.int64)
     with_c = lam is not None
     lam_arr = np.zeros(n_s) if lam is None else np.ascontiguousarray(lam, dtype=float)
-    loaded = np.count_nonzero(lam_arr[slave_facets] != 0.0, axis=1)
-    n_m, n_g, n_b, n_d, n_c, n_ds = _counts(npair, dim, ks, km, standard, loaded)
-    if not with_c:
-        n_c = 0
-    D = np.zeros(n_s)
-    gap = np.zeros(n_s)
-    Mr, Mc, Mv = np.empty(n_m, np.int64), np.empty(n_m, np.int64), np.empty(n_m)
-    Gr, Gc, Gv = np.empty(n_g, np.int64), np.empty(n_g, np.int64), np.empty(n_g)
-    Br, Bc, Bv = np.empty(n_b, np.int64), np.empty(n_b, np.int64), np.empty(n_b)
-    dDr, dDc, dDv = np.empty(n_d, np.int64), np.empty(n_d, np.int64), np.empty(n_d)
-    Cr, Cc, Cv = np.empty(n_c, np.int64), np.empty(n_c, np.int64), np.empty(n_c)
-    Sr, Sc, Sv = np.empty(n_ds, np.int64), np.empty(n_ds, np.int64), np.empty(n_ds)
-    im, ig, ib, idd, ic, ids = _assemble(
+    args = (
         dim, ks, km, ptr, np.ascontiguousarray(pair_master, dtype=np.int64),
         np.ascontiguousarray(vals), np.ascontiguousarray(jac),
         np.ascontiguousarray(a), np.ascontiguousarray(da),
         np.ascontiguousarray(slave_facets, dtype=np.int64),
         np.ascontiguousarray(master_facets, dtype=np.int64),
         np.ascontiguousarray(xs, dtype=float), np.ascontiguousarray(xm, dtype=float),
-        np.ascontiguousarray(normals, dtype=float), lam_arr,
-        np.ascontiguousarray(s_dofs, dtype=np.int64), np.ascontiguousarray(m_dofs, dtype=np.int64),
-        with_c, standard, D, gap, Mr, Mc, Mv, Gr, Gc, Gv, Br, Bc, Bv, dDr, dDc, dDv, Cr, Cc, Cv,
-        Sr, Sc, Sv,
+        np.ascontiguousarray(normals, dtype=float),
     )  # fmt: skip
+    dofs = (np.ascontiguousarray(s_dofs, dtype=np.int64),
+            np.ascontiguousarray(m_dofs, dtype=np.int64))  # fmt: skip
 
-    def csr(v, r, c, k, shape):
-        return csr_from_triplets(v[:k], r[:k], c[:k], shape)
+    def run(mask: np.ndarray, c: bool, ops: bool):
+        loaded = np.count_nonzero(lam_arr[slave_facets] != 0.0, axis=1) if c else npair * 0
+        nrows = np.count_nonzero(mask[slave_facets], axis=1)
+        n_m, n_g, n_b, n_d, n_c, n_ds = _counts(npair, dim, ks, km, standard, loaded, nrows, ops)
+        D = np.zeros(n_s)
+        gap = np.zeros(n_s)
+        t = [
+            (np.empty(k, np.int64), np.empty(k, np.int64), np.empty(k))
+            for k in (n_m, n_g, n_b, n_d, n_c, n_ds)
+        ]
+        (Mr, Mc, Mv), (Gr, Gc, Gv), (Br, Bc, Bv), (dDr, dDc, dDv), (Cr, Cc, Cv), (Sr, Sc, Sv) = t
+        counts = _assemble(
+            *args, lam_arr, *dofs, c, standard, mask.astype(np.bool_), ops, D, gap,
+            Mr, Mc, Mv, Gr, Gc, Gv, Br, Bc, Bv, dDr, dDc, dDv, Cr, Cc, Cv, Sr, Sc, Sv,
+        )  # fmt: skip
+        shapes = ((n_s, xm.shape[0]), (n_s, n_dofs), (n_dofs, n_s), (n_s, n_dofs),
+                  (n_dofs, n_dofs), (n_s, n_s))  # fmt: skip
+        mats = [
+            csr_from_triplets(v[:k], r[:k], cc[:k], shape)
+            for (r, cc, v), k, shape in zip(t, counts, shapes, strict=True)
+        ]
+        return D, gap, mats
 
-    Ds = csr(Sv, Sr, Sc, ids, (n_s, n_s))
-    M = csr(Mv, Mr, Mc, im, (n_s, xm.shape[0]))
-    G = csr(Gv, Gr, Gc, ig, (n_s, n_dofs))
-    Bt = csr(Bv, Br, Bc, ib, (n_dofs, n_s))
-    dD = csr(dDv, dDr, dDc, idd, (n_s, n_dofs))
-    C = csr(Cv, Cr, Cc, ic, (n_dofs, n_dofs)) if with_c else None
-    return MortarOperators(D=D, gap=gap, M=M, G=G, Bt=Bt, dD=dD, C=C, Ds=Ds)
+    def derivatives(mask: np.ndarray) -> tuple[sp.csr_matrix, sp.csr_matrix]:
+        _, _, mats = run(np.asarray(mask, dtype=bool), False, False)
+        return mats[1], mats[3]
+
+    rows_arr = np.ones(n_s, dtype=bool) if rows is None else np.asarray(rows, dtype=bool)
+    D, gap, (M, G, Bt, dD, C, Ds) = run(rows_arr, with_c, True)
+    return MortarOperators(
+        D=D, gap=gap, M=M, G=G, Bt=Bt, dD=dD, C=C if with_c else None, Ds=Ds,
+        rows=None if rows is None else rows_arr.copy(), derivatives=derivatives,
+    )  # fmt: skip
 
 
 def add_normal_variation(
@@ -338,10 +395,24 @@ def add_normal_variation(
     n_s = xs.shape[0]
     n_dofs = mo.G.shape[1]
     v = mo.M @ xm - mo.Ds @ xs  # (n_s, dim) gap vectors
-    rows = np.repeat(np.arange(n_s), dim)
-    cols = np.arange(n_s * dim)
-    V = sp.csr_matrix((v.ravel(), (rows, cols)), shape=(n_s, n_s * dim))
-    G = (mo.G + V @ dn).tocsr()
+    dn = sp.csr_matrix(dn)
+
+    def variation(mask: np.ndarray | None) -> sp.csr_matrix:
+        # v_j . dn_j on the rows of the slave nodes in mask (all when None)
+        w = v if mask is None else v * mask[:, None]
+        rows = np.repeat(np.arange(n_s), dim)
+        V = sp.csr_matrix((w.ravel(), (rows, np.arange(n_s * dim))), shape=(n_s, n_s * dim))
+        return V @ dn
+
+    G = (mo.G + variation(mo.rows)).tocsr()
+    derivatives = None
+    if mo.derivatives is not None:
+        inner = mo.derivatives
+
+        def derivatives(mask: np.ndarray) -> tuple[sp.csr_matrix, sp.csr_matrix]:
+            G_rows, dD_rows = inner(mask)
+            return (G_rows + variation(mask)).tocsr(), dD_rows
+
     C = mo.C
     if lam is not None and C is not None:
         # B_n (n_dofs, dim n_s): -lam_j D_jk at (dof(k, c), dim j + c), lam_j M_jl at (dof(l, c), .)
@@ -359,4 +430,4 @@ def add_normal_variation(
             shape=(n_dofs, n_s * dim),
         )
         C = (C + Bn @ dn).tocsr()
-    return MortarOperators(D=mo.D, gap=mo.gap, M=mo.M, G=G, Bt=mo.Bt, dD=mo.dD, C=C, Ds=mo.Ds)
+    return replace(mo, G=G, C=C, derivatives=derivatives)

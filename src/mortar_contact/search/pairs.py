@@ -10,6 +10,8 @@ normal (penetrations up to the radius are kept).
 
 from __future__ import annotations
 
+import itertools
+
 import numpy as np
 from scipy.spatial import cKDTree
 
@@ -38,37 +40,46 @@ def find_pairs(
     master_facets: np.ndarray,
     radius: float | np.ndarray,
     cos_max: float = 0.0,
+    margin: float | np.ndarray | None = None,
 ) -> tuple[np.ndarray, np.ndarray]:
-    """Candidate pairs ``(slave_facet, master_facet)`` within ``radius``.
+    r"""Candidate pairs ``(slave_facet, master_facet)`` within ``radius``.
 
     ``xs``, ``xm`` are the (n, dim) current coordinates of the slave and master surface
-    nodes; the facet arrays index into them. ``radius`` is one number or one per slave
-    facet.
+    nodes; the facet arrays index into them. ``radius`` (one number or one per slave
+    facet) is the reach along the slave normal, ``margin`` the reach along the slave
+    surface. With a margin the slave box is inflated by the box of a cylinder with axis
+    :math:`n_s`, half-height r and radius m (without one, by r along every axis):
+    :math:`r\,|n_{s,i}| + m\sqrt{1 - n_{s,i}^2}` along axis i.
     """
-    radius = np.broadcast_to(np.asarray(radius, dtype=float), (slave_facets.shape[0],))
+    n_sf = slave_facets.shape[0]
+    radius = np.broadcast_to(np.asarray(radius, dtype=float), (n_sf,))
     lo_s, hi_s = _boxes(xs, slave_facets)
     lo_m, hi_m = _boxes(xm, master_facets)
+    ns = _normals(xs, slave_facets)
+    nm = _normals(xm, master_facets)
+    if margin is None:
+        grow = np.repeat(radius[:, None], xs.shape[1], axis=1)
+    else:
+        m = np.broadcast_to(np.asarray(margin, dtype=float), (n_sf,))
+        grow = radius[:, None] * np.abs(ns) + m[:, None] * np.sqrt(np.clip(1.0 - ns**2, 0, 1))
+    lo_s, hi_s = lo_s - grow, hi_s + grow
     c_s = 0.5 * (lo_s + hi_s)
     c_m = 0.5 * (lo_m + hi_m)
     half_s = 0.5 * np.linalg.norm(hi_s - lo_s, axis=1)
     half_m = 0.5 * np.linalg.norm(hi_m - lo_m, axis=1)
     tree = cKDTree(c_m)
-    # boxes inflated by r overlap => centre distance <= sqrt(dim) r + both half-diagonals
-    r = np.sqrt(xs.shape[1]) * radius + half_s + half_m.max()
-    hits = tree.query_ball_point(c_s, r)
+    # boxes overlap => centre distance <= both half-diagonals
+    hits = tree.query_ball_point(c_s, half_s + half_m.max())
     counts = np.fromiter((len(h) for h in hits), dtype=np.int64, count=len(hits))
     cs = np.repeat(np.arange(len(hits)), counts)
-    cm = np.fromiter((k for h in hits for k in h), dtype=np.int64, count=int(counts.sum()))
-    # bounding boxes inflated by the radius must overlap
-    rp = radius[cs][:, None]
-    ok = np.all(lo_s[cs] - rp <= hi_m[cm], axis=1) & np.all(lo_m[cm] <= hi_s[cs] + rp, axis=1)
+    cm = np.fromiter(itertools.chain.from_iterable(hits), dtype=np.int64, count=int(counts.sum()))
+    # the inflated slave box must overlap the master box
+    ok = np.all(lo_s[cs] <= hi_m[cm], axis=1) & np.all(lo_m[cm] <= hi_s[cs], axis=1)
     cs, cm = cs[ok], cm[ok]
-    ns = _normals(xs, slave_facets)
-    nm = _normals(xm, master_facets)
     ok = np.einsum("ij,ij->i", ns[cs], nm[cm]) < cos_max
     cs, cm = cs[ok], cm[ok]
     # signed distance of the master nodes along the slave normal
-    mid = c_s[cs]
+    mid = 0.5 * (lo_s[cs] + hi_s[cs])
     h = np.einsum("ikj,ij->ik", xm[master_facets[cm]] - mid[:, None, :], ns[cs])
     r = radius[cs]
     ok = (h.min(axis=1) <= r) & (h.max(axis=1) >= -r)

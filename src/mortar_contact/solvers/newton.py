@@ -27,12 +27,13 @@ from __future__ import annotations
 import logging
 import time
 from collections import defaultdict
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from typing import TYPE_CHECKING
 
 import numpy as np
 import scipy.sparse as sp
 
+from mortar_contact.conditions.operators import with_derivative_rows
 from mortar_contact.errors import ConvergenceError
 from mortar_contact.formulation import ALM
 from mortar_contact.search import find_pairs, penetrating_unpaired
@@ -101,9 +102,9 @@ def _nodal_normals(surface, xs: np.ndarray, s_dofs: np.ndarray, n_dofs: int, der
 _TIMINGS: dict = defaultdict(float)
 
 
-def _operators(pd: _PairData, xs, xm, normals, nder, lam, n_dofs: int, basis: str):
+def _operators(pd: _PairData, xs, xm, normals, nder, lam, n_dofs: int, basis: str, rows=None):
     """Segment the candidate pairs at the current coordinates and assemble the mortar
-    operators (2D line2 or 3D tri3 / quad4)."""
+    operators (2D line2 or 3D tri3 / quad4); ``rows`` restricts the derivative rows."""
     t0 = time.perf_counter()
     if xs.shape[1] == 3:
         from mortar_contact.conditions.mortar_facet3 import assemble_mortar_facet3
@@ -113,7 +114,7 @@ def _operators(pd: _PairData, xs, xm, normals, nder, lam, n_dofs: int, basis: st
         t1 = time.perf_counter()
         out = assemble_mortar_facet3(
             xs, xm, pd.sf, pd.mf, seg, normals, pd.s_dofs, pd.m_dofs, n_dofs, lam=lam,
-            normal_derivative=nder, basis=basis,
+            normal_derivative=nder, basis=basis, rows=rows,
         )  # fmt: skip
     else:
         from mortar_contact.conditions.mortar_line2 import assemble_mortar_line2
@@ -123,6 +124,7 @@ def _operators(pd: _PairData, xs, xm, normals, nder, lam, n_dofs: int, basis: st
         out = assemble_mortar_line2(
             xs, xm, pd.sf, pd.mf, seg.slave_facet, seg.master_facet, seg.case, normals,
             pd.s_dofs, pd.m_dofs, n_dofs, lam=lam, normal_derivative=nder, basis=basis,
+            rows=rows,
         )  # fmt: skip
     t2 = time.perf_counter()
     _TIMINGS["segmentation"] += t1 - t0
@@ -135,13 +137,20 @@ def _tributary(surface, x: np.ndarray) -> np.ndarray:
     return surface.tributary_areas(x) if x.shape[1] == 3 else surface.tributary_lengths(x)
 
 
-def _pair_data(problem, pair, u0: np.ndarray, radius: np.ndarray) -> _PairData:
+def _pair_data(problem, pair, u0: np.ndarray, reach, extra=None) -> _PairData:
+    """Candidate pairs at ``u0`` within ``reach = (radius, margin)`` (plus the ``extra``
+    pairs ``(cs, cm)`` found missing at the end of an earlier attempt) and the per-node
+    data of one contact pair."""
     x = problem.coordinates(u0)
     s_nodes = problem.surface_nodes(pair.slave)
     m_nodes = problem.surface_nodes(pair.master)
     xs, xm = x[s_nodes], x[m_nodes]
     t0 = time.perf_counter()
-    cs, cm = find_pairs(xs, pair.slave.facets, xm, pair.master.facets, radius)
+    cs, cm = find_pairs(xs, pair.slave.facets, xm, pair.master.facets, reach[0],
+                        margin=reach[1])  # fmt: skip
+    if extra is not None:
+        both = np.unique(np.concatenate([np.stack([cs, cm]), np.stack(extra)], axis=1), axis=1)
+        cs, cm = both[0], both[1]
     _TIMINGS["search"] += time.perf_counter() - t0
     w = _tributary(pair.slave, problem.X[s_nodes])
     # a length per slave node: the tributary length in 2D, the local facet size in 3D
@@ -183,6 +192,26 @@ class _Contact:
     h: np.ndarray
     w: np.ndarray
     eps: np.ndarray
+    #: the operators of each pair, when G and dD hold only some rows (see with_rows)
+    parts: list | None = None
+
+    def with_rows(self, rows: np.ndarray) -> _Contact:
+        """This state with the rows of G and dD of the slave nodes ``rows`` (stacked
+        mask): the constraint rows of a Newton system, known only after the active-set
+        update. Derivative rows of nodes far from contact are never built."""
+        if self.parts is None:
+            return self
+        t0 = time.perf_counter()
+        parts, off = [], 0
+        for mo in self.parts:
+            n = mo.D.shape[0]
+            parts.append(with_derivative_rows(mo, rows[off : off + n]))
+            off += n
+        _TIMINGS["kernels"] += time.perf_counter() - t0
+        return replace(
+            self, G=sp.vstack([m.G for m in parts]).tocsr(),
+            dD=sp.vstack([m.dD for m in parts]).tocsr(), parts=parts,
+        )  # fmt: skip
 
 
 def _evaluate(problem, pdata: list[_PairData], pairs, u, lam, nv: bool, base=None) -> _Contact:
@@ -191,7 +220,9 @@ def _evaluate(problem, pdata: list[_PairData], pairs, u, lam, nv: bool, base=Non
     return _evaluate_current(problem, pdata, pairs, u, lam, nv)
 
 
-def _evaluate_current(problem, pdata, pairs, u, lam, nv: bool = False) -> _Contact:
+def _evaluate_current(problem, pdata, pairs, u, lam, nv: bool = False, rows=False) -> _Contact:
+    """Mortar quantities at the current coordinates. ``rows=False`` builds no rows of G
+    and dD (:meth:`_Contact.with_rows` adds those needed), ``rows=True`` all of them."""
     x = problem.coordinates(u)
     parts = []
     off = 0
@@ -203,7 +234,9 @@ def _evaluate_current(problem, pdata, pairs, u, lam, nv: bool = False) -> _Conta
             n, nder = pd.normals0, None
         lam_p = lam[off : off + pd.s_nodes.shape[0]]
         off += pd.s_nodes.shape[0]
-        mo = _operators(pd, xs, xm, n, nder, lam_p, problem.n_dofs, problem.formulation.basis)
+        mask = None if rows else np.zeros(pd.s_nodes.shape[0], dtype=bool)
+        mo = _operators(pd, xs, xm, n, nder, lam_p, problem.n_dofs, problem.formulation.basis,
+                        mask)  # fmt: skip
         parts.append((mo, n))
     return _Contact(
         D=np.concatenate([m.D for m, _ in parts]),
@@ -217,6 +250,7 @@ def _evaluate_current(problem, pdata, pairs, u, lam, nv: bool = False) -> _Conta
         h=np.concatenate([pd.h for pd in pdata]),
         w=np.concatenate([pd.w for pd in pdata]),
         eps=np.concatenate([pd.eps for pd in pdata]),
+        parts=None if rows else [m for m, _ in parts],
     )
 
 
@@ -240,21 +274,58 @@ def _evaluate_reference(problem, base, u) -> _Contact:
     )  # fmt: skip
 
 
-def search_radii(problem, u0: np.ndarray, u_target: np.ndarray) -> list[np.ndarray]:
-    """Search radius of every slave segment of each pair: twice its length plus twice the
-    largest prescribed motion of the step (``settings.search_radius`` replaces both)."""
+def search_radii(problem, u0: np.ndarray, u_target: np.ndarray) -> list[tuple]:
+    """Search reach ``(radius, margin)`` of every slave segment of each pair.
+
+    Along the slave normal: twice the segment length plus twice the largest prescribed
+    motion of the step (``settings.search_radius`` replaces both). Along the surface: a
+    quarter of the segment length plus that motion, for the sliding within the step (a
+    master facet whose projection meets the slave facet at a normal distance below the
+    radius is found with no margin at all). Pairs that the converged state overlaps but
+    the search missed are added by :func:`solve_step`, which then repeats the step."""
     x = problem.coordinates(u0)
     du = (u_target - u0)[problem.fixed]
     motion = float(np.abs(du).max()) if du.size else 0.0
     out = []
     for p in problem.pairs:
+        xs = x[problem.surface_nodes(p.slave)]
+        length = p.slave.facet_sizes(xs) if xs.shape[1] == 3 else p.slave.facet_lengths(xs)
         if problem.settings.search_radius is not None:
-            out.append(np.full(p.slave.n_facets, float(problem.settings.search_radius)))
+            radius = np.full(p.slave.n_facets, float(problem.settings.search_radius))
+            out.append((radius, radius))
         else:
-            xs = x[problem.surface_nodes(p.slave)]
-            length = p.slave.facet_sizes(xs) if xs.shape[1] == 3 else p.slave.facet_lengths(xs)
-            out.append(2.0 * length + 2.0 * motion)
+            out.append((2.0 * length + 2.0 * motion, 0.25 * length + motion))
     return out
+
+
+def _missed_pairs(pd: _PairData, x: np.ndarray, reach, active: np.ndarray):
+    """Overlapping pairs ``(cs, cm)`` of the state ``x`` that are not candidates of ``pd``,
+    on slave facets with an active node (None when there are none)."""
+    xs, xm = x[pd.s_nodes], x[pd.m_nodes]
+    t0 = time.perf_counter()
+    cs, cm = find_pairs(xs, pd.sf, xm, pd.mf, reach[0], margin=reach[1])
+    n_mf = pd.mf.shape[0]
+    new = np.any(active[pd.sf[cs]], axis=1) & ~np.isin(cs * n_mf + cm, pd.cand_s * n_mf + pd.cand_m)
+    _TIMINGS["search"] += time.perf_counter() - t0
+    if not new.any():
+        return None
+    cs, cm = cs[new], cm[new]
+    if xs.shape[1] == 3:
+        from mortar_contact.segmentation.facet3 import segment_facets3
+
+        seg = segment_facets3(xs[pd.sf[cs]], xm[pd.mf[cm]], cs, cm)
+    else:
+        seg = segment_line2(xs[pd.sf[cs]], xm[pd.mf[cm]], cs, cm)
+    if seg.slave_facet.size == 0:
+        return None
+    return seg.slave_facet, seg.master_facet
+
+
+def _merge_pairs(a, b):
+    """Union of two optional pair lists ``(cs, cm)``."""
+    if a is None or b is None:
+        return b if a is None else a
+    return np.concatenate([a[0], b[0]]), np.concatenate([a[1], b[1]])
 
 
 def solve_step(problem, load_factor: float) -> StepResult:
@@ -268,11 +339,24 @@ def solve_step(problem, load_factor: float) -> StepResult:
     if not problem.pairs:
         return _elastic_step(problem, target, load_factor)
     radii = search_radii(problem, u0, target)
+    extra = [None] * len(problem.pairs)
     for attempt in range(MAX_RESEARCH + 1):
-        pdata = [_pair_data(problem, p, u0, r) for p, r in zip(problem.pairs, radii, strict=True)]
+        pdata = [_pair_data(problem, p, u0, r, e)
+                 for p, r, e in zip(problem.pairs, radii, extra, strict=True)]  # fmt: skip
         st, active, D = _newton(problem, pdata, target, load_factor)
         u, lam, history = st.u, st.lam, st.history
         x = problem.coordinates(u)
+        offs = np.cumsum([0] + [pd.s_nodes.shape[0] for pd in pdata])
+        found = [
+            _missed_pairs(pd, x, r, active[offs[k] : offs[k + 1]])
+            for k, (pd, r) in enumerate(zip(pdata, radii, strict=True))
+        ]
+        if any(f is not None for f in found) and attempt < MAX_RESEARCH:
+            n_new = sum(f[0].size for f in found if f is not None)
+            log.warning("%d overlapping pairs of the converged state were not candidates; "
+                        "step repeated with them", n_new)  # fmt: skip
+            extra = [_merge_pairs(e, f) for e, f in zip(extra, found, strict=True)]
+            continue
         missing = []
         for pd in pdata:
             covered = np.zeros(pd.s_nodes.shape[0], dtype=bool)
@@ -283,7 +367,7 @@ def solve_step(problem, load_factor: float) -> StepResult:
             missing.extend(bad.tolist())
         if not missing:
             break
-        r_max = max(float(r.max()) for r in radii)
+        r_max = max(float(r.max()) for r, _ in radii)
         if attempt == MAX_RESEARCH:
             raise ConvergenceError(
                 f"{len(missing)} slave nodes penetrate the master without a contact pair even "
@@ -292,8 +376,7 @@ def solve_step(problem, load_factor: float) -> StepResult:
             )
         log.warning("%d slave nodes penetrate without a pair; search radii doubled (max %.3g)",
                     len(missing), 2 * r_max)  # fmt: skip
-        radii = [2.0 * r for r in radii]
-    offs = np.cumsum([0] + [pd.s_nodes.shape[0] for pd in pdata])
+        radii = [(2.0 * r, 2.0 * m) for r, m in radii]
     return StepResult(
         u=u,
         multipliers=[lam[offs[k] : offs[k + 1]] for k in range(len(pdata))],
@@ -505,6 +588,9 @@ def _iterate(problem, pdata, st: _State, solver, load_factor, base, kinematics,
                 # this state (the gap does not depend on lam)
                 c = _evaluate(problem, pdata, problem.pairs, st.u, lam_pen, s.normal_variation)
             st.lam = lam_pen
+        # the constraint rows of this iteration: the active set (ALM), or every covered
+        # node, whose linearised gap the penalty passes test
+        c = c.with_rows(active if is_alm else covered)
         R = solver.residual(st.u, c, st.lam)
         if st.ref is None:
             Ku = problem.stiffness() @ st.u
