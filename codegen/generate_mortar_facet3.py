@@ -302,7 +302,7 @@ def kernels() -> list[Kernel]:
 # --- pair driver -------------------------------------------------------------------------
 # The template below is ordinary Python: the generator substitutes the upper-case names
 # (facet types and their node counts) and emits one numba function per facet-type pair.
-def _pair_moments_template(xs, xm, nvert, kind, va, vb, gp, gw, val, jac):  # pragma: no cover
+def _pair_moments_template(xs, xm, nvert, kind, va, vb, gp, gw, need, val, jac):  # pragma: no cover
     ks = SLAVE_NODES  # noqa: F821
     km = MASTER_NODES  # noqa: F821
     nc = 3 * (ks + km)
@@ -340,8 +340,10 @@ def _pair_moments_template(xs, xm, nvert, kind, va, vb, gp, gw, val, jac):  # pr
     Aw = np.empty((3, 3))
     rhs = np.empty((3, nc))
     for i in range(xs.shape[0]):
+        d = need[i]  # derivatives of this pair wanted
         val[i] = 0.0
-        jac[i] = 0.0
+        if d:
+            jac[i] = 0.0
         n = nvert[i]
         if n < 3:
             continue
@@ -368,6 +370,8 @@ def _pair_moments_template(xs, xm, nvert, kind, va, vb, gp, gw, val, jac):  # pr
                     col = 3 * ks + 3 * node
                 project_on_plane(x, c, p, dp)  # noqa: F821
                 P4[e] = p
+                if not d:
+                    continue
                 for r in range(3):
                     for j in range(nc):
                         s = 0.0
@@ -378,13 +382,16 @@ def _pair_moments_template(xs, xm, nvert, kind, va, vb, gp, gw, val, jac):  # pr
                         dP4[e, r, col + m] += dp[r, m]
             if kd != 2:
                 V[k] = P4[0]
-                dV[k] = dP4[0]
+                if d:
+                    dV[k] = dP4[0]
                 continue
             for e in range(4):
                 vin[3 * e : 3 * e + 3] = P4[e]
             vin[12:15] = n0
             edge_crossing(vin, X, dX)  # noqa: F821
             V[k] = X
+            if not d:
+                continue
             for r in range(3):
                 for j in range(nc):
                     s = 0.0
@@ -405,7 +412,8 @@ def _pair_moments_template(xs, xm, nvert, kind, va, vb, gp, gw, val, jac):  # pr
             dV[n] = 0.0
             for k in range(n):
                 V[n] += V[k] / n
-                dV[n] += dV[k] / n
+                if d:
+                    dV[n] += dV[k] / n
             for k in range(n):
                 cells[k, 0] = n
                 cells[k, 1] = k
@@ -414,7 +422,7 @@ def _pair_moments_template(xs, xm, nvert, kind, va, vb, gp, gw, val, jac):  # pr
             for a in range(3):
                 cv[3 * a : 3 * a + 3] = V[cells[ce, a]]
             cell_jacobian(cv, Jc, dJc)  # noqa: F821
-            for j in range(nc):
+            for j in range(nc if d else 0):
                 s = 0.0
                 for a in range(3):
                     for m in range(3):
@@ -426,14 +434,14 @@ def _pair_moments_template(xs, xm, nvert, kind, va, vb, gp, gw, val, jac):  # pr
                     xg[m] = 0.0
                     for a in range(3):
                         xg[m] += z[a] * V[cells[ce, a], m]
-                    for j in range(nc):
+                    for j in range(nc if d else 0):
                         s = 0.0
                         for a in range(3):
                             s += z[a] * dV[cells[ce, a], m, j]
                         dxg[m, j] = s
-                BACK_PROJECT_SLAVE(xs[i], 0, n0, xg, dxg, dplane, xis, dxis, Ns, dNs, Aw, rhs)  # noqa: F821
+                BACK_PROJECT_SLAVE(xs[i], 0, n0, xg, dxg, dplane, d, xis, dxis, Ns, dNs, Aw, rhs)  # noqa: F821
                 BACK_PROJECT_MASTER(  # noqa: F821
-                    xm[i], 3 * ks, n0, xg, dxg, dplane, xim, dxim, Nm, dNm, Aw, rhs
+                    xm[i], 3 * ks, n0, xg, dxg, dplane, d, xim, dxim, Nm, dNm, Aw, rhs
                 )
                 q[0] = xis[0]
                 q[1] = xis[1]
@@ -443,7 +451,7 @@ def _pair_moments_template(xs, xm, nvert, kind, va, vb, gp, gw, val, jac):  # pr
                 POINT_MOMENTS(q, pv, dpv)  # noqa: F821
                 for r in range(nv):
                     val[i, r] += pv[r]
-                    for j in range(nc):
+                    for j in range(nc if d else 0):
                         jac[i, r, j] += (
                             dpv[r, 0] * dxis[0, j] + dpv[r, 1] * dxis[1, j]
                             + dpv[r, 2] * dxim[0, j] + dpv[r, 3] * dxim[1, j]
@@ -453,7 +461,7 @@ def _pair_moments_template(xs, xm, nvert, kind, va, vb, gp, gw, val, jac):  # pr
 
 # Solve sum_i N_i(xi) x_i + alpha n0 = xg for (xi, eta, alpha) by Newton, and its derivative
 # by the implicit function theorem. A (3, 3) and rhs (3, nc) are work arrays.
-def _back_project_template(x, col, n0, xg, dxg, dplane, out, dout, N, dN, A, rhs):  # noqa: E501  # pragma: no cover
+def _back_project_template(x, col, n0, xg, dxg, dplane, deriv, out, dout, N, dN, A, rhs):  # noqa: E501  # pragma: no cover
     k = FACET_NODES  # noqa: F821
     out[0] = XI0  # noqa: F821
     out[1] = XI0  # noqa: F821
@@ -484,6 +492,8 @@ def _back_project_template(x, col, n0, xg, dxg, dplane, out, dout, N, dN, A, rhs
             step = max(step, abs(d))
         if step <= 1e-15:
             break
+    if not deriv:
+        return
     SHAPE(out[:2], N, dN)  # noqa: F821
     for m in range(3):
         a0 = 0.0
@@ -546,7 +556,7 @@ def drivers() -> str:
                     "FACET_NODES": str(k),
                 },  # fmt: skip
                 f"Back projection of a point along n0 onto a {f} facet: (xi, eta, alpha) and "
-                "their derivative w.r.t. the pair coordinates.",
+                "(when deriv) their derivative w.r.t. the pair coordinates.",
             )
         )
     for s, ks in FACETS.items():
@@ -564,8 +574,8 @@ def drivers() -> str:
                         "MASTER_NODES": str(km),
                     },
                     f"Moments Me, De, Q of {s} slave / {m} master pairs on their clip polygons "
-                    "(val: (n, nv)) and their derivatives w.r.t. the 3 (ks + km) facet "
-                    "coordinates (jac: (n, nv, nc)).",
+                    "(val: (n, nv)) and, for the pairs with need[i], their derivatives w.r.t. "
+                    "the 3 (ks + km) facet coordinates (jac: (n, nv, nc); other rows untouched).",
                 )
             )
     return "\n\n".join(out)

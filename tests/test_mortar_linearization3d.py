@@ -195,5 +195,14 @@ def test_derivative_rows_built_later_equal_the_full_build(ks, km, normal_variati
         np.testing.assert_array_equal(getattr(part, name).toarray(), getattr(full, name).toarray())
     np.testing.assert_array_equal(part.gap, full.gap)
     np.testing.assert_array_equal(part.D, full.D)
+    # without multipliers no pair derivative is computed at first; the later rows are
+    # the same
+    bare = assemble_mortar_facet3(xs, xm, sf, mf, seg, n, s_dofs, m_dofs, n_dofs,
+                                  normal_derivative=dn, rows=np.zeros(ns, dtype=bool))  # fmt: skip
+    late = with_derivative_rows(bare, rows)
+    np.testing.assert_allclose(late.G.toarray()[rows], full.G.toarray()[rows], rtol=1e-13,
+                               atol=1e-15)  # fmt: skip
+    np.testing.assert_allclose(late.dD.toarray()[rows], full.dD.toarray()[rows], rtol=1e-13,
+                               atol=1e-15)  # fmt: skip
     # a state built with all rows is returned as it is
     assert with_derivative_rows(full, rows) is full

@@ -51,25 +51,34 @@ def _rule(degree: int) -> tuple[np.ndarray, np.ndarray]:
 
 
 def pair_moments(
-    xs_pairs: np.ndarray, xm_pairs: np.ndarray, seg: Segmentation3D
+    xs_pairs: np.ndarray,
+    xm_pairs: np.ndarray,
+    seg: Segmentation3D,
+    need: np.ndarray | None = None,
+    out: tuple[np.ndarray, np.ndarray] | None = None,
 ) -> tuple[np.ndarray, np.ndarray]:
     """Moments ``[Me (ks*ks), De (ks), Q (ks*km)]`` of every segmented pair and their
     derivatives w.r.t. the ``3 (ks + km)`` pair coordinates.
 
     ``xs_pairs`` (n, ks, 3), ``xm_pairs`` (n, km, 3): current coordinates of each pair.
+    ``need`` (n,) bool: the pairs whose derivatives are computed (default all; the other
+    rows of ``jac`` are left as they are). ``out``: ``(vals, jac)`` arrays to write into.
     """
     n, ks = xs_pairs.shape[:2]
     km = xm_pairs.shape[1]
     kernel = getattr(gen, f"pair_moments_{FACET_NAMES[ks]}_{FACET_NAMES[km]}")
     gp, gw = _rule(2 if ks == km == 3 else 4)
     nv = ks * ks + ks + ks * km
-    vals = np.empty((n, nv))
-    jac = np.empty((n, nv, 3 * (ks + km)))
+    if out is None:
+        vals, jac = np.empty((n, nv)), np.empty((n, nv, 3 * (ks + km)))
+    else:
+        vals, jac = out
+    need = np.ones(n, dtype=np.bool_) if need is None else np.asarray(need, dtype=np.bool_)
     if n:
         kernel(
             np.ascontiguousarray(xs_pairs.reshape(n, -1)),
             np.ascontiguousarray(xm_pairs.reshape(n, -1)),
-            seg.n_vertices, seg.kind, seg.a, seg.b, gp, gw, vals, jac,
+            seg.n_vertices, seg.kind, seg.a, seg.b, gp, gw, need, vals, jac,
         )  # fmt: skip
     return vals, jac
 
@@ -122,7 +131,28 @@ def assemble_mortar_facet3(
         vertices=seg.vertices[order], kind=seg.kind[order], a=seg.a[order], b=seg.b[order],
         frame=seg.frame[order],
     )  # fmt: skip
-    vals, jac = pair_moments(xs[slave_facets[ps]], xm[master_facets[pm]], sub)
+    xs_pairs, xm_pairs = xs[slave_facets[ps]], xm[master_facets[pm]]
+    # derivatives of the pairs of slave facets with a derivative row or a loaded node only
+    hot = np.ones(xs.shape[0], dtype=bool) if rows is None else np.array(rows, dtype=bool)
+    if lam is not None:
+        hot |= np.asarray(lam) != 0.0
+    have = np.any(hot[slave_facets[ps]], axis=1)
+    vals, jac = pair_moments(xs_pairs, xm_pairs, sub, have)
+
+    def fill_jac(want: np.ndarray) -> None:
+        """Derivatives of the pairs of the slave facets with a node in ``want``."""
+        missing = np.any(want[slave_facets[ps]], axis=1) & ~have
+        if missing.any():
+            idx = np.flatnonzero(missing)
+            part = Segmentation3D(
+                slave_facet=ps[idx], master_facet=pm[idx], n_vertices=sub.n_vertices[idx],
+                vertices=sub.vertices[idx], kind=sub.kind[idx], a=sub.a[idx], b=sub.b[idx],
+                frame=sub.frame[idx],
+            )  # fmt: skip
+            _, jp = pair_moments(xs_pairs[idx], xm_pairs[idx], part)
+            jac[idx] = jp
+            have[idx] = True
+
     ks = slave_facets.shape[1]
     n_sf = slave_facets.shape[0]
     nmom = ks * ks + ks
@@ -144,7 +174,7 @@ def assemble_mortar_facet3(
         da[covered] = dac
     mo = assemble_operators(
         vals, jac, a, da, xs, xm, slave_facets, master_facets, ps, pm, normals,
-        s_dofs, m_dofs, n_dofs, lam, standard, rows=rows,
+        s_dofs, m_dofs, n_dofs, lam, standard, rows=rows, fill_jac=fill_jac,
     )  # fmt: skip
     if normal_derivative is not None:
         lam_arr = None if lam is None else np.asarray(lam, dtype=float)

@@ -308,6 +308,7 @@ def assemble_operators(
     lam: np.ndarray | None,
     standard: bool,
     rows: np.ndarray | None = None,
+    fill_jac: Callable[[np.ndarray], None] | None = None,
 ) -> MortarOperators:
     """Sum the pair moments into D, M, the weighted gap and their linearisation.
 
@@ -317,7 +318,9 @@ def assemble_operators(
     their derivative with respect to its summed moments ``[Me, De]`` (identity and zero
     for standard multipliers). ``rows`` (n_slave,) bool restricts the rows of ``G`` and
     ``dD`` to those slave nodes (the others are zero; :func:`with_derivative_rows` adds
-    them later).
+    them later). ``jac`` then needs only the pairs of slave elements with such a node or
+    a loaded one; ``fill_jac(mask)`` completes it in place for the elements of the slave
+    nodes in ``mask`` before later rows are built.
     """
     dim = xs.shape[1]
     ks = slave_facets.shape[1]
@@ -328,6 +331,8 @@ def assemble_operators(
     ptr = np.concatenate([[0], np.cumsum(npair)]).astype(np.int64)
     with_c = lam is not None
     lam_arr = np.zeros(n_s) if lam is None else np.ascontiguousarray(lam, dtype=float)
+    if fill_jac is not None and not jac.flags.c_contiguous:
+        raise ValueError("jac must be C-contiguous when fill_jac completes it in place")
     args = (
         dim, ks, km, ptr, np.ascontiguousarray(pair_master, dtype=np.int64),
         np.ascontiguousarray(vals), np.ascontiguousarray(jac),
@@ -364,7 +369,10 @@ def assemble_operators(
         return D, gap, mats
 
     def derivatives(mask: np.ndarray) -> tuple[sp.csr_matrix, sp.csr_matrix]:
-        _, _, mats = run(np.asarray(mask, dtype=bool), False, False)
+        mask = np.asarray(mask, dtype=bool)
+        if fill_jac is not None:
+            fill_jac(mask)
+        _, _, mats = run(mask, False, False)
         return mats[1], mats[3]
 
     rows_arr = np.ones(n_s, dtype=bool) if rows is None else np.asarray(rows, dtype=bool)

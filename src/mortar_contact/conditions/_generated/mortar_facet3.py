@@ -3,7 +3,7 @@
 Generator: codegen/generate_mortar_facet3.py
 Command: python -m codegen.generate_mortar_facet3
 sympy: 1.14.0
-Generator source hash: b9fd6ceb4eb74978
+Generator source hash: d40ccfca34824e58
 """
 
 # fmt: off
@@ -1806,8 +1806,8 @@ def _inverse3(A):
 
 
 @numba.njit(cache=True)
-def _back_project_tri3(x, col, n0, xg, dxg, dplane, out, dout, N, dN, A, rhs):
-    """Back projection of a point along n0 onto a tri3 facet: (xi, eta, alpha) and their derivative w.r.t. the pair coordinates."""
+def _back_project_tri3(x, col, n0, xg, dxg, dplane, deriv, out, dout, N, dN, A, rhs):
+    """Back projection of a point along n0 onto a tri3 facet: (xi, eta, alpha) and (when deriv) their derivative w.r.t. the pair coordinates."""
     k = 3
     out[0] = 1.0 / 3.0
     out[1] = 1.0 / 3.0
@@ -1838,6 +1838,8 @@ def _back_project_tri3(x, col, n0, xg, dxg, dplane, out, dout, N, dN, A, rhs):
             step = max(step, abs(d))
         if step <= 1e-15:
             break
+    if not deriv:
+        return
     shape_tri3(out[:2], N, dN)
     for m in range(3):
         a0 = 0.0
@@ -1862,8 +1864,8 @@ def _back_project_tri3(x, col, n0, xg, dxg, dplane, out, dout, N, dN, A, rhs):
 
 
 @numba.njit(cache=True)
-def _back_project_quad4(x, col, n0, xg, dxg, dplane, out, dout, N, dN, A, rhs):
-    """Back projection of a point along n0 onto a quad4 facet: (xi, eta, alpha) and their derivative w.r.t. the pair coordinates."""
+def _back_project_quad4(x, col, n0, xg, dxg, dplane, deriv, out, dout, N, dN, A, rhs):
+    """Back projection of a point along n0 onto a quad4 facet: (xi, eta, alpha) and (when deriv) their derivative w.r.t. the pair coordinates."""
     k = 4
     out[0] = 0.0
     out[1] = 0.0
@@ -1894,6 +1896,8 @@ def _back_project_quad4(x, col, n0, xg, dxg, dplane, out, dout, N, dN, A, rhs):
             step = max(step, abs(d))
         if step <= 1e-15:
             break
+    if not deriv:
+        return
     shape_quad4(out[:2], N, dN)
     for m in range(3):
         a0 = 0.0
@@ -1918,8 +1922,8 @@ def _back_project_quad4(x, col, n0, xg, dxg, dplane, out, dout, N, dN, A, rhs):
 
 
 @numba.njit(cache=True)
-def pair_moments_tri3_tri3(xs, xm, nvert, kind, va, vb, gp, gw, val, jac):
-    """Moments Me, De, Q of tri3 slave / tri3 master pairs on their clip polygons (val: (n, nv)) and their derivatives w.r.t. the 3 (ks + km) facet coordinates (jac: (n, nv, nc))."""
+def pair_moments_tri3_tri3(xs, xm, nvert, kind, va, vb, gp, gw, need, val, jac):
+    """Moments Me, De, Q of tri3 slave / tri3 master pairs on their clip polygons (val: (n, nv)) and, for the pairs with need[i], their derivatives w.r.t. the 3 (ks + km) facet coordinates (jac: (n, nv, nc); other rows untouched)."""
     ks = 3
     km = 3
     nc = 3 * (ks + km)
@@ -1957,8 +1961,10 @@ def pair_moments_tri3_tri3(xs, xm, nvert, kind, va, vb, gp, gw, val, jac):
     Aw = np.empty((3, 3))
     rhs = np.empty((3, nc))
     for i in range(xs.shape[0]):
+        d = need[i]  # derivatives of this pair wanted
         val[i] = 0.0
-        jac[i] = 0.0
+        if d:
+            jac[i] = 0.0
         n = nvert[i]
         if n < 3:
             continue
@@ -1985,6 +1991,8 @@ def pair_moments_tri3_tri3(xs, xm, nvert, kind, va, vb, gp, gw, val, jac):
                     col = 3 * ks + 3 * node
                 project_on_plane(x, c, p, dp)
                 P4[e] = p
+                if not d:
+                    continue
                 for r in range(3):
                     for j in range(nc):
                         s = 0.0
@@ -1995,13 +2003,16 @@ def pair_moments_tri3_tri3(xs, xm, nvert, kind, va, vb, gp, gw, val, jac):
                         dP4[e, r, col + m] += dp[r, m]
             if kd != 2:
                 V[k] = P4[0]
-                dV[k] = dP4[0]
+                if d:
+                    dV[k] = dP4[0]
                 continue
             for e in range(4):
                 vin[3 * e : 3 * e + 3] = P4[e]
             vin[12:15] = n0
             edge_crossing(vin, X, dX)
             V[k] = X
+            if not d:
+                continue
             for r in range(3):
                 for j in range(nc):
                     s = 0.0
@@ -2022,7 +2033,8 @@ def pair_moments_tri3_tri3(xs, xm, nvert, kind, va, vb, gp, gw, val, jac):
             dV[n] = 0.0
             for k in range(n):
                 V[n] += V[k] / n
-                dV[n] += dV[k] / n
+                if d:
+                    dV[n] += dV[k] / n
             for k in range(n):
                 cells[k, 0] = n
                 cells[k, 1] = k
@@ -2031,7 +2043,7 @@ def pair_moments_tri3_tri3(xs, xm, nvert, kind, va, vb, gp, gw, val, jac):
             for a in range(3):
                 cv[3 * a : 3 * a + 3] = V[cells[ce, a]]
             cell_jacobian(cv, Jc, dJc)
-            for j in range(nc):
+            for j in range(nc if d else 0):
                 s = 0.0
                 for a in range(3):
                     for m in range(3):
@@ -2043,14 +2055,14 @@ def pair_moments_tri3_tri3(xs, xm, nvert, kind, va, vb, gp, gw, val, jac):
                     xg[m] = 0.0
                     for a in range(3):
                         xg[m] += z[a] * V[cells[ce, a], m]
-                    for j in range(nc):
+                    for j in range(nc if d else 0):
                         s = 0.0
                         for a in range(3):
                             s += z[a] * dV[cells[ce, a], m, j]
                         dxg[m, j] = s
-                _back_project_tri3(xs[i], 0, n0, xg, dxg, dplane, xis, dxis, Ns, dNs, Aw, rhs)
+                _back_project_tri3(xs[i], 0, n0, xg, dxg, dplane, d, xis, dxis, Ns, dNs, Aw, rhs)
                 _back_project_tri3(
-                    xm[i], 3 * ks, n0, xg, dxg, dplane, xim, dxim, Nm, dNm, Aw, rhs
+                    xm[i], 3 * ks, n0, xg, dxg, dplane, d, xim, dxim, Nm, dNm, Aw, rhs
                 )
                 q[0] = xis[0]
                 q[1] = xis[1]
@@ -2060,7 +2072,7 @@ def pair_moments_tri3_tri3(xs, xm, nvert, kind, va, vb, gp, gw, val, jac):
                 point_moments_tri3_tri3(q, pv, dpv)
                 for r in range(nv):
                     val[i, r] += pv[r]
-                    for j in range(nc):
+                    for j in range(nc if d else 0):
                         jac[i, r, j] += (
                             dpv[r, 0] * dxis[0, j] + dpv[r, 1] * dxis[1, j]
                             + dpv[r, 2] * dxim[0, j] + dpv[r, 3] * dxim[1, j]
@@ -2070,8 +2082,8 @@ def pair_moments_tri3_tri3(xs, xm, nvert, kind, va, vb, gp, gw, val, jac):
 
 
 @numba.njit(cache=True)
-def pair_moments_tri3_quad4(xs, xm, nvert, kind, va, vb, gp, gw, val, jac):
-    """Moments Me, De, Q of tri3 slave / quad4 master pairs on their clip polygons (val: (n, nv)) and their derivatives w.r.t. the 3 (ks + km) facet coordinates (jac: (n, nv, nc))."""
+def pair_moments_tri3_quad4(xs, xm, nvert, kind, va, vb, gp, gw, need, val, jac):
+    """Moments Me, De, Q of tri3 slave / quad4 master pairs on their clip polygons (val: (n, nv)) and, for the pairs with need[i], their derivatives w.r.t. the 3 (ks + km) facet coordinates (jac: (n, nv, nc); other rows untouched)."""
     ks = 3
     km = 4
     nc = 3 * (ks + km)
@@ -2109,8 +2121,10 @@ def pair_moments_tri3_quad4(xs, xm, nvert, kind, va, vb, gp, gw, val, jac):
     Aw = np.empty((3, 3))
     rhs = np.empty((3, nc))
     for i in range(xs.shape[0]):
+        d = need[i]  # derivatives of this pair wanted
         val[i] = 0.0
-        jac[i] = 0.0
+        if d:
+            jac[i] = 0.0
         n = nvert[i]
         if n < 3:
             continue
@@ -2137,6 +2151,8 @@ def pair_moments_tri3_quad4(xs, xm, nvert, kind, va, vb, gp, gw, val, jac):
                     col = 3 * ks + 3 * node
                 project_on_plane(x, c, p, dp)
                 P4[e] = p
+                if not d:
+                    continue
                 for r in range(3):
                     for j in range(nc):
                         s = 0.0
@@ -2147,13 +2163,16 @@ def pair_moments_tri3_quad4(xs, xm, nvert, kind, va, vb, gp, gw, val, jac):
                         dP4[e, r, col + m] += dp[r, m]
             if kd != 2:
                 V[k] = P4[0]
-                dV[k] = dP4[0]
+                if d:
+                    dV[k] = dP4[0]
                 continue
             for e in range(4):
                 vin[3 * e : 3 * e + 3] = P4[e]
             vin[12:15] = n0
             edge_crossing(vin, X, dX)
             V[k] = X
+            if not d:
+                continue
             for r in range(3):
                 for j in range(nc):
                     s = 0.0
@@ -2174,7 +2193,8 @@ def pair_moments_tri3_quad4(xs, xm, nvert, kind, va, vb, gp, gw, val, jac):
             dV[n] = 0.0
             for k in range(n):
                 V[n] += V[k] / n
-                dV[n] += dV[k] / n
+                if d:
+                    dV[n] += dV[k] / n
             for k in range(n):
                 cells[k, 0] = n
                 cells[k, 1] = k
@@ -2183,7 +2203,7 @@ def pair_moments_tri3_quad4(xs, xm, nvert, kind, va, vb, gp, gw, val, jac):
             for a in range(3):
                 cv[3 * a : 3 * a + 3] = V[cells[ce, a]]
             cell_jacobian(cv, Jc, dJc)
-            for j in range(nc):
+            for j in range(nc if d else 0):
                 s = 0.0
                 for a in range(3):
                     for m in range(3):
@@ -2195,14 +2215,14 @@ def pair_moments_tri3_quad4(xs, xm, nvert, kind, va, vb, gp, gw, val, jac):
                     xg[m] = 0.0
                     for a in range(3):
                         xg[m] += z[a] * V[cells[ce, a], m]
-                    for j in range(nc):
+                    for j in range(nc if d else 0):
                         s = 0.0
                         for a in range(3):
                             s += z[a] * dV[cells[ce, a], m, j]
                         dxg[m, j] = s
-                _back_project_tri3(xs[i], 0, n0, xg, dxg, dplane, xis, dxis, Ns, dNs, Aw, rhs)
+                _back_project_tri3(xs[i], 0, n0, xg, dxg, dplane, d, xis, dxis, Ns, dNs, Aw, rhs)
                 _back_project_quad4(
-                    xm[i], 3 * ks, n0, xg, dxg, dplane, xim, dxim, Nm, dNm, Aw, rhs
+                    xm[i], 3 * ks, n0, xg, dxg, dplane, d, xim, dxim, Nm, dNm, Aw, rhs
                 )
                 q[0] = xis[0]
                 q[1] = xis[1]
@@ -2212,7 +2232,7 @@ def pair_moments_tri3_quad4(xs, xm, nvert, kind, va, vb, gp, gw, val, jac):
                 point_moments_tri3_quad4(q, pv, dpv)
                 for r in range(nv):
                     val[i, r] += pv[r]
-                    for j in range(nc):
+                    for j in range(nc if d else 0):
                         jac[i, r, j] += (
                             dpv[r, 0] * dxis[0, j] + dpv[r, 1] * dxis[1, j]
                             + dpv[r, 2] * dxim[0, j] + dpv[r, 3] * dxim[1, j]
@@ -2222,8 +2242,8 @@ def pair_moments_tri3_quad4(xs, xm, nvert, kind, va, vb, gp, gw, val, jac):
 
 
 @numba.njit(cache=True)
-def pair_moments_quad4_tri3(xs, xm, nvert, kind, va, vb, gp, gw, val, jac):
-    """Moments Me, De, Q of quad4 slave / tri3 master pairs on their clip polygons (val: (n, nv)) and their derivatives w.r.t. the 3 (ks + km) facet coordinates (jac: (n, nv, nc))."""
+def pair_moments_quad4_tri3(xs, xm, nvert, kind, va, vb, gp, gw, need, val, jac):
+    """Moments Me, De, Q of quad4 slave / tri3 master pairs on their clip polygons (val: (n, nv)) and, for the pairs with need[i], their derivatives w.r.t. the 3 (ks + km) facet coordinates (jac: (n, nv, nc); other rows untouched)."""
     ks = 4
     km = 3
     nc = 3 * (ks + km)
@@ -2261,8 +2281,10 @@ def pair_moments_quad4_tri3(xs, xm, nvert, kind, va, vb, gp, gw, val, jac):
     Aw = np.empty((3, 3))
     rhs = np.empty((3, nc))
     for i in range(xs.shape[0]):
+        d = need[i]  # derivatives of this pair wanted
         val[i] = 0.0
-        jac[i] = 0.0
+        if d:
+            jac[i] = 0.0
         n = nvert[i]
         if n < 3:
             continue
@@ -2289,6 +2311,8 @@ def pair_moments_quad4_tri3(xs, xm, nvert, kind, va, vb, gp, gw, val, jac):
                     col = 3 * ks + 3 * node
                 project_on_plane(x, c, p, dp)
                 P4[e] = p
+                if not d:
+                    continue
                 for r in range(3):
                     for j in range(nc):
                         s = 0.0
@@ -2299,13 +2323,16 @@ def pair_moments_quad4_tri3(xs, xm, nvert, kind, va, vb, gp, gw, val, jac):
                         dP4[e, r, col + m] += dp[r, m]
             if kd != 2:
                 V[k] = P4[0]
-                dV[k] = dP4[0]
+                if d:
+                    dV[k] = dP4[0]
                 continue
             for e in range(4):
                 vin[3 * e : 3 * e + 3] = P4[e]
             vin[12:15] = n0
             edge_crossing(vin, X, dX)
             V[k] = X
+            if not d:
+                continue
             for r in range(3):
                 for j in range(nc):
                     s = 0.0
@@ -2326,7 +2353,8 @@ def pair_moments_quad4_tri3(xs, xm, nvert, kind, va, vb, gp, gw, val, jac):
             dV[n] = 0.0
             for k in range(n):
                 V[n] += V[k] / n
-                dV[n] += dV[k] / n
+                if d:
+                    dV[n] += dV[k] / n
             for k in range(n):
                 cells[k, 0] = n
                 cells[k, 1] = k
@@ -2335,7 +2363,7 @@ def pair_moments_quad4_tri3(xs, xm, nvert, kind, va, vb, gp, gw, val, jac):
             for a in range(3):
                 cv[3 * a : 3 * a + 3] = V[cells[ce, a]]
             cell_jacobian(cv, Jc, dJc)
-            for j in range(nc):
+            for j in range(nc if d else 0):
                 s = 0.0
                 for a in range(3):
                     for m in range(3):
@@ -2347,14 +2375,14 @@ def pair_moments_quad4_tri3(xs, xm, nvert, kind, va, vb, gp, gw, val, jac):
                     xg[m] = 0.0
                     for a in range(3):
                         xg[m] += z[a] * V[cells[ce, a], m]
-                    for j in range(nc):
+                    for j in range(nc if d else 0):
                         s = 0.0
                         for a in range(3):
                             s += z[a] * dV[cells[ce, a], m, j]
                         dxg[m, j] = s
-                _back_project_quad4(xs[i], 0, n0, xg, dxg, dplane, xis, dxis, Ns, dNs, Aw, rhs)
+                _back_project_quad4(xs[i], 0, n0, xg, dxg, dplane, d, xis, dxis, Ns, dNs, Aw, rhs)
                 _back_project_tri3(
-                    xm[i], 3 * ks, n0, xg, dxg, dplane, xim, dxim, Nm, dNm, Aw, rhs
+                    xm[i], 3 * ks, n0, xg, dxg, dplane, d, xim, dxim, Nm, dNm, Aw, rhs
                 )
                 q[0] = xis[0]
                 q[1] = xis[1]
@@ -2364,7 +2392,7 @@ def pair_moments_quad4_tri3(xs, xm, nvert, kind, va, vb, gp, gw, val, jac):
                 point_moments_quad4_tri3(q, pv, dpv)
                 for r in range(nv):
                     val[i, r] += pv[r]
-                    for j in range(nc):
+                    for j in range(nc if d else 0):
                         jac[i, r, j] += (
                             dpv[r, 0] * dxis[0, j] + dpv[r, 1] * dxis[1, j]
                             + dpv[r, 2] * dxim[0, j] + dpv[r, 3] * dxim[1, j]
@@ -2374,8 +2402,8 @@ def pair_moments_quad4_tri3(xs, xm, nvert, kind, va, vb, gp, gw, val, jac):
 
 
 @numba.njit(cache=True)
-def pair_moments_quad4_quad4(xs, xm, nvert, kind, va, vb, gp, gw, val, jac):
-    """Moments Me, De, Q of quad4 slave / quad4 master pairs on their clip polygons (val: (n, nv)) and their derivatives w.r.t. the 3 (ks + km) facet coordinates (jac: (n, nv, nc))."""
+def pair_moments_quad4_quad4(xs, xm, nvert, kind, va, vb, gp, gw, need, val, jac):
+    """Moments Me, De, Q of quad4 slave / quad4 master pairs on their clip polygons (val: (n, nv)) and, for the pairs with need[i], their derivatives w.r.t. the 3 (ks + km) facet coordinates (jac: (n, nv, nc); other rows untouched)."""
     ks = 4
     km = 4
     nc = 3 * (ks + km)
@@ -2413,8 +2441,10 @@ def pair_moments_quad4_quad4(xs, xm, nvert, kind, va, vb, gp, gw, val, jac):
     Aw = np.empty((3, 3))
     rhs = np.empty((3, nc))
     for i in range(xs.shape[0]):
+        d = need[i]  # derivatives of this pair wanted
         val[i] = 0.0
-        jac[i] = 0.0
+        if d:
+            jac[i] = 0.0
         n = nvert[i]
         if n < 3:
             continue
@@ -2441,6 +2471,8 @@ def pair_moments_quad4_quad4(xs, xm, nvert, kind, va, vb, gp, gw, val, jac):
                     col = 3 * ks + 3 * node
                 project_on_plane(x, c, p, dp)
                 P4[e] = p
+                if not d:
+                    continue
                 for r in range(3):
                     for j in range(nc):
                         s = 0.0
@@ -2451,13 +2483,16 @@ def pair_moments_quad4_quad4(xs, xm, nvert, kind, va, vb, gp, gw, val, jac):
                         dP4[e, r, col + m] += dp[r, m]
             if kd != 2:
                 V[k] = P4[0]
-                dV[k] = dP4[0]
+                if d:
+                    dV[k] = dP4[0]
                 continue
             for e in range(4):
                 vin[3 * e : 3 * e + 3] = P4[e]
             vin[12:15] = n0
             edge_crossing(vin, X, dX)
             V[k] = X
+            if not d:
+                continue
             for r in range(3):
                 for j in range(nc):
                     s = 0.0
@@ -2478,7 +2513,8 @@ def pair_moments_quad4_quad4(xs, xm, nvert, kind, va, vb, gp, gw, val, jac):
             dV[n] = 0.0
             for k in range(n):
                 V[n] += V[k] / n
-                dV[n] += dV[k] / n
+                if d:
+                    dV[n] += dV[k] / n
             for k in range(n):
                 cells[k, 0] = n
                 cells[k, 1] = k
@@ -2487,7 +2523,7 @@ def pair_moments_quad4_quad4(xs, xm, nvert, kind, va, vb, gp, gw, val, jac):
             for a in range(3):
                 cv[3 * a : 3 * a + 3] = V[cells[ce, a]]
             cell_jacobian(cv, Jc, dJc)
-            for j in range(nc):
+            for j in range(nc if d else 0):
                 s = 0.0
                 for a in range(3):
                     for m in range(3):
@@ -2499,14 +2535,14 @@ def pair_moments_quad4_quad4(xs, xm, nvert, kind, va, vb, gp, gw, val, jac):
                     xg[m] = 0.0
                     for a in range(3):
                         xg[m] += z[a] * V[cells[ce, a], m]
-                    for j in range(nc):
+                    for j in range(nc if d else 0):
                         s = 0.0
                         for a in range(3):
                             s += z[a] * dV[cells[ce, a], m, j]
                         dxg[m, j] = s
-                _back_project_quad4(xs[i], 0, n0, xg, dxg, dplane, xis, dxis, Ns, dNs, Aw, rhs)
+                _back_project_quad4(xs[i], 0, n0, xg, dxg, dplane, d, xis, dxis, Ns, dNs, Aw, rhs)
                 _back_project_quad4(
-                    xm[i], 3 * ks, n0, xg, dxg, dplane, xim, dxim, Nm, dNm, Aw, rhs
+                    xm[i], 3 * ks, n0, xg, dxg, dplane, d, xim, dxim, Nm, dNm, Aw, rhs
                 )
                 q[0] = xis[0]
                 q[1] = xis[1]
@@ -2516,7 +2552,7 @@ def pair_moments_quad4_quad4(xs, xm, nvert, kind, va, vb, gp, gw, val, jac):
                 point_moments_quad4_quad4(q, pv, dpv)
                 for r in range(nv):
                     val[i, r] += pv[r]
-                    for j in range(nc):
+                    for j in range(nc if d else 0):
                         jac[i, r, j] += (
                             dpv[r, 0] * dxis[0, j] + dpv[r, 1] * dxis[1, j]
                             + dpv[r, 2] * dxim[0, j] + dpv[r, 3] * dxim[1, j]

@@ -3,7 +3,7 @@
 Generator: codegen/generate_mortar_facet3.py
 Command: python -m codegen.generate_mortar_facet3
 sympy: 1.14.0
-Generator source hash: b9fd6ceb4eb74978
+Generator source hash: d40ccfca34824e58
 """
 
 # fmt: off
