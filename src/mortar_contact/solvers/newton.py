@@ -303,9 +303,13 @@ def _missed_pairs(pd: _PairData, x: np.ndarray, reach, active: np.ndarray):
     on slave facets with an active node (None when there are none)."""
     xs, xm = x[pd.s_nodes], x[pd.m_nodes]
     t0 = time.perf_counter()
-    cs, cm = find_pairs(xs, pd.sf, xm, pd.mf, reach[0], margin=reach[1])
+    hot = np.flatnonzero(np.any(active[pd.sf], axis=1))
+    if hot.size == 0:
+        return None
+    cs, cm = find_pairs(xs, pd.sf[hot], xm, pd.mf, reach[0][hot], margin=reach[1][hot])
+    cs = hot[cs]
     n_mf = pd.mf.shape[0]
-    new = np.any(active[pd.sf[cs]], axis=1) & ~np.isin(cs * n_mf + cm, pd.cand_s * n_mf + pd.cand_m)
+    new = ~np.isin(cs * n_mf + cm, pd.cand_s * n_mf + pd.cand_m)
     _TIMINGS["search"] += time.perf_counter() - t0
     if not new.any():
         return None
