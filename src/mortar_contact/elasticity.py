@@ -76,50 +76,60 @@ def hex8_element_matrices(p, t, corners, lam, mu, Ke):
     """Element stiffness matrices ``Ke`` (n, 24, 24) of trilinear hexahedra, 2x2x2 Gauss,
     local DOF ``3 a + i`` for node a, component i."""
     g = np.array([0.5 - 0.5 / np.sqrt(3.0), 0.5 + 0.5 / np.sqrt(3.0)])
-    dN = np.empty((8, 3))
+    # shape-function derivatives on the reference cube at the 8 Gauss points
+    dNq = np.empty((8, 8, 3))
+    for q in range(8):
+        xi = (g[q // 4], g[(q // 2) % 2], g[q % 2])
+        for a in range(8):
+            f0 = xi[0] if corners[a, 0] == 1.0 else 1.0 - xi[0]
+            f1 = xi[1] if corners[a, 1] == 1.0 else 1.0 - xi[1]
+            f2 = xi[2] if corners[a, 2] == 1.0 else 1.0 - xi[2]
+            d0 = 1.0 if corners[a, 0] == 1.0 else -1.0
+            d1 = 1.0 if corners[a, 1] == 1.0 else -1.0
+            d2 = 1.0 if corners[a, 2] == 1.0 else -1.0
+            dNq[q, a, 0] = d0 * f1 * f2
+            dNq[q, a, 1] = f0 * d1 * f2
+            dNq[q, a, 2] = f0 * f1 * d2
+    J = np.empty((3, 3))  # J[c, k] = d x_c / d xi_k
+    Ji = np.empty((3, 3))
     grad = np.empty((8, 3))
     for e in range(t.shape[1]):
         Ke[e] = 0.0
-        for q0 in range(2):
-            for q1 in range(2):
-                for q2 in range(2):
-                    xi = (g[q0], g[q1], g[q2])
+        for q in range(8):
+            for c in range(3):
+                for k in range(3):
+                    s = 0.0
                     for a in range(8):
-                        f = np.empty(3)
-                        df = np.empty(3)
-                        for c in range(3):
-                            if corners[a, c] == 1.0:
-                                f[c] = xi[c]
-                                df[c] = 1.0
-                            else:
-                                f[c] = 1.0 - xi[c]
-                                df[c] = -1.0
-                        dN[a, 0] = df[0] * f[1] * f[2]
-                        dN[a, 1] = f[0] * df[1] * f[2]
-                        dN[a, 2] = f[0] * f[1] * df[2]
-                    J = np.zeros((3, 3))  # J[c, k] = d x_c / d xi_k
-                    for a in range(8):
-                        for c in range(3):
-                            for k in range(3):
-                                J[c, k] += p[c, t[a, e]] * dN[a, k]
-                    Ji = np.linalg.inv(J)
-                    det = abs(np.linalg.det(J)) * 0.125
-                    for a in range(8):
-                        for c in range(3):
-                            s = 0.0
-                            for k in range(3):
-                                s += dN[a, k] * Ji[k, c]
-                            grad[a, c] = s
-                    for a in range(8):
-                        for b in range(8):
-                            gg = (grad[a, 0] * grad[b, 0] + grad[a, 1] * grad[b, 1]
-                                  + grad[a, 2] * grad[b, 2])  # fmt: skip
-                            for i in range(3):
-                                for j in range(3):
-                                    v = lam * grad[a, i] * grad[b, j] + mu * grad[a, j] * grad[b, i]
-                                    if i == j:
-                                        v += mu * gg
-                                    Ke[e, 3 * a + i, 3 * b + j] += det * v
+                        s += p[c, t[a, e]] * dNq[q, a, k]
+                    J[c, k] = s
+            # inverse by the adjugate
+            Ji[0, 0] = J[1, 1] * J[2, 2] - J[1, 2] * J[2, 1]
+            Ji[0, 1] = J[0, 2] * J[2, 1] - J[0, 1] * J[2, 2]
+            Ji[0, 2] = J[0, 1] * J[1, 2] - J[0, 2] * J[1, 1]
+            Ji[1, 0] = J[1, 2] * J[2, 0] - J[1, 0] * J[2, 2]
+            Ji[1, 1] = J[0, 0] * J[2, 2] - J[0, 2] * J[2, 0]
+            Ji[1, 2] = J[0, 2] * J[1, 0] - J[0, 0] * J[1, 2]
+            Ji[2, 0] = J[1, 0] * J[2, 1] - J[1, 1] * J[2, 0]
+            Ji[2, 1] = J[0, 1] * J[2, 0] - J[0, 0] * J[2, 1]
+            Ji[2, 2] = J[0, 0] * J[1, 1] - J[0, 1] * J[1, 0]
+            det = J[0, 0] * Ji[0, 0] + J[0, 1] * Ji[1, 0] + J[0, 2] * Ji[2, 0]
+            for a in range(8):
+                for c in range(3):
+                    s = 0.0
+                    for k in range(3):
+                        s += dNq[q, a, k] * Ji[k, c]
+                    grad[a, c] = s / det
+            w = abs(det) * 0.125
+            for a in range(8):
+                for b in range(8):
+                    gg = (grad[a, 0] * grad[b, 0] + grad[a, 1] * grad[b, 1]
+                          + grad[a, 2] * grad[b, 2])  # fmt: skip
+                    for i in range(3):
+                        for j in range(3):
+                            v = lam * grad[a, i] * grad[b, j] + mu * grad[a, j] * grad[b, i]
+                            if i == j:
+                                v += mu * gg
+                            Ke[e, 3 * a + i, 3 * b + j] += w * v
 
 
 @numba.njit(cache=True)

@@ -189,7 +189,7 @@ class ContactProblem:
 
     def dof_coordinates(self) -> np.ndarray:
         """(n_dofs, dim) reference coordinates of every DOF (its node, edge midpoint, ...)."""
-        return np.concatenate([s.basis.doflocs.T for s in self.solids], axis=0)
+        return np.concatenate([s.dof_locations().T for s in self.solids], axis=0)
 
     # --- bulk ------------------------------------------------------------------------
     def stiffness(self) -> sp.csr_matrix:

@@ -98,11 +98,30 @@ class Solid:
         deg = element.elem.maxdeg
         simplex = isinstance(mesh, skfem.MeshTri1 | skfem.MeshTet1)
         if simplex and deg == 1:
-            self.basis = skfem.Basis(mesh, element, quadrature=_CENTROID_RULE[type(mesh)])
+            self._quadrature = {"quadrature": _CENTROID_RULE[type(mesh)]}
         else:
-            intorder = 2 * (deg - 1) if simplex else deg
-            self.basis = skfem.Basis(mesh, element, intorder=intorder)
+            self._quadrature = {"intorder": 2 * (deg - 1) if simplex else deg}
+        # the DOF numbering of skfem's basis, without its quadrature data
+        self.dofs = skfem.assembly.Dofs(mesh, element)
+        self._basis: skfem.CellBasis | None = None
         self._K: sp.csr_matrix | None = None
+
+    @property
+    def basis(self) -> skfem.CellBasis:
+        """scikit-fem basis of the solid (built on first use: the P1 tetrahedron and Q1
+        hexahedron stiffness kernels need only the DOF numbering ``dofs``)."""
+        if self._basis is None:
+            self._basis = skfem.Basis(self.mesh, self.element, **self._quadrature)
+        return self._basis
+
+    def dof_locations(self) -> np.ndarray:
+        """(dim, n_dofs) coordinates of the DOFs (the basis ``doflocs``)."""
+        d = self.dofs
+        if d.facet_dofs.size or d.edge_dofs.size or d.interior_dofs.size:
+            return self.basis.doflocs
+        out = np.empty((self.dim, self.n_dofs))
+        out[:, d.nodal_dofs] = self.mesh.p[:, None, :]
+        return out
 
     @property
     def dim(self) -> int:
@@ -111,7 +130,7 @@ class Solid:
 
     @property
     def n_dofs(self) -> int:
-        return int(self.basis.N)
+        return int(self.dofs.N)
 
     @property
     def n_nodes(self) -> int:
@@ -120,7 +139,7 @@ class Solid:
     @property
     def node_dofs(self) -> np.ndarray:
         """(n_nodes, dim) DOF indices of the mesh vertices (local to this solid)."""
-        return self.basis.nodal_dofs.T.copy()
+        return self.dofs.nodal_dofs.T.copy()
 
     def stiffness(self) -> sp.csr_matrix:
         """Small-strain stiffness matrix (assembled once, then cached; P1 tetrahedra and
@@ -132,13 +151,13 @@ class Solid:
             ):
                 from mortar_contact.elasticity import tet4_stiffness
 
-                self._K = tet4_stiffness(self.mesh, self.basis.element_dofs, self.n_dofs, lam, mu)
+                self._K = tet4_stiffness(self.mesh, self.dofs.element_dofs, self.n_dofs, lam, mu)
             elif isinstance(self.mesh, skfem.MeshHex1) and isinstance(
                 self.element.elem, skfem.ElementHex1
             ):
                 from mortar_contact.elasticity import hex8_stiffness
 
-                self._K = hex8_stiffness(self.mesh, self.basis.element_dofs, self.n_dofs, lam, mu)
+                self._K = hex8_stiffness(self.mesh, self.dofs.element_dofs, self.n_dofs, lam, mu)
             else:
                 self._K = skfem.asm(linear_elasticity(lam, mu), self.basis).tocsr()
         return self._K
@@ -166,5 +185,5 @@ class Solid:
                 raise ContactInputError(
                     f"DirichletBC on {boundary!r} field 'components': {c!r}; allowed {names}"
                 )
-        view = self.basis.get_dofs(facets)
+        view = self.dofs.get_facet_dofs(facets)
         return np.unique(np.concatenate([view.all(f"u^{c + 1}") for c in comps]))

@@ -58,7 +58,7 @@ def dof_groups(problem) -> tuple[np.ndarray, int]:
     group = -np.ones(problem.n_dofs, dtype=np.int64)
     n = 0
     for k, s in enumerate(problem.solids):
-        b = s.basis
+        b = s.dofs
         for dofs in (b.nodal_dofs, b.facet_dofs, b.edge_dofs, b.interior_dofs):
             if dofs.size:
                 group[dofs + problem.dof_offset[k]] = n + np.arange(dofs.shape[1])[None, :]
@@ -79,7 +79,7 @@ def free_dof_order(problem, last: np.ndarray) -> np.ndarray:
     glast[group[last]] = True
     ei, ej = [], []
     for k, s in enumerate(problem.solids):
-        g = np.sort(group[s.basis.element_dofs + problem.dof_offset[k]], axis=0)
+        g = np.sort(group[s.dofs.element_dofs + problem.dof_offset[k]], axis=0)
         dim = s.mesh.dim()
         if np.array_equal(g[::dim], g[dim - 1 :: dim]):
             g = g[::dim]  # one row per node of the element

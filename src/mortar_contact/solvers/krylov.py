@@ -70,7 +70,7 @@ def rigid_body_modes(problem) -> np.ndarray:
     if problem.n_dofs != problem.node_dofs.size:
         # DOFs off the vertices (P2): component from the vector-element ordering
         for k, s in enumerate(problem.solids):
-            d = s.basis.element_dofs + problem.dof_offset[k]
+            d = s.dofs.element_dofs + problem.dof_offset[k]
             for c in range(dim):
                 comp[d[c::dim]] = c
     modes = [(comp == c).astype(float) for c in range(dim)]
