@@ -277,8 +277,9 @@ def _evaluate_reference(problem, base, u) -> _Contact:
 def search_radii(problem, u0: np.ndarray, u_target: np.ndarray) -> list[tuple]:
     """Search reach ``(radius, margin)`` of every slave segment of each pair.
 
-    Along the slave normal: twice the segment length plus twice the largest prescribed
-    motion of the step (``settings.search_radius`` replaces both). Along the surface: a
+    Along the slave normal: the segment length (the tilt of a curved surface over one
+    segment) plus 1.5 times the largest prescribed motion of the step, which bounds how
+    far a gap can close (``settings.search_radius`` replaces both). Along the surface: a
     quarter of the segment length plus that motion, for the sliding within the step (a
     master facet whose projection meets the slave facet at a normal distance below the
     radius is found with no margin at all). Pairs that the converged state overlaps but
@@ -294,7 +295,7 @@ def search_radii(problem, u0: np.ndarray, u_target: np.ndarray) -> list[tuple]:
             radius = np.full(p.slave.n_facets, float(problem.settings.search_radius))
             out.append((radius, radius))
         else:
-            out.append((2.0 * length + 2.0 * motion, 0.25 * length + motion))
+            out.append((length + 1.5 * motion, 0.25 * length + motion))
     return out
 
 
