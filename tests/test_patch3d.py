@@ -29,14 +29,15 @@ def block(z0, z1, n, kind):
     })  # fmt: skip
 
 
-def patch_problem(lower, upper, n_lower, n_upper, method="alm", settings=None):
+def patch_problem(lower, upper, n_lower, n_upper, method="alm", settings=None, slide=0.0):
     """The two blocks, lower (master) fixed in z at its bottom, rollers at x = 0, y = 0,
-    pressure P on the upper top."""
+    pressure P on the upper top; ``slide`` moves the upper block's x = 0 face along x."""
     lo = mc.Solid(block(-1, 0, n_lower, lower), E=E, nu=NU, name="lower")
     up = mc.Solid(block(0, 1, n_upper, upper), E=E, nu=NU, name="upper")
     bcs = [mc.DirichletBC(lo, "bottom", (2,))]
     for s in (lo, up):
-        bcs += [mc.DirichletBC(s, "x0", (0,)), mc.DirichletBC(s, "y0", (1,))]
+        x0 = slide if s is up else 0.0
+        bcs += [mc.DirichletBC(s, "x0", (0,), x0), mc.DirichletBC(s, "y0", (1,))]
     pr = mc.ContactProblem(
         [lo, up],
         [mc.ContactPair(slave=(up, "bottom"), master=(lo, "top"))],
@@ -91,3 +92,21 @@ def test_patch_penalty_within_its_error(lower, upper, n_lower, n_upper):
         assert err == pytest.approx(expect, rel=1e-6)
     else:  # tet facets: mean edge length between h and sqrt(2) h
         assert expect <= err <= np.sqrt(2) * expect
+
+
+@pytest.mark.parametrize("lower, upper", [("hex", "hex"), ("tet", "tet")])
+def test_pairs_missed_by_the_search_are_added(lower, upper, monkeypatch, caplog):
+    """The upper block slides by -0.1 while pressed: with no reach along the surface, the
+    search at the start of the step misses master facets that the slid slave facets
+    overlap; the step is repeated with them and gives the answer of the default search."""
+    from mortar_contact.solvers import newton
+
+    reference = patch_problem(lower, upper, 3, 4, slide=-0.1).solve()
+    search = newton.search_radii
+    monkeypatch.setattr(newton, "search_radii", lambda p, u0, ut: [
+        (r, np.zeros_like(m)) for r, m in search(p, u0, ut)])  # fmt: skip
+    with caplog.at_level("WARNING", logger="mortar_contact.solvers.newton"):
+        repeated = patch_problem(lower, upper, 3, 4, slide=-0.1).solve()
+    assert "not candidates; step repeated" in caplog.text
+    scale = np.abs(reference.u).max()
+    np.testing.assert_allclose(repeated.u, reference.u, rtol=0, atol=1e-10 * scale)
