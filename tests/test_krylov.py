@@ -91,3 +91,21 @@ def test_a_growing_residual_stops_the_step_and_keeps_the_state():
 def test_amg_refuses_standard_multipliers():
     with pytest.raises(ContactInputError, match="'amg'.*dual"):
         patch("tet", "tet", 2, 3, "amg", method=mc.ALM(basis="standard"))
+
+
+def test_v_cycle_is_one_cycle_of_pyamg():
+    """The preconditioner's V-cycle is pyamg's single cycle (without its residual norms)."""
+    import pyamg
+
+    from mortar_contact.solvers.krylov import v_cycle
+
+    A = pyamg.gallery.elasticity.linear_elasticity((30, 30))[0].tocsr()
+    ml = pyamg.smoothed_aggregation_solver(
+        A, coarse_solver="splu", max_coarse=50,
+        presmoother=("gauss_seidel", {"sweep": "forward"}),
+        postsmoother=("gauss_seidel", {"sweep": "backward"}),
+    )  # fmt: skip
+    assert len(ml.levels) >= 3
+    b = np.random.default_rng(0).standard_normal(A.shape[0])
+    x = ml.solve(b, maxiter=1, tol=1e-300, cycle="V")
+    np.testing.assert_allclose(v_cycle(ml, b), x, rtol=0, atol=1e-14 * np.abs(x).max())

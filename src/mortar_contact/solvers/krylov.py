@@ -105,22 +105,41 @@ def floating_modes(problem, modes: np.ndarray) -> np.ndarray:
     return np.stack(out, axis=1) if out else np.zeros((problem.free.shape[0], 0))
 
 
+def v_cycle(ml, b: np.ndarray, level: int = 0) -> np.ndarray:
+    r"""One V-cycle of a pyamg hierarchy ``ml`` from a zero initial guess: pre-smoothing,
+    coarse-grid correction :math:`x \mathrel{+}= P\,\mathrm{cycle}(R(b - Ax))`,
+    post-smoothing; the coarsest level is solved directly. This is the cycle of
+    ``ml.solve(b, maxiter=1, cycle="V")`` without its two residual norms on the finest
+    level (two products with the full matrix per application)."""
+    lv = ml.levels[level]
+    if level == len(ml.levels) - 1:
+        return np.asarray(ml.coarse_solver(lv.A, b)).ravel()
+    x = np.zeros_like(b)
+    lv.presmoother(lv.A, x, b)
+    x += lv.P @ v_cycle(ml, lv.R @ (b - lv.A @ x), level + 1)
+    lv.postsmoother(lv.A, x, b)
+    return x
+
+
 class _ZoneSchwarz:
     """Symmetric multiplicative Schwarz approximation of :math:`\\hat K^{-1}`: exact solve
     on the zone, V-cycle of the bulk hierarchy (with a Galerkin correction in the
     rigid-body modes of bodies held only by contact), exact solve on the zone."""
 
-    def __init__(self, Khat: sp.csr_matrix, zone: np.ndarray, vcycle, identity: np.ndarray,
-                 floating: np.ndarray):  # fmt: skip
+    def __init__(self, Khat, columns: sp.spmatrix, zone: np.ndarray, vcycle,
+                 identity: np.ndarray, floating: np.ndarray):  # fmt: skip
+        """``Khat(v)`` applies the (symmetric) reduced operator to a vector or the columns
+        of an array; ``columns`` is its sparse column block on the ``zone`` DOFs."""
         self.Khat = Khat
         self.zone = zone
-        self.lu = sla.splu(sp.csc_matrix(Khat[zone][:, zone]), permc_spec="MMD_AT_PLUS_A")
-        self.Kz = sp.csr_matrix(Khat[:, zone])  # columns of the zone (first residual)
+        self.cols = sp.csr_matrix(columns)
+        self.rows = self.cols.T.tocsr()  # the zone rows (Khat is symmetric)
+        self.lu = sla.splu(sp.csc_matrix(self.cols[zone]), permc_spec="MMD_AT_PLUS_A")
         self.vcycle = vcycle
         self.identity = identity  # DOFs where Khat is the identity (eliminated slots)
         self.Z = floating.copy()
         self.Z[identity] = 0.0
-        self.KZ = Khat @ self.Z
+        self.KZ = Khat(self.Z)
         self.E = self.Z.T @ self.KZ
 
     def _coarse(self, y: np.ndarray, r: np.ndarray) -> np.ndarray:
@@ -135,12 +154,15 @@ class _ZoneSchwarz:
         y = np.zeros_like(r)
         yz = self.lu.solve(r[self.zone])
         y[self.zone] = yz
-        r = self._coarse(y, r - self.Kz @ yz)
+        r = self._coarse(y, r - self.cols @ yz)
         z = self.vcycle(r)
         z[self.identity] = r[self.identity]
         y += z
-        r = self._coarse(y, r - self.Khat @ z)
-        y[self.zone] += self.lu.solve(r[self.zone])
+        if self.Z.shape[1]:
+            rz = self._coarse(y, r - self.Khat(z))[self.zone]
+        else:  # the last zone solve needs the residual on the zone only
+            rz = r[self.zone] - self.rows @ z
+        y[self.zone] += self.lu.solve(rz)
         return y
 
 
@@ -193,11 +215,12 @@ class KrylovAMG(DirectCondensed):
                 postsmoother=("gauss_seidel", {"sweep": "backward"}),
             )  # fmt: skip
             self.builds += 1
-        return self._ml.solve(b, maxiter=1, tol=1e-300, cycle="V")
+        return v_cycle(self._ml, b)
 
     def _zone_solver(self, Khat_fn, coupled: np.ndarray, key: bytes, identity: np.ndarray):
         """Schwarz preconditioner for the zone around the DOFs ``coupled`` (rebuilt when
-        ``key`` changes). ``Khat_fn()`` returns the reduced operator."""
+        ``key`` changes). ``Khat_fn(zone)`` returns the reduced operator as a function
+        and its column block on the zone DOFs."""
         if self._zone is None or key != self._zone_key:
             self._vcycle(np.zeros(self.Kff.shape[0]))  # make sure the hierarchy exists
             if self._pattern is None:
@@ -210,7 +233,9 @@ class KrylovAMG(DirectCondensed):
             for _ in range(ZONE_LAYERS):
                 mask |= (self._pattern @ mask.astype(np.int8)) > 0
             zone = np.flatnonzero(mask)
-            self._zone = _ZoneSchwarz(Khat_fn(), zone, self._vcycle, identity, self._floating)
+            apply, columns = Khat_fn(zone)
+            self._zone = _ZoneSchwarz(apply, columns, zone, self._vcycle, identity,
+                                      self._floating)  # fmt: skip
             self._zone_key = key
             self.zone_sizes.append(int(zone.size))
         return self._zone
@@ -263,8 +288,15 @@ class KrylovAMG(DirectCondensed):
     ) -> tuple[np.ndarray, np.ndarray]:
         p = self.problem
         free = p.free
-        # the geometrically linear predictor has no geometric stiffness: A is K itself
-        A = self.Kff if c.C.nnz == 0 else (self.Kff - c.C[free][:, free]).tocsr()
+        # A = K - C: the geometric stiffness C lives on the contact zone, so A is applied
+        # as K x - C x rather than formed (the predictor has no C: A is K itself)
+        Kff = self.Kff
+        if c.C.nnz == 0:
+            A = Kff
+        else:
+            Cff = c.C[free][:, free].tocsr()
+            A = sla.LinearOperator(Kff.shape, matvec=lambda x: Kff @ x - Cff @ x,
+                                   dtype=float)  # fmt: skip
         du = np.zeros(p.n_dofs)
         if not is_alm:
             du[free] = self._penalty(A, c, R, active, free)
@@ -275,18 +307,25 @@ class KrylovAMG(DirectCondensed):
     def _penalty(self, A, c, R, active, free):
         Bt = c.Bt[free]
         L = penalty_tangent(c, active, free)
-        Apen = (A - Bt @ L).tocsr()
         act = np.flatnonzero(active)
         Dsafe = np.where(active, c.D, 1.0)
         Ba = Bt[:, act].T.tocsr()
         rtol = self._tolerance(active)
+        Kff = self.Kff
 
-        def khat():
-            return (self.Kff + Ba.T @ sp.diags(c.eps[act] / Dsafe[act]) @ Ba).tocsr()
+        def khat(zone):
+            # K + Ba^T diag(eps / D) Ba; Ba's columns lie in the zone
+            w = c.eps[act] / Dsafe[act]
+            Bz = Ba[:, zone]
+
+            def apply(v):
+                return Kff @ v + Ba.T @ (w.reshape((-1,) + (1,) * (v.ndim - 1)) * (Ba @ v))
+
+            return apply, (Kff[:, zone] + Ba.T @ sp.diags(w) @ Bz).tocsr()
 
         coupled = np.unique(Ba.indices)
         zone = self._zone_solver(khat, coupled, b"p" + coupled.tobytes(), np.zeros(0, int))
-        return self._gmres(lambda x: Apen @ x, zone, -R[free], rtol)
+        return self._gmres(lambda x: A @ x - Bt @ (L @ x), zone, -R[free], rtol)
 
     def _alm(self, A, c, R, lam, active, free):
         p = self.problem
@@ -321,9 +360,23 @@ class KrylovAMG(DirectCondensed):
         rhs[sl] = -scale * c.gap[act]
         rtol = self._tolerance(active)
 
-        def khat():
-            Kh = (T.T @ self.Kff @ T).tocsr()
-            return (Kh + sp.csr_matrix((np.ones(sl.size), (sl, sl)), shape=(n, n))).tocsr()
+        Kff = self.Kff
+
+        def khat(zone):
+            # T^T K T + I_s; T differs from I only in the slot rows, whose columns (the
+            # DOFs of the active pairs) lie in the zone: T[:, zone] = T[zone][:, zone]
+            Tt = T.T.tocsr()
+
+            def apply(v):
+                out = Tt @ (Kff @ (T @ v))
+                out[sl] += v[sl]
+                return out
+
+            Tz = T[zone][:, zone]
+            cols = (Tt @ (Kff[:, zone] @ Tz)).tocsr()
+            local = np.searchsorted(zone, sl)
+            eye = sp.csr_matrix((np.ones(sl.size), (sl, local)), shape=(n, zone.size))
+            return apply, (cols + eye).tocsr()
 
         key = sl.tobytes()
         zone = self._zone_solver(khat, np.unique(Ba.indices), key, sl)
