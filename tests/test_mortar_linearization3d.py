@@ -204,5 +204,15 @@ def test_derivative_rows_built_later_equal_the_full_build(ks, km, normal_variati
                                atol=1e-15)  # fmt: skip
     np.testing.assert_allclose(late.dD.toarray()[rows], full.dD.toarray()[rows], rtol=1e-13,
                                atol=1e-15)  # fmt: skip
+    # C at other multipliers from the stored moments equals a fresh build with them
+    lam2 = np.random.default_rng(2).uniform(0.1, 2.0, ns)
+    lam2[::2] = 0.0
+    fresh = assemble_mortar_facet3(xs, xm, sf, mf, seg, n, s_dofs, m_dofs, n_dofs, lam=lam2,
+                                   normal_derivative=dn)  # fmt: skip
+    Cf = fresh.C.toarray()
+    assert np.abs(Cf).max() > 0
+    for start in (none, bare):
+        np.testing.assert_allclose(start.force_tangent(lam2).toarray(), Cf, rtol=1e-13,
+                                   atol=1e-15 * np.abs(Cf).max())  # fmt: skip
     # a state built with all rows is returned as it is
     assert with_derivative_rows(full, rows) is full

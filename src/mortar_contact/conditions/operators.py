@@ -57,6 +57,8 @@ class MortarOperators:
     rows: np.ndarray | None = None
     #: builds ``(G, dD)`` with the rows of a given slave-node mask from the stored moments
     derivatives: Callable[[np.ndarray], tuple[sp.csr_matrix, sp.csr_matrix]] | None = None
+    #: builds ``C`` at other multipliers from the stored moments (the geometry is the same)
+    force_tangent: Callable[[np.ndarray], sp.csr_matrix] | None = None
 
 
 def with_derivative_rows(mo: MortarOperators, rows: np.ndarray) -> MortarOperators:
@@ -345,8 +347,8 @@ def assemble_operators(
     dofs = (np.ascontiguousarray(s_dofs, dtype=np.int64),
             np.ascontiguousarray(m_dofs, dtype=np.int64))  # fmt: skip
 
-    def run(mask: np.ndarray, c: bool, ops: bool):
-        loaded = np.count_nonzero(lam_arr[slave_facets] != 0.0, axis=1) if c else npair * 0
+    def run(mask: np.ndarray, c: bool, ops: bool, lam_c: np.ndarray = lam_arr):
+        loaded = np.count_nonzero(lam_c[slave_facets] != 0.0, axis=1) if c else npair * 0
         nrows = np.count_nonzero(mask[slave_facets], axis=1)
         n_m, n_g, n_b, n_d, n_c, n_ds = _counts(npair, dim, ks, km, standard, loaded, nrows, ops)
         D = np.zeros(n_s)
@@ -357,7 +359,7 @@ def assemble_operators(
         ]
         (Mr, Mc, Mv), (Gr, Gc, Gv), (Br, Bc, Bv), (dDr, dDc, dDv), (Cr, Cc, Cv), (Sr, Sc, Sv) = t
         counts = _assemble(
-            *args, lam_arr, *dofs, c, standard, mask.astype(np.bool_), ops, D, gap,
+            *args, lam_c, *dofs, c, standard, mask.astype(np.bool_), ops, D, gap,
             Mr, Mc, Mv, Gr, Gc, Gv, Br, Bc, Bv, dDr, dDc, dDv, Cr, Cc, Cv, Sr, Sc, Sv,
         )  # fmt: skip
         shapes = ((n_s, xm.shape[0]), (n_s, n_dofs), (n_dofs, n_s), (n_s, n_dofs),
@@ -375,11 +377,19 @@ def assemble_operators(
         _, _, mats = run(mask, False, False)
         return mats[1], mats[3]
 
+    def force_tangent(lam_new: np.ndarray) -> sp.csr_matrix:
+        lam_new = np.ascontiguousarray(lam_new, dtype=float)
+        if fill_jac is not None:
+            fill_jac(lam_new != 0.0)
+        _, _, mats = run(np.zeros(n_s, dtype=bool), True, False, lam_new)
+        return mats[4]
+
     rows_arr = np.ones(n_s, dtype=bool) if rows is None else np.asarray(rows, dtype=bool)
     D, gap, (M, G, Bt, dD, C, Ds) = run(rows_arr, with_c, True)
     return MortarOperators(
         D=D, gap=gap, M=M, G=G, Bt=Bt, dD=dD, C=C if with_c else None, Ds=Ds,
         rows=None if rows is None else rows_arr.copy(), derivatives=derivatives,
+        force_tangent=force_tangent,
     )  # fmt: skip
 
 
@@ -421,21 +431,34 @@ def add_normal_variation(
             G_rows, dD_rows = inner(mask)
             return (G_rows + variation(mask)).tocsr(), dD_rows
 
-    C = mo.C
-    if lam is not None and C is not None:
-        # B_n (n_dofs, dim n_s): -lam_j D_jk at (dof(k, c), dim j + c), lam_j M_jl at (dof(l, c), .)
-        Dc = mo.Ds.tocoo()
-        Mc = mo.M.tocoo()
-        comp = np.arange(dim)
-        r_s = s_dofs[Dc.col][:, comp].ravel()
-        c_s = (dim * Dc.row[:, None] + comp).ravel()
-        v_s = np.repeat(-lam[Dc.row] * Dc.data, dim)
-        r_m = m_dofs[Mc.col][:, comp].ravel()
-        c_m = (dim * Mc.row[:, None] + comp).ravel()
-        v_m = np.repeat(lam[Mc.row] * Mc.data, dim)
+    Dc = mo.Ds.tocoo()
+    Mc = mo.M.tocoo()
+    comp = np.arange(dim)
+    r_s = s_dofs[Dc.col][:, comp].ravel()
+    c_s = (dim * Dc.row[:, None] + comp).ravel()
+    r_m = m_dofs[Mc.col][:, comp].ravel()
+    c_m = (dim * Mc.row[:, None] + comp).ravel()
+
+    def normal_part(lam_c: np.ndarray) -> sp.csr_matrix:
+        # B_n (n_dofs, dim n_s): -lam_j D_jk at (dof(k, c), dim j + c), lam_j M_jl at
+        # (dof(l, c), dim j + c); its product with dn is the normal part of C
+        v_s = np.repeat(-lam_c[Dc.row] * Dc.data, dim)
+        v_m = np.repeat(lam_c[Mc.row] * Mc.data, dim)
         Bn = sp.csr_matrix(
             (np.concatenate([v_s, v_m]), (np.concatenate([r_s, r_m]), np.concatenate([c_s, c_m]))),
             shape=(n_dofs, n_s * dim),
         )
-        C = (C + Bn @ dn).tocsr()
-    return replace(mo, G=G, C=C, derivatives=derivatives)
+        return Bn @ dn
+
+    C = mo.C
+    if lam is not None and C is not None:
+        C = (C + normal_part(lam)).tocsr()
+    force_tangent = None
+    if mo.force_tangent is not None:
+        inner_c = mo.force_tangent
+
+        def force_tangent(lam_new: np.ndarray) -> sp.csr_matrix:
+            lam_new = np.asarray(lam_new, dtype=float)
+            return (inner_c(lam_new) + normal_part(lam_new)).tocsr()
+
+    return replace(mo, G=G, C=C, derivatives=derivatives, force_tangent=force_tangent)

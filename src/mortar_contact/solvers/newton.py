@@ -213,6 +213,18 @@ class _Contact:
             dD=sp.vstack([m.dD for m in parts]).tocsr(), parts=parts,
         )  # fmt: skip
 
+    def with_multipliers(self, lam: np.ndarray) -> _Contact:
+        """This state with the force tangent C = d(B^T lam)/du at other multipliers (the
+        penalty pressure of the state), from the stored pair moments."""
+        t0 = time.perf_counter()
+        Cs, off = [], 0
+        for mo in self.parts:
+            n = mo.D.shape[0]
+            Cs.append(mo.force_tangent(lam[off : off + n]))
+            off += n
+        _TIMINGS["kernels"] += time.perf_counter() - t0
+        return replace(self, C=sum(Cs[1:], Cs[0]).tocsr())
+
 
 def _evaluate(problem, pdata: list[_PairData], pairs, u, lam, nv: bool, base=None) -> _Contact:
     if base is not None:
@@ -591,11 +603,16 @@ def _iterate(problem, pdata, st: _State, solver, load_factor, base, kinematics,
             if not linear and not np.array_equal(lam_pen, st.lam):
                 # the geometric stiffness C = d(B^T lam)/du needs the penalty pressure of
                 # this state (the gap does not depend on lam)
-                c = _evaluate(problem, pdata, problem.pairs, st.u, lam_pen, s.normal_variation)
+                c = c.with_multipliers(lam_pen)
             st.lam = lam_pen
-        # the constraint rows of this iteration: the active set (ALM), or every covered
-        # node, whose linearised gap the penalty passes test
-        c = c.with_rows(active if is_alm else covered)
+        # the constraint rows of this iteration: the active set (ALM); for penalty also the
+        # covered nodes whose linearised gap the penalty passes test, those close enough to
+        # close within the step (a node left out is caught by the next active-set update)
+        if is_alm:
+            c = c.with_rows(active)
+        else:
+            nodal_gap = c.gap / np.where(covered, c.D, 1.0)
+            c = c.with_rows(active | (covered & (nodal_gap <= 1.5 * st.motion + c.h)))
         R = solver.residual(st.u, c, st.lam)
         if st.ref is None:
             Ku = problem.stiffness() @ st.u
