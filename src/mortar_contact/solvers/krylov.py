@@ -112,6 +112,7 @@ def v_cycle(ml, b: np.ndarray, level: int = 0) -> np.ndarray:
     ``ml.solve(b, maxiter=1, cycle="V")`` without its two residual norms on the finest
     level (two products with the full matrix per application)."""
     lv = ml.levels[level]
+    b = np.asarray(b, dtype=lv.A.dtype)
     if level == len(ml.levels) - 1:
         return np.asarray(ml.coarse_solver(lv.A, b)).ravel()
     x = np.zeros_like(b)
@@ -208,9 +209,11 @@ class KrylovAMG(DirectCondensed):
                 # its DOFs keeps the hierarchy regular (the rigid modes are corrected exactly)
                 on = np.abs(self._floating).max(axis=1) > 0
                 K = (K + sp.diags(1e-6 * on * self.kdiag[self.problem.free])).tocsr()
+            # the rigid-body modes are the exact near-null space of elasticity: they need
+            # no improvement by relaxation (pyamg's default costs ~10-25 % of the setup)
             self._ml = pyamg.smoothed_aggregation_solver(
                 K, B=self._modes, coarse_solver="splu", max_coarse=2000,
-                strength=("symmetric", {"theta": 0.0}),
+                strength=("symmetric", {"theta": 0.0}), improve_candidates=None,
                 presmoother=("gauss_seidel", {"sweep": "forward"}),
                 postsmoother=("gauss_seidel", {"sweep": "backward"}),
             )  # fmt: skip
