@@ -29,8 +29,10 @@ class NewtonSettings:
     active_check_factor : in the first iteration of a step, slave nodes with a nodal gap
         below this fraction of their element size, or below half the step's largest
         prescribed displacement increment, are predicted active.
-    search_radius : one radius for all slave segments; None gives each slave segment twice
-        its length plus twice the largest prescribed displacement increment of the step.
+    search_radius : one reach for all slave segments, along the normal and along the
+        surface; None gives each slave segment its length plus 1.5 times the largest
+        prescribed displacement increment of the step along the normal, and a quarter of
+        its length plus that increment along the surface.
     linear_solver : ``"interface"`` (bulk factorised once with the contact-surface DOFs
         last; Newton iterates on the dense interface system), ``"direct"`` (condensed sparse
         system factorised in every iteration), ``"amg"`` (GMRES with a smoothed aggregation
