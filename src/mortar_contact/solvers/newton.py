@@ -368,12 +368,16 @@ def solve_step(problem, load_factor: float) -> StepResult:
             _missed_pairs(pd, x, r, active[offs[k] : offs[k + 1]])
             for k, (pd, r) in enumerate(zip(pdata, radii, strict=True))
         ]
-        if any(f is not None for f in found) and attempt < MAX_RESEARCH:
+        if any(f is not None for f in found):
             n_new = sum(f[0].size for f in found if f is not None)
-            log.warning("%d overlapping pairs of the converged state were not candidates; "
-                        "step repeated with them", n_new)  # fmt: skip
-            extra = [_merge_pairs(e, f) for e, f in zip(extra, found, strict=True)]
-            continue
+            if attempt < MAX_RESEARCH:
+                log.warning("%d overlapping pairs of the converged state were not candidates; "
+                            "step repeated with them", n_new)  # fmt: skip
+                extra = [_merge_pairs(e, f) for e, f in zip(extra, found, strict=True)]
+                continue
+            log.warning("%d overlapping pairs of the converged state are still not candidates "
+                        "after %d repeats; the step keeps the last solution",
+                        n_new, MAX_RESEARCH)  # fmt: skip
         missing = []
         for pd in pdata:
             covered = np.zeros(pd.s_nodes.shape[0], dtype=bool)
