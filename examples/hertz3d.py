@@ -83,14 +83,14 @@ def build_problem(sphere, block, method, settings=None):
 
 
 def _facet_rule(k: int, level: int = 8) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """Quadrature on the reference tri3 / quad4 facet, split into ``level^2`` sub-cells
-    (6-point triangle rule, 3 x 3 Gauss on squares): shape values (nq, k), their
-    parametric derivatives (nq, k, 2) and weights (nq,)."""
+    """Quadrature on the reference tri3 / quad4 facet split into ``level^2`` sub-cells
+    (scikit-fem's degree-4 triangle and 3-point Gauss rules on each): shape values (nq, k),
+    their parametric derivatives (nq, k, 2) and weights (nq,)."""
+    from skfem.quadrature import get_quadrature
+    from skfem.refdom import RefLine, RefTri
+
     if k == 3:
-        a, b = 0.445948490915965, 0.091576213509771
-        base = np.array([[a, a], [1 - 2 * a, a], [a, 1 - 2 * a], [b, b], [1 - 2 * b, b],
-                         [b, 1 - 2 * b]])  # fmt: skip
-        bw = np.array([0.223381589678011] * 3 + [0.109951743655322] * 3) / 2
+        base, bw = get_quadrature(RefTri, 4)  # unit triangle, weights sum to 1/2
         pts, wts = [], []
         for i in range(level):
             for j in range(level - i):
@@ -99,17 +99,15 @@ def _facet_rule(k: int, level: int = 8) -> tuple[np.ndarray, np.ndarray, np.ndar
                     cells.append(((i + 1, j), (i + 1, j + 1), (i, j + 1)))
                 for c in cells:
                     v = np.array(c, dtype=float) / level
-                    pts.append(v[0] + base @ np.stack([v[1] - v[0], v[2] - v[0]]))
+                    pts.append(v[0] + base.T @ np.stack([v[1] - v[0], v[2] - v[0]]))
                     wts.append(bw / level**2)
         q, w = np.concatenate(pts), np.concatenate(wts)
         N = np.stack([1 - q[:, 0] - q[:, 1], q[:, 0], q[:, 1]], axis=1)
         dN = np.broadcast_to(np.array([[-1.0, -1.0], [1.0, 0.0], [0.0, 1.0]]), (q.shape[0], 3, 2))
         return N, np.array(dN), w
-    g = np.array([-np.sqrt(0.6), 0.0, np.sqrt(0.6)])
-    gw = np.array([5.0, 8.0, 5.0]) / 9.0
-    edges = np.linspace(-1.0, 1.0, level + 1)
-    s = np.concatenate([0.5 * (edges[i] + edges[i + 1]) + g / level for i in range(level)])
-    ws = np.tile(gw / level, level)
+    g, gw = get_quadrature(RefLine, 5)  # 3 Gauss points on [0, 1]
+    s = np.concatenate([-1.0 + 2.0 * (i + g[0]) / level for i in range(level)])
+    ws = np.tile(2.0 * gw / level, level)
     xi, eta = (v.ravel() for v in np.meshgrid(s, s, indexing="ij"))
     w = np.outer(ws, ws).ravel()
     sx, sy = np.array([-1.0, 1.0, 1.0, -1.0]), np.array([-1.0, -1.0, 1.0, 1.0])

@@ -22,48 +22,62 @@ import numba
 import numpy as np
 import scipy.sparse as sp
 
+from mortar_contact.sparse import bucket
+
+
+@numba.njit(cache=True)
+def _adjugate3(J, out):
+    """Adjugate of the 3 x 3 matrix ``J`` into ``out`` (:math:`J^{-1} = \\mathrm{adj}\\,J /
+    \\det J`); returns :math:`\\det J`."""
+    out[0, 0] = J[1, 1] * J[2, 2] - J[1, 2] * J[2, 1]
+    out[0, 1] = J[0, 2] * J[2, 1] - J[0, 1] * J[2, 2]
+    out[0, 2] = J[0, 1] * J[1, 2] - J[0, 2] * J[1, 1]
+    out[1, 0] = J[1, 2] * J[2, 0] - J[1, 0] * J[2, 2]
+    out[1, 1] = J[0, 0] * J[2, 2] - J[0, 2] * J[2, 0]
+    out[1, 2] = J[0, 2] * J[1, 0] - J[0, 0] * J[1, 2]
+    out[2, 0] = J[1, 0] * J[2, 1] - J[1, 1] * J[2, 0]
+    out[2, 1] = J[0, 1] * J[2, 0] - J[0, 0] * J[2, 1]
+    out[2, 2] = J[0, 0] * J[1, 1] - J[0, 1] * J[1, 0]
+    return J[0, 0] * out[0, 0] + J[0, 1] * out[1, 0] + J[0, 2] * out[2, 0]
+
+
+@numba.njit(cache=True)
+def _add_isotropic(Ke, grad, lam, mu, w):
+    """``Ke[3 a + i, 3 b + j] += w (lam g_ai g_bj + mu (g_a . g_b delta_ij + g_aj g_bi))``
+    for the nodal gradients ``grad`` (nodes, 3) at one integration point."""
+    k = grad.shape[0]
+    for a in range(k):
+        for b in range(k):
+            gg = grad[a, 0] * grad[b, 0] + grad[a, 1] * grad[b, 1] + grad[a, 2] * grad[b, 2]
+            for i in range(3):
+                for j in range(3):
+                    v = lam * grad[a, i] * grad[b, j] + mu * grad[a, j] * grad[b, i]
+                    if i == j:
+                        v += mu * gg
+                    Ke[3 * a + i, 3 * b + j] += w * v
+
 
 @numba.njit(cache=True)
 def tet4_element_matrices(p, t, lam, mu, Ke):
     """Element stiffness matrices ``Ke`` (n, 12, 12) of P1 tetrahedra, local DOF
     ``3 a + i`` for node a, component i."""
     g = np.empty((4, 3))
+    J = np.empty((3, 3))
+    inv = np.empty((3, 3))
     for e in range(t.shape[1]):
-        x0 = p[:, t[0, e]]
-        J = np.empty((3, 3))
         for k in range(3):
             for c in range(3):
-                J[c, k] = p[c, t[k + 1, e]] - x0[c]
-        det = (J[0, 0] * (J[1, 1] * J[2, 2] - J[1, 2] * J[2, 1])
-               - J[0, 1] * (J[1, 0] * J[2, 2] - J[1, 2] * J[2, 0])
-               + J[0, 2] * (J[1, 0] * J[2, 1] - J[1, 1] * J[2, 0]))  # fmt: skip
+                J[c, k] = p[c, t[k + 1, e]] - p[c, t[0, e]]
         # rows of J^-1 are the gradients of lambda_1..3
-        inv = np.empty((3, 3))
-        inv[0, 0] = J[1, 1] * J[2, 2] - J[1, 2] * J[2, 1]
-        inv[0, 1] = J[0, 2] * J[2, 1] - J[0, 1] * J[2, 2]
-        inv[0, 2] = J[0, 1] * J[1, 2] - J[0, 2] * J[1, 1]
-        inv[1, 0] = J[1, 2] * J[2, 0] - J[1, 0] * J[2, 2]
-        inv[1, 1] = J[0, 0] * J[2, 2] - J[0, 2] * J[2, 0]
-        inv[1, 2] = J[0, 2] * J[1, 0] - J[0, 0] * J[1, 2]
-        inv[2, 0] = J[1, 0] * J[2, 1] - J[1, 1] * J[2, 0]
-        inv[2, 1] = J[0, 1] * J[2, 0] - J[0, 0] * J[2, 1]
-        inv[2, 2] = J[0, 0] * J[1, 1] - J[0, 1] * J[1, 0]
+        det = _adjugate3(J, inv)
         for c in range(3):
             s = 0.0
             for k in range(3):
                 g[k + 1, c] = inv[k, c] / det
                 s += g[k + 1, c]
             g[0, c] = -s
-        V = abs(det) / 6.0
-        for a in range(4):
-            for b in range(4):
-                gg = g[a, 0] * g[b, 0] + g[a, 1] * g[b, 1] + g[a, 2] * g[b, 2]
-                for i in range(3):
-                    for j in range(3):
-                        v = lam * g[a, i] * g[b, j] + mu * g[a, j] * g[b, i]
-                        if i == j:
-                            v += mu * gg
-                        Ke[e, 3 * a + i, 3 * b + j] = V * v
+        Ke[e] = 0.0
+        _add_isotropic(Ke[e], g, lam, mu, abs(det) / 6.0)
 
 
 #: skfem's hexahedron node order as reference-cube corners
@@ -102,34 +116,14 @@ def hex8_element_matrices(p, t, corners, lam, mu, Ke):
                     for a in range(8):
                         s += p[c, t[a, e]] * dNq[q, a, k]
                     J[c, k] = s
-            # inverse by the adjugate
-            Ji[0, 0] = J[1, 1] * J[2, 2] - J[1, 2] * J[2, 1]
-            Ji[0, 1] = J[0, 2] * J[2, 1] - J[0, 1] * J[2, 2]
-            Ji[0, 2] = J[0, 1] * J[1, 2] - J[0, 2] * J[1, 1]
-            Ji[1, 0] = J[1, 2] * J[2, 0] - J[1, 0] * J[2, 2]
-            Ji[1, 1] = J[0, 0] * J[2, 2] - J[0, 2] * J[2, 0]
-            Ji[1, 2] = J[0, 2] * J[1, 0] - J[0, 0] * J[1, 2]
-            Ji[2, 0] = J[1, 0] * J[2, 1] - J[1, 1] * J[2, 0]
-            Ji[2, 1] = J[0, 1] * J[2, 0] - J[0, 0] * J[2, 1]
-            Ji[2, 2] = J[0, 0] * J[1, 1] - J[0, 1] * J[1, 0]
-            det = J[0, 0] * Ji[0, 0] + J[0, 1] * Ji[1, 0] + J[0, 2] * Ji[2, 0]
+            det = _adjugate3(J, Ji)  # J^-1 = Ji / det
             for a in range(8):
                 for c in range(3):
                     s = 0.0
                     for k in range(3):
                         s += dNq[q, a, k] * Ji[k, c]
                     grad[a, c] = s / det
-            w = abs(det) * 0.125
-            for a in range(8):
-                for b in range(8):
-                    gg = (grad[a, 0] * grad[b, 0] + grad[a, 1] * grad[b, 1]
-                          + grad[a, 2] * grad[b, 2])  # fmt: skip
-                    for i in range(3):
-                        for j in range(3):
-                            v = lam * grad[a, i] * grad[b, j] + mu * grad[a, j] * grad[b, i]
-                            if i == j:
-                                v += mu * gg
-                            Ke[e, 3 * a + i, 3 * b + j] += w * v
+            _add_isotropic(Ke[e], grad, lam, mu, abs(det) * 0.125)
 
 
 @numba.njit(cache=True)
@@ -137,18 +131,8 @@ def node_pattern(t, n_nodes):
     """Node adjacency of the elements ``t`` (nodes per element, n): CSR ``(indptr,
     indices)`` with the sorted neighbours of every node, itself included."""
     k, n = t.shape
-    count = np.zeros(n_nodes + 1, dtype=np.int64)
-    for e in range(n):
-        for a in range(k):
-            count[t[a, e] + 1] += 1
-    for i in range(n_nodes):
-        count[i + 1] += count[i]
-    elems = np.empty(k * n, dtype=np.int64)
-    fill = count[:-1].copy()
-    for e in range(n):
-        for a in range(k):
-            elems[fill[t[a, e]]] = e
-            fill[t[a, e]] += 1
+    count, order = bucket(t.T.copy().ravel(), n_nodes)  # position e k + a: element e
+    elems = order // k
     mark = -np.ones(n_nodes, dtype=np.int64)
     indptr = np.zeros(n_nodes + 1, dtype=np.int64)
     # first pass: the number of neighbours; second pass: the sorted neighbours

@@ -19,18 +19,28 @@ MIN_TRIPLETS = 100_000
 
 
 @numba.njit(cache=True)
+def bucket(keys, n_keys):
+    """Counting sort of the positions of ``keys`` (values in 0..n_keys-1): returns
+    ``(ptr, order)`` with ``order[ptr[i]:ptr[i + 1]]`` the positions k of key i, in
+    increasing k."""
+    m = keys.shape[0]
+    ptr = np.zeros(n_keys + 1, dtype=np.int64)
+    for k in range(m):
+        ptr[keys[k] + 1] += 1
+    for i in range(n_keys):
+        ptr[i + 1] += ptr[i]
+    order = np.empty(m, dtype=np.int64)
+    fill = ptr[:-1].copy()
+    for k in range(m):
+        order[fill[keys[k]]] = k
+        fill[keys[k]] += 1
+    return ptr, order
+
+
+@numba.njit(cache=True)
 def _compress(rows, cols, vals, n_rows, n_cols):
     m = rows.shape[0]
-    count = np.zeros(n_rows + 1, dtype=np.int64)
-    for k in range(m):
-        count[rows[k] + 1] += 1
-    for i in range(n_rows):
-        count[i + 1] += count[i]
-    order = np.empty(m, dtype=np.int64)
-    fill = count[:-1].copy()
-    for k in range(m):
-        order[fill[rows[k]]] = k
-        fill[rows[k]] += 1
+    count, order = bucket(rows, n_rows)
     slot = -np.ones(n_cols, dtype=np.int64)
     indptr = np.zeros(n_rows + 1, dtype=np.int64)
     indices = np.empty(m, dtype=np.int64)

@@ -55,24 +55,20 @@ def pair_moments(
     xm_pairs: np.ndarray,
     seg: Segmentation3D,
     need: np.ndarray | None = None,
-    out: tuple[np.ndarray, np.ndarray] | None = None,
 ) -> tuple[np.ndarray, np.ndarray]:
     """Moments ``[Me (ks*ks), De (ks), Q (ks*km)]`` of every segmented pair and their
     derivatives w.r.t. the ``3 (ks + km)`` pair coordinates.
 
     ``xs_pairs`` (n, ks, 3), ``xm_pairs`` (n, km, 3): current coordinates of each pair.
     ``need`` (n,) bool: the pairs whose derivatives are computed (default all; the other
-    rows of ``jac`` are left as they are). ``out``: ``(vals, jac)`` arrays to write into.
+    rows of ``jac`` are not written).
     """
     n, ks = xs_pairs.shape[:2]
     km = xm_pairs.shape[1]
     kernel = getattr(gen, f"pair_moments_{FACET_NAMES[ks]}_{FACET_NAMES[km]}")
     gp, gw = _rule(2 if ks == km == 3 else 4)
     nv = ks * ks + ks + ks * km
-    if out is None:
-        vals, jac = np.empty((n, nv)), np.empty((n, nv, 3 * (ks + km)))
-    else:
-        vals, jac = out
+    vals, jac = np.empty((n, nv)), np.empty((n, nv, 3 * (ks + km)))
     need = np.ones(n, dtype=np.bool_) if need is None else np.asarray(need, dtype=np.bool_)
     if n:
         kernel(
@@ -123,14 +119,9 @@ def assemble_mortar_facet3(
         :func:`~mortar_contact.conditions.operators.with_derivative_rows`).
     """
     standard = basis == "standard"
-    order = np.argsort(seg.slave_facet, kind="stable")
-    ps = np.ascontiguousarray(seg.slave_facet[order])
-    pm = np.ascontiguousarray(seg.master_facet[order])
-    sub = Segmentation3D(
-        slave_facet=ps, master_facet=pm, n_vertices=seg.n_vertices[order],
-        vertices=seg.vertices[order], kind=seg.kind[order], a=seg.a[order], b=seg.b[order],
-        frame=seg.frame[order],
-    )  # fmt: skip
+    sub = seg.take(np.argsort(seg.slave_facet, kind="stable"))
+    ps = np.ascontiguousarray(sub.slave_facet)
+    pm = np.ascontiguousarray(sub.master_facet)
     xs_pairs, xm_pairs = xs[slave_facets[ps]], xm[master_facets[pm]]
     # derivatives of the pairs of slave facets with a derivative row or a loaded node only
     hot = np.ones(xs.shape[0], dtype=bool) if rows is None else np.array(rows, dtype=bool)
@@ -144,12 +135,7 @@ def assemble_mortar_facet3(
         missing = np.any(want[slave_facets[ps]], axis=1) & ~have
         if missing.any():
             idx = np.flatnonzero(missing)
-            part = Segmentation3D(
-                slave_facet=ps[idx], master_facet=pm[idx], n_vertices=sub.n_vertices[idx],
-                vertices=sub.vertices[idx], kind=sub.kind[idx], a=sub.a[idx], b=sub.b[idx],
-                frame=sub.frame[idx],
-            )  # fmt: skip
-            _, jp = pair_moments(xs_pairs[idx], xm_pairs[idx], part)
+            _, jp = pair_moments(xs_pairs[idx], xm_pairs[idx], sub.take(idx))
             jac[idx] = jp
             have[idx] = True
 

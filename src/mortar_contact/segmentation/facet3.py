@@ -280,6 +280,14 @@ class Segmentation3D:
     def n_pairs(self) -> int:
         return int(self.slave_facet.shape[0])
 
+    def take(self, index: np.ndarray) -> Segmentation3D:
+        """The pairs ``index`` (an index or boolean array), in that order."""
+        return Segmentation3D(
+            slave_facet=self.slave_facet[index], master_facet=self.master_facet[index],
+            n_vertices=self.n_vertices[index], vertices=self.vertices[index],
+            kind=self.kind[index], a=self.a[index], b=self.b[index], frame=self.frame[index],
+        )  # fmt: skip
+
     def polygon_areas(self) -> np.ndarray:
         """Area of every clip polygon (shoelace formula)."""
         v = self.vertices
@@ -345,14 +353,7 @@ def segment_facets3(
         _segment(slave_x, master_x, ks, km, TOL, MIN_AREA, nvert, verts, kind, va, vb, frame)
     if np.any(nvert < 0):
         raise RuntimeError("clip polygon with more than 8 vertices (non-convex facet)")
-    keep = nvert >= 3
     return Segmentation3D(
-        slave_facet=np.asarray(slave_facet)[keep],
-        master_facet=np.asarray(master_facet)[keep],
-        n_vertices=nvert[keep],
-        vertices=verts[keep],
-        kind=kind[keep],
-        a=va[keep],
-        b=vb[keep],
-        frame=frame[keep],
-    )
+        slave_facet=np.asarray(slave_facet), master_facet=np.asarray(master_facet),
+        n_vertices=nvert, vertices=verts, kind=kind, a=va, b=vb, frame=frame,
+    ).take(nvert >= 3)  # fmt: skip

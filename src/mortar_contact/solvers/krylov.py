@@ -200,6 +200,10 @@ class KrylovAMG(DirectCondensed):
 
     # --- preconditioner --------------------------------------------------------------
     def _vcycle(self, b: np.ndarray) -> np.ndarray:
+        return v_cycle(self._hierarchy(), b)
+
+    def _hierarchy(self):
+        """The smoothed aggregation hierarchy of the bulk stiffness (built once)."""
         if self._ml is None:
             import pyamg
 
@@ -218,14 +222,14 @@ class KrylovAMG(DirectCondensed):
                 postsmoother=("gauss_seidel", {"sweep": "backward"}),
             )  # fmt: skip
             self.builds += 1
-        return v_cycle(self._ml, b)
+        return self._ml
 
     def _zone_solver(self, Khat_fn, coupled: np.ndarray, key: bytes, identity: np.ndarray):
         """Schwarz preconditioner for the zone around the DOFs ``coupled`` (rebuilt when
         ``key`` changes). ``Khat_fn(zone)`` returns the reduced operator as a function
         and its column block on the zone DOFs."""
         if self._zone is None or key != self._zone_key:
-            self._vcycle(np.zeros(self.Kff.shape[0]))  # make sure the hierarchy exists
+            self._hierarchy()
             if self._pattern is None:
                 K = self.Kff
                 self._pattern = sp.csr_matrix(

@@ -301,13 +301,13 @@ def search_radii(problem, u0: np.ndarray, u_target: np.ndarray) -> list[tuple]:
     motion = float(np.abs(du).max()) if du.size else 0.0
     out = []
     for p in problem.pairs:
-        xs = x[problem.surface_nodes(p.slave)]
-        length = p.slave.facet_sizes(xs) if xs.shape[1] == 3 else p.slave.facet_lengths(xs)
         if problem.settings.search_radius is not None:
             radius = np.full(p.slave.n_facets, float(problem.settings.search_radius))
             out.append((radius, radius))
-        else:
-            out.append((length + 1.5 * motion, 0.25 * length + motion))
+            continue
+        xs = x[problem.surface_nodes(p.slave)]
+        length = p.slave.facet_sizes(xs) if xs.shape[1] == 3 else p.slave.facet_lengths(xs)
+        out.append((length + 1.5 * motion, 0.25 * length + motion))
     return out
 
 
