@@ -135,7 +135,10 @@ class _ZoneSchwarz:
         self.zone = zone
         self.cols = sp.csr_matrix(columns)
         self.rows = self.cols.T.tocsr()  # the zone rows (Khat is symmetric)
-        self.lu = sla.splu(sp.csc_matrix(self.cols[zone]), permc_spec="MMD_AT_PLUS_A")
+        # the zone block of the symmetric positive definite Khat: diagonal pivots and a
+        # symmetric ordering (half the time of SuperLU's threshold pivoting)
+        self.lu = sla.splu(sp.csc_matrix(self.cols[zone]), permc_spec="MMD_AT_PLUS_A",
+                           diag_pivot_thresh=0.0, options=dict(SymmetricMode=True))  # fmt: skip
         self.vcycle = vcycle
         self.identity = identity  # DOFs where Khat is the identity (eliminated slots)
         self.Z = floating.copy()
