@@ -102,13 +102,18 @@ def dual_coefficients(me, ks, a, da):
 @numba.njit(cache=True)
 def _assemble(
     dim, ks, km, ptr, p_mf, vals, jac, a, da, sf, mf, xs, xm, nrm, lam, s_dofs, m_dofs, with_c,
-    standard, rows, with_ops, D, gap, Mr, Mc, Mv, Gr, Gc, Gv, Br, Bc, Bv, dDr, dDc, dDv, Cr, Cc,
-    Cv, Dsr, Dsc, Dsv,
+    standard, rows, with_ops, mark, D, gap, Mr, Mc, Mv, Gr, Gc, Gv, Br, Bc, Bv, dDr, dDc, dDv,
+    Cr, Cc, Cv, Dsr, Dsc, Dsv,
 ):  # fmt: skip
     """Loop over slave elements: D, M, weighted gap and their derivatives as COO triplets.
 
     The rows of ``G`` and ``dD`` are written only for the slave nodes with ``rows[j]``;
-    ``M``, ``B^T`` and ``D_jk`` only when ``with_ops``."""
+    ``M``, ``B^T`` and ``D_jk`` only when ``with_ops``. The derivative entries of one
+    element are first summed on its distinct DOFs (its slave nodes and the master nodes of
+    all its pairs; ``mark`` (n_dofs,) holds -1 and maps a DOF to its local index), so G
+    and dD get one triplet per row and distinct DOF and C one per pair of distinct DOFs:
+    the dual coefficients of an element depend on all of its pairs, which would otherwise
+    repeat every column once per pair."""
     nc = dim * (ks + km)
     kk2 = ks * ks
     qoff = kk2 + ks
@@ -119,8 +124,15 @@ def _assemble(
     ib = 0
     idd = 0
     ic = 0
-    kd = np.empty(nc * 8, dtype=np.int64)
-    dA = np.empty((nc * 8, ks, ks))
+    cap = nc * 8
+    kd = np.empty(cap, dtype=np.int64)
+    loc = np.empty(cap, dtype=np.int64)
+    ud = np.empty(cap, dtype=np.int64)
+    gl = np.zeros(cap)
+    dl = np.zeros(cap)
+    crow = np.zeros(cap, dtype=np.bool_)
+    Cl = np.zeros((cap, cap))
+    dA = np.empty((cap, ks, ks))
     for e in range(ptr.shape[0] - 1):
         p0 = ptr[e]
         p1 = ptr[e + 1]
@@ -128,15 +140,27 @@ def _assemble(
         if npair == 0:
             continue
         nk = nc * npair
-        if kd.shape[0] < nk:
-            kd = np.empty(nk, dtype=np.int64)
-            dA = np.empty((nk, ks, ks))
+        if cap < nk:
+            cap = nk
+            kd = np.empty(cap, dtype=np.int64)
+            loc = np.empty(cap, dtype=np.int64)
+            ud = np.empty(cap, dtype=np.int64)
+            gl = np.zeros(cap)
+            dl = np.zeros(cap)
+            crow = np.zeros(cap, dtype=np.bool_)
+            Cl = np.zeros((cap, cap))
+            dA = np.empty((cap, ks, ks))
         # derivatives are needed for a row of G / dD or a loaded node of C
         deriv = False
+        loaded = False
         for i in range(ks):
-            if rows[sf[e, i]] or (with_c and lam[sf[e, i]] != 0.0):
+            if rows[sf[e, i]]:
                 deriv = True
-        # global DOF of each local coordinate (q, k) and dA/d(q, k)
+            if with_c and lam[sf[e, i]] != 0.0:
+                deriv = True
+                loaded = True
+        # global DOF of each local coordinate (q, k), its distinct index, dA/d(q, k)
+        nu = 0
         for q in range(npair):
             p = p0 + q
             for k in range(nc):
@@ -145,6 +169,11 @@ def _assemble(
                 else:
                     dof = m_dofs[mf[p_mf[p], (k - dim * ks) // dim], k % dim]
                 kd[nc * q + k] = dof
+                if mark[dof] < 0:
+                    mark[dof] = nu
+                    ud[nu] = dof
+                    nu += 1
+                loc[nc * q + k] = mark[dof]
                 if not deriv:
                     continue
                 for i in range(ks):
@@ -153,6 +182,11 @@ def _assemble(
                         for c in range(nmom):
                             s += da[e, i * ks + r, c] * jac[p, c, k]
                         dA[nc * q + k, i, r] = s
+        if loaded:
+            for r in range(nu):
+                crow[r] = False
+                for u in range(nu):
+                    Cl[r, u] = 0.0
         for i in range(ks):
             j = sf[e, i]
             lj = lam[j] if with_c else 0.0
@@ -162,12 +196,17 @@ def _assemble(
                 De += vals[p0 + q, kk2 + i]
             D[j] += De
             if rj:
+                for u in range(nu):
+                    gl[u] = 0.0
+                    dl[u] = 0.0
                 for q in range(npair):
                     for k in range(nc):
-                        dDr[idd] = j
-                        dDc[idd] = kd[nc * q + k]
-                        dDv[idd] = jac[p0 + q, kk2 + i, k]
-                        idd += 1
+                        dl[loc[nc * q + k]] += jac[p0 + q, kk2 + i, k]
+                for u in range(nu):
+                    dDr[idd] = j
+                    dDc[idd] = ud[u]
+                    dDv[idd] = dl[u]
+                    idd += 1
             # slave part of the gap: -sum_k D_jk n_j . x_k; dual: D_jk = delta_jk De,
             # standard: D_jk = int N_j N_k
             for kk in range(ks if standard else 1):
@@ -192,10 +231,7 @@ def _assemble(
                 gap[j] -= w * nxs
                 for c in range(dim):
                     if rj:
-                        Gr[ig] = j
-                        Gc[ig] = s_dofs[kn, c]
-                        Gv[ig] = -w * nrm[j, c]
-                        ig += 1
+                        gl[mark[s_dofs[kn, c]]] -= w * nrm[j, c]
                     if with_ops:
                         Br[ib] = s_dofs[kn, c]
                         Bc[ib] = j
@@ -206,17 +242,14 @@ def _assemble(
                 for q in range(npair):
                     for k in range(nc):
                         dd = jac[p0 + q, col, k]
+                        u = loc[nc * q + k]
                         if rj:
-                            Gr[ig] = j
-                            Gc[ig] = kd[nc * q + k]
-                            Gv[ig] = -nxs * dd
-                            ig += 1
+                            gl[u] -= nxs * dd
                         if lj != 0.0:
                             for c in range(dim):
-                                Cr[ic] = s_dofs[kn, c]
-                                Cc[ic] = kd[nc * q + k]
-                                Cv[ic] = -lj * nrm[j, c] * dd
-                                ic += 1
+                                r = mark[s_dofs[kn, c]]
+                                Cl[r, u] -= lj * nrm[j, c] * dd
+                                crow[r] = True
             for pp in range(npair):
                 p = p0 + pp
                 for l in range(km):  # noqa: E741
@@ -235,10 +268,7 @@ def _assemble(
                     gap[j] += mv * nxm
                     for c in range(dim):
                         if rj:
-                            Gr[ig] = j
-                            Gc[ig] = m_dofs[ml, c]
-                            Gv[ig] = mv * nrm[j, c]
-                            ig += 1
+                            gl[mark[m_dofs[ml, c]]] += mv * nrm[j, c]
                         if with_ops:
                             Br[ib] = m_dofs[ml, c]
                             Bc[ib] = j
@@ -255,39 +285,72 @@ def _assemble(
                             if q == pp:
                                 for r in range(ks):
                                     dm += a[e, i, r] * jac[p, qoff + r * km + l, k]
+                            u = loc[qk]
                             if rj:
-                                Gr[ig] = j
-                                Gc[ig] = kd[qk]
-                                Gv[ig] = nxm * dm
-                                ig += 1
+                                gl[u] += nxm * dm
                             if lj != 0.0:
                                 for c in range(dim):
-                                    Cr[ic] = m_dofs[ml, c]
-                                    Cc[ic] = kd[qk]
-                                    Cv[ic] = lj * nrm[j, c] * dm
-                                    ic += 1
+                                    r = mark[m_dofs[ml, c]]
+                                    Cl[r, u] += lj * nrm[j, c] * dm
+                                    crow[r] = True
+            if rj:
+                for u in range(nu):
+                    Gr[ig] = j
+                    Gc[ig] = ud[u]
+                    Gv[ig] = gl[u]
+                    ig += 1
+        if loaded:
+            for r in range(nu):
+                if not crow[r]:
+                    continue
+                for u in range(nu):
+                    Cr[ic] = ud[r]
+                    Cc[ic] = ud[u]
+                    Cv[ic] = Cl[r, u]
+                    ic += 1
+        for u in range(nu):
+            mark[ud[u]] = -1
     return im, ig, ib, idd, ic, ids
 
 
+def _distinct_dofs(
+    npair: np.ndarray,
+    pair_master: np.ndarray,
+    master_facets: np.ndarray,
+    n_master: int,
+    dim: int,
+    ks: int,
+) -> np.ndarray:
+    """Upper bound of the distinct DOFs of every slave element: its slave nodes and the
+    distinct master nodes of its pairs (pairs sorted by slave element)."""
+    elem = np.repeat(np.arange(npair.shape[0], dtype=np.int64), npair)
+    nodes = master_facets[pair_master]  # (n_pairs, km)
+    key = np.unique((elem[:, None] * n_master + nodes).ravel())
+    n_mn = np.bincount(key // n_master, minlength=npair.shape[0])
+    return dim * (ks + n_mn)
+
+
 def _counts(
-    npair: np.ndarray, dim: int, ks: int, km: int, standard: bool, loaded: np.ndarray,
-    nrows: np.ndarray, with_ops: bool,
+    npair: np.ndarray, nu: np.ndarray, dim: int, ks: int, km: int, standard: bool,
+    loaded: np.ndarray, nrows: np.ndarray, with_ops: bool,
 ) -> tuple[int, ...]:  # fmt: skip
-    """Triplet counts of M, G, B^T, dD, C and the slave block D_jk; ``loaded`` (n_sf,)
-    is the number of nodes of each slave element with a non-zero multiplier (only those
-    contribute to C), ``nrows`` the number with a row of G and dD."""
+    """Triplet counts (upper bounds) of M, G, B^T, dD, C and the slave block D_jk;
+    ``nu`` (n_sf,) bounds the distinct DOFs of each slave element, ``loaded`` (n_sf,) is
+    the number of its nodes with a non-zero multiplier (only those contribute to C),
+    ``nrows`` the number with a row of G and dD."""
     P = npair.astype(np.int64)
-    nl = loaded[P > 0].astype(np.int64)
-    nr = nrows[P > 0].astype(np.int64)
-    P = P[P > 0]
-    nc = dim * (ks + km)
+    nz = P > 0
+    nl = loaded[nz].astype(np.int64)
+    nr = nrows[nz].astype(np.int64)
+    U = nu[nz].astype(np.int64)
+    P = P[nz]
     nk = ks if standard else 1  # slave nodes coupled to each multiplier in one element
     ops = int(with_ops)
     n_m = ops * int(np.sum(ks * km * P))
-    n_g = int(np.sum(nr * (nk * (dim + nc * P) + P * km * (dim + nc * P))))
+    n_g = int(np.sum(nr * U))
     n_b = ops * int(np.sum(ks * (nk * dim + P * km * dim)))
-    n_d = int(np.sum(nr * nc * P))
-    n_c = int(np.sum(nl * (nk * dim * nc * P + P * km * dim * nc * P)))
+    n_d = int(np.sum(nr * U))
+    n_c = int(np.sum((nl > 0) * U * U))
     n_s = ops * int(ks * nk * P.shape[0])
     return n_m, n_g, n_b, n_d, n_c, n_s
 
@@ -347,10 +410,21 @@ def assemble_operators(
     dofs = (np.ascontiguousarray(s_dofs, dtype=np.int64),
             np.ascontiguousarray(m_dofs, dtype=np.int64))  # fmt: skip
 
+    nu = _distinct_dofs(
+        npair,
+        np.asarray(pair_master, dtype=np.int64),
+        np.asarray(master_facets, dtype=np.int64),
+        xm.shape[0],
+        dim,
+        ks,
+    )
+    mark = np.full(n_dofs, -1, dtype=np.int64)
+
     def run(mask: np.ndarray, c: bool, ops: bool, lam_c: np.ndarray = lam_arr):
         loaded = np.count_nonzero(lam_c[slave_facets] != 0.0, axis=1) if c else npair * 0
         nrows = np.count_nonzero(mask[slave_facets], axis=1)
-        n_m, n_g, n_b, n_d, n_c, n_ds = _counts(npair, dim, ks, km, standard, loaded, nrows, ops)
+        n_m, n_g, n_b, n_d, n_c, n_ds = _counts(npair, nu, dim, ks, km, standard, loaded,
+                                                nrows, ops)  # fmt: skip
         D = np.zeros(n_s)
         gap = np.zeros(n_s)
         t = [
@@ -359,7 +433,7 @@ def assemble_operators(
         ]
         (Mr, Mc, Mv), (Gr, Gc, Gv), (Br, Bc, Bv), (dDr, dDc, dDv), (Cr, Cc, Cv), (Sr, Sc, Sv) = t
         counts = _assemble(
-            *args, lam_c, *dofs, c, standard, mask.astype(np.bool_), ops, D, gap,
+            *args, lam_c, *dofs, c, standard, mask.astype(np.bool_), ops, mark, D, gap,
             Mr, Mc, Mv, Gr, Gc, Gv, Br, Bc, Bv, dDr, dDc, dDv, Cr, Cc, Cv, Sr, Sc, Sv,
         )  # fmt: skip
         shapes = ((n_s, xm.shape[0]), (n_s, n_dofs), (n_dofs, n_s), (n_s, n_dofs),
