@@ -183,15 +183,39 @@ def _clip(P, ks, Q, km, tol, out_v, out_kind, out_a, out_b, fbuf, ibuf):
 
 
 @numba.njit(cache=True)
-def _segment(xs, xm, ks, km, tol_rel, min_area, nvert, verts, kind, va, vb, frame):
+def _separated(P, ks, Q, km, tol):
+    """Whether the bounding boxes of the polygons P and Q (plane coordinates) are more
+    than ``tol`` apart along an axis; the clip polygon of such a pair is empty."""
+    for c in range(2):
+        lo_p = P[0, c]
+        hi_p = P[0, c]
+        for i in range(1, ks):
+            lo_p = min(lo_p, P[i, c])
+            hi_p = max(hi_p, P[i, c])
+        lo_q = Q[0, c]
+        hi_q = Q[0, c]
+        for k in range(1, km):
+            lo_q = min(lo_q, Q[k, c])
+            hi_q = max(hi_q, Q[k, c])
+        if lo_q > hi_p + tol or lo_p > hi_q + tol:
+            return True
+    return False
+
+
+@numba.njit(cache=True)
+def _segment(xs, xm, ks, km, tol_rel, min_area, src, nvert, verts, kind, va, vb, frame):
+    """Clip every candidate pair; the pairs with a clip polygon are written compactly:
+    row o of the outputs belongs to candidate ``src[o]``. Returns the number of rows, or
+    -1 when a clip polygon has more than ``MAX_VERTICES`` vertices."""
     fbuf = np.empty((5, _CAP))
     ibuf = np.empty((10, _CAP), dtype=np.int64)
     P = np.empty((ks, 2))
     Q = np.empty((km, 2))
     Qc = np.empty((km, 2))
     order = np.empty(km, dtype=np.int64)
+    o = 0
     for p in range(xs.shape[0]):
-        fr = frame[p]
+        fr = frame[o]
         _frame(xs[p], ks, fr)
         size = 0.0
         for i in range(ks):
@@ -215,37 +239,46 @@ def _segment(xs, xm, ks, km, tol_rel, min_area, nvert, verts, kind, va, vb, fram
         for k in range(km):
             j = (k + 1) % km
             area_m += 0.5 * (Q[k, 0] * Q[j, 1] - Q[j, 0] * Q[k, 1])
-        nvert[p] = 0
         if abs(area_m) <= min_area * area_s:
             continue  # master facet seen edge-on from the slave plane
+        if _separated(P, ks, Q, km, tol_rel * size):
+            continue  # the projections' bounding boxes do not meet: nothing to clip
         # the master polygon runs clockwise in the slave frame (opposed normals): reverse it
         for k in range(km):
             order[k] = km - 1 - k if area_m < 0.0 else k
         for k in range(km):
             Qc[k, 0] = Q[order[k], 0]
             Qc[k, 1] = Q[order[k], 1]
-        out_v = verts[p]
-        m = _clip(P, ks, Qc, km, tol_rel * size, out_v, kind[p], va[p], vb[p], fbuf, ibuf)
+        out_v = verts[o]
+        m = _clip(P, ks, Qc, km, tol_rel * size, out_v, kind[o], va[o], vb[o], fbuf, ibuf)
         if m < 0:
-            nvert[p] = -1
-            continue
+            return -1
         if m < 3:
             continue
         for k in range(m):
-            if kind[p, k] == MASTER_NODE:
-                va[p, k] = order[va[p, k]]
-            elif kind[p, k] == EDGE_CROSSING:
+            if kind[o, k] == MASTER_NODE:
+                va[o, k] = order[va[o, k]]
+            elif kind[o, k] == EDGE_CROSSING:
                 # clipped edge k of the reordered polygon joins order[k] and order[k+1]
-                a = order[vb[p, k]]
-                b = order[(vb[p, k] + 1) % km]
-                vb[p, k] = a if b == (a + 1) % km else b
+                a = order[vb[o, k]]
+                b = order[(vb[o, k] + 1) % km]
+                vb[o, k] = a if b == (a + 1) % km else b
         area = 0.0
         for k in range(m):
             j = (k + 1) % m
             area += 0.5 * (out_v[k, 0] * out_v[j, 1] - out_v[j, 0] * out_v[k, 1])
         if area <= min_area * area_s:
             continue
-        nvert[p] = m
+        nvert[o] = m
+        src[o] = p
+        for k in range(m, MAX_VERTICES):  # unused slots are zero
+            out_v[k, 0] = 0.0
+            out_v[k, 1] = 0.0
+            kind[o, k] = 0
+            va[o, k] = 0
+            vb[o, k] = 0
+        o += 1
+    return o
 
 
 @dataclass(frozen=True)
@@ -343,17 +376,23 @@ def segment_facets3(
     master_x = np.ascontiguousarray(master_x, dtype=float)
     n, ks = slave_x.shape[:2]
     km = master_x.shape[1]
-    nvert = np.zeros(n, dtype=np.int64)
-    verts = np.zeros((n, MAX_VERTICES, 2))
-    kind = np.zeros((n, MAX_VERTICES), dtype=np.int64)
-    va = np.zeros((n, MAX_VERTICES), dtype=np.int64)
-    vb = np.zeros((n, MAX_VERTICES), dtype=np.int64)
-    frame = np.zeros((n, 4, 3))
+    # rows are written compactly, so only the pages of the overlapping pairs are touched
+    src = np.empty(n, dtype=np.int64)
+    nvert = np.empty(n, dtype=np.int64)
+    verts = np.empty((n, MAX_VERTICES, 2))
+    kind = np.empty((n, MAX_VERTICES), dtype=np.int64)
+    va = np.empty((n, MAX_VERTICES), dtype=np.int64)
+    vb = np.empty((n, MAX_VERTICES), dtype=np.int64)
+    frame = np.empty((n, 4, 3))
+    o = 0
     if n:
-        _segment(slave_x, master_x, ks, km, TOL, MIN_AREA, nvert, verts, kind, va, vb, frame)
-    if np.any(nvert < 0):
+        o = _segment(slave_x, master_x, ks, km, TOL, MIN_AREA, src, nvert, verts, kind, va,
+                     vb, frame)  # fmt: skip
+    if o < 0:
         raise RuntimeError("clip polygon with more than 8 vertices (non-convex facet)")
+    keep = src[:o]
     return Segmentation3D(
-        slave_facet=np.asarray(slave_facet), master_facet=np.asarray(master_facet),
-        n_vertices=nvert, vertices=verts, kind=kind, a=va, b=vb, frame=frame,
-    ).take(nvert >= 3)  # fmt: skip
+        slave_facet=np.asarray(slave_facet)[keep], master_facet=np.asarray(master_facet)[keep],
+        n_vertices=nvert[:o].copy(), vertices=verts[:o].copy(), kind=kind[:o].copy(),
+        a=va[:o].copy(), b=vb[:o].copy(), frame=frame[:o].copy(),
+    )  # fmt: skip
