@@ -33,6 +33,27 @@ def _normals(x: np.ndarray, facets: np.ndarray) -> np.ndarray:
     return n / np.linalg.norm(n, axis=1)[:, None]
 
 
+def _near_centres(c_s, half_s, c_m, half_m) -> tuple[np.ndarray, np.ndarray]:
+    """Pairs whose box centres are within the sum of their half-diagonals (a necessary
+    condition for overlapping boxes). The master boxes are grouped by size, in classes a
+    factor 2 apart, each with its own ``cKDTree`` queried at the class's largest size: on
+    a graded surface one large facet would otherwise widen every query."""
+    if c_m.shape[0] == 0 or c_s.shape[0] == 0:
+        return np.zeros(0, dtype=np.int64), np.zeros(0, dtype=np.int64)
+    cls = np.floor(np.log2(np.maximum(half_m, 1e-300) / max(half_m.max(), 1e-300)))
+    cls = np.maximum(cls, -20.0)
+    out_s, out_m = [], []
+    for k in np.unique(cls):
+        members = np.flatnonzero(cls == k)
+        hits = cKDTree(c_m[members]).query_ball_point(c_s, half_s + half_m[members].max())
+        counts = np.fromiter((len(h) for h in hits), dtype=np.int64, count=len(hits))
+        out_s.append(np.repeat(np.arange(len(hits)), counts))
+        flat = np.fromiter(itertools.chain.from_iterable(hits), dtype=np.int64,
+                           count=int(counts.sum()))  # fmt: skip
+        out_m.append(members[flat])
+    return np.concatenate(out_s), np.concatenate(out_m)
+
+
 def find_pairs(
     xs: np.ndarray,
     slave_facets: np.ndarray,
@@ -67,12 +88,7 @@ def find_pairs(
     c_m = 0.5 * (lo_m + hi_m)
     half_s = 0.5 * np.linalg.norm(hi_s - lo_s, axis=1)
     half_m = 0.5 * np.linalg.norm(hi_m - lo_m, axis=1)
-    tree = cKDTree(c_m)
-    # boxes overlap => centre distance <= both half-diagonals
-    hits = tree.query_ball_point(c_s, half_s + half_m.max())
-    counts = np.fromiter((len(h) for h in hits), dtype=np.int64, count=len(hits))
-    cs = np.repeat(np.arange(len(hits)), counts)
-    cm = np.fromiter(itertools.chain.from_iterable(hits), dtype=np.int64, count=int(counts.sum()))
+    cs, cm = _near_centres(c_s, half_s, c_m, half_m)
     # the inflated slave box must overlap the master box
     ok = np.all(lo_s[cs] <= hi_m[cm], axis=1) & np.all(lo_m[cm] <= hi_s[cs], axis=1)
     cs, cm = cs[ok], cm[ok]

@@ -319,7 +319,9 @@ def _missed_pairs(pd: _PairData, x: np.ndarray, reach, active: np.ndarray):
     hot = np.flatnonzero(np.any(active[pd.sf], axis=1))
     if hot.size == 0:
         return None
-    cs, cm = find_pairs(xs, pd.sf[hot], xm, pd.mf, reach[0][hot], margin=reach[1][hot])
+    # at the state itself no sliding is left to cover: an overlapping master facet meets
+    # the slave facet's prism of half-height r, so the search needs no surface margin
+    cs, cm = find_pairs(xs, pd.sf[hot], xm, pd.mf, reach[0][hot], margin=0.0)
     cs = hot[cs]
     n_mf = pd.mf.shape[0]
     new = ~np.isin(cs * n_mf + cm, pd.cand_s * n_mf + pd.cand_m)
