@@ -95,8 +95,12 @@ def floating_modes(problem, modes: np.ndarray) -> np.ndarray:
         m = modes[lo:hi]
         scale = np.abs(m).max(axis=0)
         m = m / np.where(scale > 0, scale, 1.0)
-        _, sv, vt = np.linalg.svd(m[fixed[lo:hi]], full_matrices=True)
-        sv = np.concatenate([sv, np.zeros(m.shape[1] - sv.shape[0])])
+        # singular values and right vectors of the held rows, through the small triangular
+        # factor of a QR (the SVD of the tall block itself would build its square U)
+        held = m[fixed[lo:hi]]
+        if held.shape[0] < m.shape[1]:
+            held = np.vstack([held, np.zeros((m.shape[1] - held.shape[0], m.shape[1]))])
+        _, sv, vt = np.linalg.svd(np.linalg.qr(held, mode="r"))
         for v, sigma in zip(vt, sv, strict=True):
             if sigma <= 1e-8 * max(np.sqrt(hi - lo), 1.0):
                 z = np.zeros(problem.n_dofs)
