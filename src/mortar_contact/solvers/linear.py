@@ -167,8 +167,9 @@ class DirectCondensed:
         return u
 
 
-#: 3D problems with more free DOFs than this use the AMG back end under "auto".
-AMG_MIN_DOFS = 20000
+#: 3D problems with more free DOFs than this use the AMG back end under "auto" (on the
+#: hertz3d meshes it is already twice as fast as the sparse direct solvers at 4000 DOFs).
+AMG_MIN_DOFS = 3000
 
 
 def prefer_amg(problem) -> bool:

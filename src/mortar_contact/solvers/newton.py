@@ -57,6 +57,10 @@ DIVERGED = 1e8
 #: many successive iterations of one kinematics phase.
 GROWTH_LIMIT = 3
 GROWTH_FACTOR = 2.0
+#: The geometrically linear predictor (iterated, when no exact LCP solve is available)
+#: hands over once a solve changes at most this share of its active set: the current
+#: kinematics move the contact edge by more than that anyway.
+PREDICTOR_SETTLED = 0.05
 #: The force residual counts as converged below this many eps |K| |u| (round-off level).
 ROUNDOFF_FACTOR = 1e3
 
@@ -666,6 +670,10 @@ def _iterate(problem, pdata, st: _State, solver, load_factor, base, kinematics,
         ok = res_ok and ng <= tol_gap and (linear or du_rel <= s.tol_displacement)
         if s.mode == "full":
             if ok and changed == 0 and st.n_solves > 0:
+                return c, active
+            if predictor and res_ok and st.n_solves > 0 and (
+                changed <= PREDICTOR_SETTLED * max(int(trial.sum()), 1)
+            ):
                 return c, active
         elif ok and solved_in_pass:
             if np.array_equal(trial, frozen):

@@ -1,0 +1,150 @@
+"""Unstructured tetrahedral meshes of the hertz3d problem, made with gmsh.
+
+What it shows: the input that ``examples/hertz3d.py --mesh`` reads, on meshes without the
+regular pattern of the built-in ones. gmsh (``pip install gmsh``) is needed only to run
+this script; mortar_contact does not depend on it.
+
+The geometry is that of hertz3d: the quarter of the lower half sphere (R = 10, centre
+(0, 0, R)) and the block [0, 40] x [0, 40] x [-40, 0], two separate volumes that touch at
+the origin. The block's top face is split into the master patch [0, P] x [0, P]
+(``block_contact``, P = ``--patch``) and the rest (``block_top_free``). The mesh size is a
+gmsh ``Threshold`` field on the distance r to the origin: h_c for r <= ``--zone``, growing
+linearly to ``--hfar`` at r = ``--rfar`` (Frontal-Delaunay surfaces, Delaunay volumes,
+gmsh's optimiser on). Every physical group that hertz3d reads is written (MSH 4.1).
+
+Usage::
+
+    python examples/hertz3d_gmsh.py --h 0.125 0.1 0.07 --out meshes/
+    python examples/hertz3d.py --mesh meshes/hertz3d_gmsh_h0.1.msh --repeat 3
+"""
+
+from __future__ import annotations
+
+import argparse
+import sys
+import time
+from pathlib import Path
+
+R = 10.0
+BLOCK = 40.0
+#: physical surfaces of each body, as hertz3d reads them
+SPHERE_GROUPS = ("sph_contact", "sph_top", "sph_symx", "sph_symy")
+BLOCK_GROUPS = ("block_contact", "block_top_free", "block_symx", "block_symy", "block_bottom",
+                "block_sides")  # fmt: skip
+
+
+def _classify(gmsh, faces, patch: float, tol: float = 1e-6) -> dict[str, list[int]]:
+    """Physical group of every boundary surface, from its bounding box."""
+    out: dict[str, list[int]] = {}
+    for body, tags in faces.items():
+        for t in tags:
+            x0, y0, z0, x1, y1, z1 = gmsh.model.getBoundingBox(2, t)
+            if body == "sphere":
+                if x1 - x0 < tol:
+                    name = "sph_symx"
+                elif y1 - y0 < tol:
+                    name = "sph_symy"
+                elif z1 - z0 < tol:
+                    name = "sph_top"
+                else:
+                    name = "sph_contact"
+            elif z1 - z0 < tol and abs(z0) < tol:
+                inside = x1 <= patch + tol and y1 <= patch + tol
+                name = "block_contact" if inside else "block_top_free"
+            elif z1 - z0 < tol:
+                name = "block_bottom"
+            elif x1 - x0 < tol and abs(x0) < tol:
+                name = "block_symx"
+            elif y1 - y0 < tol and abs(y0) < tol:
+                name = "block_symy"
+            else:
+                name = "block_sides"
+            out.setdefault(name, []).append(t)
+    return out
+
+
+def make_mesh(h_c: float, path: str, zone: float = 1.6, hfar: float = 3.0,
+              rfar: float = 12.0, patch: float = 5.0) -> int:  # fmt: skip
+    """Write the mesh of contact-zone size ``h_c`` to ``path``; returns its node count."""
+    import gmsh
+
+    gmsh.initialize()
+    try:
+        gmsh.option.setNumber("General.Terminal", 0)
+        occ = gmsh.model.occ
+        sphere = occ.addSphere(0.0, 0.0, R, R)
+        quarter = occ.addBox(0.0, 0.0, 0.0, R, R, R)
+        occ.intersect([(3, sphere)], [(3, quarter)])
+        block = occ.addBox(0.0, 0.0, -BLOCK, BLOCK, BLOCK, BLOCK)
+        occ.fragment([(3, block)], [(2, occ.addRectangle(0.0, 0.0, 0.0, patch, patch))])
+        origin = occ.addPoint(0.0, 0.0, 0.0)
+        occ.synchronize()
+        volumes = {"sphere": [], "block": []}
+        for _, t in gmsh.model.getEntities(3):
+            z = occ.getCenterOfMass(3, t)[2]
+            volumes["sphere" if z > 0.0 else "block"].append(t)
+        faces = {
+            body: [t for d, t in gmsh.model.getBoundary([(3, v) for v in tags], oriented=False)
+                   if d == 2]
+            for body, tags in volumes.items()
+        }  # fmt: skip
+        groups = _classify(gmsh, faces, patch)
+        for name, tags in volumes.items():
+            gmsh.model.setPhysicalName(3, gmsh.model.addPhysicalGroup(3, tags), name)
+        for name in SPHERE_GROUPS + BLOCK_GROUPS:
+            if name not in groups:
+                raise RuntimeError(f"no surface found for the physical group {name!r}")
+            gmsh.model.setPhysicalName(2, gmsh.model.addPhysicalGroup(2, groups[name]), name)
+        field = gmsh.model.mesh.field
+        field.add("Distance", 1)
+        field.setNumbers(1, "PointsList", [origin])
+        field.add("Threshold", 2)
+        field.setNumber(2, "InField", 1)
+        field.setNumber(2, "SizeMin", h_c)
+        field.setNumber(2, "SizeMax", hfar)
+        field.setNumber(2, "DistMin", zone)
+        field.setNumber(2, "DistMax", rfar)
+        field.setAsBackgroundMesh(2)
+        for option, value in (("Mesh.MeshSizeExtendFromBoundary", 0),
+                              ("Mesh.MeshSizeFromPoints", 0),
+                              ("Mesh.MeshSizeFromCurvature", 0), ("Mesh.Algorithm", 6),
+                              ("Mesh.Algorithm3D", 1), ("Mesh.Optimize", 1),
+                              ("Mesh.MshFileVersion", 4.1)):  # fmt: skip
+            gmsh.option.setNumber(option, value)
+        gmsh.model.mesh.generate(3)
+        gmsh.write(path)
+        return len(gmsh.model.mesh.getNodes()[0])
+    finally:
+        gmsh.finalize()
+
+
+def main(argv=None) -> list[dict]:
+    ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    ap.add_argument("--h", type=float, nargs="+", default=[0.125, 0.1, 0.07])
+    ap.add_argument("--out", default=".", help="directory of the .msh files")
+    ap.add_argument("--zone", type=float, default=1.6, help="radius of the h_c zone")
+    ap.add_argument("--hfar", type=float, default=3.0, help="far-field cell size")
+    ap.add_argument("--rfar", type=float, default=12.0, help="radius where hfar is reached")
+    ap.add_argument("--patch", type=float, default=5.0, help="edge of the master patch")
+    args = ap.parse_args(argv)
+    for name, value in (("--zone", args.zone), ("--hfar", args.hfar), ("--patch", args.patch)):
+        if not value > 0:
+            ap.error(f"{name} {value}: must be > 0")
+    if not args.rfar > args.zone:
+        ap.error(f"--rfar {args.rfar}: must exceed --zone {args.zone}")
+    if any(not h > 0 for h in args.h):
+        ap.error(f"--h {args.h}: every size must be > 0")
+    out = Path(args.out)
+    out.mkdir(parents=True, exist_ok=True)
+    records = []
+    for h in args.h:
+        path = out / f"hertz3d_gmsh_h{h:g}.msh"
+        t0 = time.perf_counter()
+        n = make_mesh(h, str(path), args.zone, args.hfar, args.rfar, args.patch)
+        records.append(dict(h_c=h, path=str(path), n_nodes=n, time_s=time.perf_counter() - t0))
+        print(f"{path}: {n} nodes, {records[-1]['time_s']:.1f} s")
+    return records
+
+
+if __name__ == "__main__":
+    main(sys.argv[1:])
