@@ -20,6 +20,7 @@ Usage::
 
     python examples/hertz3d_bulk.py                   # tet and hex, h_c 0.25 0.125 0.0625
     python examples/hertz3d_bulk.py --h 0.125 --kind tet --json out.json
+    python examples/hertz3d_bulk.py --mesh hertz3d_gmsh_h0.1.msh   # the block of a gmsh file
 """
 
 from __future__ import annotations
@@ -40,11 +41,13 @@ import mortar_contact as mc  # noqa: E402
 E, NU, R, A = 200000.0, 0.3, 10.0, 1.0
 
 
-def indent(h_c: float, kind: str, core: float = 2.0, growth: float = 1.5) -> dict:
-    """Solve the displacement-driven indentation of the block; nodal reaction errors."""
+def indent(h_c: float, kind: str, core: float = 2.0, growth: float = 1.5, mesh=None) -> dict:
+    """Solve the displacement-driven indentation of the block (built-in, or ``mesh``
+    with the hertz3d boundary names); nodal reaction errors."""
     import pyamg
 
-    _, mesh = mc.meshing3d.hertz3d_meshes(h_c, kind, core=core, growth=growth)
+    if mesh is None:
+        _, mesh = mc.meshing3d.hertz3d_meshes(h_c, kind, core=core, growth=growth)
     t0 = time.perf_counter()
     solid = mc.Solid(mesh, E=E, nu=NU, name="block")
     K = solid.stiffness().tocsr()
@@ -90,8 +93,8 @@ def indent(h_c: float, kind: str, core: float = 2.0, growth: float = 1.5) -> dic
     groups = {}
     for name, sel in (("plane", plane & zone), ("inside", ~plane & zone)):
         e = err[sel]
-        groups[name] = dict(n=int(sel.sum()), mean=float(e.mean()), min=float(e.min()),
-                            max=float(e.max()))  # fmt: skip
+        groups[name] = dict(n=int(sel.sum()), mean=float(e.mean()), std=float(e.std()),
+                            min=float(e.min()), max=float(e.max()))  # fmt: skip
     return dict(
         kind=kind, h_c=h_c, n_dofs=int(solid.n_dofs), cg_iterations=len(residuals) - 1,
         time_solve_s=t_solve, plane=groups["plane"], inside=groups["inside"],
@@ -103,21 +106,35 @@ def main(argv=None) -> list[dict]:
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("--h", type=float, nargs="+", default=[0.25, 0.125, 0.0625])
     ap.add_argument("--kind", nargs="+", default=["tet", "hex"], choices=["tet", "hex"])
+    ap.add_argument("--mesh", nargs="+",
+                    help="hertz3d gmsh files (tetrahedra): their block instead")  # fmt: skip
     ap.add_argument("--json", help="write one record per mesh to this file")
     args = ap.parse_args(argv)
     print("nodal reaction pressure - Hertz, relative to p0, nodes with r < 0.8 a")
     print(f"{'kind':>4} {'h_c':>7} {'dofs':>7} {'its':>4} {'t_s':>6} {'plane mean':>10} "
-          f"{'inside mean':>11} {'inside min..max':>16} {'bias':>7}")  # fmt: skip
+          f"{'inside mean':>11} {'inside std':>10} {'inside min..max':>16} "
+          f"{'bias':>7}")  # fmt: skip
+    cases = [(kind, h, None) for kind in args.kind for h in args.h]
+    if args.mesh:
+        cases = [("tet", float("nan"), path) for path in args.mesh]
     records = []
-    for kind in args.kind:
-        for h in args.h:
-            rec = indent(h, kind)
-            records.append(rec)
-            pl, ins = rec["plane"], rec["inside"]
-            print(f"{kind:>4} {h:>7g} {rec['n_dofs']:>7d} {rec['cg_iterations']:>4d} "
-                  f"{rec['time_solve_s']:>6.1f} {100 * pl['mean']:>+9.2f}% "
-                  f"{100 * ins['mean']:>+10.2f}% {100 * ins['min']:>+7.2f}.."
-                  f"{100 * ins['max']:<+7.2f} {100 * rec['bias']:>+6.2f}%")  # fmt: skip
+    for kind, h, path in cases:
+        mesh = None
+        if path is not None:
+            import skfem
+
+            full = skfem.MeshTet.load(path)
+            mesh = full.restrict(full.subdomains["block"])
+        rec = indent(h, kind, mesh=mesh)
+        if path is not None:
+            rec["mesh"] = str(path)
+        records.append(rec)
+        pl, ins = rec["plane"], rec["inside"]
+        name = kind if path is None else Path(path).stem[-8:]
+        print(f"{name:>4} {h:>7g} {rec['n_dofs']:>7d} {rec['cg_iterations']:>4d} "
+              f"{rec['time_solve_s']:>6.1f} {100 * pl['mean']:>+9.2f}% "
+              f"{100 * ins['mean']:>+10.2f}% {100 * ins['std']:>9.2f}% {100 * ins['min']:>+7.2f}.."
+              f"{100 * ins['max']:<+7.2f} {100 * rec['bias']:>+6.2f}%")  # fmt: skip
     hertz2d.write_records(args.json, records)
     return records
 
