@@ -14,7 +14,8 @@ The finite block makes every node read high by about the same amount, so the tab
 the mean error relative to p0 of two groups of nodes with r < 0.8 a, the nodes on the
 symmetry planes and the others, and their spread. A bulk discretisation without a
 directional bias gives two equal means; the difference of the two is the mesh-pattern
-error that a contact solution on the same mesh inherits.
+error that a contact solution on the same mesh inherits. ``e_L2`` is hertz3d's measure of
+these nodal pressures against the half-space p(r): what the bulk elements alone leave.
 
 Usage::
 
@@ -99,6 +100,9 @@ def indent(h_c: float, kind: str, core: float = 2.0, growth: float = 1.5, mesh=N
         kind=kind, h_c=h_c, n_dofs=int(solid.n_dofs), cg_iterations=len(residuals) - 1,
         time_solve_s=t_solve, plane=groups["plane"], inside=groups["inside"],
         bias=groups["plane"]["mean"] - groups["inside"]["mean"],
+        # hertz3d's e_L2 of these nodal pressures (nodes outside r < a carry none, as the
+        # Hertz pressure there): the bulk elements' share of a contact solution's e_L2
+        e_L2=float(np.sqrt(np.sum(area * err**2) / np.sum(area * (1.0 - rl**2 / A**2)))),
     )  # fmt: skip
 
 
@@ -113,7 +117,7 @@ def main(argv=None) -> list[dict]:
     print("nodal reaction pressure - Hertz, relative to p0, nodes with r < 0.8 a")
     print(f"{'kind':>4} {'h_c':>7} {'dofs':>7} {'its':>4} {'t_s':>6} {'plane mean':>10} "
           f"{'inside mean':>11} {'inside std':>10} {'inside min..max':>16} "
-          f"{'bias':>7}")  # fmt: skip
+          f"{'bias':>7} {'e_L2':>6}")  # fmt: skip
     cases = [(kind, h, None) for kind in args.kind for h in args.h]
     if args.mesh:
         cases = [("tet", float("nan"), path) for path in args.mesh]
@@ -134,7 +138,8 @@ def main(argv=None) -> list[dict]:
         print(f"{name:>4} {h:>7g} {rec['n_dofs']:>7d} {rec['cg_iterations']:>4d} "
               f"{rec['time_solve_s']:>6.1f} {100 * pl['mean']:>+9.2f}% "
               f"{100 * ins['mean']:>+10.2f}% {100 * ins['std']:>9.2f}% {100 * ins['min']:>+7.2f}.."
-              f"{100 * ins['max']:<+7.2f} {100 * rec['bias']:>+6.2f}%")  # fmt: skip
+              f"{100 * ins['max']:<+7.2f} {100 * rec['bias']:>+6.2f}% "
+              f"{100 * rec['e_L2']:>5.2f}%")  # fmt: skip
     hertz2d.write_records(args.json, records)
     return records
 
