@@ -56,6 +56,23 @@ def test_tree_search_equals_brute_force(seed):
     assert 0 < len(thin) < len(got)
 
 
+def test_graded_master_sizes_equal_brute_force():
+    """Master segments from 0.02 to 2 long (several size classes of the broad phase)."""
+    rng = np.random.default_rng(3)
+    lengths = 0.02 * 1.25 ** np.arange(21)  # graded, 0.02 .. 1.7
+    xm_ = np.concatenate([[0.0], np.cumsum(lengths)])[::-1]
+    xm, mf = chain(xm_, 0.02 * rng.standard_normal(xm_.size))
+    xs_ = np.sort(np.concatenate([[0.0], rng.uniform(0.0, xm_.max(), 59)]))
+    xs, sf = chain(xs_, np.full(60, 0.1))
+    radius = rng.uniform(0.1, 0.3, sf.shape[0])
+    cs, cm = find_pairs(xs, sf, xm, mf, radius, margin=0.02)
+    got = set(zip(cs.tolist(), cm.tolist(), strict=True))
+    assert got == brute_force(xs, sf, xm, mf, radius, margin=0.02)
+    paired = np.array(sorted({k for _, k in got}))
+    seg = np.abs(xm[mf[paired, 1], 0] - xm[mf[paired, 0], 0])
+    assert seg.min() < 0.05 and seg.max() > 0.5  # pairs in the small and the large classes
+
+
 def test_radius_and_orientation_decide():
     # the outward normal of a chain is (t_y, -t_x): x increasing faces down
     xs, sf = chain(np.array([0.0, 1.0, 2.0]), np.full(3, 0.3))  # slave above, normal -y
