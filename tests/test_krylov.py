@@ -109,3 +109,40 @@ def test_v_cycle_is_one_cycle_of_pyamg():
     b = np.random.default_rng(0).standard_normal(A.shape[0])
     x = ml.solve(b, maxiter=1, tol=1e-300, cycle="V")
     np.testing.assert_allclose(v_cycle(ml, b), x, rtol=0, atol=1e-14 * np.abs(x).max())
+
+
+@pytest.mark.parametrize("corner_only", [False, True])
+def test_floating_modes_are_the_rigid_motions_the_supports_leave_free(corner_only):
+    """The upper patch block is held only by contact along z (rollers on x = 0 and y = 0
+    hold the rest), so its one floating mode is the z translation. With only the ux of one
+    corner facet held (fewer held rows than rigid modes) the floating modes are the null
+    space of the held rows of its rigid-body modes."""
+    from scipy.linalg import null_space, subspace_angles
+
+    from mortar_contact.solvers.krylov import floating_modes, rigid_body_modes
+
+    pr = patch_problem("tet", "tet", 3, 4)
+    if corner_only:
+        up = pr.solids[1]
+        mesh = up.mesh.with_boundaries(
+            {"corner": lambda x: np.isclose(x[0], 0.0) & (x[1] < 0.3) & (x[2] > 0.7)}
+        )
+        lo = mc.Solid(pr.solids[0].mesh, E=E, nu=0.3, name="lower")
+        up = mc.Solid(mesh, E=E, nu=0.3, name="upper")
+        pr = mc.ContactProblem(
+            [lo, up], [mc.ContactPair(slave=(up, "bottom"), master=(lo, "top"))],
+            dirichlet=[mc.DirichletBC(lo, "bottom"), mc.DirichletBC(up, "corner", (0,))],
+        )  # fmt: skip
+    modes = rigid_body_modes(pr)
+    Z = floating_modes(pr, modes)
+    lo, hi = pr.dof_offset[1], pr.dof_offset[2]
+    on_upper = np.zeros(pr.n_dofs, dtype=bool)
+    on_upper[lo:hi] = True
+    assert np.abs(Z[~on_upper[pr.free]]).max() == 0.0  # the lower block is held
+    held = np.zeros(pr.n_dofs, dtype=bool)
+    held[pr.fixed] = True
+    expected = modes[lo:hi] @ null_space(modes[lo:hi][held[lo:hi]])
+    assert Z.shape[1] == expected.shape[1] == (3 if corner_only else 1)
+    got = np.zeros((pr.n_dofs, Z.shape[1]))
+    got[pr.free] = Z
+    assert np.max(subspace_angles(got[lo:hi], expected)) < 1e-10
