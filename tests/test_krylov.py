@@ -146,3 +146,60 @@ def test_floating_modes_are_the_rigid_motions_the_supports_leave_free(corner_onl
     got = np.zeros((pr.n_dofs, Z.shape[1]))
     got[pr.free] = Z
     assert np.max(subspace_angles(got[lo:hi], expected)) < 1e-10
+
+
+def test_amg_solves_repeat_exactly_and_auto_keeps_stiff_penalties_direct():
+    """pyamg's spectral-radius estimates start from random vectors; with the seeded
+    hierarchy two runs give the same iterates bit for bit. Under "auto" a 4k-DOF sphere
+    takes AMG with ALM, and a direct solver with a penalty of 1e6 E/h (the AMG
+    preconditioner works on the bulk stiffness without the penalty)."""
+    from examples.hertz3d import build_problem
+
+    sphere, block_ = mc.meshing3d.hertz3d_meshes(0.5, "tet")
+    runs = []
+    for _ in range(2):
+        np.random.seed(len(runs))  # a different global state each time
+        pr, _, _ = build_problem(sphere, block_, "alm")
+        r = pr.solve()
+        assert r.linear_solver == "amg"
+        runs.append(r.u)
+    np.testing.assert_array_equal(runs[0], runs[1])
+    pr, _, _ = build_problem(sphere, block_, mc.Penalty(penalty_factor=1e6))
+    assert pr.solve().linear_solver in ("direct", "interface")
+
+
+def test_gmres_out_of_iterations_fails_the_step_and_keeps_the_state(monkeypatch):
+    """A GMRES solve that runs out of iterations short of its tolerance stops the step
+    (instead of feeding inexact corrections to every later pass)."""
+    from examples.hertz3d import build_problem
+    from mortar_contact.errors import ConvergenceError
+    from mortar_contact.solvers import krylov
+
+    monkeypatch.setattr(krylov, "MAX_ITERATIONS", 2)
+    monkeypatch.setattr(krylov, "RESTART", 2)
+    sphere, block_ = mc.meshing3d.hertz3d_meshes(0.5, "tet")
+    pr, _, _ = build_problem(sphere, block_, "alm",
+                             settings=mc.NewtonSettings(linear_solver="amg"))  # fmt: skip
+    with pytest.raises(ConvergenceError, match="GMRES did not converge.*after 2 iterations"):
+        pr.solve()
+    assert not np.any(pr.u)
+
+
+def test_gmres_that_runs_out_of_iterations_short_of_its_tolerance_raises(monkeypatch):
+    """Right-preconditioned GMRES on diag(1 .. 2.18): 5 iterations leave a relative
+    residual of 3.4e-4, within the old 1e3 rtol acceptance but 340 times the tolerance
+    1e-6; 20 iterations converge."""
+    from mortar_contact.errors import ConvergenceError
+    from mortar_contact.solvers import krylov
+
+    d = 1.0 + 0.02 * np.arange(60)
+    b = np.ones(60)
+    solver = krylov.KrylovAMG.__new__(krylov.KrylovAMG)  # _gmres needs no problem
+    solver.iterations = []
+    monkeypatch.setattr(krylov, "RESTART", 5)
+    monkeypatch.setattr(krylov, "MAX_ITERATIONS", 5)
+    with pytest.raises(ConvergenceError, match="relative residual 3.4e-04 after 5"):
+        solver._gmres(lambda v: d * v, lambda v: v, b, 1e-6)
+    monkeypatch.setattr(krylov, "MAX_ITERATIONS", 20)
+    x = solver._gmres(lambda v: d * v, lambda v: v, b, 1e-6)
+    assert np.linalg.norm(d * x - b) <= 1e-6 * np.linalg.norm(b)

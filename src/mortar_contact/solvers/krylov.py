@@ -56,6 +56,11 @@ RTOL_PREDICTOR = 1e-6
 RTOL_PREDICTOR_CHANGE = 1e-2
 MAX_ITERATIONS = 1000
 RESTART = 100
+#: A solve that reaches MAX_ITERATIONS counts as converged only within this factor of its
+#: tolerance.
+STALL_FACTOR = 10.0
+#: Seed of pyamg's spectral-radius estimates (the global NumPy state is restored after).
+HIERARCHY_SEED = 0
 #: Layers of neighbouring nodes added to the contact zone of the exact local solve.
 ZONE_LAYERS = 2
 
@@ -222,12 +227,19 @@ class KrylovAMG(DirectCondensed):
                 K = (K + sp.diags(1e-6 * on * self.kdiag[self.problem.free])).tocsr()
             # the rigid-body modes are the exact near-null space of elasticity: they need
             # no improvement by relaxation (pyamg's default costs ~10-25 % of the setup)
-            self._ml = pyamg.smoothed_aggregation_solver(
-                K, B=self._modes, coarse_solver="splu", max_coarse=2000,
-                strength=("symmetric", {"theta": 0.0}), improve_candidates=None,
-                presmoother=("gauss_seidel", {"sweep": "forward"}),
-                postsmoother=("gauss_seidel", {"sweep": "backward"}),
-            )  # fmt: skip
+            # pyamg estimates spectral radii from random start vectors: a fixed seed makes
+            # the hierarchy, and so every GMRES iterate, the same from run to run
+            state = np.random.get_state()
+            np.random.seed(HIERARCHY_SEED)
+            try:
+                self._ml = pyamg.smoothed_aggregation_solver(
+                    K, B=self._modes, coarse_solver="splu", max_coarse=2000,
+                    strength=("symmetric", {"theta": 0.0}), improve_candidates=None,
+                    presmoother=("gauss_seidel", {"sweep": "forward"}),
+                    postsmoother=("gauss_seidel", {"sweep": "backward"}),
+                )  # fmt: skip
+            finally:
+                np.random.set_state(state)
             self.builds += 1
         return self._ml
 
@@ -281,13 +293,16 @@ class KrylovAMG(DirectCondensed):
             count[0] += 1
 
         scale = max(np.linalg.norm(rhs), 1e-300)
-        z, _ = sla.gmres(op, rhs, rtol=rtol, atol=0.0, restart=RESTART,
-                         maxiter=MAX_ITERATIONS // RESTART + 1, callback=cb,
-                         callback_type="pr_norm")  # fmt: skip
+        z, info = sla.gmres(op, rhs, rtol=rtol, atol=0.0, restart=RESTART,
+                            maxiter=MAX_ITERATIONS // RESTART, callback=cb,
+                            callback_type="pr_norm")  # fmt: skip
         x = precond(z)
         rel = np.linalg.norm(matvec(x) - rhs) / scale
         self.iterations.append(count[0])
-        if not np.isfinite(rel) or rel > 1e3 * rtol:
+        # a solve that runs out of iterations short of its tolerance fails: continuing with
+        # it would repeat such solves in every penalty pass and Newton iteration
+        stalled = info != 0 and rel > STALL_FACTOR * rtol
+        if not np.isfinite(rel) or rel > 1e3 * rtol or stalled:
             raise ConvergenceError(
                 f"GMRES did not converge (relative residual {rel:.1e} after {count[0]} "
                 "iterations); a body may be held only by contact, or try "

@@ -172,14 +172,38 @@ class DirectCondensed:
 AMG_MIN_DOFS = 3000
 
 
+#: Penalty factors (units of E_min / h) from which the AMG preconditioner, built on the
+#: bulk stiffness alone, loses its grip on the penalised system: such problems keep a
+#: direct solver up to AMG_MIN_DOFS_STIFF free DOFs.
+STIFF_PENALTY = 1e5
+AMG_MIN_DOFS_STIFF = 20000
+
+
+def penalty_scale(problem) -> float:
+    """Largest penalty of the problem in units of E_min / h (0 for ALM)."""
+    from mortar_contact.formulation import Penalty
+
+    form = problem.formulation
+    if not isinstance(form, Penalty):
+        return 0.0
+    if form.penalty is None:
+        return float(form.penalty_factor)
+    out = 0.0
+    for pair in problem.pairs:
+        e_min = min(pair.slave.solid.material.E, pair.master.solid.material.E)
+        h = pair.slave.element_sizes(problem.X[problem.surface_nodes(pair.slave)])
+        out = max(out, float(form.penalty * h.max() / e_min))
+    return out
+
+
 def prefer_amg(problem) -> bool:
     """AMG for large 3D problems with dual multipliers (sparse direct factorisations of 3D
-    stiffness matrices grow too fast in time and memory)."""
-    return (
-        problem.dim == 3
-        and problem.free.shape[0] > AMG_MIN_DOFS
-        and problem.formulation.basis == "dual"
-    )
+    stiffness matrices grow too fast in time and memory); a stiff penalty raises the size
+    from which it is preferred."""
+    if problem.dim != 3 or problem.formulation.basis != "dual":
+        return False
+    n_min = AMG_MIN_DOFS_STIFF if penalty_scale(problem) >= STIFF_PENALTY else AMG_MIN_DOFS
+    return problem.free.shape[0] > n_min
 
 
 def make_linear_solver(problem) -> DirectCondensed | InterfaceSchur:

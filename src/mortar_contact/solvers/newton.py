@@ -671,8 +671,11 @@ def _iterate(problem, pdata, st: _State, solver, load_factor, base, kinematics,
         if s.mode == "full":
             if ok and changed == 0 and st.n_solves > 0:
                 return c, active
-            if predictor and res_ok and st.n_solves > 0 and (
-                changed <= PREDICTOR_SETTLED * max(int(trial.sum()), 1)
+            if (
+                predictor
+                and res_ok
+                and st.n_solves > 0
+                and (changed <= PREDICTOR_SETTLED * max(int(trial.sum()), 1))
             ):
                 return c, active
         elif ok and solved_in_pass:

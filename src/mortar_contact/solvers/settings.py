@@ -37,8 +37,9 @@ class NewtonSettings:
         last; Newton iterates on the dense interface system), ``"direct"`` (condensed sparse
         system factorised in every iteration), ``"amg"`` (GMRES with a smoothed aggregation
         preconditioner, dual multipliers only) or ``"auto"`` (amg for 3D problems with more
-        than 3000 free DOFs and dual multipliers; else interface when there are contact
-        pairs and at most min(2000, 4 sqrt(n_free)) free surface DOFs; direct otherwise).
+        than 3000 free DOFs and dual multipliers, 20000 with a penalty of 1e5 E/h or
+        more; else interface when there are contact pairs and at most
+        min(2000, 4 sqrt(n_free)) free surface DOFs; direct otherwise).
     """
 
     max_iterations: int = 30
