@@ -181,3 +181,20 @@ def test_hertz3d_first_active_set_is_the_hertz_zone():
     assert len(reference) == 2 and reference[1]["n_changed"] == 0
     assert reference[0]["n_active"] == reference[1]["n_active"] > 0
     assert result.newton_iterations == 3
+
+
+def test_hertz3d_on_an_unstructured_gmsh_mesh():
+    """hertz3d on a coarse unstructured tet mesh written by examples/hertz3d_gmsh.py
+    (gmsh 4.15, h_c 0.4, 3153 DOFs): one load step, the two reactions in balance, and a
+    peak pressure near Hertz, with the default back end and with AMG."""
+    from examples import hertz3d
+
+    path = Path(__file__).parent / "data" / "hertz3d_gmsh_h0.4.msh"
+    (rec,) = hertz3d.main(["--mesh", str(path)])
+    (amg,) = hertz3d.main(["--mesh", str(path), "--linear-solver", "amg"])
+    assert rec["converged"] and rec["newton_iterations"] <= 8
+    assert rec["n_dofs"] == 3153 and amg["linear_solver"] == "amg"
+    assert rec["dP_rel"] < 1e-8  # block bottom and sphere top carry the same force
+    assert rec["e_p0"] < 0.05  # a/h 2.9: the peak within 5 %
+    assert rec["e_L2"] < 0.3
+    assert amg["e_L2"] == pytest.approx(rec["e_L2"], rel=1e-6)
