@@ -38,7 +38,7 @@ from mortar_contact.errors import ConvergenceError
 from mortar_contact.formulation import ALM
 from mortar_contact.search import find_pairs, penetrating_unpaired
 from mortar_contact.segmentation import segment_line2
-from mortar_contact.solvers.linear import make_linear_solver
+from mortar_contact.solvers.linear import STIFF_PENALTY, make_linear_solver
 
 if TYPE_CHECKING:
     from mortar_contact.problem import StepResult
@@ -540,7 +540,7 @@ def _hint(problem, c) -> str:
         return ""
     e_min = min(min(p.slave.solid.material.E, p.master.solid.material.E) for p in problem.pairs)
     k = float(np.max(c.eps * c.h) / e_min)
-    if k < 1e5:
+    if k < STIFF_PENALTY:
         return ""
     return (
         f" (penalty {k:.0e} E/h: the penalised system has a condition number near that "
