@@ -15,6 +15,7 @@ Usage::
 
     python examples/hertz2d.py                       # built-in graded meshes, 3 levels
     python examples/hertz2d.py --quad                # the same with Q1 quadrilaterals
+    python examples/hertz2d.py --block 640           # built-in meshes, block 640 x 640
     python examples/hertz2d.py --mesh L3.msh L4.msh --method alm --repeat 3 --json out.json
 
 ``time_solve_s`` covers the setup after mesh reading (basis, assembly), search,
@@ -246,11 +247,12 @@ def write_records(path: str | None, records: list[dict]) -> None:
 
 
 def _loader(path):
-    """Mesh loader: a .msh path, a built-in h_c, or (h_c, quad) for built-in quads."""
+    """Mesh loader: a .msh path, a built-in h_c, or (h_c, quad[, block edge]) for the
+    built-in meshes."""
     if isinstance(path, float):
         return lambda: mc.meshing.hertz2d_meshes(path)
     if isinstance(path, tuple):
-        return lambda: mc.meshing.hertz2d_meshes(path[0], quad=path[1])
+        return lambda: mc.meshing.hertz2d_meshes(path[0], quad=path[1], block=path[2])
     import contextlib
     import io
 
@@ -279,6 +281,8 @@ def main(argv=None) -> list[dict]:
     ap.add_argument("--repeat", type=int, default=1, help="median of N warm solves")
     ap.add_argument("--levels", type=int, nargs="+", default=sorted(LEVELS), help="built-in levels")
     ap.add_argument("--quad", action="store_true", help="built-in meshes of Q1 quads")
+    ap.add_argument("--block", type=float, default=40.0,
+                    help="built-in meshes: edge of the block (40 in the benchmark)")  # fmt: skip
     ap.add_argument("--json", help="write one record per mesh to this file")
     ap.add_argument("--memory", action="store_true", help="also report peak memory")
     args = ap.parse_args(argv)
@@ -287,10 +291,14 @@ def main(argv=None) -> list[dict]:
         cases = [(path, path) for path in args.mesh]
     else:
         kind = "Q1" if args.quad else "P1"
+        if not (np.isfinite(args.block) and args.block > 10.0):
+            ap.error(f"--block {args.block}: must be a finite number > 10 (the cylinder radius)")
+        size = "" if args.block == 40.0 else f" W={args.block:g}"
         cases = [
-            (f"builtin-L{lvl} {kind} (h_c={LEVELS[lvl]})", (LEVELS[lvl], args.quad))
+            (f"builtin-L{lvl} {kind}{size} (h_c={LEVELS[lvl]})",
+             (LEVELS[lvl], args.quad, args.block))
             for lvl in args.levels
-        ]
+        ]  # fmt: skip
     records = []
     head = (f"{'mesh':>26} {'dofs':>7} {'slave':>5} {'its(p)':>6} {'t_first':>8} {'t_solve':>8} "
             f"{'t_elast':>8} {'ratio':>5} {ERROR_HEADER}")  # fmt: skip

@@ -198,3 +198,17 @@ def test_hertz3d_on_an_unstructured_gmsh_mesh():
     assert rec["e_p0"] < 0.05  # a/h 2.9: the peak within 5 %
     assert rec["e_L2"] < 0.3
     assert amg["e_L2"] == pytest.approx(rec["e_L2"], rel=1e-6)
+
+
+def test_hertz2d_builtin_block_size():
+    """``--block`` sizes the built-in block; the contact patch and the cylinder stay."""
+    cyl, block = mc.meshing.hertz2d_meshes(0.25, block=80.0)
+    cyl40, block40 = mc.meshing.hertz2d_meshes(0.25)
+    assert block.p[0].max() == 80.0 and block.p[1].min() == -80.0
+    bottom = block.p[:, block.facets[:, block.boundaries["block_bottom"]].ravel()]
+    assert np.all(bottom[1] == -80.0)
+    np.testing.assert_array_equal(cyl.p, cyl40.p)
+    n_contact = len(block.boundaries["block_contact"])
+    assert n_contact == len(block40.boundaries["block_contact"])
+    with pytest.raises(ValueError, match="block = 5.0"):
+        mc.meshing.hertz2d_meshes(0.25, block=5.0)

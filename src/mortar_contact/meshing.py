@@ -89,13 +89,17 @@ def _quarter_disc_mesh(R: float, h_c: float, quad: bool, mirror: bool, names: tu
     )
 
 
-def hertz2d_meshes(h_c: float, R: float = 10.0, quad: bool = False):
-    """(cylinder mesh, block mesh) with the boundary names of the shared benchmark."""
+def hertz2d_meshes(h_c: float, R: float = 10.0, quad: bool = False, block: float = 40.0):
+    """(cylinder mesh, block mesh) with the boundary names of the shared benchmark; the
+    block is [0, ``block``] x [-``block``, 0] (40 in the benchmark)."""
+    if not (np.isfinite(block) and block > 10.0):
+        raise ValueError(f"block = {block!r}: the block edge must be a finite number > 10")
+    W = float(block)
     cyl = _quarter_disc_mesh(R, h_c, quad, False, ("cyl_top", "cyl_sym", "cyl_contact"))
-    xb = graded_points(40.0, h_c)
+    xb = graded_points(W, h_c)
     # a node at x = 5, the end of block_contact
     xb = np.sort(np.append(xb[np.abs(xb - 5.0) > 0.3 * h_c], 5.0))
-    yb = -graded_points(40.0, h_c)[::-1]
+    yb = -graded_points(W, h_c)[::-1]
     block = skfem.MeshQuad.init_tensor(xb, yb)
     if not quad:
         block = block.to_meshtri()
@@ -105,8 +109,8 @@ def hertz2d_meshes(h_c: float, R: float = 10.0, quad: bool = False):
             "block_contact": lambda x: (np.abs(x[1]) < tol) & (x[0] < 5.0),
             "block_top_free": lambda x: (np.abs(x[1]) < tol) & (x[0] > 5.0),
             "block_sym": lambda x: np.abs(x[0]) < tol,
-            "block_bottom": lambda x: np.abs(x[1] + 40.0) < tol,
-            "block_right": lambda x: np.abs(x[0] - 40.0) < tol,
+            "block_bottom": lambda x: np.abs(x[1] + W) < tol,
+            "block_right": lambda x: np.abs(x[0] - W) < tol,
         },
         boundaries_only=True,
     )
