@@ -124,7 +124,11 @@ def _assemble(
     ib = 0
     idd = 0
     ic = 0
-    cap = nc * 8
+    # scratch of one element, sized for the element with the most pairs
+    max_pairs = 1
+    for e in range(ptr.shape[0] - 1):
+        max_pairs = max(max_pairs, ptr[e + 1] - ptr[e])
+    cap = nc * max_pairs
     kd = np.empty(cap, dtype=np.int64)
     loc = np.empty(cap, dtype=np.int64)
     ud = np.empty(cap, dtype=np.int64)
@@ -139,17 +143,6 @@ def _assemble(
         npair = p1 - p0
         if npair == 0:
             continue
-        nk = nc * npair
-        if cap < nk:
-            cap = nk
-            kd = np.empty(cap, dtype=np.int64)
-            loc = np.empty(cap, dtype=np.int64)
-            ud = np.empty(cap, dtype=np.int64)
-            gl = np.zeros(cap)
-            dl = np.zeros(cap)
-            crow = np.zeros(cap, dtype=np.bool_)
-            Cl = np.zeros((cap, cap))
-            dA = np.empty((cap, ks, ks))
         # derivatives are needed for a row of G / dD or a loaded node of C
         deriv = False
         loaded = False

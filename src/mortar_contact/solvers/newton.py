@@ -38,7 +38,7 @@ from mortar_contact.errors import ConvergenceError
 from mortar_contact.formulation import ALM
 from mortar_contact.search import find_pairs, penetrating_unpaired
 from mortar_contact.segmentation import segment_line2
-from mortar_contact.solvers.linear import STIFF_PENALTY, make_linear_solver
+from mortar_contact.solvers.linear import STIFF_PENALTY, make_linear_solver, penalty_scale
 
 if TYPE_CHECKING:
     from mortar_contact.problem import StepResult
@@ -538,8 +538,7 @@ def _hint(problem, c) -> str:
     """Likely cause of a failed step, for the error message."""
     if isinstance(problem.formulation, ALM) or c.eps.size == 0:
         return ""
-    e_min = min(min(p.slave.solid.material.E, p.master.solid.material.E) for p in problem.pairs)
-    k = float(np.max(c.eps * c.h) / e_min)
+    k = penalty_scale(problem)
     if k < STIFF_PENALTY:
         return ""
     return (
