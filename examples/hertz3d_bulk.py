@@ -114,15 +114,17 @@ def main(argv=None) -> list[dict]:
                     help="hertz3d gmsh files (tetrahedra): their block instead")  # fmt: skip
     ap.add_argument("--json", help="write one record per mesh to this file")
     args = ap.parse_args(argv)
-    print("nodal reaction pressure - Hertz, relative to p0, nodes with r < 0.8 a")
-    print(f"{'kind':>4} {'h_c':>7} {'dofs':>7} {'its':>4} {'t_s':>6} {'plane mean':>10} "
-          f"{'inside mean':>11} {'inside std':>10} {'inside min..max':>16} "
-          f"{'bias':>7} {'e_L2':>6}")  # fmt: skip
     cases = [(kind, h, None) for kind in args.kind for h in args.h]
     if args.mesh:
         cases = [("tet", float("nan"), path) for path in args.mesh]
+    names = [kind if path is None else Path(path).name for kind, _, path in cases]
+    width = max(4, *(len(n) for n in names))
+    print("nodal reaction pressure - Hertz, relative to p0, nodes with r < 0.8 a")
+    print(f"{'mesh':>{width}} {'h_c':>7} {'dofs':>7} {'its':>4} {'t_s':>6} {'plane mean':>10} "
+          f"{'inside mean':>11} {'inside std':>10} {'inside min..max':>16} "
+          f"{'bias':>7} {'e_L2':>6}")  # fmt: skip
     records = []
-    for kind, h, path in cases:
+    for (kind, h, path), name in zip(cases, names, strict=True):
         mesh = None
         if path is not None:
             import skfem
@@ -134,8 +136,7 @@ def main(argv=None) -> list[dict]:
             rec["mesh"] = str(path)
         records.append(rec)
         pl, ins = rec["plane"], rec["inside"]
-        name = kind if path is None else Path(path).stem[-8:]
-        print(f"{name:>4} {h:>7g} {rec['n_dofs']:>7d} {rec['cg_iterations']:>4d} "
+        print(f"{name:>{width}} {h:>7g} {rec['n_dofs']:>7d} {rec['cg_iterations']:>4d} "
               f"{rec['time_solve_s']:>6.1f} {100 * pl['mean']:>+9.2f}% "
               f"{100 * ins['mean']:>+10.2f}% {100 * ins['std']:>9.2f}% {100 * ins['min']:>+7.2f}.."
               f"{100 * ins['max']:<+7.2f} {100 * rec['bias']:>+6.2f}% "

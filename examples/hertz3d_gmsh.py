@@ -27,6 +27,9 @@ from pathlib import Path
 
 R = 10.0
 BLOCK = 40.0
+#: mesh-size field: h_c up to ZONE from the origin, growing linearly to HFAR at RFAR;
+#: master patch [0, PATCH]^2
+ZONE, HFAR, RFAR, PATCH = 1.6, 3.0, 12.0, 5.0
 #: physical surfaces of each body, as hertz3d reads them
 SPHERE_GROUPS = ("sph_contact", "sph_top", "sph_symx", "sph_symy")
 BLOCK_GROUPS = ("block_contact", "block_top_free", "block_symx", "block_symy", "block_bottom",
@@ -63,8 +66,8 @@ def _classify(gmsh, faces, patch: float, tol: float = 1e-6) -> dict[str, list[in
     return out
 
 
-def make_mesh(h_c: float, path: str, zone: float = 1.6, hfar: float = 3.0,
-              rfar: float = 12.0, patch: float = 5.0) -> int:  # fmt: skip
+def make_mesh(h_c: float, path: str, zone: float = ZONE, hfar: float = HFAR,
+              rfar: float = RFAR, patch: float = PATCH) -> int:  # fmt: skip
     """Write the mesh of contact-zone size ``h_c`` to ``path``; returns its node count."""
     import gmsh
 
@@ -122,10 +125,10 @@ def main(argv=None) -> list[dict]:
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("--h", type=float, nargs="+", default=[0.125, 0.1, 0.07])
     ap.add_argument("--out", default=".", help="directory of the .msh files")
-    ap.add_argument("--zone", type=float, default=1.6, help="radius of the h_c zone")
-    ap.add_argument("--hfar", type=float, default=3.0, help="far-field cell size")
-    ap.add_argument("--rfar", type=float, default=12.0, help="radius where hfar is reached")
-    ap.add_argument("--patch", type=float, default=5.0, help="edge of the master patch")
+    ap.add_argument("--zone", type=float, default=ZONE, help="radius of the h_c zone")
+    ap.add_argument("--hfar", type=float, default=HFAR, help="far-field cell size")
+    ap.add_argument("--rfar", type=float, default=RFAR, help="radius where hfar is reached")
+    ap.add_argument("--patch", type=float, default=PATCH, help="edge of the master patch")
     args = ap.parse_args(argv)
     for name, value in (("--zone", args.zone), ("--hfar", args.hfar), ("--patch", args.patch)):
         if not value > 0:
