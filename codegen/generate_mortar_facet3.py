@@ -290,13 +290,33 @@ def area_vector_kernel(facet: str) -> Kernel:
     )
 
 
+def values_only(kernel: Kernel) -> Kernel:
+    """The kernel without its derivative output (``<name>_val``): its first output only,
+    with the steps that output does not read left out."""
+    name, shape, entries = kernel.outputs[0]
+    needed = set().union(*(sp.sympify(e).free_symbols for e in entries.values()))
+    steps = []
+    for sym, e in reversed(kernel.steps):
+        if sym in needed:
+            steps.append((sym, e))
+            needed |= sp.sympify(e).free_symbols
+    return Kernel(
+        name=f"{kernel.name}_val",
+        doc=f"{kernel.doc} Values only: the derivative output is left out.",
+        inputs=kernel.inputs,
+        outputs=[(name, shape, entries)],
+        steps=steps[::-1],
+        pointwise=kernel.pointwise,
+    )
+
+
 def kernels() -> list[Kernel]:
     ks = [area_vector_kernel(f) for f in FACETS]
     ks += [shape_kernel(f) for f in FACETS]
-    ks += [plane_kernel(f) for f in FACETS]
-    ks += [project_kernel(), crossing_kernel(), cell_jacobian_kernel()]
-    ks += [point_moments_kernel(s, m) for s in FACETS for m in FACETS]
-    return ks
+    leaves = [plane_kernel(f) for f in FACETS]
+    leaves += [project_kernel(), crossing_kernel(), cell_jacobian_kernel()]
+    leaves += [point_moments_kernel(s, m) for s in FACETS for m in FACETS]
+    return ks + leaves + [values_only(k) for k in leaves]
 
 
 # --- pair driver -------------------------------------------------------------------------
@@ -340,10 +360,10 @@ def _pair_moments_template(xs, xm, nvert, kind, va, vb, gp, gw, need, val, jac):
     Aw = np.empty((3, 3))
     rhs = np.empty((3, nc))
     for i in range(xs.shape[0]):
-        d = need[i]  # derivatives of this pair wanted
+        if not need[i]:
+            continue
         val[i] = 0.0
-        if d:
-            jac[i] = 0.0
+        jac[i] = 0.0
         n = nvert[i]
         if n < 3:
             continue
@@ -370,8 +390,6 @@ def _pair_moments_template(xs, xm, nvert, kind, va, vb, gp, gw, need, val, jac):
                     col = 3 * ks + 3 * node
                 project_on_plane(x, c, p, dp)  # noqa: F821
                 P4[e] = p
-                if not d:
-                    continue
                 for r in range(3):
                     for j in range(nc):
                         s = 0.0
@@ -382,16 +400,13 @@ def _pair_moments_template(xs, xm, nvert, kind, va, vb, gp, gw, need, val, jac):
                         dP4[e, r, col + m] += dp[r, m]
             if kd != 2:
                 V[k] = P4[0]
-                if d:
-                    dV[k] = dP4[0]
+                dV[k] = dP4[0]
                 continue
             for e in range(4):
                 vin[3 * e : 3 * e + 3] = P4[e]
             vin[12:15] = n0
             edge_crossing(vin, X, dX)  # noqa: F821
             V[k] = X
-            if not d:
-                continue
             for r in range(3):
                 for j in range(nc):
                     s = 0.0
@@ -412,8 +427,7 @@ def _pair_moments_template(xs, xm, nvert, kind, va, vb, gp, gw, need, val, jac):
             dV[n] = 0.0
             for k in range(n):
                 V[n] += V[k] / n
-                if d:
-                    dV[n] += dV[k] / n
+                dV[n] += dV[k] / n
             for k in range(n):
                 cells[k, 0] = n
                 cells[k, 1] = k
@@ -422,7 +436,7 @@ def _pair_moments_template(xs, xm, nvert, kind, va, vb, gp, gw, need, val, jac):
             for a in range(3):
                 cv[3 * a : 3 * a + 3] = V[cells[ce, a]]
             cell_jacobian(cv, Jc, dJc)  # noqa: F821
-            for j in range(nc if d else 0):
+            for j in range(nc):
                 s = 0.0
                 for a in range(3):
                     for m in range(3):
@@ -434,14 +448,14 @@ def _pair_moments_template(xs, xm, nvert, kind, va, vb, gp, gw, need, val, jac):
                     xg[m] = 0.0
                     for a in range(3):
                         xg[m] += z[a] * V[cells[ce, a], m]
-                    for j in range(nc if d else 0):
+                    for j in range(nc):
                         s = 0.0
                         for a in range(3):
                             s += z[a] * dV[cells[ce, a], m, j]
                         dxg[m, j] = s
-                BACK_PROJECT_SLAVE(xs[i], 0, n0, xg, dxg, dplane, d, xis, dxis, Ns, dNs, Aw, rhs)  # noqa: F821
+                BACK_PROJECT_SLAVE(xs[i], 0, n0, xg, dxg, dplane, True, xis, dxis, Ns, dNs, Aw, rhs)  # noqa: F821
                 BACK_PROJECT_MASTER(  # noqa: F821
-                    xm[i], 3 * ks, n0, xg, dxg, dplane, d, xim, dxim, Nm, dNm, Aw, rhs
+                    xm[i], 3 * ks, n0, xg, dxg, dplane, True, xim, dxim, Nm, dNm, Aw, rhs
                 )
                 q[0] = xis[0]
                 q[1] = xis[1]
@@ -451,12 +465,137 @@ def _pair_moments_template(xs, xm, nvert, kind, va, vb, gp, gw, need, val, jac):
                 POINT_MOMENTS(q, pv, dpv)  # noqa: F821
                 for r in range(nv):
                     val[i, r] += pv[r]
-                    for j in range(nc if d else 0):
+                    for j in range(nc):
                         jac[i, r, j] += (
                             dpv[r, 0] * dxis[0, j] + dpv[r, 1] * dxis[1, j]
                             + dpv[r, 2] * dxim[0, j] + dpv[r, 3] * dxim[1, j]
                             + dpv[r, 4] * gw[g] * dJ[j]
                         )  # fmt: skip
+
+
+# The values of the pairs without derivatives: the same integration with the value-only
+# leaves. On a tri3 facet the back projection along n0 is affine, (xi, eta, alpha) =
+# F^-1 (xg - x_1) with F = [x_2 - x_1, x_3 - x_1, n0], so F is inverted once per pair.
+def _pair_values_template(xs, xm, nvert, kind, va, vb, gp, gw, skip, val):  # pragma: no cover
+    ks = SLAVE_NODES  # noqa: F821
+    km = MASTER_NODES  # noqa: F821
+    nv = ks * ks + ks + ks * km
+    c = np.empty(6)
+    p = np.empty(3)
+    V = np.empty((9, 3))
+    P4 = np.empty((4, 3))
+    vin = np.empty(15)
+    X = np.empty(3)
+    cv = np.empty(9)
+    Jc = np.empty(1)
+    xg = np.empty(3)
+    xis = np.empty(3)
+    xim = np.empty(3)
+    Ns = np.empty(ks)
+    dNs = np.empty((ks, 2))
+    Nm = np.empty(km)
+    dNm = np.empty((km, 2))
+    Fs = np.empty((3, 3))
+    Fm = np.empty((3, 3))
+    q = np.empty(5)
+    pv = np.empty(nv)
+    cells = np.empty((8, 3), np.int64)
+    Aw = np.empty((3, 3))
+    for i in range(xs.shape[0]):
+        if skip[i]:
+            continue
+        val[i] = 0.0
+        n = nvert[i]
+        if n < 3:
+            continue
+        PLANE_VAL(xs[i], c)  # noqa: F821
+        n0 = c[3:6]
+        for k in range(n):
+            kd = kind[i, k]
+            if kd == 2:
+                ends = ((0, va[i, k]), (0, (va[i, k] + 1) % ks),
+                        (1, vb[i, k]), (1, (vb[i, k] + 1) % km))  # fmt: skip
+            else:
+                ends = ((kd, va[i, k]), (0, 0), (0, 0), (0, 0))
+            nend = 4 if kd == 2 else 1
+            for e in range(nend):
+                side, node = ends[e]
+                if side == 0:
+                    x = xs[i, 3 * node : 3 * node + 3]
+                else:
+                    x = xm[i, 3 * node : 3 * node + 3]
+                project_on_plane_val(x, c, p)  # noqa: F821
+                P4[e] = p
+            if kd != 2:
+                V[k] = P4[0]
+                continue
+            for e in range(4):
+                vin[3 * e : 3 * e + 3] = P4[e]
+            vin[12:15] = n0
+            edge_crossing_val(vin, X)  # noqa: F821
+            V[k] = X
+        if n == 3:
+            ncell = 1
+            cells[0, 0] = 0
+            cells[0, 1] = 1
+            cells[0, 2] = 2
+        else:
+            ncell = n
+            V[n] = 0.0
+            for k in range(n):
+                V[n] += V[k] / n
+            for k in range(n):
+                cells[k, 0] = n
+                cells[k, 1] = k
+                cells[k, 2] = (k + 1) % n
+        FRAME_SLAVE(xs[i], n0, Fs)  # noqa: F821
+        FRAME_MASTER(xm[i], n0, Fm)  # noqa: F821
+        for ce in range(ncell):
+            for a in range(3):
+                cv[3 * a : 3 * a + 3] = V[cells[ce, a]]
+            cell_jacobian_val(cv, Jc)  # noqa: F821
+            for g in range(gw.shape[0]):
+                z = (1.0 - gp[g, 0] - gp[g, 1], gp[g, 0], gp[g, 1])
+                for m in range(3):
+                    xg[m] = 0.0
+                    for a in range(3):
+                        xg[m] += z[a] * V[cells[ce, a], m]
+                POINT_SLAVE(xs[i], n0, Fs, xg, xis, Ns, dNs, Aw)  # noqa: F821
+                POINT_MASTER(xm[i], n0, Fm, xg, xim, Nm, dNm, Aw)  # noqa: F821
+                q[0] = xis[0]
+                q[1] = xis[1]
+                q[2] = xim[0]
+                q[3] = xim[1]
+                q[4] = gw[g] * Jc[0]
+                POINT_MOMENTS_VAL(q, pv)  # noqa: F821
+                for r in range(nv):
+                    val[i, r] += pv[r]
+
+
+# tri3: F^-1, F = [x_2 - x_1, x_3 - x_1, n0] (columns); the point is F^-1 (xg - x_1).
+def _affine_frame_template(x, n0, F):  # pragma: no cover
+    for m in range(3):
+        F[m, 0] = x[3 + m] - x[m]
+        F[m, 1] = x[6 + m] - x[m]
+        F[m, 2] = n0[m]
+    _inverse3(F)  # noqa: F821
+
+
+def _affine_point_template(x, n0, F, xg, out, N, dN, A):  # pragma: no cover
+    r0 = xg[0] - x[0]
+    r1 = xg[1] - x[1]
+    r2 = xg[2] - x[2]
+    for m in range(3):
+        out[m] = F[m, 0] * r0 + F[m, 1] * r1 + F[m, 2] * r2
+
+
+# quad4: no frame; the point is the Newton back projection without derivatives.
+def _bilinear_frame_template(x, n0, F):  # pragma: no cover
+    pass
+
+
+def _bilinear_point_template(x, n0, F, xg, out, N, dN, A):  # pragma: no cover
+    _back_project_quad4(x, 0, n0, xg, A, A, False, out, A, N, dN, A, A)  # noqa: F821
 
 
 # Solve sum_i N_i(xi) x_i + alpha n0 = xg for (xi, eta, alpha) by Newton, and its derivative
@@ -573,9 +712,37 @@ def drivers() -> str:
                         "SLAVE_NODES": str(ks),
                         "MASTER_NODES": str(km),
                     },
-                    f"Moments Me, De, Q of {s} slave / {m} master pairs on their clip polygons "
-                    "(val: (n, nv)) and, for the pairs with need[i], their derivatives w.r.t. "
-                    "the 3 (ks + km) facet coordinates (jac: (n, nv, nc); other rows untouched).",
+                    f"Moments Me, De, Q of the {s} slave / {m} master pairs with need[i] on "
+                    "their clip polygons (val: (n, nv)) and their derivatives w.r.t. the "
+                    "3 (ks + km) facet coordinates (jac: (n, nv, nc)); other rows untouched.",
+                )
+            )
+    out.append(_instantiate(_affine_frame_template, "_frame_tri3", {},
+                            "F^-1 of a tri3 facet, F = [x_2 - x_1, x_3 - x_1, n0]."))  # fmt: skip
+    out.append(_instantiate(_affine_point_template, "_point_tri3", {},
+                            "(xi, eta, alpha) = F^-1 (xg - x_1) on a tri3 facet."))  # fmt: skip
+    out.append(_instantiate(_bilinear_frame_template, "_frame_quad4", {},
+                            "No frame on a quad4 facet (not affine)."))  # fmt: skip
+    out.append(_instantiate(_bilinear_point_template, "_point_quad4", {},
+                            "(xi, eta, alpha) of xg on a quad4 facet, by Newton."))  # fmt: skip
+    for s, ks in FACETS.items():
+        for m, km in FACETS.items():
+            out.append(
+                _instantiate(
+                    _pair_values_template,
+                    f"pair_values_{s}_{m}",
+                    {
+                        "PLANE_VAL": f"plane_{s}_val",
+                        "POINT_MOMENTS_VAL": f"point_moments_{s}_{m}_val",
+                        "FRAME_SLAVE": f"_frame_{s}",
+                        "FRAME_MASTER": f"_frame_{m}",
+                        "POINT_SLAVE": f"_point_{s}",
+                        "POINT_MASTER": f"_point_{m}",
+                        "SLAVE_NODES": str(ks),
+                        "MASTER_NODES": str(km),
+                    },
+                    f"Moments Me, De, Q of the {s} slave / {m} master pairs with skip[i] "
+                    "False (val: (n, nv); other rows untouched), without derivatives.",
                 )
             )
     return "\n\n".join(out)

@@ -78,6 +78,16 @@ def test_pair_moments_match_finite_differences(ks, km):
                                rtol=1e-13)  # fmt: skip
     Q = vals[:, ks * ks + ks :].reshape(-1, ks, km)
     np.testing.assert_allclose(Q.sum(2), vals[:, ks * ks : ks * ks + ks], rtol=1e-12, atol=1e-15)
+    # the value-only kernel (the pairs without need; affine back projection on tri3) gives
+    # the same moments, alone and mixed with derivative rows
+    none = np.zeros(len(k), dtype=bool)
+    scale = np.abs(vals).max()
+    only, _ = pair_moments(xs[k], xm[k], seg, none)
+    assert np.abs(only - vals).max() <= 1e-14 * scale
+    half = np.arange(len(k)) % 2 == 0
+    mixed, jm = pair_moments(xs[k], xm[k], seg, half)
+    assert np.abs(mixed - vals).max() <= 1e-14 * scale
+    np.testing.assert_array_equal(jm[half], jac[half])
     h = 1e-6
     x = np.concatenate([xs[k].reshape(len(k), -1), xm[k].reshape(len(k), -1)], axis=1)
     nc = 3 * (ks + km)
@@ -85,9 +95,9 @@ def test_pair_moments_match_finite_differences(ks, km):
         e = np.zeros(nc)
         e[j] = h
         vp, _ = pair_moments((x + e)[:, : 3 * ks].reshape(-1, ks, 3),
-                             (x + e)[:, 3 * ks :].reshape(-1, km, 3), seg)  # fmt: skip
+                             (x + e)[:, 3 * ks :].reshape(-1, km, 3), seg, none)  # fmt: skip
         vm, _ = pair_moments((x - e)[:, : 3 * ks].reshape(-1, ks, 3),
-                             (x - e)[:, 3 * ks :].reshape(-1, km, 3), seg)  # fmt: skip
+                             (x - e)[:, 3 * ks :].reshape(-1, km, 3), seg, none)  # fmt: skip
         fd = (vp - vm) / (2 * h)
         assert np.abs(fd - jac[:, :, j]).max() <= 1e-6 * np.abs(jac).max()
 

@@ -65,17 +65,22 @@ def pair_moments(
     """
     n, ks = xs_pairs.shape[:2]
     km = xm_pairs.shape[1]
-    kernel = getattr(gen, f"pair_moments_{FACET_NAMES[ks]}_{FACET_NAMES[km]}")
+    pair = f"{FACET_NAMES[ks]}_{FACET_NAMES[km]}"
     gp, gw = _rule(2 if ks == km == 3 else 4)
     nv = ks * ks + ks + ks * km
     vals, jac = np.empty((n, nv)), np.empty((n, nv, 3 * (ks + km)))
     need = np.ones(n, dtype=np.bool_) if need is None else np.asarray(need, dtype=np.bool_)
-    if n:
-        kernel(
-            np.ascontiguousarray(xs_pairs.reshape(n, -1)),
-            np.ascontiguousarray(xm_pairs.reshape(n, -1)),
-            seg.n_vertices, seg.kind, seg.a, seg.b, gp, gw, need, vals, jac,
-        )  # fmt: skip
+    if not n:
+        return vals, jac
+    args = (
+        np.ascontiguousarray(xs_pairs.reshape(n, -1)),
+        np.ascontiguousarray(xm_pairs.reshape(n, -1)),
+        seg.n_vertices, seg.kind, seg.a, seg.b, gp, gw, need,
+    )  # fmt: skip
+    if need.any():
+        getattr(gen, f"pair_moments_{pair}")(*args, vals, jac)
+    if not need.all():
+        getattr(gen, f"pair_values_{pair}")(*args, vals)  # the rows with need False
     return vals, jac
 
 

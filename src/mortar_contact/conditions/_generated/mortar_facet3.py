@@ -3,7 +3,7 @@
 Generator: codegen/generate_mortar_facet3.py
 Command: python -m codegen.generate_mortar_facet3
 sympy: 1.14.0
-Generator source hash: d40ccfca34824e58
+Generator source hash: be5fa9bcc68666d5
 """
 
 # fmt: off
@@ -1787,6 +1787,396 @@ def point_moments_quad4_quad4(q, val, dval):
 
 
 @numba.njit(cache=True)
+def plane_tri3_val(x, c):
+    """Auxiliary plane of a tri3 slave facet: c = (x0, n0), centre and unit normal, and dc/d(facet coordinates). Values only: the derivative output is left out."""
+    x0 = x[0]
+    x1 = x[1]
+    x2 = x[2]
+    x3 = x[3]
+    x4 = x[4]
+    x5 = x[5]
+    x6 = x[6]
+    x7 = x[7]
+    x8 = x[8]
+    t0 = -x1 + x4
+    t1 = -x2 + x8
+    t2 = -x1 + x7
+    t3 = -x2 + x5
+    t4 = -x0 + x3
+    t5 = -x0 + x6
+    v0 = t0*t1 - t2*t3
+    v1 = -t1*t4 + t3*t5
+    v2 = -t0*t5 + t2*t4
+    nv = math.sqrt(v0**2 + v1**2 + v2**2)
+    t6 = 1/nv
+    c[0] = (1/3)*x0 + (1/3)*x3 + (1/3)*x6
+    c[1] = (1/3)*x1 + (1/3)*x4 + (1/3)*x7
+    c[2] = (1/3)*x2 + (1/3)*x5 + (1/3)*x8
+    c[3] = t6*v0
+    c[4] = t6*v1
+    c[5] = t6*v2
+
+
+@numba.njit(cache=True)
+def plane_quad4_val(x, c):
+    """Auxiliary plane of a quad4 slave facet: c = (x0, n0), centre and unit normal, and dc/d(facet coordinates). Values only: the derivative output is left out."""
+    x0 = x[0]
+    x1 = x[1]
+    x2 = x[2]
+    x3 = x[3]
+    x4 = x[4]
+    x5 = x[5]
+    x6 = x[6]
+    x7 = x[7]
+    x8 = x[8]
+    x9 = x[9]
+    x10 = x[10]
+    x11 = x[11]
+    t0 = -x1 + x7
+    t1 = x11 - x5
+    t2 = x10 - x4
+    t3 = -x2 + x8
+    t4 = -x0 + x6
+    t5 = -x3 + x9
+    v0 = t0*t1 - t2*t3
+    v1 = -t1*t4 + t3*t5
+    v2 = -t0*t5 + t2*t4
+    nv = math.sqrt(v0**2 + v1**2 + v2**2)
+    t6 = 1/nv
+    c[0] = (1/4)*x0 + (1/4)*x3 + (1/4)*x6 + (1/4)*x9
+    c[1] = (1/4)*x1 + (1/4)*x10 + (1/4)*x4 + (1/4)*x7
+    c[2] = (1/4)*x11 + (1/4)*x2 + (1/4)*x5 + (1/4)*x8
+    c[3] = t6*v0
+    c[4] = t6*v1
+    c[5] = t6*v2
+
+
+@numba.njit(cache=True)
+def project_on_plane_val(x, c, p):
+    """p = x - ((x - x0).n0) n0 and dp/d(x, x0, n0). Values only: the derivative output is left out."""
+    x0 = x[0]
+    x1 = x[1]
+    x2 = x[2]
+    c0 = c[0]
+    c1 = c[1]
+    c2 = c[2]
+    c3 = c[3]
+    c4 = c[4]
+    c5 = c[5]
+    t0 = -x0
+    t1 = -x1
+    t2 = -x2
+    t3 = c3*(-c0 - t0) + c4*(-c1 - t1) + c5*(-c2 - t2)
+    p[0] = -c3*t3 - t0
+    p[1] = -c4*t3 - t1
+    p[2] = -c5*t3 - t2
+
+
+@numba.njit(cache=True)
+def edge_crossing_val(v, X):
+    """Crossing X = pa + t (pb - pa) of the lines (pa, pb) and (qc, qd) in the plane of normal n0, t = ((qc - pa) x (qd - qc)).n0 / ((pb - pa) x (qd - qc)).n0, and dX/d(pa, pb, qc, qd, n0). Values only: the derivative output is left out."""
+    v0 = v[0]
+    v1 = v[1]
+    v2 = v[2]
+    v3 = v[3]
+    v4 = v[4]
+    v5 = v[5]
+    v6 = v[6]
+    v7 = v[7]
+    v8 = v[8]
+    v9 = v[9]
+    v10 = v[10]
+    v11 = v[11]
+    v12 = v[12]
+    v13 = v[13]
+    v14 = v[14]
+    t0 = -v7
+    t1 = -t0 - v1
+    t2 = -v8
+    t3 = t2 + v11
+    t4 = t0 + v10
+    t5 = -t2 - v2
+    t6 = -v0 + v6
+    t7 = -v6 + v9
+    t8 = -v1 + v4
+    t9 = -v2 + v5
+    t10 = -v0 + v3
+    num = v12*(t1*t3 - t4*t5) + v13*(-t3*t6 + t5*t7) + v14*(-t1*t7 + t4*t6)
+    den = v12*(t3*t8 - t4*t9) + v13*(-t10*t3 + t7*t9) + v14*(t10*t4 - t7*t8)
+    t11 = num/den
+    X[0] = t10*t11 + v0
+    X[1] = t11*t8 + v1
+    X[2] = t11*t9 + v2
+
+
+@numba.njit(cache=True)
+def cell_jacobian_val(v, J):
+    """J = |(v2 - v1) x (v3 - v1)| (twice the cell area) and dJ/d(v1, v2, v3). Values only: the derivative output is left out."""
+    v0 = v[0]
+    v1 = v[1]
+    v2 = v[2]
+    v3 = v[3]
+    v4 = v[4]
+    v5 = v[5]
+    v6 = v[6]
+    v7 = v[7]
+    v8 = v[8]
+    t0 = -v1 + v4
+    t1 = -v2 + v8
+    t2 = -v1 + v7
+    t3 = -v2 + v5
+    t4 = -v0 + v3
+    t5 = -v0 + v6
+    w0 = t0*t1 - t2*t3
+    w1 = -t1*t4 + t3*t5
+    w2 = -t0*t5 + t2*t4
+    jc = math.sqrt(w0**2 + w1**2 + w2**2)
+    J[0] = jc
+
+
+@numba.njit(cache=True)
+def point_moments_tri3_tri3_val(q, val):
+    """Increments of Me (ks x ks, row-major), De (ks), Q (ks x km) at one point of a tri3 slave / tri3 master pair, w N_i N_k, w N_i, w N_i Nm_l, and their derivatives w.r.t. (xi_s, eta_s, xi_m, eta_m, w). Values only: the derivative output is left out."""
+    xi = q[0]
+    eta = q[1]
+    mxi = q[2]
+    meta = q[3]
+    w = q[4]
+    t0 = -eta - xi + 1
+    t1 = t0*w
+    t2 = t1*xi
+    t3 = eta*t1
+    t4 = w*xi
+    t5 = eta*t4
+    t6 = eta*w
+    t7 = -meta - mxi + 1
+    val[0] = t0**2*w
+    val[1] = t2
+    val[2] = t3
+    val[3] = t2
+    val[4] = w*xi**2
+    val[5] = t5
+    val[6] = t3
+    val[7] = t5
+    val[8] = eta**2*w
+    val[9] = t1
+    val[10] = t4
+    val[11] = t6
+    val[12] = t1*t7
+    val[13] = mxi*t1
+    val[14] = meta*t1
+    val[15] = t4*t7
+    val[16] = mxi*t4
+    val[17] = meta*t4
+    val[18] = t6*t7
+    val[19] = mxi*t6
+    val[20] = meta*t6
+
+
+@numba.njit(cache=True)
+def point_moments_tri3_quad4_val(q, val):
+    """Increments of Me (ks x ks, row-major), De (ks), Q (ks x km) at one point of a tri3 slave / quad4 master pair, w N_i N_k, w N_i, w N_i Nm_l, and their derivatives w.r.t. (xi_s, eta_s, xi_m, eta_m, w). Values only: the derivative output is left out."""
+    xi = q[0]
+    eta = q[1]
+    mxi = q[2]
+    meta = q[3]
+    w = q[4]
+    t0 = -eta - xi + 1
+    t1 = t0*w
+    t2 = t1*xi
+    t3 = eta*t1
+    t4 = w*xi
+    t5 = eta*t4
+    t6 = eta*w
+    t7 = 1 - mxi
+    t8 = 1 - meta
+    t9 = (1/4)*t1
+    t10 = t8*t9
+    t11 = mxi + 1
+    t12 = meta + 1
+    t13 = t12*t9
+    t14 = (1/4)*t4
+    t15 = t14*t8
+    t16 = t12*t14
+    t17 = (1/4)*t6
+    t18 = t17*t8
+    t19 = t12*t17
+    val[0] = t0**2*w
+    val[1] = t2
+    val[2] = t3
+    val[3] = t2
+    val[4] = w*xi**2
+    val[5] = t5
+    val[6] = t3
+    val[7] = t5
+    val[8] = eta**2*w
+    val[9] = t1
+    val[10] = t4
+    val[11] = t6
+    val[12] = t10*t7
+    val[13] = t10*t11
+    val[14] = t11*t13
+    val[15] = t13*t7
+    val[16] = t15*t7
+    val[17] = t11*t15
+    val[18] = t11*t16
+    val[19] = t16*t7
+    val[20] = t18*t7
+    val[21] = t11*t18
+    val[22] = t11*t19
+    val[23] = t19*t7
+
+
+@numba.njit(cache=True)
+def point_moments_quad4_tri3_val(q, val):
+    """Increments of Me (ks x ks, row-major), De (ks), Q (ks x km) at one point of a quad4 slave / tri3 master pair, w N_i N_k, w N_i, w N_i Nm_l, and their derivatives w.r.t. (xi_s, eta_s, xi_m, eta_m, w). Values only: the derivative output is left out."""
+    xi = q[0]
+    eta = q[1]
+    mxi = q[2]
+    meta = q[3]
+    w = q[4]
+    t0 = 1 - xi
+    t1 = t0**2
+    t2 = 1 - eta
+    t3 = (1/16)*w
+    t4 = t2**2*t3
+    t5 = xi + 1
+    t6 = t0*t5
+    t7 = t4*t6
+    t8 = t0*t2
+    t9 = eta + 1
+    t10 = t3*t9
+    t11 = t10*t5*t8
+    t12 = t10*t2
+    t13 = t1*t12
+    t14 = t5**2
+    t15 = t12*t14
+    t16 = t3*t9**2
+    t17 = t16*t6
+    t18 = (1/4)*w
+    t19 = t18*t8
+    t20 = t18*t5
+    t21 = t2*t20
+    t22 = t20*t9
+    t23 = t0*t18*t9
+    t24 = -meta - mxi + 1
+    val[0] = t1*t4
+    val[1] = t7
+    val[2] = t11
+    val[3] = t13
+    val[4] = t7
+    val[5] = t14*t4
+    val[6] = t15
+    val[7] = t11
+    val[8] = t11
+    val[9] = t15
+    val[10] = t14*t16
+    val[11] = t17
+    val[12] = t13
+    val[13] = t11
+    val[14] = t17
+    val[15] = t1*t16
+    val[16] = t19
+    val[17] = t21
+    val[18] = t22
+    val[19] = t23
+    val[20] = t19*t24
+    val[21] = mxi*t19
+    val[22] = meta*t19
+    val[23] = t21*t24
+    val[24] = mxi*t21
+    val[25] = meta*t21
+    val[26] = t22*t24
+    val[27] = mxi*t22
+    val[28] = meta*t22
+    val[29] = t23*t24
+    val[30] = mxi*t23
+    val[31] = meta*t23
+
+
+@numba.njit(cache=True)
+def point_moments_quad4_quad4_val(q, val):
+    """Increments of Me (ks x ks, row-major), De (ks), Q (ks x km) at one point of a quad4 slave / quad4 master pair, w N_i N_k, w N_i, w N_i Nm_l, and their derivatives w.r.t. (xi_s, eta_s, xi_m, eta_m, w). Values only: the derivative output is left out."""
+    xi = q[0]
+    eta = q[1]
+    mxi = q[2]
+    meta = q[3]
+    w = q[4]
+    t0 = 1 - xi
+    t1 = t0**2
+    t2 = 1 - eta
+    t3 = (1/16)*w
+    t4 = t2**2*t3
+    t5 = xi + 1
+    t6 = t0*t5
+    t7 = t4*t6
+    t8 = t0*t2
+    t9 = eta + 1
+    t10 = t3*t9
+    t11 = t10*t5
+    t12 = t11*t8
+    t13 = t10*t2
+    t14 = t1*t13
+    t15 = t5**2
+    t16 = t13*t15
+    t17 = t3*t9**2
+    t18 = t17*t6
+    t19 = (1/4)*w
+    t20 = t19*t5
+    t21 = t0*t9
+    t22 = t3*t8
+    t23 = 1 - meta
+    t24 = 1 - mxi
+    t25 = t23*t24
+    t26 = mxi + 1
+    t27 = t22*t26
+    t28 = meta + 1
+    t29 = t24*t28
+    t30 = t25*t3
+    t31 = t2*t5
+    t32 = t3*t31
+    t33 = t23*t26
+    t34 = t26*t28
+    t35 = t21*t3
+    val[0] = t1*t4
+    val[1] = t7
+    val[2] = t12
+    val[3] = t14
+    val[4] = t7
+    val[5] = t15*t4
+    val[6] = t16
+    val[7] = t12
+    val[8] = t12
+    val[9] = t16
+    val[10] = t15*t17
+    val[11] = t18
+    val[12] = t14
+    val[13] = t12
+    val[14] = t18
+    val[15] = t1*t17
+    val[16] = t19*t8
+    val[17] = t2*t20
+    val[18] = t20*t9
+    val[19] = t19*t21
+    val[20] = t22*t25
+    val[21] = t23*t27
+    val[22] = t27*t28
+    val[23] = t22*t29
+    val[24] = t30*t31
+    val[25] = t32*t33
+    val[26] = t32*t34
+    val[27] = t29*t32
+    val[28] = t11*t25
+    val[29] = t11*t33
+    val[30] = t11*t34
+    val[31] = t11*t29
+    val[32] = t21*t30
+    val[33] = t33*t35
+    val[34] = t34*t35
+    val[35] = t29*t35
+
+
+@numba.njit(cache=True)
 def _inverse3(A):
     """In-place inverse of a 3 x 3 matrix."""
     c00 = A[1, 1] * A[2, 2] - A[1, 2] * A[2, 1]
@@ -1923,7 +2313,7 @@ def _back_project_quad4(x, col, n0, xg, dxg, dplane, deriv, out, dout, N, dN, A,
 
 @numba.njit(cache=True)
 def pair_moments_tri3_tri3(xs, xm, nvert, kind, va, vb, gp, gw, need, val, jac):
-    """Moments Me, De, Q of tri3 slave / tri3 master pairs on their clip polygons (val: (n, nv)) and, for the pairs with need[i], their derivatives w.r.t. the 3 (ks + km) facet coordinates (jac: (n, nv, nc); other rows untouched)."""
+    """Moments Me, De, Q of the tri3 slave / tri3 master pairs with need[i] on their clip polygons (val: (n, nv)) and their derivatives w.r.t. the 3 (ks + km) facet coordinates (jac: (n, nv, nc)); other rows untouched."""
     ks = 3
     km = 3
     nc = 3 * (ks + km)
@@ -1961,10 +2351,10 @@ def pair_moments_tri3_tri3(xs, xm, nvert, kind, va, vb, gp, gw, need, val, jac):
     Aw = np.empty((3, 3))
     rhs = np.empty((3, nc))
     for i in range(xs.shape[0]):
-        d = need[i]  # derivatives of this pair wanted
+        if not need[i]:
+            continue
         val[i] = 0.0
-        if d:
-            jac[i] = 0.0
+        jac[i] = 0.0
         n = nvert[i]
         if n < 3:
             continue
@@ -1991,8 +2381,6 @@ def pair_moments_tri3_tri3(xs, xm, nvert, kind, va, vb, gp, gw, need, val, jac):
                     col = 3 * ks + 3 * node
                 project_on_plane(x, c, p, dp)
                 P4[e] = p
-                if not d:
-                    continue
                 for r in range(3):
                     for j in range(nc):
                         s = 0.0
@@ -2003,16 +2391,13 @@ def pair_moments_tri3_tri3(xs, xm, nvert, kind, va, vb, gp, gw, need, val, jac):
                         dP4[e, r, col + m] += dp[r, m]
             if kd != 2:
                 V[k] = P4[0]
-                if d:
-                    dV[k] = dP4[0]
+                dV[k] = dP4[0]
                 continue
             for e in range(4):
                 vin[3 * e : 3 * e + 3] = P4[e]
             vin[12:15] = n0
             edge_crossing(vin, X, dX)
             V[k] = X
-            if not d:
-                continue
             for r in range(3):
                 for j in range(nc):
                     s = 0.0
@@ -2033,8 +2418,7 @@ def pair_moments_tri3_tri3(xs, xm, nvert, kind, va, vb, gp, gw, need, val, jac):
             dV[n] = 0.0
             for k in range(n):
                 V[n] += V[k] / n
-                if d:
-                    dV[n] += dV[k] / n
+                dV[n] += dV[k] / n
             for k in range(n):
                 cells[k, 0] = n
                 cells[k, 1] = k
@@ -2043,7 +2427,7 @@ def pair_moments_tri3_tri3(xs, xm, nvert, kind, va, vb, gp, gw, need, val, jac):
             for a in range(3):
                 cv[3 * a : 3 * a + 3] = V[cells[ce, a]]
             cell_jacobian(cv, Jc, dJc)
-            for j in range(nc if d else 0):
+            for j in range(nc):
                 s = 0.0
                 for a in range(3):
                     for m in range(3):
@@ -2055,14 +2439,14 @@ def pair_moments_tri3_tri3(xs, xm, nvert, kind, va, vb, gp, gw, need, val, jac):
                     xg[m] = 0.0
                     for a in range(3):
                         xg[m] += z[a] * V[cells[ce, a], m]
-                    for j in range(nc if d else 0):
+                    for j in range(nc):
                         s = 0.0
                         for a in range(3):
                             s += z[a] * dV[cells[ce, a], m, j]
                         dxg[m, j] = s
-                _back_project_tri3(xs[i], 0, n0, xg, dxg, dplane, d, xis, dxis, Ns, dNs, Aw, rhs)
+                _back_project_tri3(xs[i], 0, n0, xg, dxg, dplane, True, xis, dxis, Ns, dNs, Aw, rhs)
                 _back_project_tri3(
-                    xm[i], 3 * ks, n0, xg, dxg, dplane, d, xim, dxim, Nm, dNm, Aw, rhs
+                    xm[i], 3 * ks, n0, xg, dxg, dplane, True, xim, dxim, Nm, dNm, Aw, rhs
                 )
                 q[0] = xis[0]
                 q[1] = xis[1]
@@ -2072,7 +2456,7 @@ def pair_moments_tri3_tri3(xs, xm, nvert, kind, va, vb, gp, gw, need, val, jac):
                 point_moments_tri3_tri3(q, pv, dpv)
                 for r in range(nv):
                     val[i, r] += pv[r]
-                    for j in range(nc if d else 0):
+                    for j in range(nc):
                         jac[i, r, j] += (
                             dpv[r, 0] * dxis[0, j] + dpv[r, 1] * dxis[1, j]
                             + dpv[r, 2] * dxim[0, j] + dpv[r, 3] * dxim[1, j]
@@ -2083,7 +2467,7 @@ def pair_moments_tri3_tri3(xs, xm, nvert, kind, va, vb, gp, gw, need, val, jac):
 
 @numba.njit(cache=True)
 def pair_moments_tri3_quad4(xs, xm, nvert, kind, va, vb, gp, gw, need, val, jac):
-    """Moments Me, De, Q of tri3 slave / quad4 master pairs on their clip polygons (val: (n, nv)) and, for the pairs with need[i], their derivatives w.r.t. the 3 (ks + km) facet coordinates (jac: (n, nv, nc); other rows untouched)."""
+    """Moments Me, De, Q of the tri3 slave / quad4 master pairs with need[i] on their clip polygons (val: (n, nv)) and their derivatives w.r.t. the 3 (ks + km) facet coordinates (jac: (n, nv, nc)); other rows untouched."""
     ks = 3
     km = 4
     nc = 3 * (ks + km)
@@ -2121,10 +2505,10 @@ def pair_moments_tri3_quad4(xs, xm, nvert, kind, va, vb, gp, gw, need, val, jac)
     Aw = np.empty((3, 3))
     rhs = np.empty((3, nc))
     for i in range(xs.shape[0]):
-        d = need[i]  # derivatives of this pair wanted
+        if not need[i]:
+            continue
         val[i] = 0.0
-        if d:
-            jac[i] = 0.0
+        jac[i] = 0.0
         n = nvert[i]
         if n < 3:
             continue
@@ -2151,8 +2535,6 @@ def pair_moments_tri3_quad4(xs, xm, nvert, kind, va, vb, gp, gw, need, val, jac)
                     col = 3 * ks + 3 * node
                 project_on_plane(x, c, p, dp)
                 P4[e] = p
-                if not d:
-                    continue
                 for r in range(3):
                     for j in range(nc):
                         s = 0.0
@@ -2163,16 +2545,13 @@ def pair_moments_tri3_quad4(xs, xm, nvert, kind, va, vb, gp, gw, need, val, jac)
                         dP4[e, r, col + m] += dp[r, m]
             if kd != 2:
                 V[k] = P4[0]
-                if d:
-                    dV[k] = dP4[0]
+                dV[k] = dP4[0]
                 continue
             for e in range(4):
                 vin[3 * e : 3 * e + 3] = P4[e]
             vin[12:15] = n0
             edge_crossing(vin, X, dX)
             V[k] = X
-            if not d:
-                continue
             for r in range(3):
                 for j in range(nc):
                     s = 0.0
@@ -2193,8 +2572,7 @@ def pair_moments_tri3_quad4(xs, xm, nvert, kind, va, vb, gp, gw, need, val, jac)
             dV[n] = 0.0
             for k in range(n):
                 V[n] += V[k] / n
-                if d:
-                    dV[n] += dV[k] / n
+                dV[n] += dV[k] / n
             for k in range(n):
                 cells[k, 0] = n
                 cells[k, 1] = k
@@ -2203,7 +2581,7 @@ def pair_moments_tri3_quad4(xs, xm, nvert, kind, va, vb, gp, gw, need, val, jac)
             for a in range(3):
                 cv[3 * a : 3 * a + 3] = V[cells[ce, a]]
             cell_jacobian(cv, Jc, dJc)
-            for j in range(nc if d else 0):
+            for j in range(nc):
                 s = 0.0
                 for a in range(3):
                     for m in range(3):
@@ -2215,14 +2593,14 @@ def pair_moments_tri3_quad4(xs, xm, nvert, kind, va, vb, gp, gw, need, val, jac)
                     xg[m] = 0.0
                     for a in range(3):
                         xg[m] += z[a] * V[cells[ce, a], m]
-                    for j in range(nc if d else 0):
+                    for j in range(nc):
                         s = 0.0
                         for a in range(3):
                             s += z[a] * dV[cells[ce, a], m, j]
                         dxg[m, j] = s
-                _back_project_tri3(xs[i], 0, n0, xg, dxg, dplane, d, xis, dxis, Ns, dNs, Aw, rhs)
+                _back_project_tri3(xs[i], 0, n0, xg, dxg, dplane, True, xis, dxis, Ns, dNs, Aw, rhs)
                 _back_project_quad4(
-                    xm[i], 3 * ks, n0, xg, dxg, dplane, d, xim, dxim, Nm, dNm, Aw, rhs
+                    xm[i], 3 * ks, n0, xg, dxg, dplane, True, xim, dxim, Nm, dNm, Aw, rhs
                 )
                 q[0] = xis[0]
                 q[1] = xis[1]
@@ -2232,7 +2610,7 @@ def pair_moments_tri3_quad4(xs, xm, nvert, kind, va, vb, gp, gw, need, val, jac)
                 point_moments_tri3_quad4(q, pv, dpv)
                 for r in range(nv):
                     val[i, r] += pv[r]
-                    for j in range(nc if d else 0):
+                    for j in range(nc):
                         jac[i, r, j] += (
                             dpv[r, 0] * dxis[0, j] + dpv[r, 1] * dxis[1, j]
                             + dpv[r, 2] * dxim[0, j] + dpv[r, 3] * dxim[1, j]
@@ -2243,7 +2621,7 @@ def pair_moments_tri3_quad4(xs, xm, nvert, kind, va, vb, gp, gw, need, val, jac)
 
 @numba.njit(cache=True)
 def pair_moments_quad4_tri3(xs, xm, nvert, kind, va, vb, gp, gw, need, val, jac):
-    """Moments Me, De, Q of quad4 slave / tri3 master pairs on their clip polygons (val: (n, nv)) and, for the pairs with need[i], their derivatives w.r.t. the 3 (ks + km) facet coordinates (jac: (n, nv, nc); other rows untouched)."""
+    """Moments Me, De, Q of the quad4 slave / tri3 master pairs with need[i] on their clip polygons (val: (n, nv)) and their derivatives w.r.t. the 3 (ks + km) facet coordinates (jac: (n, nv, nc)); other rows untouched."""
     ks = 4
     km = 3
     nc = 3 * (ks + km)
@@ -2281,10 +2659,10 @@ def pair_moments_quad4_tri3(xs, xm, nvert, kind, va, vb, gp, gw, need, val, jac)
     Aw = np.empty((3, 3))
     rhs = np.empty((3, nc))
     for i in range(xs.shape[0]):
-        d = need[i]  # derivatives of this pair wanted
+        if not need[i]:
+            continue
         val[i] = 0.0
-        if d:
-            jac[i] = 0.0
+        jac[i] = 0.0
         n = nvert[i]
         if n < 3:
             continue
@@ -2311,8 +2689,6 @@ def pair_moments_quad4_tri3(xs, xm, nvert, kind, va, vb, gp, gw, need, val, jac)
                     col = 3 * ks + 3 * node
                 project_on_plane(x, c, p, dp)
                 P4[e] = p
-                if not d:
-                    continue
                 for r in range(3):
                     for j in range(nc):
                         s = 0.0
@@ -2323,16 +2699,13 @@ def pair_moments_quad4_tri3(xs, xm, nvert, kind, va, vb, gp, gw, need, val, jac)
                         dP4[e, r, col + m] += dp[r, m]
             if kd != 2:
                 V[k] = P4[0]
-                if d:
-                    dV[k] = dP4[0]
+                dV[k] = dP4[0]
                 continue
             for e in range(4):
                 vin[3 * e : 3 * e + 3] = P4[e]
             vin[12:15] = n0
             edge_crossing(vin, X, dX)
             V[k] = X
-            if not d:
-                continue
             for r in range(3):
                 for j in range(nc):
                     s = 0.0
@@ -2353,8 +2726,7 @@ def pair_moments_quad4_tri3(xs, xm, nvert, kind, va, vb, gp, gw, need, val, jac)
             dV[n] = 0.0
             for k in range(n):
                 V[n] += V[k] / n
-                if d:
-                    dV[n] += dV[k] / n
+                dV[n] += dV[k] / n
             for k in range(n):
                 cells[k, 0] = n
                 cells[k, 1] = k
@@ -2363,7 +2735,7 @@ def pair_moments_quad4_tri3(xs, xm, nvert, kind, va, vb, gp, gw, need, val, jac)
             for a in range(3):
                 cv[3 * a : 3 * a + 3] = V[cells[ce, a]]
             cell_jacobian(cv, Jc, dJc)
-            for j in range(nc if d else 0):
+            for j in range(nc):
                 s = 0.0
                 for a in range(3):
                     for m in range(3):
@@ -2375,14 +2747,14 @@ def pair_moments_quad4_tri3(xs, xm, nvert, kind, va, vb, gp, gw, need, val, jac)
                     xg[m] = 0.0
                     for a in range(3):
                         xg[m] += z[a] * V[cells[ce, a], m]
-                    for j in range(nc if d else 0):
+                    for j in range(nc):
                         s = 0.0
                         for a in range(3):
                             s += z[a] * dV[cells[ce, a], m, j]
                         dxg[m, j] = s
-                _back_project_quad4(xs[i], 0, n0, xg, dxg, dplane, d, xis, dxis, Ns, dNs, Aw, rhs)
+                _back_project_quad4(xs[i], 0, n0, xg, dxg, dplane, True, xis, dxis, Ns, dNs, Aw, rhs)
                 _back_project_tri3(
-                    xm[i], 3 * ks, n0, xg, dxg, dplane, d, xim, dxim, Nm, dNm, Aw, rhs
+                    xm[i], 3 * ks, n0, xg, dxg, dplane, True, xim, dxim, Nm, dNm, Aw, rhs
                 )
                 q[0] = xis[0]
                 q[1] = xis[1]
@@ -2392,7 +2764,7 @@ def pair_moments_quad4_tri3(xs, xm, nvert, kind, va, vb, gp, gw, need, val, jac)
                 point_moments_quad4_tri3(q, pv, dpv)
                 for r in range(nv):
                     val[i, r] += pv[r]
-                    for j in range(nc if d else 0):
+                    for j in range(nc):
                         jac[i, r, j] += (
                             dpv[r, 0] * dxis[0, j] + dpv[r, 1] * dxis[1, j]
                             + dpv[r, 2] * dxim[0, j] + dpv[r, 3] * dxim[1, j]
@@ -2403,7 +2775,7 @@ def pair_moments_quad4_tri3(xs, xm, nvert, kind, va, vb, gp, gw, need, val, jac)
 
 @numba.njit(cache=True)
 def pair_moments_quad4_quad4(xs, xm, nvert, kind, va, vb, gp, gw, need, val, jac):
-    """Moments Me, De, Q of quad4 slave / quad4 master pairs on their clip polygons (val: (n, nv)) and, for the pairs with need[i], their derivatives w.r.t. the 3 (ks + km) facet coordinates (jac: (n, nv, nc); other rows untouched)."""
+    """Moments Me, De, Q of the quad4 slave / quad4 master pairs with need[i] on their clip polygons (val: (n, nv)) and their derivatives w.r.t. the 3 (ks + km) facet coordinates (jac: (n, nv, nc)); other rows untouched."""
     ks = 4
     km = 4
     nc = 3 * (ks + km)
@@ -2441,10 +2813,10 @@ def pair_moments_quad4_quad4(xs, xm, nvert, kind, va, vb, gp, gw, need, val, jac
     Aw = np.empty((3, 3))
     rhs = np.empty((3, nc))
     for i in range(xs.shape[0]):
-        d = need[i]  # derivatives of this pair wanted
+        if not need[i]:
+            continue
         val[i] = 0.0
-        if d:
-            jac[i] = 0.0
+        jac[i] = 0.0
         n = nvert[i]
         if n < 3:
             continue
@@ -2471,8 +2843,6 @@ def pair_moments_quad4_quad4(xs, xm, nvert, kind, va, vb, gp, gw, need, val, jac
                     col = 3 * ks + 3 * node
                 project_on_plane(x, c, p, dp)
                 P4[e] = p
-                if not d:
-                    continue
                 for r in range(3):
                     for j in range(nc):
                         s = 0.0
@@ -2483,16 +2853,13 @@ def pair_moments_quad4_quad4(xs, xm, nvert, kind, va, vb, gp, gw, need, val, jac
                         dP4[e, r, col + m] += dp[r, m]
             if kd != 2:
                 V[k] = P4[0]
-                if d:
-                    dV[k] = dP4[0]
+                dV[k] = dP4[0]
                 continue
             for e in range(4):
                 vin[3 * e : 3 * e + 3] = P4[e]
             vin[12:15] = n0
             edge_crossing(vin, X, dX)
             V[k] = X
-            if not d:
-                continue
             for r in range(3):
                 for j in range(nc):
                     s = 0.0
@@ -2513,8 +2880,7 @@ def pair_moments_quad4_quad4(xs, xm, nvert, kind, va, vb, gp, gw, need, val, jac
             dV[n] = 0.0
             for k in range(n):
                 V[n] += V[k] / n
-                if d:
-                    dV[n] += dV[k] / n
+                dV[n] += dV[k] / n
             for k in range(n):
                 cells[k, 0] = n
                 cells[k, 1] = k
@@ -2523,7 +2889,7 @@ def pair_moments_quad4_quad4(xs, xm, nvert, kind, va, vb, gp, gw, need, val, jac
             for a in range(3):
                 cv[3 * a : 3 * a + 3] = V[cells[ce, a]]
             cell_jacobian(cv, Jc, dJc)
-            for j in range(nc if d else 0):
+            for j in range(nc):
                 s = 0.0
                 for a in range(3):
                     for m in range(3):
@@ -2535,14 +2901,14 @@ def pair_moments_quad4_quad4(xs, xm, nvert, kind, va, vb, gp, gw, need, val, jac
                     xg[m] = 0.0
                     for a in range(3):
                         xg[m] += z[a] * V[cells[ce, a], m]
-                    for j in range(nc if d else 0):
+                    for j in range(nc):
                         s = 0.0
                         for a in range(3):
                             s += z[a] * dV[cells[ce, a], m, j]
                         dxg[m, j] = s
-                _back_project_quad4(xs[i], 0, n0, xg, dxg, dplane, d, xis, dxis, Ns, dNs, Aw, rhs)
+                _back_project_quad4(xs[i], 0, n0, xg, dxg, dplane, True, xis, dxis, Ns, dNs, Aw, rhs)
                 _back_project_quad4(
-                    xm[i], 3 * ks, n0, xg, dxg, dplane, d, xim, dxim, Nm, dNm, Aw, rhs
+                    xm[i], 3 * ks, n0, xg, dxg, dplane, True, xim, dxim, Nm, dNm, Aw, rhs
                 )
                 q[0] = xis[0]
                 q[1] = xis[1]
@@ -2552,10 +2918,442 @@ def pair_moments_quad4_quad4(xs, xm, nvert, kind, va, vb, gp, gw, need, val, jac
                 point_moments_quad4_quad4(q, pv, dpv)
                 for r in range(nv):
                     val[i, r] += pv[r]
-                    for j in range(nc if d else 0):
+                    for j in range(nc):
                         jac[i, r, j] += (
                             dpv[r, 0] * dxis[0, j] + dpv[r, 1] * dxis[1, j]
                             + dpv[r, 2] * dxim[0, j] + dpv[r, 3] * dxim[1, j]
                             + dpv[r, 4] * gw[g] * dJ[j]
                         )  # fmt: skip
+
+
+
+@numba.njit(cache=True)
+def _frame_tri3(x, n0, F):
+    """F^-1 of a tri3 facet, F = [x_2 - x_1, x_3 - x_1, n0]."""
+    for m in range(3):
+        F[m, 0] = x[3 + m] - x[m]
+        F[m, 1] = x[6 + m] - x[m]
+        F[m, 2] = n0[m]
+    _inverse3(F)
+
+
+
+@numba.njit(cache=True)
+def _point_tri3(x, n0, F, xg, out, N, dN, A):
+    """(xi, eta, alpha) = F^-1 (xg - x_1) on a tri3 facet."""
+    r0 = xg[0] - x[0]
+    r1 = xg[1] - x[1]
+    r2 = xg[2] - x[2]
+    for m in range(3):
+        out[m] = F[m, 0] * r0 + F[m, 1] * r1 + F[m, 2] * r2
+
+
+
+@numba.njit(cache=True)
+def _frame_quad4(x, n0, F):
+    """No frame on a quad4 facet (not affine)."""
+    pass
+
+
+
+@numba.njit(cache=True)
+def _point_quad4(x, n0, F, xg, out, N, dN, A):
+    """(xi, eta, alpha) of xg on a quad4 facet, by Newton."""
+    _back_project_quad4(x, 0, n0, xg, A, A, False, out, A, N, dN, A, A)
+
+
+
+@numba.njit(cache=True)
+def pair_values_tri3_tri3(xs, xm, nvert, kind, va, vb, gp, gw, skip, val):
+    """Moments Me, De, Q of the tri3 slave / tri3 master pairs with skip[i] False (val: (n, nv); other rows untouched), without derivatives."""
+    ks = 3
+    km = 3
+    nv = ks * ks + ks + ks * km
+    c = np.empty(6)
+    p = np.empty(3)
+    V = np.empty((9, 3))
+    P4 = np.empty((4, 3))
+    vin = np.empty(15)
+    X = np.empty(3)
+    cv = np.empty(9)
+    Jc = np.empty(1)
+    xg = np.empty(3)
+    xis = np.empty(3)
+    xim = np.empty(3)
+    Ns = np.empty(ks)
+    dNs = np.empty((ks, 2))
+    Nm = np.empty(km)
+    dNm = np.empty((km, 2))
+    Fs = np.empty((3, 3))
+    Fm = np.empty((3, 3))
+    q = np.empty(5)
+    pv = np.empty(nv)
+    cells = np.empty((8, 3), np.int64)
+    Aw = np.empty((3, 3))
+    for i in range(xs.shape[0]):
+        if skip[i]:
+            continue
+        val[i] = 0.0
+        n = nvert[i]
+        if n < 3:
+            continue
+        plane_tri3_val(xs[i], c)
+        n0 = c[3:6]
+        for k in range(n):
+            kd = kind[i, k]
+            if kd == 2:
+                ends = ((0, va[i, k]), (0, (va[i, k] + 1) % ks),
+                        (1, vb[i, k]), (1, (vb[i, k] + 1) % km))  # fmt: skip
+            else:
+                ends = ((kd, va[i, k]), (0, 0), (0, 0), (0, 0))
+            nend = 4 if kd == 2 else 1
+            for e in range(nend):
+                side, node = ends[e]
+                if side == 0:
+                    x = xs[i, 3 * node : 3 * node + 3]
+                else:
+                    x = xm[i, 3 * node : 3 * node + 3]
+                project_on_plane_val(x, c, p)
+                P4[e] = p
+            if kd != 2:
+                V[k] = P4[0]
+                continue
+            for e in range(4):
+                vin[3 * e : 3 * e + 3] = P4[e]
+            vin[12:15] = n0
+            edge_crossing_val(vin, X)
+            V[k] = X
+        if n == 3:
+            ncell = 1
+            cells[0, 0] = 0
+            cells[0, 1] = 1
+            cells[0, 2] = 2
+        else:
+            ncell = n
+            V[n] = 0.0
+            for k in range(n):
+                V[n] += V[k] / n
+            for k in range(n):
+                cells[k, 0] = n
+                cells[k, 1] = k
+                cells[k, 2] = (k + 1) % n
+        _frame_tri3(xs[i], n0, Fs)
+        _frame_tri3(xm[i], n0, Fm)
+        for ce in range(ncell):
+            for a in range(3):
+                cv[3 * a : 3 * a + 3] = V[cells[ce, a]]
+            cell_jacobian_val(cv, Jc)
+            for g in range(gw.shape[0]):
+                z = (1.0 - gp[g, 0] - gp[g, 1], gp[g, 0], gp[g, 1])
+                for m in range(3):
+                    xg[m] = 0.0
+                    for a in range(3):
+                        xg[m] += z[a] * V[cells[ce, a], m]
+                _point_tri3(xs[i], n0, Fs, xg, xis, Ns, dNs, Aw)
+                _point_tri3(xm[i], n0, Fm, xg, xim, Nm, dNm, Aw)
+                q[0] = xis[0]
+                q[1] = xis[1]
+                q[2] = xim[0]
+                q[3] = xim[1]
+                q[4] = gw[g] * Jc[0]
+                point_moments_tri3_tri3_val(q, pv)
+                for r in range(nv):
+                    val[i, r] += pv[r]
+
+
+
+@numba.njit(cache=True)
+def pair_values_tri3_quad4(xs, xm, nvert, kind, va, vb, gp, gw, skip, val):
+    """Moments Me, De, Q of the tri3 slave / quad4 master pairs with skip[i] False (val: (n, nv); other rows untouched), without derivatives."""
+    ks = 3
+    km = 4
+    nv = ks * ks + ks + ks * km
+    c = np.empty(6)
+    p = np.empty(3)
+    V = np.empty((9, 3))
+    P4 = np.empty((4, 3))
+    vin = np.empty(15)
+    X = np.empty(3)
+    cv = np.empty(9)
+    Jc = np.empty(1)
+    xg = np.empty(3)
+    xis = np.empty(3)
+    xim = np.empty(3)
+    Ns = np.empty(ks)
+    dNs = np.empty((ks, 2))
+    Nm = np.empty(km)
+    dNm = np.empty((km, 2))
+    Fs = np.empty((3, 3))
+    Fm = np.empty((3, 3))
+    q = np.empty(5)
+    pv = np.empty(nv)
+    cells = np.empty((8, 3), np.int64)
+    Aw = np.empty((3, 3))
+    for i in range(xs.shape[0]):
+        if skip[i]:
+            continue
+        val[i] = 0.0
+        n = nvert[i]
+        if n < 3:
+            continue
+        plane_tri3_val(xs[i], c)
+        n0 = c[3:6]
+        for k in range(n):
+            kd = kind[i, k]
+            if kd == 2:
+                ends = ((0, va[i, k]), (0, (va[i, k] + 1) % ks),
+                        (1, vb[i, k]), (1, (vb[i, k] + 1) % km))  # fmt: skip
+            else:
+                ends = ((kd, va[i, k]), (0, 0), (0, 0), (0, 0))
+            nend = 4 if kd == 2 else 1
+            for e in range(nend):
+                side, node = ends[e]
+                if side == 0:
+                    x = xs[i, 3 * node : 3 * node + 3]
+                else:
+                    x = xm[i, 3 * node : 3 * node + 3]
+                project_on_plane_val(x, c, p)
+                P4[e] = p
+            if kd != 2:
+                V[k] = P4[0]
+                continue
+            for e in range(4):
+                vin[3 * e : 3 * e + 3] = P4[e]
+            vin[12:15] = n0
+            edge_crossing_val(vin, X)
+            V[k] = X
+        if n == 3:
+            ncell = 1
+            cells[0, 0] = 0
+            cells[0, 1] = 1
+            cells[0, 2] = 2
+        else:
+            ncell = n
+            V[n] = 0.0
+            for k in range(n):
+                V[n] += V[k] / n
+            for k in range(n):
+                cells[k, 0] = n
+                cells[k, 1] = k
+                cells[k, 2] = (k + 1) % n
+        _frame_tri3(xs[i], n0, Fs)
+        _frame_quad4(xm[i], n0, Fm)
+        for ce in range(ncell):
+            for a in range(3):
+                cv[3 * a : 3 * a + 3] = V[cells[ce, a]]
+            cell_jacobian_val(cv, Jc)
+            for g in range(gw.shape[0]):
+                z = (1.0 - gp[g, 0] - gp[g, 1], gp[g, 0], gp[g, 1])
+                for m in range(3):
+                    xg[m] = 0.0
+                    for a in range(3):
+                        xg[m] += z[a] * V[cells[ce, a], m]
+                _point_tri3(xs[i], n0, Fs, xg, xis, Ns, dNs, Aw)
+                _point_quad4(xm[i], n0, Fm, xg, xim, Nm, dNm, Aw)
+                q[0] = xis[0]
+                q[1] = xis[1]
+                q[2] = xim[0]
+                q[3] = xim[1]
+                q[4] = gw[g] * Jc[0]
+                point_moments_tri3_quad4_val(q, pv)
+                for r in range(nv):
+                    val[i, r] += pv[r]
+
+
+
+@numba.njit(cache=True)
+def pair_values_quad4_tri3(xs, xm, nvert, kind, va, vb, gp, gw, skip, val):
+    """Moments Me, De, Q of the quad4 slave / tri3 master pairs with skip[i] False (val: (n, nv); other rows untouched), without derivatives."""
+    ks = 4
+    km = 3
+    nv = ks * ks + ks + ks * km
+    c = np.empty(6)
+    p = np.empty(3)
+    V = np.empty((9, 3))
+    P4 = np.empty((4, 3))
+    vin = np.empty(15)
+    X = np.empty(3)
+    cv = np.empty(9)
+    Jc = np.empty(1)
+    xg = np.empty(3)
+    xis = np.empty(3)
+    xim = np.empty(3)
+    Ns = np.empty(ks)
+    dNs = np.empty((ks, 2))
+    Nm = np.empty(km)
+    dNm = np.empty((km, 2))
+    Fs = np.empty((3, 3))
+    Fm = np.empty((3, 3))
+    q = np.empty(5)
+    pv = np.empty(nv)
+    cells = np.empty((8, 3), np.int64)
+    Aw = np.empty((3, 3))
+    for i in range(xs.shape[0]):
+        if skip[i]:
+            continue
+        val[i] = 0.0
+        n = nvert[i]
+        if n < 3:
+            continue
+        plane_quad4_val(xs[i], c)
+        n0 = c[3:6]
+        for k in range(n):
+            kd = kind[i, k]
+            if kd == 2:
+                ends = ((0, va[i, k]), (0, (va[i, k] + 1) % ks),
+                        (1, vb[i, k]), (1, (vb[i, k] + 1) % km))  # fmt: skip
+            else:
+                ends = ((kd, va[i, k]), (0, 0), (0, 0), (0, 0))
+            nend = 4 if kd == 2 else 1
+            for e in range(nend):
+                side, node = ends[e]
+                if side == 0:
+                    x = xs[i, 3 * node : 3 * node + 3]
+                else:
+                    x = xm[i, 3 * node : 3 * node + 3]
+                project_on_plane_val(x, c, p)
+                P4[e] = p
+            if kd != 2:
+                V[k] = P4[0]
+                continue
+            for e in range(4):
+                vin[3 * e : 3 * e + 3] = P4[e]
+            vin[12:15] = n0
+            edge_crossing_val(vin, X)
+            V[k] = X
+        if n == 3:
+            ncell = 1
+            cells[0, 0] = 0
+            cells[0, 1] = 1
+            cells[0, 2] = 2
+        else:
+            ncell = n
+            V[n] = 0.0
+            for k in range(n):
+                V[n] += V[k] / n
+            for k in range(n):
+                cells[k, 0] = n
+                cells[k, 1] = k
+                cells[k, 2] = (k + 1) % n
+        _frame_quad4(xs[i], n0, Fs)
+        _frame_tri3(xm[i], n0, Fm)
+        for ce in range(ncell):
+            for a in range(3):
+                cv[3 * a : 3 * a + 3] = V[cells[ce, a]]
+            cell_jacobian_val(cv, Jc)
+            for g in range(gw.shape[0]):
+                z = (1.0 - gp[g, 0] - gp[g, 1], gp[g, 0], gp[g, 1])
+                for m in range(3):
+                    xg[m] = 0.0
+                    for a in range(3):
+                        xg[m] += z[a] * V[cells[ce, a], m]
+                _point_quad4(xs[i], n0, Fs, xg, xis, Ns, dNs, Aw)
+                _point_tri3(xm[i], n0, Fm, xg, xim, Nm, dNm, Aw)
+                q[0] = xis[0]
+                q[1] = xis[1]
+                q[2] = xim[0]
+                q[3] = xim[1]
+                q[4] = gw[g] * Jc[0]
+                point_moments_quad4_tri3_val(q, pv)
+                for r in range(nv):
+                    val[i, r] += pv[r]
+
+
+
+@numba.njit(cache=True)
+def pair_values_quad4_quad4(xs, xm, nvert, kind, va, vb, gp, gw, skip, val):
+    """Moments Me, De, Q of the quad4 slave / quad4 master pairs with skip[i] False (val: (n, nv); other rows untouched), without derivatives."""
+    ks = 4
+    km = 4
+    nv = ks * ks + ks + ks * km
+    c = np.empty(6)
+    p = np.empty(3)
+    V = np.empty((9, 3))
+    P4 = np.empty((4, 3))
+    vin = np.empty(15)
+    X = np.empty(3)
+    cv = np.empty(9)
+    Jc = np.empty(1)
+    xg = np.empty(3)
+    xis = np.empty(3)
+    xim = np.empty(3)
+    Ns = np.empty(ks)
+    dNs = np.empty((ks, 2))
+    Nm = np.empty(km)
+    dNm = np.empty((km, 2))
+    Fs = np.empty((3, 3))
+    Fm = np.empty((3, 3))
+    q = np.empty(5)
+    pv = np.empty(nv)
+    cells = np.empty((8, 3), np.int64)
+    Aw = np.empty((3, 3))
+    for i in range(xs.shape[0]):
+        if skip[i]:
+            continue
+        val[i] = 0.0
+        n = nvert[i]
+        if n < 3:
+            continue
+        plane_quad4_val(xs[i], c)
+        n0 = c[3:6]
+        for k in range(n):
+            kd = kind[i, k]
+            if kd == 2:
+                ends = ((0, va[i, k]), (0, (va[i, k] + 1) % ks),
+                        (1, vb[i, k]), (1, (vb[i, k] + 1) % km))  # fmt: skip
+            else:
+                ends = ((kd, va[i, k]), (0, 0), (0, 0), (0, 0))
+            nend = 4 if kd == 2 else 1
+            for e in range(nend):
+                side, node = ends[e]
+                if side == 0:
+                    x = xs[i, 3 * node : 3 * node + 3]
+                else:
+                    x = xm[i, 3 * node : 3 * node + 3]
+                project_on_plane_val(x, c, p)
+                P4[e] = p
+            if kd != 2:
+                V[k] = P4[0]
+                continue
+            for e in range(4):
+                vin[3 * e : 3 * e + 3] = P4[e]
+            vin[12:15] = n0
+            edge_crossing_val(vin, X)
+            V[k] = X
+        if n == 3:
+            ncell = 1
+            cells[0, 0] = 0
+            cells[0, 1] = 1
+            cells[0, 2] = 2
+        else:
+            ncell = n
+            V[n] = 0.0
+            for k in range(n):
+                V[n] += V[k] / n
+            for k in range(n):
+                cells[k, 0] = n
+                cells[k, 1] = k
+                cells[k, 2] = (k + 1) % n
+        _frame_quad4(xs[i], n0, Fs)
+        _frame_quad4(xm[i], n0, Fm)
+        for ce in range(ncell):
+            for a in range(3):
+                cv[3 * a : 3 * a + 3] = V[cells[ce, a]]
+            cell_jacobian_val(cv, Jc)
+            for g in range(gw.shape[0]):
+                z = (1.0 - gp[g, 0] - gp[g, 1], gp[g, 0], gp[g, 1])
+                for m in range(3):
+                    xg[m] = 0.0
+                    for a in range(3):
+                        xg[m] += z[a] * V[cells[ce, a], m]
+                _point_quad4(xs[i], n0, Fs, xg, xis, Ns, dNs, Aw)
+                _point_quad4(xm[i], n0, Fm, xg, xim, Nm, dNm, Aw)
+                q[0] = xis[0]
+                q[1] = xis[1]
+                q[2] = xim[0]
+                q[3] = xim[1]
+                q[4] = gw[g] * Jc[0]
+                point_moments_quad4_quad4_val(q, pv)
+                for r in range(nv):
+                    val[i, r] += pv[r]
 

@@ -3,7 +3,7 @@
 Generator: codegen/generate_mortar_facet3.py
 Command: python -m codegen.generate_mortar_facet3
 sympy: 1.14.0
-Generator source hash: d40ccfca34824e58
+Generator source hash: be5fa9bcc68666d5
 """
 
 # fmt: off
@@ -1545,3 +1545,411 @@ def point_moments_quad4_quad4(q):
     dval[:, 35, 3] = t110
     dval[:, 35, 4] = t109*t89
     return val, dval
+
+
+def plane_tri3_val(x):
+    """Auxiliary plane of a tri3 slave facet: c = (x0, n0), centre and unit normal, and dc/d(facet coordinates). Values only: the derivative output is left out. (NumPy reference twin; returns the outputs)."""
+    n_rows = x.shape[0]
+    x0 = x[:, 0]
+    x1 = x[:, 1]
+    x2 = x[:, 2]
+    x3 = x[:, 3]
+    x4 = x[:, 4]
+    x5 = x[:, 5]
+    x6 = x[:, 6]
+    x7 = x[:, 7]
+    x8 = x[:, 8]
+    t0 = -x1 + x4
+    t1 = -x2 + x8
+    t2 = -x1 + x7
+    t3 = -x2 + x5
+    t4 = -x0 + x3
+    t5 = -x0 + x6
+    v0 = t0*t1 - t2*t3
+    v1 = -t1*t4 + t3*t5
+    v2 = -t0*t5 + t2*t4
+    nv = numpy.sqrt(v0**2 + v1**2 + v2**2)
+    t6 = nv**(-1.0)
+    c = numpy.zeros((n_rows, 6))
+    c[:, 0] = (1/3)*x0 + (1/3)*x3 + (1/3)*x6
+    c[:, 1] = (1/3)*x1 + (1/3)*x4 + (1/3)*x7
+    c[:, 2] = (1/3)*x2 + (1/3)*x5 + (1/3)*x8
+    c[:, 3] = t6*v0
+    c[:, 4] = t6*v1
+    c[:, 5] = t6*v2
+    return c
+
+
+def plane_quad4_val(x):
+    """Auxiliary plane of a quad4 slave facet: c = (x0, n0), centre and unit normal, and dc/d(facet coordinates). Values only: the derivative output is left out. (NumPy reference twin; returns the outputs)."""
+    n_rows = x.shape[0]
+    x0 = x[:, 0]
+    x1 = x[:, 1]
+    x2 = x[:, 2]
+    x3 = x[:, 3]
+    x4 = x[:, 4]
+    x5 = x[:, 5]
+    x6 = x[:, 6]
+    x7 = x[:, 7]
+    x8 = x[:, 8]
+    x9 = x[:, 9]
+    x10 = x[:, 10]
+    x11 = x[:, 11]
+    t0 = -x1 + x7
+    t1 = x11 - x5
+    t2 = x10 - x4
+    t3 = -x2 + x8
+    t4 = -x0 + x6
+    t5 = -x3 + x9
+    v0 = t0*t1 - t2*t3
+    v1 = -t1*t4 + t3*t5
+    v2 = -t0*t5 + t2*t4
+    nv = numpy.sqrt(v0**2 + v1**2 + v2**2)
+    t6 = nv**(-1.0)
+    c = numpy.zeros((n_rows, 6))
+    c[:, 0] = (1/4)*x0 + (1/4)*x3 + (1/4)*x6 + (1/4)*x9
+    c[:, 1] = (1/4)*x1 + (1/4)*x10 + (1/4)*x4 + (1/4)*x7
+    c[:, 2] = (1/4)*x11 + (1/4)*x2 + (1/4)*x5 + (1/4)*x8
+    c[:, 3] = t6*v0
+    c[:, 4] = t6*v1
+    c[:, 5] = t6*v2
+    return c
+
+
+def project_on_plane_val(x, c):
+    """p = x - ((x - x0).n0) n0 and dp/d(x, x0, n0). Values only: the derivative output is left out. (NumPy reference twin; returns the outputs)."""
+    n_rows = x.shape[0]
+    x0 = x[:, 0]
+    x1 = x[:, 1]
+    x2 = x[:, 2]
+    c0 = c[:, 0]
+    c1 = c[:, 1]
+    c2 = c[:, 2]
+    c3 = c[:, 3]
+    c4 = c[:, 4]
+    c5 = c[:, 5]
+    t0 = -x0
+    t1 = -x1
+    t2 = -x2
+    t3 = c3*(-c0 - t0) + c4*(-c1 - t1) + c5*(-c2 - t2)
+    p = numpy.zeros((n_rows, 3))
+    p[:, 0] = -c3*t3 - t0
+    p[:, 1] = -c4*t3 - t1
+    p[:, 2] = -c5*t3 - t2
+    return p
+
+
+def edge_crossing_val(v):
+    """Crossing X = pa + t (pb - pa) of the lines (pa, pb) and (qc, qd) in the plane of normal n0, t = ((qc - pa) x (qd - qc)).n0 / ((pb - pa) x (qd - qc)).n0, and dX/d(pa, pb, qc, qd, n0). Values only: the derivative output is left out. (NumPy reference twin; returns the outputs)."""
+    n_rows = v.shape[0]
+    v0 = v[:, 0]
+    v1 = v[:, 1]
+    v2 = v[:, 2]
+    v3 = v[:, 3]
+    v4 = v[:, 4]
+    v5 = v[:, 5]
+    v6 = v[:, 6]
+    v7 = v[:, 7]
+    v8 = v[:, 8]
+    v9 = v[:, 9]
+    v10 = v[:, 10]
+    v11 = v[:, 11]
+    v12 = v[:, 12]
+    v13 = v[:, 13]
+    v14 = v[:, 14]
+    t0 = -v7
+    t1 = -t0 - v1
+    t2 = -v8
+    t3 = t2 + v11
+    t4 = t0 + v10
+    t5 = -t2 - v2
+    t6 = -v0 + v6
+    t7 = -v6 + v9
+    t8 = -v1 + v4
+    t9 = -v2 + v5
+    t10 = -v0 + v3
+    num = v12*(t1*t3 - t4*t5) + v13*(-t3*t6 + t5*t7) + v14*(-t1*t7 + t4*t6)
+    den = v12*(t3*t8 - t4*t9) + v13*(-t10*t3 + t7*t9) + v14*(t10*t4 - t7*t8)
+    t11 = num/den
+    X = numpy.zeros((n_rows, 3))
+    X[:, 0] = t10*t11 + v0
+    X[:, 1] = t11*t8 + v1
+    X[:, 2] = t11*t9 + v2
+    return X
+
+
+def cell_jacobian_val(v):
+    """J = |(v2 - v1) x (v3 - v1)| (twice the cell area) and dJ/d(v1, v2, v3). Values only: the derivative output is left out. (NumPy reference twin; returns the outputs)."""
+    n_rows = v.shape[0]
+    v0 = v[:, 0]
+    v1 = v[:, 1]
+    v2 = v[:, 2]
+    v3 = v[:, 3]
+    v4 = v[:, 4]
+    v5 = v[:, 5]
+    v6 = v[:, 6]
+    v7 = v[:, 7]
+    v8 = v[:, 8]
+    t0 = -v1 + v4
+    t1 = -v2 + v8
+    t2 = -v1 + v7
+    t3 = -v2 + v5
+    t4 = -v0 + v3
+    t5 = -v0 + v6
+    w0 = t0*t1 - t2*t3
+    w1 = -t1*t4 + t3*t5
+    w2 = -t0*t5 + t2*t4
+    jc = numpy.sqrt(w0**2 + w1**2 + w2**2)
+    J = numpy.zeros((n_rows, 1))
+    J[:, 0] = jc
+    return J
+
+
+def point_moments_tri3_tri3_val(q):
+    """Increments of Me (ks x ks, row-major), De (ks), Q (ks x km) at one point of a tri3 slave / tri3 master pair, w N_i N_k, w N_i, w N_i Nm_l, and their derivatives w.r.t. (xi_s, eta_s, xi_m, eta_m, w). Values only: the derivative output is left out. (NumPy reference twin; returns the outputs)."""
+    n_rows = q.shape[0]
+    xi = q[:, 0]
+    eta = q[:, 1]
+    mxi = q[:, 2]
+    meta = q[:, 3]
+    w = q[:, 4]
+    t0 = -eta - xi + 1
+    t1 = t0*w
+    t2 = t1*xi
+    t3 = eta*t1
+    t4 = w*xi
+    t5 = eta*t4
+    t6 = eta*w
+    t7 = -meta - mxi + 1
+    val = numpy.zeros((n_rows, 21))
+    val[:, 0] = t0**2*w
+    val[:, 1] = t2
+    val[:, 2] = t3
+    val[:, 3] = t2
+    val[:, 4] = w*xi**2
+    val[:, 5] = t5
+    val[:, 6] = t3
+    val[:, 7] = t5
+    val[:, 8] = eta**2*w
+    val[:, 9] = t1
+    val[:, 10] = t4
+    val[:, 11] = t6
+    val[:, 12] = t1*t7
+    val[:, 13] = mxi*t1
+    val[:, 14] = meta*t1
+    val[:, 15] = t4*t7
+    val[:, 16] = mxi*t4
+    val[:, 17] = meta*t4
+    val[:, 18] = t6*t7
+    val[:, 19] = mxi*t6
+    val[:, 20] = meta*t6
+    return val
+
+
+def point_moments_tri3_quad4_val(q):
+    """Increments of Me (ks x ks, row-major), De (ks), Q (ks x km) at one point of a tri3 slave / quad4 master pair, w N_i N_k, w N_i, w N_i Nm_l, and their derivatives w.r.t. (xi_s, eta_s, xi_m, eta_m, w). Values only: the derivative output is left out. (NumPy reference twin; returns the outputs)."""
+    n_rows = q.shape[0]
+    xi = q[:, 0]
+    eta = q[:, 1]
+    mxi = q[:, 2]
+    meta = q[:, 3]
+    w = q[:, 4]
+    t0 = -eta - xi + 1
+    t1 = t0*w
+    t2 = t1*xi
+    t3 = eta*t1
+    t4 = w*xi
+    t5 = eta*t4
+    t6 = eta*w
+    t7 = 1 - mxi
+    t8 = 1 - meta
+    t9 = (1/4)*t1
+    t10 = t8*t9
+    t11 = mxi + 1
+    t12 = meta + 1
+    t13 = t12*t9
+    t14 = (1/4)*t4
+    t15 = t14*t8
+    t16 = t12*t14
+    t17 = (1/4)*t6
+    t18 = t17*t8
+    t19 = t12*t17
+    val = numpy.zeros((n_rows, 24))
+    val[:, 0] = t0**2*w
+    val[:, 1] = t2
+    val[:, 2] = t3
+    val[:, 3] = t2
+    val[:, 4] = w*xi**2
+    val[:, 5] = t5
+    val[:, 6] = t3
+    val[:, 7] = t5
+    val[:, 8] = eta**2*w
+    val[:, 9] = t1
+    val[:, 10] = t4
+    val[:, 11] = t6
+    val[:, 12] = t10*t7
+    val[:, 13] = t10*t11
+    val[:, 14] = t11*t13
+    val[:, 15] = t13*t7
+    val[:, 16] = t15*t7
+    val[:, 17] = t11*t15
+    val[:, 18] = t11*t16
+    val[:, 19] = t16*t7
+    val[:, 20] = t18*t7
+    val[:, 21] = t11*t18
+    val[:, 22] = t11*t19
+    val[:, 23] = t19*t7
+    return val
+
+
+def point_moments_quad4_tri3_val(q):
+    """Increments of Me (ks x ks, row-major), De (ks), Q (ks x km) at one point of a quad4 slave / tri3 master pair, w N_i N_k, w N_i, w N_i Nm_l, and their derivatives w.r.t. (xi_s, eta_s, xi_m, eta_m, w). Values only: the derivative output is left out. (NumPy reference twin; returns the outputs)."""
+    n_rows = q.shape[0]
+    xi = q[:, 0]
+    eta = q[:, 1]
+    mxi = q[:, 2]
+    meta = q[:, 3]
+    w = q[:, 4]
+    t0 = 1 - xi
+    t1 = t0**2
+    t2 = 1 - eta
+    t3 = (1/16)*w
+    t4 = t2**2*t3
+    t5 = xi + 1
+    t6 = t0*t5
+    t7 = t4*t6
+    t8 = t0*t2
+    t9 = eta + 1
+    t10 = t3*t9
+    t11 = t10*t5*t8
+    t12 = t10*t2
+    t13 = t1*t12
+    t14 = t5**2
+    t15 = t12*t14
+    t16 = t3*t9**2
+    t17 = t16*t6
+    t18 = (1/4)*w
+    t19 = t18*t8
+    t20 = t18*t5
+    t21 = t2*t20
+    t22 = t20*t9
+    t23 = t0*t18*t9
+    t24 = -meta - mxi + 1
+    val = numpy.zeros((n_rows, 32))
+    val[:, 0] = t1*t4
+    val[:, 1] = t7
+    val[:, 2] = t11
+    val[:, 3] = t13
+    val[:, 4] = t7
+    val[:, 5] = t14*t4
+    val[:, 6] = t15
+    val[:, 7] = t11
+    val[:, 8] = t11
+    val[:, 9] = t15
+    val[:, 10] = t14*t16
+    val[:, 11] = t17
+    val[:, 12] = t13
+    val[:, 13] = t11
+    val[:, 14] = t17
+    val[:, 15] = t1*t16
+    val[:, 16] = t19
+    val[:, 17] = t21
+    val[:, 18] = t22
+    val[:, 19] = t23
+    val[:, 20] = t19*t24
+    val[:, 21] = mxi*t19
+    val[:, 22] = meta*t19
+    val[:, 23] = t21*t24
+    val[:, 24] = mxi*t21
+    val[:, 25] = meta*t21
+    val[:, 26] = t22*t24
+    val[:, 27] = mxi*t22
+    val[:, 28] = meta*t22
+    val[:, 29] = t23*t24
+    val[:, 30] = mxi*t23
+    val[:, 31] = meta*t23
+    return val
+
+
+def point_moments_quad4_quad4_val(q):
+    """Increments of Me (ks x ks, row-major), De (ks), Q (ks x km) at one point of a quad4 slave / quad4 master pair, w N_i N_k, w N_i, w N_i Nm_l, and their derivatives w.r.t. (xi_s, eta_s, xi_m, eta_m, w). Values only: the derivative output is left out. (NumPy reference twin; returns the outputs)."""
+    n_rows = q.shape[0]
+    xi = q[:, 0]
+    eta = q[:, 1]
+    mxi = q[:, 2]
+    meta = q[:, 3]
+    w = q[:, 4]
+    t0 = 1 - xi
+    t1 = t0**2
+    t2 = 1 - eta
+    t3 = (1/16)*w
+    t4 = t2**2*t3
+    t5 = xi + 1
+    t6 = t0*t5
+    t7 = t4*t6
+    t8 = t0*t2
+    t9 = eta + 1
+    t10 = t3*t9
+    t11 = t10*t5
+    t12 = t11*t8
+    t13 = t10*t2
+    t14 = t1*t13
+    t15 = t5**2
+    t16 = t13*t15
+    t17 = t3*t9**2
+    t18 = t17*t6
+    t19 = (1/4)*w
+    t20 = t19*t5
+    t21 = t0*t9
+    t22 = t3*t8
+    t23 = 1 - meta
+    t24 = 1 - mxi
+    t25 = t23*t24
+    t26 = mxi + 1
+    t27 = t22*t26
+    t28 = meta + 1
+    t29 = t24*t28
+    t30 = t25*t3
+    t31 = t2*t5
+    t32 = t3*t31
+    t33 = t23*t26
+    t34 = t26*t28
+    t35 = t21*t3
+    val = numpy.zeros((n_rows, 36))
+    val[:, 0] = t1*t4
+    val[:, 1] = t7
+    val[:, 2] = t12
+    val[:, 3] = t14
+    val[:, 4] = t7
+    val[:, 5] = t15*t4
+    val[:, 6] = t16
+    val[:, 7] = t12
+    val[:, 8] = t12
+    val[:, 9] = t16
+    val[:, 10] = t15*t17
+    val[:, 11] = t18
+    val[:, 12] = t14
+    val[:, 13] = t12
+    val[:, 14] = t18
+    val[:, 15] = t1*t17
+    val[:, 16] = t19*t8
+    val[:, 17] = t2*t20
+    val[:, 18] = t20*t9
+    val[:, 19] = t19*t21
+    val[:, 20] = t22*t25
+    val[:, 21] = t23*t27
+    val[:, 22] = t27*t28
+    val[:, 23] = t22*t29
+    val[:, 24] = t30*t31
+    val[:, 25] = t32*t33
+    val[:, 26] = t32*t34
+    val[:, 27] = t29*t32
+    val[:, 28] = t11*t25
+    val[:, 29] = t11*t33
+    val[:, 30] = t11*t34
+    val[:, 31] = t11*t29
+    val[:, 32] = t21*t30
+    val[:, 33] = t33*t35
+    val[:, 34] = t34*t35
+    val[:, 35] = t29*t35
+    return val
