@@ -137,25 +137,34 @@ def _assemble(
     crow = np.zeros(cap, dtype=np.bool_)
     Cl = np.zeros((cap, cap))
     dA = np.empty((cap, ks, ks))
+    Wg = np.empty(ks)
+    vg = np.empty(nmom)
+    mmark = np.full(xm.shape[0], -1, dtype=np.int64)
+    mnode = np.empty(km * max_pairs, dtype=np.int64)
+    Wm = np.empty((km * max_pairs, ks))
     for e in range(ptr.shape[0] - 1):
         p0 = ptr[e]
         p1 = ptr[e + 1]
         npair = p1 - p0
         if npair == 0:
             continue
-        # derivatives are needed for a row of G / dD or a loaded node of C
-        deriv = False
+        # C needs dA, the derivative of the dual coefficients, at a loaded node
         loaded = False
         for i in range(ks):
-            if rows[sf[e, i]]:
-                deriv = True
             if with_c and lam[sf[e, i]] != 0.0:
-                deriv = True
                 loaded = True
-        # global DOF of each local coordinate (q, k), its distinct index, dA/d(q, k)
+        # global DOF of each local coordinate (q, k), its distinct index, dA/d(q, k); the
+        # distinct master nodes of the element (mmark maps a master node to its index)
         nu = 0
+        nmn = 0
         for q in range(npair):
             p = p0 + q
+            for l in range(km):  # noqa: E741
+                ml = mf[p_mf[p], l]
+                if mmark[ml] < 0:
+                    mmark[ml] = nmn
+                    mnode[nmn] = ml
+                    nmn += 1
             for k in range(nc):
                 if k < dim * ks:
                     dof = s_dofs[sf[e, k // dim], k % dim]
@@ -167,8 +176,8 @@ def _assemble(
                     ud[nu] = dof
                     nu += 1
                 loc[nc * q + k] = mark[dof]
-                if not deriv:
-                    continue
+                if standard or not loaded:
+                    continue  # dA = 0 for standard multipliers
                 for i in range(ks):
                     for r in range(ks):
                         s = 0.0
@@ -243,6 +252,16 @@ def _assemble(
                                 r = mark[s_dofs[kn, c]]
                                 Cl[r, u] -= lj * nrm[j, c] * dd
                                 crow[r] = True
+            # master part: M_jl = sum_r a_ir Q_rl per pair, gap += M_jl n_j . x_l. Its
+            # derivative has the own-pair term a_ir dQ_rl and the dual-basis term
+            # dA_ir Q_rl; the latter is summed before it is spread: over all (pair, l)
+            # with weight n_j . x_l for G (through da, with no dA), per master node for C
+            need_d = rj or lj != 0.0
+            if need_d:
+                for r in range(ks):
+                    Wg[r] = 0.0
+                    for mi in range(nmn):
+                        Wm[mi, r] = 0.0
             for pp in range(npair):
                 p = p0 + pp
                 for l in range(km):  # noqa: E741
@@ -267,25 +286,50 @@ def _assemble(
                             Bc[ib] = j
                             Bv[ib] = mv * nrm[j, c]
                             ib += 1
-                    if not (rj or lj != 0.0):
+                    if not need_d:
                         continue
+                    mi = mmark[ml]
+                    for r in range(ks):
+                        qv = vals[p, qoff + r * km + l]
+                        Wg[r] += nxm * qv
+                        Wm[mi, r] += qv
+                    for k in range(nc):
+                        dm = 0.0
+                        for r in range(ks):
+                            dm += a[e, i, r] * jac[p, qoff + r * km + l, k]
+                        u = loc[nc * pp + k]
+                        if rj:
+                            gl[u] += nxm * dm
+                        if lj != 0.0:
+                            for c in range(dim):
+                                r = mark[m_dofs[ml, c]]
+                                Cl[r, u] += lj * nrm[j, c] * dm
+                                crow[r] = True
+            if need_d and not standard:
+                if rj:
+                    for c in range(nmom):
+                        s = 0.0
+                        for r in range(ks):
+                            s += da[e, i * ks + r, c] * Wg[r]
+                        vg[c] = s
                     for q in range(npair):
                         for k in range(nc):
-                            qk = nc * q + k
-                            dm = 0.0
+                            s = 0.0
+                            for c in range(nmom):
+                                s += vg[c] * jac[p0 + q, c, k]
+                            gl[loc[nc * q + k]] += s
+                if lj != 0.0:
+                    for mi in range(nmn):
+                        ml = mnode[mi]
+                        for qk in range(npair * nc):
+                            s = 0.0
                             for r in range(ks):
-                                dm += dA[qk, i, r] * vals[p, qoff + r * km + l]
-                            if q == pp:
-                                for r in range(ks):
-                                    dm += a[e, i, r] * jac[p, qoff + r * km + l, k]
+                                s += dA[qk, i, r] * Wm[mi, r]
                             u = loc[qk]
-                            if rj:
-                                gl[u] += nxm * dm
-                            if lj != 0.0:
-                                for c in range(dim):
-                                    r = mark[m_dofs[ml, c]]
-                                    Cl[r, u] += lj * nrm[j, c] * dm
-                                    crow[r] = True
+                            for c in range(dim):
+                                r = mark[m_dofs[ml, c]]
+                                Cl[r, u] += lj * nrm[j, c] * s
+                                crow[r] = True
             if rj:
                 for u in range(nu):
                     Gr[ig] = j
@@ -303,6 +347,8 @@ def _assemble(
                     ic += 1
         for u in range(nu):
             mark[ud[u]] = -1
+        for mi in range(nmn):
+            mmark[mnode[mi]] = -1
     return im, ig, ib, idd, ic, ids
 
 
