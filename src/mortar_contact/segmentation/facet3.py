@@ -203,39 +203,54 @@ def _separated(P, ks, Q, km, tol):
 
 
 @numba.njit(cache=True)
-def _segment(xs, xm, ks, km, tol_rel, min_area, src, nvert, verts, kind, va, vb, frame):
-    """Clip every candidate pair; the pairs with a clip polygon are written compactly:
-    row o of the outputs belongs to candidate ``src[o]``. Returns the number of rows, or
-    -1 when a clip polygon has more than ``MAX_VERTICES`` vertices."""
+def _segment(xs, sfac, xm, mfac, cs, cm, tol_rel, min_area, src, nvert, verts, kind, va, vb,
+             frame):  # fmt: skip
+    """Clip every candidate pair (slave facet ``cs[p]`` of ``sfac`` into the nodes ``xs``,
+    master facet ``cm[p]`` of ``mfac`` into ``xm``); the pairs with a clip polygon are
+    written compactly: row o of the outputs belongs to candidate ``src[o]``. The plane of a
+    slave facet is set up once for a run of candidates with that facet. Returns the number
+    of rows, or -1 when a clip polygon has more than ``MAX_VERTICES`` vertices."""
+    ks = sfac.shape[1]
+    km = mfac.shape[1]
     fbuf = np.empty((5, _CAP))
     ibuf = np.empty((10, _CAP), dtype=np.int64)
     P = np.empty((ks, 2))
     Q = np.empty((km, 2))
     Qc = np.empty((km, 2))
     order = np.empty(km, dtype=np.int64)
+    x_s = np.empty((ks, 3))
+    fr = np.empty((4, 3))
+    size = 0.0
+    area_s = 0.0
+    last = -1
     o = 0
-    for p in range(xs.shape[0]):
-        fr = frame[o]
-        _frame(xs[p], ks, fr)
-        size = 0.0
-        for i in range(ks):
-            d0 = xs[p, i, 0] - fr[0, 0]
-            d1 = xs[p, i, 1] - fr[0, 1]
-            d2 = xs[p, i, 2] - fr[0, 2]
-            P[i, 0] = d0 * fr[2, 0] + d1 * fr[2, 1] + d2 * fr[2, 2]
-            P[i, 1] = d0 * fr[3, 0] + d1 * fr[3, 1] + d2 * fr[3, 2]
-            size = max(size, np.sqrt(P[i, 0] ** 2 + P[i, 1] ** 2))
+    for p in range(cs.shape[0]):
+        if cs[p] != last:
+            last = cs[p]
+            for i in range(ks):
+                for c in range(3):
+                    x_s[i, c] = xs[sfac[last, i], c]
+            _frame(x_s, ks, fr)
+            size = 0.0
+            area_s = 0.0
+            for i in range(ks):
+                d0 = x_s[i, 0] - fr[0, 0]
+                d1 = x_s[i, 1] - fr[0, 1]
+                d2 = x_s[i, 2] - fr[0, 2]
+                P[i, 0] = d0 * fr[2, 0] + d1 * fr[2, 1] + d2 * fr[2, 2]
+                P[i, 1] = d0 * fr[3, 0] + d1 * fr[3, 1] + d2 * fr[3, 2]
+                size = max(size, np.sqrt(P[i, 0] ** 2 + P[i, 1] ** 2))
+            for i in range(ks):
+                j = (i + 1) % ks
+                area_s += 0.5 * (P[i, 0] * P[j, 1] - P[j, 0] * P[i, 1])
         for k in range(km):
-            d0 = xm[p, k, 0] - fr[0, 0]
-            d1 = xm[p, k, 1] - fr[0, 1]
-            d2 = xm[p, k, 2] - fr[0, 2]
+            node = mfac[cm[p], k]
+            d0 = xm[node, 0] - fr[0, 0]
+            d1 = xm[node, 1] - fr[0, 1]
+            d2 = xm[node, 2] - fr[0, 2]
             Q[k, 0] = d0 * fr[2, 0] + d1 * fr[2, 1] + d2 * fr[2, 2]
             Q[k, 1] = d0 * fr[3, 0] + d1 * fr[3, 1] + d2 * fr[3, 2]
-        area_s = 0.0
         area_m = 0.0
-        for i in range(ks):
-            j = (i + 1) % ks
-            area_s += 0.5 * (P[i, 0] * P[j, 1] - P[j, 0] * P[i, 1])
         for k in range(km):
             j = (k + 1) % km
             area_m += 0.5 * (Q[k, 0] * Q[j, 1] - Q[j, 0] * Q[k, 1])
@@ -271,6 +286,7 @@ def _segment(xs, xm, ks, km, tol_rel, min_area, src, nvert, verts, kind, va, vb,
             continue
         nvert[o] = m
         src[o] = p
+        frame[o] = fr
         for k in range(m, MAX_VERTICES):  # unused slots are zero
             out_v[k, 0] = 0.0
             out_v[k, 1] = 0.0
@@ -376,6 +392,38 @@ def segment_facets3(
     master_x = np.ascontiguousarray(master_x, dtype=float)
     n, ks = slave_x.shape[:2]
     km = master_x.shape[1]
+    index = np.arange(n, dtype=np.int64)
+    return _run(
+        slave_x.reshape(n * ks, 3), index.reshape(n, 1) * ks + np.arange(ks),
+        master_x.reshape(n * km, 3), index.reshape(n, 1) * km + np.arange(km),
+        index, index, np.asarray(slave_facet), np.asarray(master_facet),
+    )  # fmt: skip
+
+
+def segment_candidates(
+    xs: np.ndarray,
+    slave_facets: np.ndarray,
+    xm: np.ndarray,
+    master_facets: np.ndarray,
+    cand_s: np.ndarray,
+    cand_m: np.ndarray,
+) -> Segmentation3D:
+    """Segment the candidate pairs ``(cand_s[p], cand_m[p])`` of two facet surfaces:
+    the same as :func:`segment_facets3` on the gathered facet coordinates, without
+    gathering them. ``xs``, ``xm`` (n, 3) node coordinates, ``slave_facets``,
+    ``master_facets`` (n_f, 3 or 4) connectivity; candidates sorted by slave facet share
+    the set-up of its plane."""
+    cs = np.ascontiguousarray(cand_s, dtype=np.int64)
+    cm = np.ascontiguousarray(cand_m, dtype=np.int64)
+    return _run(
+        np.ascontiguousarray(xs, dtype=float), np.ascontiguousarray(slave_facets, np.int64),
+        np.ascontiguousarray(xm, dtype=float), np.ascontiguousarray(master_facets, np.int64),
+        cs, cm, cs, cm,
+    )  # fmt: skip
+
+
+def _run(xs, sfac, xm, mfac, cs, cm, slave_facet, master_facet) -> Segmentation3D:
+    n = cs.shape[0]
     # rows are written compactly, so only the pages of the overlapping pairs are touched
     src = np.empty(n, dtype=np.int64)
     nvert = np.empty(n, dtype=np.int64)
@@ -386,13 +434,13 @@ def segment_facets3(
     frame = np.empty((n, 4, 3))
     o = 0
     if n:
-        o = _segment(slave_x, master_x, ks, km, TOL, MIN_AREA, src, nvert, verts, kind, va,
+        o = _segment(xs, sfac, xm, mfac, cs, cm, TOL, MIN_AREA, src, nvert, verts, kind, va,
                      vb, frame)  # fmt: skip
     if o < 0:
         raise RuntimeError("clip polygon with more than 8 vertices (non-convex facet)")
     keep = src[:o]
     return Segmentation3D(
-        slave_facet=np.asarray(slave_facet)[keep], master_facet=np.asarray(master_facet)[keep],
+        slave_facet=slave_facet[keep], master_facet=master_facet[keep],
         n_vertices=nvert[:o].copy(), vertices=verts[:o].copy(), kind=kind[:o].copy(),
         a=va[:o].copy(), b=vb[:o].copy(), frame=frame[:o].copy(),
     )  # fmt: skip

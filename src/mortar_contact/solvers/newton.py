@@ -112,9 +112,9 @@ def _operators(pd: _PairData, xs, xm, normals, nder, lam, n_dofs: int, basis: st
     t0 = time.perf_counter()
     if xs.shape[1] == 3:
         from mortar_contact.conditions.mortar_facet3 import assemble_mortar_facet3
-        from mortar_contact.segmentation.facet3 import segment_facets3
+        from mortar_contact.segmentation.facet3 import segment_candidates
 
-        seg = segment_facets3(xs[pd.sf[pd.cand_s]], xm[pd.mf[pd.cand_m]], pd.cand_s, pd.cand_m)
+        seg = segment_candidates(xs, pd.sf, xm, pd.mf, pd.cand_s, pd.cand_m)
         t1 = time.perf_counter()
         out = assemble_mortar_facet3(
             xs, xm, pd.sf, pd.mf, seg, normals, pd.s_dofs, pd.m_dofs, n_dofs, lam=lam,
@@ -334,9 +334,9 @@ def _missed_pairs(pd: _PairData, x: np.ndarray, reach, active: np.ndarray):
         return None
     cs, cm = cs[new], cm[new]
     if xs.shape[1] == 3:
-        from mortar_contact.segmentation.facet3 import segment_facets3
+        from mortar_contact.segmentation.facet3 import segment_candidates
 
-        seg = segment_facets3(xs[pd.sf[cs]], xm[pd.mf[cm]], cs, cm)
+        seg = segment_candidates(xs, pd.sf, xm, pd.mf, cs, cm)
     else:
         seg = segment_line2(xs[pd.sf[cs]], xm[pd.mf[cm]], cs, cm)
     if seg.slave_facet.size == 0:
