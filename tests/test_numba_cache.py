@@ -1,6 +1,6 @@
-"""A 2D frictionless run compiles only its five kernels (four mortar kernels and the
-nested-dissection ordering), imports no 3D kernel module, and a new process loads them from
-the numba cache instead of compiling again."""
+"""A 2D frictionless run compiles only its six kernels (four mortar kernels, the narrow
+phase of the search and the nested-dissection ordering), imports no 3D kernel module, and
+a new process loads them from the numba cache instead of compiling again."""
 
 import json
 import os
@@ -43,7 +43,7 @@ def test_second_process_loads_kernels_from_cache(tmp_path):
     first = _run(tmp_path)
     second = _run(tmp_path)
     used = {"_assemble", "line2_pair_moments", "line2_dual_coefficients", "line2_nodal_normal",
-            "_dissect"}  # fmt: skip
+            "_narrow", "_dissect"}  # fmt: skip
     callees = {"_argsort", "_sift"}  # of _dissect, compiled with it
     compiled = {n for n, (_, _, nsig) in first["kernels"].items() if nsig > 0}
     assert compiled - callees == used  # nothing else is compiled by a 2D frictionless run

@@ -10,8 +10,7 @@ normal (penetrations up to the radius are kept).
 
 from __future__ import annotations
 
-import itertools
-
+import numba
 import numpy as np
 from scipy.spatial import cKDTree
 
@@ -33,25 +32,32 @@ def _normals(x: np.ndarray, facets: np.ndarray) -> np.ndarray:
     return n / np.linalg.norm(n, axis=1)[:, None]
 
 
+def _size_classes(half: np.ndarray) -> list[np.ndarray]:
+    """Indices of the boxes in each size class: half-diagonals a factor 2 apart."""
+    cls = np.floor(np.log2(np.maximum(half, 1e-300) / max(half.max(), 1e-300)))
+    cls = np.maximum(cls, -20.0)
+    return [np.flatnonzero(cls == k) for k in np.unique(cls)]
+
+
 def _near_centres(c_s, half_s, c_m, half_m) -> tuple[np.ndarray, np.ndarray]:
     """Pairs whose box centres are within the sum of their half-diagonals (a necessary
-    condition for overlapping boxes). The master boxes are grouped by size, in classes a
-    factor 2 apart, each with its own ``cKDTree`` queried at the class's largest size: on
-    a graded surface one large facet would otherwise widen every query."""
+    condition for overlapping boxes), possibly with more. The slave and the master boxes
+    are grouped by size, in classes a factor 2 apart, with one ``cKDTree`` per class;
+    every (slave class, master class) is one tree-tree query
+    (``sparse_distance_matrix``) at the two classes' largest sizes: on a graded surface
+    one large facet would otherwise widen every query."""
     if c_m.shape[0] == 0 or c_s.shape[0] == 0:
         return np.zeros(0, dtype=np.int64), np.zeros(0, dtype=np.int64)
-    cls = np.floor(np.log2(np.maximum(half_m, 1e-300) / max(half_m.max(), 1e-300)))
-    cls = np.maximum(cls, -20.0)
+    masters = [(mm, cKDTree(c_m[mm]), half_m[mm].max()) for mm in _size_classes(half_m)]
     out_s, out_m = [], []
-    for k in np.unique(cls):
-        members = np.flatnonzero(cls == k)
-        hits = cKDTree(c_m[members]).query_ball_point(c_s, half_s + half_m[members].max())
-        counts = np.fromiter((len(h) for h in hits), dtype=np.int64, count=len(hits))
-        out_s.append(np.repeat(np.arange(len(hits)), counts))
-        flat = np.fromiter(itertools.chain.from_iterable(hits), dtype=np.int64,
-                           count=int(counts.sum()))  # fmt: skip
-        out_m.append(members[flat])
-    return np.concatenate(out_s), np.concatenate(out_m)
+    for ms in _size_classes(half_s):
+        tree_s = cKDTree(c_s[ms])
+        reach_s = half_s[ms].max()
+        for mm, tree_m, reach_m in masters:
+            hit = tree_s.sparse_distance_matrix(tree_m, reach_s + reach_m, output_type="ndarray")
+            out_s.append(ms[hit["i"]])
+            out_m.append(mm[hit["j"]])
+    return np.concatenate(out_s).astype(np.int64), np.concatenate(out_m).astype(np.int64)
 
 
 def find_pairs(
@@ -63,7 +69,8 @@ def find_pairs(
     cos_max: float = 0.0,
     margin: float | np.ndarray | None = None,
 ) -> tuple[np.ndarray, np.ndarray]:
-    r"""Candidate pairs ``(slave_facet, master_facet)`` within ``radius``.
+    r"""Candidate pairs ``(slave_facet, master_facet)`` within ``radius``, sorted by
+    slave facet, then master facet.
 
     ``xs``, ``xm`` are the (n, dim) current coordinates of the slave and master surface
     nodes; the facet arrays index into them. ``radius`` (one number or one per slave
@@ -89,17 +96,47 @@ def find_pairs(
     half_s = 0.5 * np.linalg.norm(hi_s - lo_s, axis=1)
     half_m = 0.5 * np.linalg.norm(hi_m - lo_m, axis=1)
     cs, cm = _near_centres(c_s, half_s, c_m, half_m)
-    # the inflated slave box must overlap the master box
-    ok = np.all(lo_s[cs] <= hi_m[cm], axis=1) & np.all(lo_m[cm] <= hi_s[cs], axis=1)
-    cs, cm = cs[ok], cm[ok]
-    ok = np.einsum("ij,ij->i", ns[cs], nm[cm]) < cos_max
-    cs, cm = cs[ok], cm[ok]
-    # signed distance of the master nodes along the slave normal
-    mid = 0.5 * (lo_s[cs] + hi_s[cs])
-    h = np.einsum("ikj,ij->ik", xm[master_facets[cm]] - mid[:, None, :], ns[cs])
-    r = radius[cs]
-    ok = (h.min(axis=1) <= r) & (h.max(axis=1) >= -r)
-    return cs[ok], cm[ok]
+    keep = np.empty(cs.shape[0], dtype=np.bool_)
+    _narrow(
+        cs, cm, lo_s, hi_s, lo_m, hi_m, ns, nm, np.ascontiguousarray(xm, dtype=float),
+        np.ascontiguousarray(master_facets, dtype=np.int64),
+        np.ascontiguousarray(radius, dtype=float), float(cos_max), keep,
+    )  # fmt: skip
+    cs, cm = cs[keep], cm[keep]
+    order = np.lexsort((cm, cs))
+    return cs[order], cm[order]
+
+
+@numba.njit(cache=True)
+def _narrow(cs, cm, lo_s, hi_s, lo_m, hi_m, ns, nm, xm, mf, radius, cos_max, keep):
+    r"""Narrow phase of the raw pairs ``(cs[p], cm[p])`` into ``keep``: the inflated slave
+    box overlaps the master box, the normals oppose (:math:`n_s\cdot n_m <` ``cos_max``),
+    and the signed distances :math:`h_k = (y_k - c_s)\cdot n_s` of the master nodes from
+    the slave box centre span an interval that meets [-r, r]."""
+    dim = lo_s.shape[1]
+    for p in range(cs.shape[0]):
+        s = cs[p]
+        m = cm[p]
+        ok = True
+        for i in range(dim):
+            if lo_s[s, i] > hi_m[m, i] or lo_m[m, i] > hi_s[s, i]:
+                ok = False
+        if ok:
+            d = 0.0
+            for i in range(dim):
+                d += ns[s, i] * nm[m, i]
+            ok = d < cos_max
+        if ok:
+            h_lo = np.inf
+            h_hi = -np.inf
+            for k in range(mf.shape[1]):
+                h = 0.0
+                for i in range(dim):
+                    h += (xm[mf[m, k], i] - 0.5 * (lo_s[s, i] + hi_s[s, i])) * ns[s, i]
+                h_lo = min(h_lo, h)
+                h_hi = max(h_hi, h)
+            ok = h_lo <= radius[s] and h_hi >= -radius[s]
+        keep[p] = ok
 
 
 def _simplices(x: np.ndarray, facets: np.ndarray) -> np.ndarray:
