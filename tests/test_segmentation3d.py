@@ -10,6 +10,7 @@ from mortar_contact.segmentation.facet3 import (
     EDGE_CROSSING,
     MASTER_NODE,
     SLAVE_NODE,
+    segment_candidates,
     segment_facets3,
 )
 
@@ -224,6 +225,36 @@ def test_slave_fully_covered_by_master_patch(ks, km):
     _, a = cell_area(s)
     assert np.all(a >= 0.0)
     assert abs(a.sum() - slave_area(xs)) <= 1e-12 * slave_area(xs)
+
+
+@pytest.mark.parametrize("ks, km", [(3, 3), (4, 3), (3, 4)])
+def test_candidates_read_from_node_arrays_equal_gathered_pairs(ks, km):
+    """segment_candidates (coordinates read through the facet arrays, one plane per run of
+    a slave facet) gives the arrays of segment_facets3 on the gathered coordinates, for
+    candidates in runs and in random order."""
+    rng = np.random.default_rng(7 * ks + km)
+    g = np.linspace(0.0, 1.0, 4)
+    X, Y = np.meshgrid(g, g, indexing="ij")
+    xs = np.column_stack([X.ravel(), Y.ravel(), 0.02 * rng.standard_normal(X.size)])
+    xm = np.column_stack([1.1 * X.ravel() - 0.05, 1.1 * Y.ravel() - 0.05,
+                          0.03 + 0.02 * rng.standard_normal(X.size)])  # fmt: skip
+    quads = np.array([[i * 4 + j, (i + 1) * 4 + j, (i + 1) * 4 + j + 1, i * 4 + j + 1]
+                      for i in range(3) for j in range(3)])  # fmt: skip
+
+    def facets(k, flip):
+        f = quads if k == 4 else np.concatenate([quads[:, [0, 1, 2]], quads[:, [0, 2, 3]]])
+        return f[:, ::-1].copy() if flip else f
+
+    sf, mf = facets(ks, False), facets(km, True)
+    cs, cm = (a.ravel() for a in np.meshgrid(np.arange(len(sf)), np.arange(len(mf)),
+                                             indexing="ij"))  # fmt: skip
+    for order in (np.arange(cs.size), rng.permutation(cs.size)):
+        a = segment_candidates(xs, sf, xm, mf, cs[order], cm[order])
+        b = segment_facets3(xs[sf[cs[order]]], xm[mf[cm[order]]], cs[order], cm[order])
+        assert a.n_pairs == b.n_pairs > len(sf)
+        for name in ("slave_facet", "master_facet", "n_vertices", "vertices", "kind", "a", "b",
+                     "frame"):  # fmt: skip
+            np.testing.assert_array_equal(getattr(a, name), getattr(b, name))
 
 
 SQ = np.array([[0.0, 0, 0], [1, 0, 0], [1, 1, 0], [0, 1, 0]])
