@@ -63,6 +63,9 @@ STALL_FACTOR = 10.0
 HIERARCHY_SEED = 0
 #: Layers of neighbouring nodes added to the contact zone of the exact local solve.
 ZONE_LAYERS = 2
+#: Coarsest level of the AMG hierarchy: at most this many DOFs (solved by sparse LU).
+#: pyamg's ``max_coarse`` counts aggregates, each with one DOF per rigid-body mode.
+MAX_COARSE_DOFS = 2000
 
 
 def rigid_body_modes(problem) -> np.ndarray:
@@ -233,7 +236,8 @@ class KrylovAMG(DirectCondensed):
             np.random.seed(HIERARCHY_SEED)
             try:
                 self._ml = pyamg.smoothed_aggregation_solver(
-                    K, B=self._modes, coarse_solver="splu", max_coarse=2000,
+                    K, B=self._modes, coarse_solver="splu",
+                    max_coarse=max(MAX_COARSE_DOFS // max(self._modes.shape[1], 1), 1),
                     strength=("symmetric", {"theta": 0.0}), improve_candidates=None,
                     presmoother=("gauss_seidel", {"sweep": "forward"}),
                     postsmoother=("gauss_seidel", {"sweep": "backward"}),
