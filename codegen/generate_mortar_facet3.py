@@ -473,6 +473,179 @@ def _pair_moments_template(xs, xm, nvert, kind, va, vb, gp, gw, need, val, jac):
                         )  # fmt: skip
 
 
+# tri3 on tri3: both back projections along n0 are affine in the point, so the parametric
+# coordinates of a Gauss point and their derivatives are the barycentric combinations of
+# those of its cell's vertices. The derivative chain then runs once per clip-polygon
+# vertex (and the centroid), and the point-moment derivatives are summed per vertex,
+# E_v = sum_g z_gv dpv_g, before one product with the vertex derivatives.
+def _pair_moments_affine_template(xs, xm, nvert, kind, va, vb, gp, gw, need, val, jac):  # noqa: E501  # pragma: no cover
+    ks = 3
+    km = 3
+    nc = 3 * (ks + km)
+    nv = ks * ks + ks + ks * km
+    c = np.empty(6)
+    dcs = np.empty((6, 3 * ks))
+    dplane = np.zeros((6, nc))
+    p = np.empty(3)
+    dp = np.empty((3, 9))
+    V = np.empty((9, 3))
+    dV = np.empty((9, 3, nc))
+    P4 = np.empty((4, 3))
+    dP4 = np.empty((4, 3, nc))
+    vin = np.empty(15)
+    X = np.empty(3)
+    dX = np.empty((3, 15))
+    cv = np.empty(9)
+    Jc = np.empty(1)
+    dJc = np.empty((1, 9))
+    dJ = np.empty(nc)
+    xis = np.empty(3)
+    dxis = np.empty((3, nc))
+    xim = np.empty(3)
+    dxim = np.empty((3, nc))
+    qv = np.empty((9, 4))
+    dqv = np.empty((9, 4, nc))
+    E = np.empty((9, nv, 4))
+    S = np.empty(nv)
+    Ns = np.empty(ks)
+    dNs = np.empty((ks, 2))
+    Nm = np.empty(km)
+    dNm = np.empty((km, 2))
+    q = np.empty(5)
+    pv = np.empty(nv)
+    dpv = np.empty((nv, 5))
+    cells = np.empty((8, 3), np.int64)
+    Aw = np.empty((3, 3))
+    rhs = np.empty((3, nc))
+    for i in range(xs.shape[0]):
+        if not need[i]:
+            continue
+        val[i] = 0.0
+        jac[i] = 0.0
+        n = nvert[i]
+        if n < 3:
+            continue
+        plane_tri3(xs[i], c, dcs)  # noqa: F821
+        dplane[:] = 0.0
+        dplane[:, : 3 * ks] = dcs
+        n0 = c[3:6]
+        for k in range(n):
+            kd = kind[i, k]
+            if kd == 2:
+                ends = ((0, va[i, k]), (0, (va[i, k] + 1) % ks),
+                        (1, vb[i, k]), (1, (vb[i, k] + 1) % km))  # fmt: skip
+            else:
+                ends = ((kd, va[i, k]), (0, 0), (0, 0), (0, 0))
+            nend = 4 if kd == 2 else 1
+            for e in range(nend):
+                side, node = ends[e]
+                if side == 0:
+                    x = xs[i, 3 * node : 3 * node + 3]
+                    col = 3 * node
+                else:
+                    x = xm[i, 3 * node : 3 * node + 3]
+                    col = 3 * ks + 3 * node
+                project_on_plane(x, c, p, dp)  # noqa: F821
+                P4[e] = p
+                for r in range(3):
+                    for j in range(nc):
+                        s = 0.0
+                        for m in range(6):
+                            s += dp[r, 3 + m] * dplane[m, j]
+                        dP4[e, r, j] = s
+                    for m in range(3):
+                        dP4[e, r, col + m] += dp[r, m]
+            if kd != 2:
+                V[k] = P4[0]
+                dV[k] = dP4[0]
+                continue
+            for e in range(4):
+                vin[3 * e : 3 * e + 3] = P4[e]
+            vin[12:15] = n0
+            edge_crossing(vin, X, dX)  # noqa: F821
+            V[k] = X
+            for r in range(3):
+                for j in range(nc):
+                    s = 0.0
+                    for e in range(4):
+                        for m in range(3):
+                            s += dX[r, 3 * e + m] * dP4[e, m, j]
+                    for m in range(3):
+                        s += dX[r, 12 + m] * dplane[3 + m, j]
+                    dV[k, r, j] = s
+        if n == 3:
+            nvtx = 3
+            ncell = 1
+            cells[0, 0] = 0
+            cells[0, 1] = 1
+            cells[0, 2] = 2
+        else:
+            nvtx = n + 1
+            ncell = n
+            V[n] = 0.0
+            dV[n] = 0.0
+            for k in range(n):
+                V[n] += V[k] / n
+                dV[n] += dV[k] / n
+            for k in range(n):
+                cells[k, 0] = n
+                cells[k, 1] = k
+                cells[k, 2] = (k + 1) % n
+        # parametric coordinates of every vertex on both facets and their derivatives
+        for v in range(nvtx):
+            _back_project_tri3(  # noqa: F821
+                xs[i], 0, n0, V[v], dV[v], dplane, True, xis, dxis, Ns, dNs, Aw, rhs
+            )
+            _back_project_tri3(  # noqa: F821
+                xm[i], 3 * ks, n0, V[v], dV[v], dplane, True, xim, dxim, Nm, dNm, Aw, rhs
+            )
+            qv[v, 0] = xis[0]
+            qv[v, 1] = xis[1]
+            qv[v, 2] = xim[0]
+            qv[v, 3] = xim[1]
+            for j in range(nc):
+                dqv[v, 0, j] = dxis[0, j]
+                dqv[v, 1, j] = dxis[1, j]
+                dqv[v, 2, j] = dxim[0, j]
+                dqv[v, 3, j] = dxim[1, j]
+            E[v] = 0.0
+        for ce in range(ncell):
+            for a in range(3):
+                cv[3 * a : 3 * a + 3] = V[cells[ce, a]]
+            cell_jacobian(cv, Jc, dJc)  # noqa: F821
+            for j in range(nc):
+                s = 0.0
+                for a in range(3):
+                    for m in range(3):
+                        s += dJc[0, 3 * a + m] * dV[cells[ce, a], m, j]
+                dJ[j] = s
+            S[:] = 0.0
+            for g in range(gw.shape[0]):
+                z = (1.0 - gp[g, 0] - gp[g, 1], gp[g, 0], gp[g, 1])
+                for m in range(4):
+                    q[m] = 0.0
+                    for a in range(3):
+                        q[m] += z[a] * qv[cells[ce, a], m]
+                q[4] = gw[g] * Jc[0]
+                point_moments_tri3_tri3(q, pv, dpv)  # noqa: F821
+                for r in range(nv):
+                    val[i, r] += pv[r]
+                    S[r] += dpv[r, 4] * gw[g]
+                    for a in range(3):
+                        for m in range(4):
+                            E[cells[ce, a], r, m] += z[a] * dpv[r, m]
+            for r in range(nv):
+                for j in range(nc):
+                    jac[i, r, j] += S[r] * dJ[j]
+        for v in range(nvtx):
+            for r in range(nv):
+                for j in range(nc):
+                    jac[i, r, j] += (
+                        E[v, r, 0] * dqv[v, 0, j] + E[v, r, 1] * dqv[v, 1, j]
+                        + E[v, r, 2] * dqv[v, 2, j] + E[v, r, 3] * dqv[v, 3, j]
+                    )  # fmt: skip
+
+
 # The values of the pairs without derivatives: the same integration with the value-only
 # leaves. On a tri3 facet the back projection along n0 is affine, (xi, eta, alpha) =
 # F^-1 (xg - x_1) with F = [x_2 - x_1, x_3 - x_1, n0], so F is inverted once per pair.
@@ -702,7 +875,7 @@ def drivers() -> str:
         for m, km in FACETS.items():
             out.append(
                 _instantiate(
-                    _pair_moments_template,
+                    _pair_moments_affine_template if ks == km == 3 else _pair_moments_template,
                     f"pair_moments_{s}_{m}",
                     {
                         "PLANE": f"plane_{s}",

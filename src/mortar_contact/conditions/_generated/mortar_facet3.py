@@ -3,7 +3,7 @@
 Generator: codegen/generate_mortar_facet3.py
 Command: python -m codegen.generate_mortar_facet3
 sympy: 1.14.0
-Generator source hash: be5fa9bcc68666d5
+Generator source hash: e5a30a457528f389
 """
 
 # fmt: off
@@ -2334,12 +2334,14 @@ def pair_moments_tri3_tri3(xs, xm, nvert, kind, va, vb, gp, gw, need, val, jac):
     Jc = np.empty(1)
     dJc = np.empty((1, 9))
     dJ = np.empty(nc)
-    xg = np.empty(3)
-    dxg = np.empty((3, nc))
     xis = np.empty(3)
     dxis = np.empty((3, nc))
     xim = np.empty(3)
     dxim = np.empty((3, nc))
+    qv = np.empty((9, 4))
+    dqv = np.empty((9, 4, nc))
+    E = np.empty((9, nv, 4))
+    S = np.empty(nv)
     Ns = np.empty(ks)
     dNs = np.empty((ks, 2))
     Nm = np.empty(km)
@@ -2365,7 +2367,6 @@ def pair_moments_tri3_tri3(xs, xm, nvert, kind, va, vb, gp, gw, need, val, jac):
         for k in range(n):
             kd = kind[i, k]
             if kd == 2:
-                # crossing of slave edge (a, a+1) with master edge (b, b+1)
                 ends = ((0, va[i, k]), (0, (va[i, k] + 1) % ks),
                         (1, vb[i, k]), (1, (vb[i, k] + 1) % km))  # fmt: skip
             else:
@@ -2408,11 +2409,13 @@ def pair_moments_tri3_tri3(xs, xm, nvert, kind, va, vb, gp, gw, need, val, jac):
                         s += dX[r, 12 + m] * dplane[3 + m, j]
                     dV[k, r, j] = s
         if n == 3:
+            nvtx = 3
             ncell = 1
             cells[0, 0] = 0
             cells[0, 1] = 1
             cells[0, 2] = 2
         else:
+            nvtx = n + 1
             ncell = n
             V[n] = 0.0
             dV[n] = 0.0
@@ -2423,6 +2426,24 @@ def pair_moments_tri3_tri3(xs, xm, nvert, kind, va, vb, gp, gw, need, val, jac):
                 cells[k, 0] = n
                 cells[k, 1] = k
                 cells[k, 2] = (k + 1) % n
+        # parametric coordinates of every vertex on both facets and their derivatives
+        for v in range(nvtx):
+            _back_project_tri3(
+                xs[i], 0, n0, V[v], dV[v], dplane, True, xis, dxis, Ns, dNs, Aw, rhs
+            )
+            _back_project_tri3(
+                xm[i], 3 * ks, n0, V[v], dV[v], dplane, True, xim, dxim, Nm, dNm, Aw, rhs
+            )
+            qv[v, 0] = xis[0]
+            qv[v, 1] = xis[1]
+            qv[v, 2] = xim[0]
+            qv[v, 3] = xim[1]
+            for j in range(nc):
+                dqv[v, 0, j] = dxis[0, j]
+                dqv[v, 1, j] = dxis[1, j]
+                dqv[v, 2, j] = dxim[0, j]
+                dqv[v, 3, j] = dxim[1, j]
+            E[v] = 0.0
         for ce in range(ncell):
             for a in range(3):
                 cv[3 * a : 3 * a + 3] = V[cells[ce, a]]
@@ -2433,35 +2454,31 @@ def pair_moments_tri3_tri3(xs, xm, nvert, kind, va, vb, gp, gw, need, val, jac):
                     for m in range(3):
                         s += dJc[0, 3 * a + m] * dV[cells[ce, a], m, j]
                 dJ[j] = s
+            S[:] = 0.0
             for g in range(gw.shape[0]):
                 z = (1.0 - gp[g, 0] - gp[g, 1], gp[g, 0], gp[g, 1])
-                for m in range(3):
-                    xg[m] = 0.0
+                for m in range(4):
+                    q[m] = 0.0
                     for a in range(3):
-                        xg[m] += z[a] * V[cells[ce, a], m]
-                    for j in range(nc):
-                        s = 0.0
-                        for a in range(3):
-                            s += z[a] * dV[cells[ce, a], m, j]
-                        dxg[m, j] = s
-                _back_project_tri3(xs[i], 0, n0, xg, dxg, dplane, True, xis, dxis, Ns, dNs, Aw, rhs)
-                _back_project_tri3(
-                    xm[i], 3 * ks, n0, xg, dxg, dplane, True, xim, dxim, Nm, dNm, Aw, rhs
-                )
-                q[0] = xis[0]
-                q[1] = xis[1]
-                q[2] = xim[0]
-                q[3] = xim[1]
+                        q[m] += z[a] * qv[cells[ce, a], m]
                 q[4] = gw[g] * Jc[0]
                 point_moments_tri3_tri3(q, pv, dpv)
                 for r in range(nv):
                     val[i, r] += pv[r]
-                    for j in range(nc):
-                        jac[i, r, j] += (
-                            dpv[r, 0] * dxis[0, j] + dpv[r, 1] * dxis[1, j]
-                            + dpv[r, 2] * dxim[0, j] + dpv[r, 3] * dxim[1, j]
-                            + dpv[r, 4] * gw[g] * dJ[j]
-                        )  # fmt: skip
+                    S[r] += dpv[r, 4] * gw[g]
+                    for a in range(3):
+                        for m in range(4):
+                            E[cells[ce, a], r, m] += z[a] * dpv[r, m]
+            for r in range(nv):
+                for j in range(nc):
+                    jac[i, r, j] += S[r] * dJ[j]
+        for v in range(nvtx):
+            for r in range(nv):
+                for j in range(nc):
+                    jac[i, r, j] += (
+                        E[v, r, 0] * dqv[v, 0, j] + E[v, r, 1] * dqv[v, 1, j]
+                        + E[v, r, 2] * dqv[v, 2, j] + E[v, r, 3] * dqv[v, 3, j]
+                    )  # fmt: skip
 
 
 
