@@ -27,7 +27,11 @@ functions of :math:`(\\xi_s, \\xi_m, w_g J_c)`. The pair driver (emitted from th
 compiles no quad kernel) chains them: clip vertices from their recorded origins, cells
 around the vertex centroid, and the implicit derivative of the back projection,
 :math:`\\partial(\\xi, \\alpha) = -[\\partial_\\xi x, n_0]^{-1}(\\sum_i N_i\\,\\partial x_i +
-\\alpha\\,\\partial n_0 - \\partial x_g)`.
+\\alpha\\,\\partial n_0 - \\partial x_g)`. For tri3 on tri3 both back projections are
+affine in the point, so :func:`_pair_moments_affine_template` takes that derivative at the
+cell vertices and combines it barycentrically. The pairs whose derivatives no row needs go
+through :func:`_pair_values_template`, built from value-only copies of the pieces
+(:func:`values_only`).
 """
 
 from __future__ import annotations

@@ -3,7 +3,7 @@
 Generator: codegen/generate_mortar_facet3.py
 Command: python -m codegen.generate_mortar_facet3
 sympy: 1.14.0
-Generator source hash: e5a30a457528f389
+Generator source hash: 759f4f4df990cac1
 """
 
 # fmt: off
