@@ -324,6 +324,94 @@ def kernels() -> list[Kernel]:
 
 
 # --- pair driver -------------------------------------------------------------------------
+# The clip-polygon vertices on the auxiliary plane c = (x0, n0) and (when deriv) their
+# derivatives dV w.r.t. the pair coordinates, from their recorded origins: a projected
+# slave or master node, or the crossing of a projected slave edge with a projected master
+# edge. Without deriv the value-only pieces are used and dplane, dV are not read.
+def _clip_vertices_template(xs, xm, n, kind, va, vb, c, dplane, deriv, V, dV, w3):  # noqa: E501  # pragma: no cover
+    ks = SLAVE_NODES  # noqa: F821
+    km = MASTER_NODES  # noqa: F821
+    nc = 3 * (ks + km)
+    p, dp, P4, dP4, vin, X, dX = w3
+    n0 = c[3:6]
+    for k in range(n):
+        kd = kind[k]
+        if kd == 2:
+            # crossing of slave edge (a, a+1) with master edge (b, b+1)
+            ends = ((0, va[k]), (0, (va[k] + 1) % ks), (1, vb[k]), (1, (vb[k] + 1) % km))
+        else:
+            ends = ((kd, va[k]), (0, 0), (0, 0), (0, 0))
+        nend = 4 if kd == 2 else 1
+        for e in range(nend):
+            side, node = ends[e]
+            if side == 0:
+                x = xs[3 * node : 3 * node + 3]
+                col = 3 * node
+            else:
+                x = xm[3 * node : 3 * node + 3]
+                col = 3 * ks + 3 * node
+            if not deriv:
+                project_on_plane_val(x, c, p)  # noqa: F821
+                P4[e] = p
+                continue
+            project_on_plane(x, c, p, dp)  # noqa: F821
+            P4[e] = p
+            for r in range(3):
+                for j in range(nc):
+                    s = 0.0
+                    for m in range(6):
+                        s += dp[r, 3 + m] * dplane[m, j]
+                    dP4[e, r, j] = s
+                for m in range(3):
+                    dP4[e, r, col + m] += dp[r, m]
+        if kd != 2:
+            V[k] = P4[0]
+            if deriv:
+                dV[k] = dP4[0]
+            continue
+        for e in range(4):
+            vin[3 * e : 3 * e + 3] = P4[e]
+        vin[12:15] = n0
+        if not deriv:
+            edge_crossing_val(vin, X)  # noqa: F821
+            V[k] = X
+            continue
+        edge_crossing(vin, X, dX)  # noqa: F821
+        V[k] = X
+        for r in range(3):
+            for j in range(nc):
+                s = 0.0
+                for e in range(4):
+                    for m in range(3):
+                        s += dX[r, 3 * e + m] * dP4[e, m, j]
+                for m in range(3):
+                    s += dX[r, 12 + m] * dplane[3 + m, j]
+                dV[k, r, j] = s
+
+
+# Integration cells of an n-gon: itself when n = 3, else the fan (centroid V[n], V[k],
+# V[k+1]); the centroid and (when deriv) its derivative are written into V[n], dV[n].
+# Returns the number of cells.
+def _fan_template(n, V, dV, deriv, cells):  # pragma: no cover
+    if n == 3:
+        cells[0, 0] = 0
+        cells[0, 1] = 1
+        cells[0, 2] = 2
+        return 1
+    V[n] = 0.0
+    for k in range(n):
+        V[n] += V[k] / n
+    if deriv:
+        dV[n] = 0.0
+        for k in range(n):
+            dV[n] += dV[k] / n
+    for k in range(n):
+        cells[k, 0] = n
+        cells[k, 1] = k
+        cells[k, 2] = (k + 1) % n
+    return n
+
+
 # The template below is ordinary Python: the generator substitutes the upper-case names
 # (facet types and their node counts) and emits one numba function per facet-type pair.
 def _pair_moments_template(xs, xm, nvert, kind, va, vb, gp, gw, need, val, jac):  # pragma: no cover
@@ -334,15 +422,11 @@ def _pair_moments_template(xs, xm, nvert, kind, va, vb, gp, gw, need, val, jac):
     c = np.empty(6)
     dcs = np.empty((6, 3 * ks))
     dplane = np.zeros((6, nc))
-    p = np.empty(3)
-    dp = np.empty((3, 9))
     V = np.empty((9, 3))
     dV = np.empty((9, 3, nc))
-    P4 = np.empty((4, 3))
-    dP4 = np.empty((4, 3, nc))
-    vin = np.empty(15)
-    X = np.empty(3)
-    dX = np.empty((3, 15))
+    # work arrays of the clip vertices: p, dp, P4, dP4, vin, X, dX
+    w3 = (np.empty(3), np.empty((3, 9)), np.empty((4, 3)), np.empty((4, 3, nc)), np.empty(15),
+          np.empty(3), np.empty((3, 15)))  # fmt: skip
     cv = np.empty(9)
     Jc = np.empty(1)
     dJc = np.empty((1, 9))
@@ -375,67 +459,10 @@ def _pair_moments_template(xs, xm, nvert, kind, va, vb, gp, gw, need, val, jac):
         dplane[:] = 0.0
         dplane[:, : 3 * ks] = dcs
         n0 = c[3:6]
-        for k in range(n):
-            kd = kind[i, k]
-            if kd == 2:
-                # crossing of slave edge (a, a+1) with master edge (b, b+1)
-                ends = ((0, va[i, k]), (0, (va[i, k] + 1) % ks),
-                        (1, vb[i, k]), (1, (vb[i, k] + 1) % km))  # fmt: skip
-            else:
-                ends = ((kd, va[i, k]), (0, 0), (0, 0), (0, 0))
-            nend = 4 if kd == 2 else 1
-            for e in range(nend):
-                side, node = ends[e]
-                if side == 0:
-                    x = xs[i, 3 * node : 3 * node + 3]
-                    col = 3 * node
-                else:
-                    x = xm[i, 3 * node : 3 * node + 3]
-                    col = 3 * ks + 3 * node
-                project_on_plane(x, c, p, dp)  # noqa: F821
-                P4[e] = p
-                for r in range(3):
-                    for j in range(nc):
-                        s = 0.0
-                        for m in range(6):
-                            s += dp[r, 3 + m] * dplane[m, j]
-                        dP4[e, r, j] = s
-                    for m in range(3):
-                        dP4[e, r, col + m] += dp[r, m]
-            if kd != 2:
-                V[k] = P4[0]
-                dV[k] = dP4[0]
-                continue
-            for e in range(4):
-                vin[3 * e : 3 * e + 3] = P4[e]
-            vin[12:15] = n0
-            edge_crossing(vin, X, dX)  # noqa: F821
-            V[k] = X
-            for r in range(3):
-                for j in range(nc):
-                    s = 0.0
-                    for e in range(4):
-                        for m in range(3):
-                            s += dX[r, 3 * e + m] * dP4[e, m, j]
-                    for m in range(3):
-                        s += dX[r, 12 + m] * dplane[3 + m, j]
-                    dV[k, r, j] = s
-        if n == 3:
-            ncell = 1
-            cells[0, 0] = 0
-            cells[0, 1] = 1
-            cells[0, 2] = 2
-        else:
-            ncell = n
-            V[n] = 0.0
-            dV[n] = 0.0
-            for k in range(n):
-                V[n] += V[k] / n
-                dV[n] += dV[k] / n
-            for k in range(n):
-                cells[k, 0] = n
-                cells[k, 1] = k
-                cells[k, 2] = (k + 1) % n
+        CLIP_VERTICES(  # noqa: F821
+            xs[i], xm[i], n, kind[i], va[i], vb[i], c, dplane, True, V, dV, w3
+        )
+        ncell = _fan(n, V, dV, True, cells)  # noqa: F821
         for ce in range(ncell):
             for a in range(3):
                 cv[3 * a : 3 * a + 3] = V[cells[ce, a]]
@@ -490,15 +517,11 @@ def _pair_moments_affine_template(xs, xm, nvert, kind, va, vb, gp, gw, need, val
     c = np.empty(6)
     dcs = np.empty((6, 3 * ks))
     dplane = np.zeros((6, nc))
-    p = np.empty(3)
-    dp = np.empty((3, 9))
     V = np.empty((9, 3))
     dV = np.empty((9, 3, nc))
-    P4 = np.empty((4, 3))
-    dP4 = np.empty((4, 3, nc))
-    vin = np.empty(15)
-    X = np.empty(3)
-    dX = np.empty((3, 15))
+    # work arrays of the clip vertices: p, dp, P4, dP4, vin, X, dX
+    w3 = (np.empty(3), np.empty((3, 9)), np.empty((4, 3)), np.empty((4, 3, nc)), np.empty(15),
+          np.empty(3), np.empty((3, 15)))  # fmt: skip
     cv = np.empty(9)
     Jc = np.empty(1)
     dJc = np.empty((1, 9))
@@ -533,68 +556,11 @@ def _pair_moments_affine_template(xs, xm, nvert, kind, va, vb, gp, gw, need, val
         dplane[:] = 0.0
         dplane[:, : 3 * ks] = dcs
         n0 = c[3:6]
-        for k in range(n):
-            kd = kind[i, k]
-            if kd == 2:
-                ends = ((0, va[i, k]), (0, (va[i, k] + 1) % ks),
-                        (1, vb[i, k]), (1, (vb[i, k] + 1) % km))  # fmt: skip
-            else:
-                ends = ((kd, va[i, k]), (0, 0), (0, 0), (0, 0))
-            nend = 4 if kd == 2 else 1
-            for e in range(nend):
-                side, node = ends[e]
-                if side == 0:
-                    x = xs[i, 3 * node : 3 * node + 3]
-                    col = 3 * node
-                else:
-                    x = xm[i, 3 * node : 3 * node + 3]
-                    col = 3 * ks + 3 * node
-                project_on_plane(x, c, p, dp)  # noqa: F821
-                P4[e] = p
-                for r in range(3):
-                    for j in range(nc):
-                        s = 0.0
-                        for m in range(6):
-                            s += dp[r, 3 + m] * dplane[m, j]
-                        dP4[e, r, j] = s
-                    for m in range(3):
-                        dP4[e, r, col + m] += dp[r, m]
-            if kd != 2:
-                V[k] = P4[0]
-                dV[k] = dP4[0]
-                continue
-            for e in range(4):
-                vin[3 * e : 3 * e + 3] = P4[e]
-            vin[12:15] = n0
-            edge_crossing(vin, X, dX)  # noqa: F821
-            V[k] = X
-            for r in range(3):
-                for j in range(nc):
-                    s = 0.0
-                    for e in range(4):
-                        for m in range(3):
-                            s += dX[r, 3 * e + m] * dP4[e, m, j]
-                    for m in range(3):
-                        s += dX[r, 12 + m] * dplane[3 + m, j]
-                    dV[k, r, j] = s
-        if n == 3:
-            nvtx = 3
-            ncell = 1
-            cells[0, 0] = 0
-            cells[0, 1] = 1
-            cells[0, 2] = 2
-        else:
-            nvtx = n + 1
-            ncell = n
-            V[n] = 0.0
-            dV[n] = 0.0
-            for k in range(n):
-                V[n] += V[k] / n
-                dV[n] += dV[k] / n
-            for k in range(n):
-                cells[k, 0] = n
-                cells[k, 1] = k
-                cells[k, 2] = (k + 1) % n
+        _clip_vertices_tri3_tri3(  # noqa: F821
+            xs[i], xm[i], n, kind[i], va[i], vb[i], c, dplane, True, V, dV, w3
+        )
+        ncell = _fan(n, V, dV, True, cells)  # noqa: F821
+        nvtx = n if n == 3 else n + 1  # the polygon vertices and the centroid
         # parametric coordinates of every vertex on both facets and their derivatives
         for v in range(nvtx):
             _back_project_tri3(  # noqa: F821
@@ -658,11 +624,12 @@ def _pair_values_template(xs, xm, nvert, kind, va, vb, gp, gw, skip, val):  # pr
     km = MASTER_NODES  # noqa: F821
     nv = ks * ks + ks + ks * km
     c = np.empty(6)
-    p = np.empty(3)
     V = np.empty((9, 3))
-    P4 = np.empty((4, 3))
-    vin = np.empty(15)
-    X = np.empty(3)
+    # work arrays of the clip vertices (derivative slots of size one, never written)
+    w3 = (np.empty(3), np.empty((3, 1)), np.empty((4, 3)), np.empty((4, 3, 1)), np.empty(15),
+          np.empty(3), np.empty((3, 1)))  # fmt: skip
+    no_dplane = np.empty((6, 1))
+    no_dV = np.empty((9, 3, 1))
     cv = np.empty(9)
     Jc = np.empty(1)
     xg = np.empty(3)
@@ -687,44 +654,10 @@ def _pair_values_template(xs, xm, nvert, kind, va, vb, gp, gw, skip, val):  # pr
             continue
         PLANE_VAL(xs[i], c)  # noqa: F821
         n0 = c[3:6]
-        for k in range(n):
-            kd = kind[i, k]
-            if kd == 2:
-                ends = ((0, va[i, k]), (0, (va[i, k] + 1) % ks),
-                        (1, vb[i, k]), (1, (vb[i, k] + 1) % km))  # fmt: skip
-            else:
-                ends = ((kd, va[i, k]), (0, 0), (0, 0), (0, 0))
-            nend = 4 if kd == 2 else 1
-            for e in range(nend):
-                side, node = ends[e]
-                if side == 0:
-                    x = xs[i, 3 * node : 3 * node + 3]
-                else:
-                    x = xm[i, 3 * node : 3 * node + 3]
-                project_on_plane_val(x, c, p)  # noqa: F821
-                P4[e] = p
-            if kd != 2:
-                V[k] = P4[0]
-                continue
-            for e in range(4):
-                vin[3 * e : 3 * e + 3] = P4[e]
-            vin[12:15] = n0
-            edge_crossing_val(vin, X)  # noqa: F821
-            V[k] = X
-        if n == 3:
-            ncell = 1
-            cells[0, 0] = 0
-            cells[0, 1] = 1
-            cells[0, 2] = 2
-        else:
-            ncell = n
-            V[n] = 0.0
-            for k in range(n):
-                V[n] += V[k] / n
-            for k in range(n):
-                cells[k, 0] = n
-                cells[k, 1] = k
-                cells[k, 2] = (k + 1) % n
+        CLIP_VERTICES(  # noqa: F821
+            xs[i], xm[i], n, kind[i], va[i], vb[i], c, no_dplane, False, V, no_dV, w3
+        )
+        ncell = _fan(n, V, no_dV, False, cells)  # noqa: F821
         FRAME_SLAVE(xs[i], n0, Fs)  # noqa: F821
         FRAME_MASTER(xm[i], n0, Fm)  # noqa: F821
         for ce in range(ncell):
@@ -849,18 +782,33 @@ def _inverse3_template(A):  # pragma: no cover
     A[2, 0], A[2, 1], A[2, 2] = c20 / det, c21 / det, c22 / det
 
 
-def _instantiate(fn, name: str, subs: dict[str, str], doc: str) -> str:
+def _instantiate(fn, name: str, subs: dict[str, str], doc: str, inline: bool = False) -> str:
     src = textwrap.dedent(inspect.getsource(fn))
     src = src.replace("  # noqa: E501", "").replace("  # pragma: no cover", "")
     src = src.replace(fn.__name__, name, 1).replace("  # noqa: F821", "")
     for key, value in subs.items():
         src = src.replace(key, value)
     head, body = src.split("\n", 1)
-    return f'@numba.njit(cache=True)\n{head}\n    """{doc}"""\n{body}\n'
+    deco = '@numba.njit(cache=True, inline="always")' if inline else "@numba.njit(cache=True)"
+    return f'{deco}\n{head}\n    """{doc}"""\n{body}\n'
 
 
 def drivers() -> str:
     out = [_instantiate(_inverse3_template, "_inverse3", {}, "In-place inverse of a 3 x 3 matrix.")]
+    fan_doc = "Cells of a clip polygon (itself or its fan)."
+    out.append(_instantiate(_fan_template, "_fan", {}, fan_doc, inline=True))
+    for s, ks in FACETS.items():
+        for m, km in FACETS.items():
+            out.append(
+                _instantiate(
+                    _clip_vertices_template,
+                    f"_clip_vertices_{s}_{m}",
+                    {"SLAVE_NODES": str(ks), "MASTER_NODES": str(km)},
+                    f"Clip-polygon vertices of a {s} slave / {m} master pair on the auxiliary "
+                    "plane and (when deriv) their derivatives.",
+                    inline=True,
+                )
+            )
     for f, k in FACETS.items():
         out.append(
             _instantiate(
@@ -883,6 +831,7 @@ def drivers() -> str:
                     f"pair_moments_{s}_{m}",
                     {
                         "PLANE": f"plane_{s}",
+                        "CLIP_VERTICES": f"_clip_vertices_{s}_{m}",
                         "POINT_MOMENTS": f"point_moments_{s}_{m}",
                         "BACK_PROJECT_SLAVE": f"_back_project_{s}",
                         "BACK_PROJECT_MASTER": f"_back_project_{m}",
@@ -910,6 +859,7 @@ def drivers() -> str:
                     f"pair_values_{s}_{m}",
                     {
                         "PLANE_VAL": f"plane_{s}_val",
+                        "CLIP_VERTICES": f"_clip_vertices_{s}_{m}",
                         "POINT_MOMENTS_VAL": f"point_moments_{s}_{m}_val",
                         "FRAME_SLAVE": f"_frame_{s}",
                         "FRAME_MASTER": f"_frame_{m}",

@@ -3,7 +3,7 @@
 Generator: codegen/generate_mortar_facet3.py
 Command: python -m codegen.generate_mortar_facet3
 sympy: 1.14.0
-Generator source hash: 759f4f4df990cac1
+Generator source hash: 8c41bbcf063793bb
 """
 
 # fmt: off
@@ -2195,6 +2195,285 @@ def _inverse3(A):
 
 
 
+@numba.njit(cache=True, inline="always")
+def _fan(n, V, dV, deriv, cells):
+    """Cells of a clip polygon (itself or its fan)."""
+    if n == 3:
+        cells[0, 0] = 0
+        cells[0, 1] = 1
+        cells[0, 2] = 2
+        return 1
+    V[n] = 0.0
+    for k in range(n):
+        V[n] += V[k] / n
+    if deriv:
+        dV[n] = 0.0
+        for k in range(n):
+            dV[n] += dV[k] / n
+    for k in range(n):
+        cells[k, 0] = n
+        cells[k, 1] = k
+        cells[k, 2] = (k + 1) % n
+    return n
+
+
+
+@numba.njit(cache=True, inline="always")
+def _clip_vertices_tri3_tri3(xs, xm, n, kind, va, vb, c, dplane, deriv, V, dV, w3):
+    """Clip-polygon vertices of a tri3 slave / tri3 master pair on the auxiliary plane and (when deriv) their derivatives."""
+    ks = 3
+    km = 3
+    nc = 3 * (ks + km)
+    p, dp, P4, dP4, vin, X, dX = w3
+    n0 = c[3:6]
+    for k in range(n):
+        kd = kind[k]
+        if kd == 2:
+            # crossing of slave edge (a, a+1) with master edge (b, b+1)
+            ends = ((0, va[k]), (0, (va[k] + 1) % ks), (1, vb[k]), (1, (vb[k] + 1) % km))
+        else:
+            ends = ((kd, va[k]), (0, 0), (0, 0), (0, 0))
+        nend = 4 if kd == 2 else 1
+        for e in range(nend):
+            side, node = ends[e]
+            if side == 0:
+                x = xs[3 * node : 3 * node + 3]
+                col = 3 * node
+            else:
+                x = xm[3 * node : 3 * node + 3]
+                col = 3 * ks + 3 * node
+            if not deriv:
+                project_on_plane_val(x, c, p)
+                P4[e] = p
+                continue
+            project_on_plane(x, c, p, dp)
+            P4[e] = p
+            for r in range(3):
+                for j in range(nc):
+                    s = 0.0
+                    for m in range(6):
+                        s += dp[r, 3 + m] * dplane[m, j]
+                    dP4[e, r, j] = s
+                for m in range(3):
+                    dP4[e, r, col + m] += dp[r, m]
+        if kd != 2:
+            V[k] = P4[0]
+            if deriv:
+                dV[k] = dP4[0]
+            continue
+        for e in range(4):
+            vin[3 * e : 3 * e + 3] = P4[e]
+        vin[12:15] = n0
+        if not deriv:
+            edge_crossing_val(vin, X)
+            V[k] = X
+            continue
+        edge_crossing(vin, X, dX)
+        V[k] = X
+        for r in range(3):
+            for j in range(nc):
+                s = 0.0
+                for e in range(4):
+                    for m in range(3):
+                        s += dX[r, 3 * e + m] * dP4[e, m, j]
+                for m in range(3):
+                    s += dX[r, 12 + m] * dplane[3 + m, j]
+                dV[k, r, j] = s
+
+
+
+@numba.njit(cache=True, inline="always")
+def _clip_vertices_tri3_quad4(xs, xm, n, kind, va, vb, c, dplane, deriv, V, dV, w3):
+    """Clip-polygon vertices of a tri3 slave / quad4 master pair on the auxiliary plane and (when deriv) their derivatives."""
+    ks = 3
+    km = 4
+    nc = 3 * (ks + km)
+    p, dp, P4, dP4, vin, X, dX = w3
+    n0 = c[3:6]
+    for k in range(n):
+        kd = kind[k]
+        if kd == 2:
+            # crossing of slave edge (a, a+1) with master edge (b, b+1)
+            ends = ((0, va[k]), (0, (va[k] + 1) % ks), (1, vb[k]), (1, (vb[k] + 1) % km))
+        else:
+            ends = ((kd, va[k]), (0, 0), (0, 0), (0, 0))
+        nend = 4 if kd == 2 else 1
+        for e in range(nend):
+            side, node = ends[e]
+            if side == 0:
+                x = xs[3 * node : 3 * node + 3]
+                col = 3 * node
+            else:
+                x = xm[3 * node : 3 * node + 3]
+                col = 3 * ks + 3 * node
+            if not deriv:
+                project_on_plane_val(x, c, p)
+                P4[e] = p
+                continue
+            project_on_plane(x, c, p, dp)
+            P4[e] = p
+            for r in range(3):
+                for j in range(nc):
+                    s = 0.0
+                    for m in range(6):
+                        s += dp[r, 3 + m] * dplane[m, j]
+                    dP4[e, r, j] = s
+                for m in range(3):
+                    dP4[e, r, col + m] += dp[r, m]
+        if kd != 2:
+            V[k] = P4[0]
+            if deriv:
+                dV[k] = dP4[0]
+            continue
+        for e in range(4):
+            vin[3 * e : 3 * e + 3] = P4[e]
+        vin[12:15] = n0
+        if not deriv:
+            edge_crossing_val(vin, X)
+            V[k] = X
+            continue
+        edge_crossing(vin, X, dX)
+        V[k] = X
+        for r in range(3):
+            for j in range(nc):
+                s = 0.0
+                for e in range(4):
+                    for m in range(3):
+                        s += dX[r, 3 * e + m] * dP4[e, m, j]
+                for m in range(3):
+                    s += dX[r, 12 + m] * dplane[3 + m, j]
+                dV[k, r, j] = s
+
+
+
+@numba.njit(cache=True, inline="always")
+def _clip_vertices_quad4_tri3(xs, xm, n, kind, va, vb, c, dplane, deriv, V, dV, w3):
+    """Clip-polygon vertices of a quad4 slave / tri3 master pair on the auxiliary plane and (when deriv) their derivatives."""
+    ks = 4
+    km = 3
+    nc = 3 * (ks + km)
+    p, dp, P4, dP4, vin, X, dX = w3
+    n0 = c[3:6]
+    for k in range(n):
+        kd = kind[k]
+        if kd == 2:
+            # crossing of slave edge (a, a+1) with master edge (b, b+1)
+            ends = ((0, va[k]), (0, (va[k] + 1) % ks), (1, vb[k]), (1, (vb[k] + 1) % km))
+        else:
+            ends = ((kd, va[k]), (0, 0), (0, 0), (0, 0))
+        nend = 4 if kd == 2 else 1
+        for e in range(nend):
+            side, node = ends[e]
+            if side == 0:
+                x = xs[3 * node : 3 * node + 3]
+                col = 3 * node
+            else:
+                x = xm[3 * node : 3 * node + 3]
+                col = 3 * ks + 3 * node
+            if not deriv:
+                project_on_plane_val(x, c, p)
+                P4[e] = p
+                continue
+            project_on_plane(x, c, p, dp)
+            P4[e] = p
+            for r in range(3):
+                for j in range(nc):
+                    s = 0.0
+                    for m in range(6):
+                        s += dp[r, 3 + m] * dplane[m, j]
+                    dP4[e, r, j] = s
+                for m in range(3):
+                    dP4[e, r, col + m] += dp[r, m]
+        if kd != 2:
+            V[k] = P4[0]
+            if deriv:
+                dV[k] = dP4[0]
+            continue
+        for e in range(4):
+            vin[3 * e : 3 * e + 3] = P4[e]
+        vin[12:15] = n0
+        if not deriv:
+            edge_crossing_val(vin, X)
+            V[k] = X
+            continue
+        edge_crossing(vin, X, dX)
+        V[k] = X
+        for r in range(3):
+            for j in range(nc):
+                s = 0.0
+                for e in range(4):
+                    for m in range(3):
+                        s += dX[r, 3 * e + m] * dP4[e, m, j]
+                for m in range(3):
+                    s += dX[r, 12 + m] * dplane[3 + m, j]
+                dV[k, r, j] = s
+
+
+
+@numba.njit(cache=True, inline="always")
+def _clip_vertices_quad4_quad4(xs, xm, n, kind, va, vb, c, dplane, deriv, V, dV, w3):
+    """Clip-polygon vertices of a quad4 slave / quad4 master pair on the auxiliary plane and (when deriv) their derivatives."""
+    ks = 4
+    km = 4
+    nc = 3 * (ks + km)
+    p, dp, P4, dP4, vin, X, dX = w3
+    n0 = c[3:6]
+    for k in range(n):
+        kd = kind[k]
+        if kd == 2:
+            # crossing of slave edge (a, a+1) with master edge (b, b+1)
+            ends = ((0, va[k]), (0, (va[k] + 1) % ks), (1, vb[k]), (1, (vb[k] + 1) % km))
+        else:
+            ends = ((kd, va[k]), (0, 0), (0, 0), (0, 0))
+        nend = 4 if kd == 2 else 1
+        for e in range(nend):
+            side, node = ends[e]
+            if side == 0:
+                x = xs[3 * node : 3 * node + 3]
+                col = 3 * node
+            else:
+                x = xm[3 * node : 3 * node + 3]
+                col = 3 * ks + 3 * node
+            if not deriv:
+                project_on_plane_val(x, c, p)
+                P4[e] = p
+                continue
+            project_on_plane(x, c, p, dp)
+            P4[e] = p
+            for r in range(3):
+                for j in range(nc):
+                    s = 0.0
+                    for m in range(6):
+                        s += dp[r, 3 + m] * dplane[m, j]
+                    dP4[e, r, j] = s
+                for m in range(3):
+                    dP4[e, r, col + m] += dp[r, m]
+        if kd != 2:
+            V[k] = P4[0]
+            if deriv:
+                dV[k] = dP4[0]
+            continue
+        for e in range(4):
+            vin[3 * e : 3 * e + 3] = P4[e]
+        vin[12:15] = n0
+        if not deriv:
+            edge_crossing_val(vin, X)
+            V[k] = X
+            continue
+        edge_crossing(vin, X, dX)
+        V[k] = X
+        for r in range(3):
+            for j in range(nc):
+                s = 0.0
+                for e in range(4):
+                    for m in range(3):
+                        s += dX[r, 3 * e + m] * dP4[e, m, j]
+                for m in range(3):
+                    s += dX[r, 12 + m] * dplane[3 + m, j]
+                dV[k, r, j] = s
+
+
+
 @numba.njit(cache=True)
 def _back_project_tri3(x, col, n0, xg, dxg, dplane, deriv, out, dout, N, dN, A, rhs):
     """Back projection of a point along n0 onto a tri3 facet: (xi, eta, alpha) and (when deriv) their derivative w.r.t. the pair coordinates."""
@@ -2321,15 +2600,11 @@ def pair_moments_tri3_tri3(xs, xm, nvert, kind, va, vb, gp, gw, need, val, jac):
     c = np.empty(6)
     dcs = np.empty((6, 3 * ks))
     dplane = np.zeros((6, nc))
-    p = np.empty(3)
-    dp = np.empty((3, 9))
     V = np.empty((9, 3))
     dV = np.empty((9, 3, nc))
-    P4 = np.empty((4, 3))
-    dP4 = np.empty((4, 3, nc))
-    vin = np.empty(15)
-    X = np.empty(3)
-    dX = np.empty((3, 15))
+    # work arrays of the clip vertices: p, dp, P4, dP4, vin, X, dX
+    w3 = (np.empty(3), np.empty((3, 9)), np.empty((4, 3)), np.empty((4, 3, nc)), np.empty(15),
+          np.empty(3), np.empty((3, 15)))  # fmt: skip
     cv = np.empty(9)
     Jc = np.empty(1)
     dJc = np.empty((1, 9))
@@ -2364,68 +2639,11 @@ def pair_moments_tri3_tri3(xs, xm, nvert, kind, va, vb, gp, gw, need, val, jac):
         dplane[:] = 0.0
         dplane[:, : 3 * ks] = dcs
         n0 = c[3:6]
-        for k in range(n):
-            kd = kind[i, k]
-            if kd == 2:
-                ends = ((0, va[i, k]), (0, (va[i, k] + 1) % ks),
-                        (1, vb[i, k]), (1, (vb[i, k] + 1) % km))  # fmt: skip
-            else:
-                ends = ((kd, va[i, k]), (0, 0), (0, 0), (0, 0))
-            nend = 4 if kd == 2 else 1
-            for e in range(nend):
-                side, node = ends[e]
-                if side == 0:
-                    x = xs[i, 3 * node : 3 * node + 3]
-                    col = 3 * node
-                else:
-                    x = xm[i, 3 * node : 3 * node + 3]
-                    col = 3 * ks + 3 * node
-                project_on_plane(x, c, p, dp)
-                P4[e] = p
-                for r in range(3):
-                    for j in range(nc):
-                        s = 0.0
-                        for m in range(6):
-                            s += dp[r, 3 + m] * dplane[m, j]
-                        dP4[e, r, j] = s
-                    for m in range(3):
-                        dP4[e, r, col + m] += dp[r, m]
-            if kd != 2:
-                V[k] = P4[0]
-                dV[k] = dP4[0]
-                continue
-            for e in range(4):
-                vin[3 * e : 3 * e + 3] = P4[e]
-            vin[12:15] = n0
-            edge_crossing(vin, X, dX)
-            V[k] = X
-            for r in range(3):
-                for j in range(nc):
-                    s = 0.0
-                    for e in range(4):
-                        for m in range(3):
-                            s += dX[r, 3 * e + m] * dP4[e, m, j]
-                    for m in range(3):
-                        s += dX[r, 12 + m] * dplane[3 + m, j]
-                    dV[k, r, j] = s
-        if n == 3:
-            nvtx = 3
-            ncell = 1
-            cells[0, 0] = 0
-            cells[0, 1] = 1
-            cells[0, 2] = 2
-        else:
-            nvtx = n + 1
-            ncell = n
-            V[n] = 0.0
-            dV[n] = 0.0
-            for k in range(n):
-                V[n] += V[k] / n
-                dV[n] += dV[k] / n
-            for k in range(n):
-                cells[k, 0] = n
-                cells[k, 1] = k
-                cells[k, 2] = (k + 1) % n
+        _clip_vertices_tri3_tri3(
+            xs[i], xm[i], n, kind[i], va[i], vb[i], c, dplane, True, V, dV, w3
+        )
+        ncell = _fan(n, V, dV, True, cells)
+        nvtx = n if n == 3 else n + 1  # the polygon vertices and the centroid
         # parametric coordinates of every vertex on both facets and their derivatives
         for v in range(nvtx):
             _back_project_tri3(
@@ -2492,15 +2710,11 @@ def pair_moments_tri3_quad4(xs, xm, nvert, kind, va, vb, gp, gw, need, val, jac)
     c = np.empty(6)
     dcs = np.empty((6, 3 * ks))
     dplane = np.zeros((6, nc))
-    p = np.empty(3)
-    dp = np.empty((3, 9))
     V = np.empty((9, 3))
     dV = np.empty((9, 3, nc))
-    P4 = np.empty((4, 3))
-    dP4 = np.empty((4, 3, nc))
-    vin = np.empty(15)
-    X = np.empty(3)
-    dX = np.empty((3, 15))
+    # work arrays of the clip vertices: p, dp, P4, dP4, vin, X, dX
+    w3 = (np.empty(3), np.empty((3, 9)), np.empty((4, 3)), np.empty((4, 3, nc)), np.empty(15),
+          np.empty(3), np.empty((3, 15)))  # fmt: skip
     cv = np.empty(9)
     Jc = np.empty(1)
     dJc = np.empty((1, 9))
@@ -2533,67 +2747,10 @@ def pair_moments_tri3_quad4(xs, xm, nvert, kind, va, vb, gp, gw, need, val, jac)
         dplane[:] = 0.0
         dplane[:, : 3 * ks] = dcs
         n0 = c[3:6]
-        for k in range(n):
-            kd = kind[i, k]
-            if kd == 2:
-                # crossing of slave edge (a, a+1) with master edge (b, b+1)
-                ends = ((0, va[i, k]), (0, (va[i, k] + 1) % ks),
-                        (1, vb[i, k]), (1, (vb[i, k] + 1) % km))  # fmt: skip
-            else:
-                ends = ((kd, va[i, k]), (0, 0), (0, 0), (0, 0))
-            nend = 4 if kd == 2 else 1
-            for e in range(nend):
-                side, node = ends[e]
-                if side == 0:
-                    x = xs[i, 3 * node : 3 * node + 3]
-                    col = 3 * node
-                else:
-                    x = xm[i, 3 * node : 3 * node + 3]
-                    col = 3 * ks + 3 * node
-                project_on_plane(x, c, p, dp)
-                P4[e] = p
-                for r in range(3):
-                    for j in range(nc):
-                        s = 0.0
-                        for m in range(6):
-                            s += dp[r, 3 + m] * dplane[m, j]
-                        dP4[e, r, j] = s
-                    for m in range(3):
-                        dP4[e, r, col + m] += dp[r, m]
-            if kd != 2:
-                V[k] = P4[0]
-                dV[k] = dP4[0]
-                continue
-            for e in range(4):
-                vin[3 * e : 3 * e + 3] = P4[e]
-            vin[12:15] = n0
-            edge_crossing(vin, X, dX)
-            V[k] = X
-            for r in range(3):
-                for j in range(nc):
-                    s = 0.0
-                    for e in range(4):
-                        for m in range(3):
-                            s += dX[r, 3 * e + m] * dP4[e, m, j]
-                    for m in range(3):
-                        s += dX[r, 12 + m] * dplane[3 + m, j]
-                    dV[k, r, j] = s
-        if n == 3:
-            ncell = 1
-            cells[0, 0] = 0
-            cells[0, 1] = 1
-            cells[0, 2] = 2
-        else:
-            ncell = n
-            V[n] = 0.0
-            dV[n] = 0.0
-            for k in range(n):
-                V[n] += V[k] / n
-                dV[n] += dV[k] / n
-            for k in range(n):
-                cells[k, 0] = n
-                cells[k, 1] = k
-                cells[k, 2] = (k + 1) % n
+        _clip_vertices_tri3_quad4(
+            xs[i], xm[i], n, kind[i], va[i], vb[i], c, dplane, True, V, dV, w3
+        )
+        ncell = _fan(n, V, dV, True, cells)
         for ce in range(ncell):
             for a in range(3):
                 cv[3 * a : 3 * a + 3] = V[cells[ce, a]]
@@ -2646,15 +2803,11 @@ def pair_moments_quad4_tri3(xs, xm, nvert, kind, va, vb, gp, gw, need, val, jac)
     c = np.empty(6)
     dcs = np.empty((6, 3 * ks))
     dplane = np.zeros((6, nc))
-    p = np.empty(3)
-    dp = np.empty((3, 9))
     V = np.empty((9, 3))
     dV = np.empty((9, 3, nc))
-    P4 = np.empty((4, 3))
-    dP4 = np.empty((4, 3, nc))
-    vin = np.empty(15)
-    X = np.empty(3)
-    dX = np.empty((3, 15))
+    # work arrays of the clip vertices: p, dp, P4, dP4, vin, X, dX
+    w3 = (np.empty(3), np.empty((3, 9)), np.empty((4, 3)), np.empty((4, 3, nc)), np.empty(15),
+          np.empty(3), np.empty((3, 15)))  # fmt: skip
     cv = np.empty(9)
     Jc = np.empty(1)
     dJc = np.empty((1, 9))
@@ -2687,67 +2840,10 @@ def pair_moments_quad4_tri3(xs, xm, nvert, kind, va, vb, gp, gw, need, val, jac)
         dplane[:] = 0.0
         dplane[:, : 3 * ks] = dcs
         n0 = c[3:6]
-        for k in range(n):
-            kd = kind[i, k]
-            if kd == 2:
-                # crossing of slave edge (a, a+1) with master edge (b, b+1)
-                ends = ((0, va[i, k]), (0, (va[i, k] + 1) % ks),
-                        (1, vb[i, k]), (1, (vb[i, k] + 1) % km))  # fmt: skip
-            else:
-                ends = ((kd, va[i, k]), (0, 0), (0, 0), (0, 0))
-            nend = 4 if kd == 2 else 1
-            for e in range(nend):
-                side, node = ends[e]
-                if side == 0:
-                    x = xs[i, 3 * node : 3 * node + 3]
-                    col = 3 * node
-                else:
-                    x = xm[i, 3 * node : 3 * node + 3]
-                    col = 3 * ks + 3 * node
-                project_on_plane(x, c, p, dp)
-                P4[e] = p
-                for r in range(3):
-                    for j in range(nc):
-                        s = 0.0
-                        for m in range(6):
-                            s += dp[r, 3 + m] * dplane[m, j]
-                        dP4[e, r, j] = s
-                    for m in range(3):
-                        dP4[e, r, col + m] += dp[r, m]
-            if kd != 2:
-                V[k] = P4[0]
-                dV[k] = dP4[0]
-                continue
-            for e in range(4):
-                vin[3 * e : 3 * e + 3] = P4[e]
-            vin[12:15] = n0
-            edge_crossing(vin, X, dX)
-            V[k] = X
-            for r in range(3):
-                for j in range(nc):
-                    s = 0.0
-                    for e in range(4):
-                        for m in range(3):
-                            s += dX[r, 3 * e + m] * dP4[e, m, j]
-                    for m in range(3):
-                        s += dX[r, 12 + m] * dplane[3 + m, j]
-                    dV[k, r, j] = s
-        if n == 3:
-            ncell = 1
-            cells[0, 0] = 0
-            cells[0, 1] = 1
-            cells[0, 2] = 2
-        else:
-            ncell = n
-            V[n] = 0.0
-            dV[n] = 0.0
-            for k in range(n):
-                V[n] += V[k] / n
-                dV[n] += dV[k] / n
-            for k in range(n):
-                cells[k, 0] = n
-                cells[k, 1] = k
-                cells[k, 2] = (k + 1) % n
+        _clip_vertices_quad4_tri3(
+            xs[i], xm[i], n, kind[i], va[i], vb[i], c, dplane, True, V, dV, w3
+        )
+        ncell = _fan(n, V, dV, True, cells)
         for ce in range(ncell):
             for a in range(3):
                 cv[3 * a : 3 * a + 3] = V[cells[ce, a]]
@@ -2800,15 +2896,11 @@ def pair_moments_quad4_quad4(xs, xm, nvert, kind, va, vb, gp, gw, need, val, jac
     c = np.empty(6)
     dcs = np.empty((6, 3 * ks))
     dplane = np.zeros((6, nc))
-    p = np.empty(3)
-    dp = np.empty((3, 9))
     V = np.empty((9, 3))
     dV = np.empty((9, 3, nc))
-    P4 = np.empty((4, 3))
-    dP4 = np.empty((4, 3, nc))
-    vin = np.empty(15)
-    X = np.empty(3)
-    dX = np.empty((3, 15))
+    # work arrays of the clip vertices: p, dp, P4, dP4, vin, X, dX
+    w3 = (np.empty(3), np.empty((3, 9)), np.empty((4, 3)), np.empty((4, 3, nc)), np.empty(15),
+          np.empty(3), np.empty((3, 15)))  # fmt: skip
     cv = np.empty(9)
     Jc = np.empty(1)
     dJc = np.empty((1, 9))
@@ -2841,67 +2933,10 @@ def pair_moments_quad4_quad4(xs, xm, nvert, kind, va, vb, gp, gw, need, val, jac
         dplane[:] = 0.0
         dplane[:, : 3 * ks] = dcs
         n0 = c[3:6]
-        for k in range(n):
-            kd = kind[i, k]
-            if kd == 2:
-                # crossing of slave edge (a, a+1) with master edge (b, b+1)
-                ends = ((0, va[i, k]), (0, (va[i, k] + 1) % ks),
-                        (1, vb[i, k]), (1, (vb[i, k] + 1) % km))  # fmt: skip
-            else:
-                ends = ((kd, va[i, k]), (0, 0), (0, 0), (0, 0))
-            nend = 4 if kd == 2 else 1
-            for e in range(nend):
-                side, node = ends[e]
-                if side == 0:
-                    x = xs[i, 3 * node : 3 * node + 3]
-                    col = 3 * node
-                else:
-                    x = xm[i, 3 * node : 3 * node + 3]
-                    col = 3 * ks + 3 * node
-                project_on_plane(x, c, p, dp)
-                P4[e] = p
-                for r in range(3):
-                    for j in range(nc):
-                        s = 0.0
-                        for m in range(6):
-                            s += dp[r, 3 + m] * dplane[m, j]
-                        dP4[e, r, j] = s
-                    for m in range(3):
-                        dP4[e, r, col + m] += dp[r, m]
-            if kd != 2:
-                V[k] = P4[0]
-                dV[k] = dP4[0]
-                continue
-            for e in range(4):
-                vin[3 * e : 3 * e + 3] = P4[e]
-            vin[12:15] = n0
-            edge_crossing(vin, X, dX)
-            V[k] = X
-            for r in range(3):
-                for j in range(nc):
-                    s = 0.0
-                    for e in range(4):
-                        for m in range(3):
-                            s += dX[r, 3 * e + m] * dP4[e, m, j]
-                    for m in range(3):
-                        s += dX[r, 12 + m] * dplane[3 + m, j]
-                    dV[k, r, j] = s
-        if n == 3:
-            ncell = 1
-            cells[0, 0] = 0
-            cells[0, 1] = 1
-            cells[0, 2] = 2
-        else:
-            ncell = n
-            V[n] = 0.0
-            dV[n] = 0.0
-            for k in range(n):
-                V[n] += V[k] / n
-                dV[n] += dV[k] / n
-            for k in range(n):
-                cells[k, 0] = n
-                cells[k, 1] = k
-                cells[k, 2] = (k + 1) % n
+        _clip_vertices_quad4_quad4(
+            xs[i], xm[i], n, kind[i], va[i], vb[i], c, dplane, True, V, dV, w3
+        )
+        ncell = _fan(n, V, dV, True, cells)
         for ce in range(ncell):
             for a in range(3):
                 cv[3 * a : 3 * a + 3] = V[cells[ce, a]]
@@ -2987,11 +3022,12 @@ def pair_values_tri3_tri3(xs, xm, nvert, kind, va, vb, gp, gw, skip, val):
     km = 3
     nv = ks * ks + ks + ks * km
     c = np.empty(6)
-    p = np.empty(3)
     V = np.empty((9, 3))
-    P4 = np.empty((4, 3))
-    vin = np.empty(15)
-    X = np.empty(3)
+    # work arrays of the clip vertices (derivative slots of size one, never written)
+    w3 = (np.empty(3), np.empty((3, 1)), np.empty((4, 3)), np.empty((4, 3, 1)), np.empty(15),
+          np.empty(3), np.empty((3, 1)))  # fmt: skip
+    no_dplane = np.empty((6, 1))
+    no_dV = np.empty((9, 3, 1))
     cv = np.empty(9)
     Jc = np.empty(1)
     xg = np.empty(3)
@@ -3016,44 +3052,10 @@ def pair_values_tri3_tri3(xs, xm, nvert, kind, va, vb, gp, gw, skip, val):
             continue
         plane_tri3_val(xs[i], c)
         n0 = c[3:6]
-        for k in range(n):
-            kd = kind[i, k]
-            if kd == 2:
-                ends = ((0, va[i, k]), (0, (va[i, k] + 1) % ks),
-                        (1, vb[i, k]), (1, (vb[i, k] + 1) % km))  # fmt: skip
-            else:
-                ends = ((kd, va[i, k]), (0, 0), (0, 0), (0, 0))
-            nend = 4 if kd == 2 else 1
-            for e in range(nend):
-                side, node = ends[e]
-                if side == 0:
-                    x = xs[i, 3 * node : 3 * node + 3]
-                else:
-                    x = xm[i, 3 * node : 3 * node + 3]
-                project_on_plane_val(x, c, p)
-                P4[e] = p
-            if kd != 2:
-                V[k] = P4[0]
-                continue
-            for e in range(4):
-                vin[3 * e : 3 * e + 3] = P4[e]
-            vin[12:15] = n0
-            edge_crossing_val(vin, X)
-            V[k] = X
-        if n == 3:
-            ncell = 1
-            cells[0, 0] = 0
-            cells[0, 1] = 1
-            cells[0, 2] = 2
-        else:
-            ncell = n
-            V[n] = 0.0
-            for k in range(n):
-                V[n] += V[k] / n
-            for k in range(n):
-                cells[k, 0] = n
-                cells[k, 1] = k
-                cells[k, 2] = (k + 1) % n
+        _clip_vertices_tri3_tri3(
+            xs[i], xm[i], n, kind[i], va[i], vb[i], c, no_dplane, False, V, no_dV, w3
+        )
+        ncell = _fan(n, V, no_dV, False, cells)
         _frame_tri3(xs[i], n0, Fs)
         _frame_tri3(xm[i], n0, Fm)
         for ce in range(ncell):
@@ -3086,11 +3088,12 @@ def pair_values_tri3_quad4(xs, xm, nvert, kind, va, vb, gp, gw, skip, val):
     km = 4
     nv = ks * ks + ks + ks * km
     c = np.empty(6)
-    p = np.empty(3)
     V = np.empty((9, 3))
-    P4 = np.empty((4, 3))
-    vin = np.empty(15)
-    X = np.empty(3)
+    # work arrays of the clip vertices (derivative slots of size one, never written)
+    w3 = (np.empty(3), np.empty((3, 1)), np.empty((4, 3)), np.empty((4, 3, 1)), np.empty(15),
+          np.empty(3), np.empty((3, 1)))  # fmt: skip
+    no_dplane = np.empty((6, 1))
+    no_dV = np.empty((9, 3, 1))
     cv = np.empty(9)
     Jc = np.empty(1)
     xg = np.empty(3)
@@ -3115,44 +3118,10 @@ def pair_values_tri3_quad4(xs, xm, nvert, kind, va, vb, gp, gw, skip, val):
             continue
         plane_tri3_val(xs[i], c)
         n0 = c[3:6]
-        for k in range(n):
-            kd = kind[i, k]
-            if kd == 2:
-                ends = ((0, va[i, k]), (0, (va[i, k] + 1) % ks),
-                        (1, vb[i, k]), (1, (vb[i, k] + 1) % km))  # fmt: skip
-            else:
-                ends = ((kd, va[i, k]), (0, 0), (0, 0), (0, 0))
-            nend = 4 if kd == 2 else 1
-            for e in range(nend):
-                side, node = ends[e]
-                if side == 0:
-                    x = xs[i, 3 * node : 3 * node + 3]
-                else:
-                    x = xm[i, 3 * node : 3 * node + 3]
-                project_on_plane_val(x, c, p)
-                P4[e] = p
-            if kd != 2:
-                V[k] = P4[0]
-                continue
-            for e in range(4):
-                vin[3 * e : 3 * e + 3] = P4[e]
-            vin[12:15] = n0
-            edge_crossing_val(vin, X)
-            V[k] = X
-        if n == 3:
-            ncell = 1
-            cells[0, 0] = 0
-            cells[0, 1] = 1
-            cells[0, 2] = 2
-        else:
-            ncell = n
-            V[n] = 0.0
-            for k in range(n):
-                V[n] += V[k] / n
-            for k in range(n):
-                cells[k, 0] = n
-                cells[k, 1] = k
-                cells[k, 2] = (k + 1) % n
+        _clip_vertices_tri3_quad4(
+            xs[i], xm[i], n, kind[i], va[i], vb[i], c, no_dplane, False, V, no_dV, w3
+        )
+        ncell = _fan(n, V, no_dV, False, cells)
         _frame_tri3(xs[i], n0, Fs)
         _frame_quad4(xm[i], n0, Fm)
         for ce in range(ncell):
@@ -3185,11 +3154,12 @@ def pair_values_quad4_tri3(xs, xm, nvert, kind, va, vb, gp, gw, skip, val):
     km = 3
     nv = ks * ks + ks + ks * km
     c = np.empty(6)
-    p = np.empty(3)
     V = np.empty((9, 3))
-    P4 = np.empty((4, 3))
-    vin = np.empty(15)
-    X = np.empty(3)
+    # work arrays of the clip vertices (derivative slots of size one, never written)
+    w3 = (np.empty(3), np.empty((3, 1)), np.empty((4, 3)), np.empty((4, 3, 1)), np.empty(15),
+          np.empty(3), np.empty((3, 1)))  # fmt: skip
+    no_dplane = np.empty((6, 1))
+    no_dV = np.empty((9, 3, 1))
     cv = np.empty(9)
     Jc = np.empty(1)
     xg = np.empty(3)
@@ -3214,44 +3184,10 @@ def pair_values_quad4_tri3(xs, xm, nvert, kind, va, vb, gp, gw, skip, val):
             continue
         plane_quad4_val(xs[i], c)
         n0 = c[3:6]
-        for k in range(n):
-            kd = kind[i, k]
-            if kd == 2:
-                ends = ((0, va[i, k]), (0, (va[i, k] + 1) % ks),
-                        (1, vb[i, k]), (1, (vb[i, k] + 1) % km))  # fmt: skip
-            else:
-                ends = ((kd, va[i, k]), (0, 0), (0, 0), (0, 0))
-            nend = 4 if kd == 2 else 1
-            for e in range(nend):
-                side, node = ends[e]
-                if side == 0:
-                    x = xs[i, 3 * node : 3 * node + 3]
-                else:
-                    x = xm[i, 3 * node : 3 * node + 3]
-                project_on_plane_val(x, c, p)
-                P4[e] = p
-            if kd != 2:
-                V[k] = P4[0]
-                continue
-            for e in range(4):
-                vin[3 * e : 3 * e + 3] = P4[e]
-            vin[12:15] = n0
-            edge_crossing_val(vin, X)
-            V[k] = X
-        if n == 3:
-            ncell = 1
-            cells[0, 0] = 0
-            cells[0, 1] = 1
-            cells[0, 2] = 2
-        else:
-            ncell = n
-            V[n] = 0.0
-            for k in range(n):
-                V[n] += V[k] / n
-            for k in range(n):
-                cells[k, 0] = n
-                cells[k, 1] = k
-                cells[k, 2] = (k + 1) % n
+        _clip_vertices_quad4_tri3(
+            xs[i], xm[i], n, kind[i], va[i], vb[i], c, no_dplane, False, V, no_dV, w3
+        )
+        ncell = _fan(n, V, no_dV, False, cells)
         _frame_quad4(xs[i], n0, Fs)
         _frame_tri3(xm[i], n0, Fm)
         for ce in range(ncell):
@@ -3284,11 +3220,12 @@ def pair_values_quad4_quad4(xs, xm, nvert, kind, va, vb, gp, gw, skip, val):
     km = 4
     nv = ks * ks + ks + ks * km
     c = np.empty(6)
-    p = np.empty(3)
     V = np.empty((9, 3))
-    P4 = np.empty((4, 3))
-    vin = np.empty(15)
-    X = np.empty(3)
+    # work arrays of the clip vertices (derivative slots of size one, never written)
+    w3 = (np.empty(3), np.empty((3, 1)), np.empty((4, 3)), np.empty((4, 3, 1)), np.empty(15),
+          np.empty(3), np.empty((3, 1)))  # fmt: skip
+    no_dplane = np.empty((6, 1))
+    no_dV = np.empty((9, 3, 1))
     cv = np.empty(9)
     Jc = np.empty(1)
     xg = np.empty(3)
@@ -3313,44 +3250,10 @@ def pair_values_quad4_quad4(xs, xm, nvert, kind, va, vb, gp, gw, skip, val):
             continue
         plane_quad4_val(xs[i], c)
         n0 = c[3:6]
-        for k in range(n):
-            kd = kind[i, k]
-            if kd == 2:
-                ends = ((0, va[i, k]), (0, (va[i, k] + 1) % ks),
-                        (1, vb[i, k]), (1, (vb[i, k] + 1) % km))  # fmt: skip
-            else:
-                ends = ((kd, va[i, k]), (0, 0), (0, 0), (0, 0))
-            nend = 4 if kd == 2 else 1
-            for e in range(nend):
-                side, node = ends[e]
-                if side == 0:
-                    x = xs[i, 3 * node : 3 * node + 3]
-                else:
-                    x = xm[i, 3 * node : 3 * node + 3]
-                project_on_plane_val(x, c, p)
-                P4[e] = p
-            if kd != 2:
-                V[k] = P4[0]
-                continue
-            for e in range(4):
-                vin[3 * e : 3 * e + 3] = P4[e]
-            vin[12:15] = n0
-            edge_crossing_val(vin, X)
-            V[k] = X
-        if n == 3:
-            ncell = 1
-            cells[0, 0] = 0
-            cells[0, 1] = 1
-            cells[0, 2] = 2
-        else:
-            ncell = n
-            V[n] = 0.0
-            for k in range(n):
-                V[n] += V[k] / n
-            for k in range(n):
-                cells[k, 0] = n
-                cells[k, 1] = k
-                cells[k, 2] = (k + 1) % n
+        _clip_vertices_quad4_quad4(
+            xs[i], xm[i], n, kind[i], va[i], vb[i], c, no_dplane, False, V, no_dV, w3
+        )
+        ncell = _fan(n, V, no_dV, False, cells)
         _frame_quad4(xs[i], n0, Fs)
         _frame_quad4(xm[i], n0, Fm)
         for ce in range(ncell):
