@@ -28,7 +28,7 @@ compiles no quad kernel) chains them: clip vertices from their recorded origins,
 around the vertex centroid, and the implicit derivative of the back projection,
 :math:`\\partial(\\xi, \\alpha) = -[\\partial_\\xi x, n_0]^{-1}(\\sum_i N_i\\,\\partial x_i +
 \\alpha\\,\\partial n_0 - \\partial x_g)`. For tri3 on tri3 both back projections are
-affine in the point, so :func:`_pair_moments_affine_template` takes that derivative at the
+affine in the point, so the driver takes that derivative at the
 cell vertices and combines it barycentrically. The pairs whose derivatives no row needs go
 through :func:`_pair_values_template`, built from value-only copies of the pieces
 (:func:`values_only`).
@@ -414,6 +414,11 @@ def _fan_template(n, V, dV, deriv, cells):  # pragma: no cover
 
 # The template below is ordinary Python: the generator substitutes the upper-case names
 # (facet types and their node counts) and emits one numba function per facet-type pair.
+# AFFINE (tri3 on tri3): both back projections along n0 are affine in the point, so the parametric
+# coordinates of a Gauss point and their derivatives are the barycentric combinations of
+# those of its cell's vertices. The derivative chain then runs once per clip-polygon
+# vertex (and the centroid), and the point-moment derivatives are summed per vertex,
+# E_v = sum_g z_gv dpv_g, before one product with the vertex derivatives.
 def _pair_moments_template(xs, xm, nvert, kind, va, vb, gp, gw, need, val, jac):  # pragma: no cover
     ks = SLAVE_NODES  # noqa: F821
     km = MASTER_NODES  # noqa: F821
@@ -437,6 +442,10 @@ def _pair_moments_template(xs, xm, nvert, kind, va, vb, gp, gw, need, val, jac):
     dxis = np.empty((3, nc))
     xim = np.empty(3)
     dxim = np.empty((3, nc))
+    qv = np.empty((9, 4))
+    dqv = np.empty((9, 4, nc))
+    E = np.empty((9, nv, 4))
+    S = np.empty(nv)
     Ns = np.empty(ks)
     dNs = np.empty((ks, 2))
     Nm = np.empty(km)
@@ -463,6 +472,27 @@ def _pair_moments_template(xs, xm, nvert, kind, va, vb, gp, gw, need, val, jac):
             xs[i], xm[i], n, kind[i], va[i], vb[i], c, dplane, True, V, dV, w3
         )
         ncell = _fan(n, V, dV, True, cells)  # noqa: F821
+        if AFFINE:  # noqa: F821
+            # parametric coordinates of the polygon vertices and the centroid on both
+            # facets and their derivatives; a Gauss point takes their barycentric mean
+            nvtx = n if n == 3 else n + 1
+            for v in range(nvtx):
+                BACK_PROJECT_SLAVE(  # noqa: F821
+                    xs[i], 0, n0, V[v], dV[v], dplane, True, xis, dxis, Ns, dNs, Aw, rhs
+                )
+                BACK_PROJECT_MASTER(  # noqa: F821
+                    xm[i], 3 * ks, n0, V[v], dV[v], dplane, True, xim, dxim, Nm, dNm, Aw, rhs
+                )
+                qv[v, 0] = xis[0]
+                qv[v, 1] = xis[1]
+                qv[v, 2] = xim[0]
+                qv[v, 3] = xim[1]
+                for j in range(nc):
+                    dqv[v, 0, j] = dxis[0, j]
+                    dqv[v, 1, j] = dxis[1, j]
+                    dqv[v, 2, j] = dxim[0, j]
+                    dqv[v, 3, j] = dxim[1, j]
+                E[v] = 0.0
         for ce in range(ncell):
             for a in range(3):
                 cv[3 * a : 3 * a + 3] = V[cells[ce, a]]
@@ -473,8 +503,23 @@ def _pair_moments_template(xs, xm, nvert, kind, va, vb, gp, gw, need, val, jac):
                     for m in range(3):
                         s += dJc[0, 3 * a + m] * dV[cells[ce, a], m, j]
                 dJ[j] = s
+            S[:] = 0.0
             for g in range(gw.shape[0]):
                 z = (1.0 - gp[g, 0] - gp[g, 1], gp[g, 0], gp[g, 1])
+                if AFFINE:  # noqa: F821
+                    for m in range(4):
+                        q[m] = 0.0
+                        for a in range(3):
+                            q[m] += z[a] * qv[cells[ce, a], m]
+                    q[4] = gw[g] * Jc[0]
+                    POINT_MOMENTS(q, pv, dpv)  # noqa: F821
+                    for r in range(nv):
+                        val[i, r] += pv[r]
+                        S[r] += dpv[r, 4] * gw[g]
+                        for a in range(3):
+                            for m in range(4):
+                                E[cells[ce, a], r, m] += z[a] * dpv[r, m]
+                    continue
                 for m in range(3):
                     xg[m] = 0.0
                     for a in range(3):
@@ -502,118 +547,18 @@ def _pair_moments_template(xs, xm, nvert, kind, va, vb, gp, gw, need, val, jac):
                             + dpv[r, 2] * dxim[0, j] + dpv[r, 3] * dxim[1, j]
                             + dpv[r, 4] * gw[g] * dJ[j]
                         )  # fmt: skip
-
-
-# tri3 on tri3: both back projections along n0 are affine in the point, so the parametric
-# coordinates of a Gauss point and their derivatives are the barycentric combinations of
-# those of its cell's vertices. The derivative chain then runs once per clip-polygon
-# vertex (and the centroid), and the point-moment derivatives are summed per vertex,
-# E_v = sum_g z_gv dpv_g, before one product with the vertex derivatives.
-def _pair_moments_affine_template(xs, xm, nvert, kind, va, vb, gp, gw, need, val, jac):  # noqa: E501  # pragma: no cover
-    ks = 3
-    km = 3
-    nc = 3 * (ks + km)
-    nv = ks * ks + ks + ks * km
-    c = np.empty(6)
-    dcs = np.empty((6, 3 * ks))
-    dplane = np.zeros((6, nc))
-    V = np.empty((9, 3))
-    dV = np.empty((9, 3, nc))
-    # work arrays of the clip vertices: p, dp, P4, dP4, vin, X, dX
-    w3 = (np.empty(3), np.empty((3, 9)), np.empty((4, 3)), np.empty((4, 3, nc)), np.empty(15),
-          np.empty(3), np.empty((3, 15)))  # fmt: skip
-    cv = np.empty(9)
-    Jc = np.empty(1)
-    dJc = np.empty((1, 9))
-    dJ = np.empty(nc)
-    xis = np.empty(3)
-    dxis = np.empty((3, nc))
-    xim = np.empty(3)
-    dxim = np.empty((3, nc))
-    qv = np.empty((9, 4))
-    dqv = np.empty((9, 4, nc))
-    E = np.empty((9, nv, 4))
-    S = np.empty(nv)
-    Ns = np.empty(ks)
-    dNs = np.empty((ks, 2))
-    Nm = np.empty(km)
-    dNm = np.empty((km, 2))
-    q = np.empty(5)
-    pv = np.empty(nv)
-    dpv = np.empty((nv, 5))
-    cells = np.empty((8, 3), np.int64)
-    Aw = np.empty((3, 3))
-    rhs = np.empty((3, nc))
-    for i in range(xs.shape[0]):
-        if not need[i]:
-            continue
-        val[i] = 0.0
-        jac[i] = 0.0
-        n = nvert[i]
-        if n < 3:
-            continue
-        plane_tri3(xs[i], c, dcs)  # noqa: F821
-        dplane[:] = 0.0
-        dplane[:, : 3 * ks] = dcs
-        n0 = c[3:6]
-        _clip_vertices_tri3_tri3(  # noqa: F821
-            xs[i], xm[i], n, kind[i], va[i], vb[i], c, dplane, True, V, dV, w3
-        )
-        ncell = _fan(n, V, dV, True, cells)  # noqa: F821
-        nvtx = n if n == 3 else n + 1  # the polygon vertices and the centroid
-        # parametric coordinates of every vertex on both facets and their derivatives
-        for v in range(nvtx):
-            _back_project_tri3(  # noqa: F821
-                xs[i], 0, n0, V[v], dV[v], dplane, True, xis, dxis, Ns, dNs, Aw, rhs
-            )
-            _back_project_tri3(  # noqa: F821
-                xm[i], 3 * ks, n0, V[v], dV[v], dplane, True, xim, dxim, Nm, dNm, Aw, rhs
-            )
-            qv[v, 0] = xis[0]
-            qv[v, 1] = xis[1]
-            qv[v, 2] = xim[0]
-            qv[v, 3] = xim[1]
-            for j in range(nc):
-                dqv[v, 0, j] = dxis[0, j]
-                dqv[v, 1, j] = dxis[1, j]
-                dqv[v, 2, j] = dxim[0, j]
-                dqv[v, 3, j] = dxim[1, j]
-            E[v] = 0.0
-        for ce in range(ncell):
-            for a in range(3):
-                cv[3 * a : 3 * a + 3] = V[cells[ce, a]]
-            cell_jacobian(cv, Jc, dJc)  # noqa: F821
-            for j in range(nc):
-                s = 0.0
-                for a in range(3):
-                    for m in range(3):
-                        s += dJc[0, 3 * a + m] * dV[cells[ce, a], m, j]
-                dJ[j] = s
-            S[:] = 0.0
-            for g in range(gw.shape[0]):
-                z = (1.0 - gp[g, 0] - gp[g, 1], gp[g, 0], gp[g, 1])
-                for m in range(4):
-                    q[m] = 0.0
-                    for a in range(3):
-                        q[m] += z[a] * qv[cells[ce, a], m]
-                q[4] = gw[g] * Jc[0]
-                point_moments_tri3_tri3(q, pv, dpv)  # noqa: F821
+            if AFFINE:  # noqa: F821
                 for r in range(nv):
-                    val[i, r] += pv[r]
-                    S[r] += dpv[r, 4] * gw[g]
-                    for a in range(3):
-                        for m in range(4):
-                            E[cells[ce, a], r, m] += z[a] * dpv[r, m]
-            for r in range(nv):
-                for j in range(nc):
-                    jac[i, r, j] += S[r] * dJ[j]
-        for v in range(nvtx):
-            for r in range(nv):
-                for j in range(nc):
-                    jac[i, r, j] += (
-                        E[v, r, 0] * dqv[v, 0, j] + E[v, r, 1] * dqv[v, 1, j]
-                        + E[v, r, 2] * dqv[v, 2, j] + E[v, r, 3] * dqv[v, 3, j]
-                    )  # fmt: skip
+                    for j in range(nc):
+                        jac[i, r, j] += S[r] * dJ[j]
+        if AFFINE:  # noqa: F821
+            for v in range(nvtx):
+                for r in range(nv):
+                    for j in range(nc):
+                        jac[i, r, j] += (
+                            E[v, r, 0] * dqv[v, 0, j] + E[v, r, 1] * dqv[v, 1, j]
+                            + E[v, r, 2] * dqv[v, 2, j] + E[v, r, 3] * dqv[v, 3, j]
+                        )  # fmt: skip
 
 
 # The values of the pairs without derivatives: the same integration with the value-only
@@ -797,18 +742,6 @@ def drivers() -> str:
     out = [_instantiate(_inverse3_template, "_inverse3", {}, "In-place inverse of a 3 x 3 matrix.")]
     fan_doc = "Cells of a clip polygon (itself or its fan)."
     out.append(_instantiate(_fan_template, "_fan", {}, fan_doc, inline=True))
-    for s, ks in FACETS.items():
-        for m, km in FACETS.items():
-            out.append(
-                _instantiate(
-                    _clip_vertices_template,
-                    f"_clip_vertices_{s}_{m}",
-                    {"SLAVE_NODES": str(ks), "MASTER_NODES": str(km)},
-                    f"Clip-polygon vertices of a {s} slave / {m} master pair on the auxiliary "
-                    "plane and (when deriv) their derivatives.",
-                    inline=True,
-                )
-            )
     for f, k in FACETS.items():
         out.append(
             _instantiate(
@@ -823,26 +756,6 @@ def drivers() -> str:
                 "(when deriv) their derivative w.r.t. the pair coordinates.",
             )
         )
-    for s, ks in FACETS.items():
-        for m, km in FACETS.items():
-            out.append(
-                _instantiate(
-                    _pair_moments_affine_template if ks == km == 3 else _pair_moments_template,
-                    f"pair_moments_{s}_{m}",
-                    {
-                        "PLANE": f"plane_{s}",
-                        "CLIP_VERTICES": f"_clip_vertices_{s}_{m}",
-                        "POINT_MOMENTS": f"point_moments_{s}_{m}",
-                        "BACK_PROJECT_SLAVE": f"_back_project_{s}",
-                        "BACK_PROJECT_MASTER": f"_back_project_{m}",
-                        "SLAVE_NODES": str(ks),
-                        "MASTER_NODES": str(km),
-                    },
-                    f"Moments Me, De, Q of the {s} slave / {m} master pairs with need[i] on "
-                    "their clip polygons (val: (n, nv)) and their derivatives w.r.t. the "
-                    "3 (ks + km) facet coordinates (jac: (n, nv, nc)); other rows untouched.",
-                )
-            )
     out.append(_instantiate(_affine_frame_template, "_frame_tri3", {},
                             "F^-1 of a tri3 facet, F = [x_2 - x_1, x_3 - x_1, n0]."))  # fmt: skip
     out.append(_instantiate(_affine_point_template, "_point_tri3", {},
@@ -853,25 +766,45 @@ def drivers() -> str:
                             "(xi, eta, alpha) of xg on a quad4 facet, by Newton."))  # fmt: skip
     for s, ks in FACETS.items():
         for m, km in FACETS.items():
-            out.append(
+            pair = f"{s} slave / {m} master"
+            common = {
+                "CLIP_VERTICES": f"_clip_vertices_{s}_{m}",
+                "SLAVE_NODES": str(ks),
+                "MASTER_NODES": str(km),
+            }
+            moments = {
+                "PLANE": f"plane_{s}",
+                "AFFINE": str(ks == km == 3),
+                "POINT_MOMENTS": f"point_moments_{s}_{m}",
+                "BACK_PROJECT_SLAVE": f"_back_project_{s}",
+                "BACK_PROJECT_MASTER": f"_back_project_{m}",
+            }
+            values = {
+                "PLANE_VAL": f"plane_{s}_val",
+                "POINT_MOMENTS_VAL": f"point_moments_{s}_{m}_val",
+                "FRAME_SLAVE": f"_frame_{s}",
+                "FRAME_MASTER": f"_frame_{m}",
+                "POINT_SLAVE": f"_point_{s}",
+                "POINT_MASTER": f"_point_{m}",
+            }
+            out += [
                 _instantiate(
-                    _pair_values_template,
-                    f"pair_values_{s}_{m}",
-                    {
-                        "PLANE_VAL": f"plane_{s}_val",
-                        "CLIP_VERTICES": f"_clip_vertices_{s}_{m}",
-                        "POINT_MOMENTS_VAL": f"point_moments_{s}_{m}_val",
-                        "FRAME_SLAVE": f"_frame_{s}",
-                        "FRAME_MASTER": f"_frame_{m}",
-                        "POINT_SLAVE": f"_point_{s}",
-                        "POINT_MASTER": f"_point_{m}",
-                        "SLAVE_NODES": str(ks),
-                        "MASTER_NODES": str(km),
-                    },
-                    f"Moments Me, De, Q of the {s} slave / {m} master pairs with skip[i] "
-                    "False (val: (n, nv); other rows untouched), without derivatives.",
-                )
-            )
+                    _clip_vertices_template, f"_clip_vertices_{s}_{m}", common,
+                    f"Clip-polygon vertices of a {pair} pair on the auxiliary plane and (when "
+                    "deriv) their derivatives.", inline=True,
+                ),
+                _instantiate(
+                    _pair_moments_template, f"pair_moments_{s}_{m}", {**common, **moments},
+                    f"Moments Me, De, Q of the {pair} pairs with need[i] on their clip "
+                    "polygons (val: (n, nv)) and their derivatives w.r.t. the 3 (ks + km) "
+                    "facet coordinates (jac: (n, nv, nc)); other rows untouched.",
+                ),
+                _instantiate(
+                    _pair_values_template, f"pair_values_{s}_{m}", {**common, **values},
+                    f"Moments Me, De, Q of the {pair} pairs with skip[i] False (val: (n, nv); "
+                    "other rows untouched), without derivatives.",
+                ),
+            ]  # fmt: skip
     return "\n\n".join(out)
 
 

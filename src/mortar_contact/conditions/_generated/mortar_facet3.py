@@ -3,7 +3,7 @@
 Generator: codegen/generate_mortar_facet3.py
 Command: python -m codegen.generate_mortar_facet3
 sympy: 1.14.0
-Generator source hash: 8c41bbcf063793bb
+Generator source hash: dadee07764c3ee6e
 """
 
 # fmt: off
@@ -2218,262 +2218,6 @@ def _fan(n, V, dV, deriv, cells):
 
 
 
-@numba.njit(cache=True, inline="always")
-def _clip_vertices_tri3_tri3(xs, xm, n, kind, va, vb, c, dplane, deriv, V, dV, w3):
-    """Clip-polygon vertices of a tri3 slave / tri3 master pair on the auxiliary plane and (when deriv) their derivatives."""
-    ks = 3
-    km = 3
-    nc = 3 * (ks + km)
-    p, dp, P4, dP4, vin, X, dX = w3
-    n0 = c[3:6]
-    for k in range(n):
-        kd = kind[k]
-        if kd == 2:
-            # crossing of slave edge (a, a+1) with master edge (b, b+1)
-            ends = ((0, va[k]), (0, (va[k] + 1) % ks), (1, vb[k]), (1, (vb[k] + 1) % km))
-        else:
-            ends = ((kd, va[k]), (0, 0), (0, 0), (0, 0))
-        nend = 4 if kd == 2 else 1
-        for e in range(nend):
-            side, node = ends[e]
-            if side == 0:
-                x = xs[3 * node : 3 * node + 3]
-                col = 3 * node
-            else:
-                x = xm[3 * node : 3 * node + 3]
-                col = 3 * ks + 3 * node
-            if not deriv:
-                project_on_plane_val(x, c, p)
-                P4[e] = p
-                continue
-            project_on_plane(x, c, p, dp)
-            P4[e] = p
-            for r in range(3):
-                for j in range(nc):
-                    s = 0.0
-                    for m in range(6):
-                        s += dp[r, 3 + m] * dplane[m, j]
-                    dP4[e, r, j] = s
-                for m in range(3):
-                    dP4[e, r, col + m] += dp[r, m]
-        if kd != 2:
-            V[k] = P4[0]
-            if deriv:
-                dV[k] = dP4[0]
-            continue
-        for e in range(4):
-            vin[3 * e : 3 * e + 3] = P4[e]
-        vin[12:15] = n0
-        if not deriv:
-            edge_crossing_val(vin, X)
-            V[k] = X
-            continue
-        edge_crossing(vin, X, dX)
-        V[k] = X
-        for r in range(3):
-            for j in range(nc):
-                s = 0.0
-                for e in range(4):
-                    for m in range(3):
-                        s += dX[r, 3 * e + m] * dP4[e, m, j]
-                for m in range(3):
-                    s += dX[r, 12 + m] * dplane[3 + m, j]
-                dV[k, r, j] = s
-
-
-
-@numba.njit(cache=True, inline="always")
-def _clip_vertices_tri3_quad4(xs, xm, n, kind, va, vb, c, dplane, deriv, V, dV, w3):
-    """Clip-polygon vertices of a tri3 slave / quad4 master pair on the auxiliary plane and (when deriv) their derivatives."""
-    ks = 3
-    km = 4
-    nc = 3 * (ks + km)
-    p, dp, P4, dP4, vin, X, dX = w3
-    n0 = c[3:6]
-    for k in range(n):
-        kd = kind[k]
-        if kd == 2:
-            # crossing of slave edge (a, a+1) with master edge (b, b+1)
-            ends = ((0, va[k]), (0, (va[k] + 1) % ks), (1, vb[k]), (1, (vb[k] + 1) % km))
-        else:
-            ends = ((kd, va[k]), (0, 0), (0, 0), (0, 0))
-        nend = 4 if kd == 2 else 1
-        for e in range(nend):
-            side, node = ends[e]
-            if side == 0:
-                x = xs[3 * node : 3 * node + 3]
-                col = 3 * node
-            else:
-                x = xm[3 * node : 3 * node + 3]
-                col = 3 * ks + 3 * node
-            if not deriv:
-                project_on_plane_val(x, c, p)
-                P4[e] = p
-                continue
-            project_on_plane(x, c, p, dp)
-            P4[e] = p
-            for r in range(3):
-                for j in range(nc):
-                    s = 0.0
-                    for m in range(6):
-                        s += dp[r, 3 + m] * dplane[m, j]
-                    dP4[e, r, j] = s
-                for m in range(3):
-                    dP4[e, r, col + m] += dp[r, m]
-        if kd != 2:
-            V[k] = P4[0]
-            if deriv:
-                dV[k] = dP4[0]
-            continue
-        for e in range(4):
-            vin[3 * e : 3 * e + 3] = P4[e]
-        vin[12:15] = n0
-        if not deriv:
-            edge_crossing_val(vin, X)
-            V[k] = X
-            continue
-        edge_crossing(vin, X, dX)
-        V[k] = X
-        for r in range(3):
-            for j in range(nc):
-                s = 0.0
-                for e in range(4):
-                    for m in range(3):
-                        s += dX[r, 3 * e + m] * dP4[e, m, j]
-                for m in range(3):
-                    s += dX[r, 12 + m] * dplane[3 + m, j]
-                dV[k, r, j] = s
-
-
-
-@numba.njit(cache=True, inline="always")
-def _clip_vertices_quad4_tri3(xs, xm, n, kind, va, vb, c, dplane, deriv, V, dV, w3):
-    """Clip-polygon vertices of a quad4 slave / tri3 master pair on the auxiliary plane and (when deriv) their derivatives."""
-    ks = 4
-    km = 3
-    nc = 3 * (ks + km)
-    p, dp, P4, dP4, vin, X, dX = w3
-    n0 = c[3:6]
-    for k in range(n):
-        kd = kind[k]
-        if kd == 2:
-            # crossing of slave edge (a, a+1) with master edge (b, b+1)
-            ends = ((0, va[k]), (0, (va[k] + 1) % ks), (1, vb[k]), (1, (vb[k] + 1) % km))
-        else:
-            ends = ((kd, va[k]), (0, 0), (0, 0), (0, 0))
-        nend = 4 if kd == 2 else 1
-        for e in range(nend):
-            side, node = ends[e]
-            if side == 0:
-                x = xs[3 * node : 3 * node + 3]
-                col = 3 * node
-            else:
-                x = xm[3 * node : 3 * node + 3]
-                col = 3 * ks + 3 * node
-            if not deriv:
-                project_on_plane_val(x, c, p)
-                P4[e] = p
-                continue
-            project_on_plane(x, c, p, dp)
-            P4[e] = p
-            for r in range(3):
-                for j in range(nc):
-                    s = 0.0
-                    for m in range(6):
-                        s += dp[r, 3 + m] * dplane[m, j]
-                    dP4[e, r, j] = s
-                for m in range(3):
-                    dP4[e, r, col + m] += dp[r, m]
-        if kd != 2:
-            V[k] = P4[0]
-            if deriv:
-                dV[k] = dP4[0]
-            continue
-        for e in range(4):
-            vin[3 * e : 3 * e + 3] = P4[e]
-        vin[12:15] = n0
-        if not deriv:
-            edge_crossing_val(vin, X)
-            V[k] = X
-            continue
-        edge_crossing(vin, X, dX)
-        V[k] = X
-        for r in range(3):
-            for j in range(nc):
-                s = 0.0
-                for e in range(4):
-                    for m in range(3):
-                        s += dX[r, 3 * e + m] * dP4[e, m, j]
-                for m in range(3):
-                    s += dX[r, 12 + m] * dplane[3 + m, j]
-                dV[k, r, j] = s
-
-
-
-@numba.njit(cache=True, inline="always")
-def _clip_vertices_quad4_quad4(xs, xm, n, kind, va, vb, c, dplane, deriv, V, dV, w3):
-    """Clip-polygon vertices of a quad4 slave / quad4 master pair on the auxiliary plane and (when deriv) their derivatives."""
-    ks = 4
-    km = 4
-    nc = 3 * (ks + km)
-    p, dp, P4, dP4, vin, X, dX = w3
-    n0 = c[3:6]
-    for k in range(n):
-        kd = kind[k]
-        if kd == 2:
-            # crossing of slave edge (a, a+1) with master edge (b, b+1)
-            ends = ((0, va[k]), (0, (va[k] + 1) % ks), (1, vb[k]), (1, (vb[k] + 1) % km))
-        else:
-            ends = ((kd, va[k]), (0, 0), (0, 0), (0, 0))
-        nend = 4 if kd == 2 else 1
-        for e in range(nend):
-            side, node = ends[e]
-            if side == 0:
-                x = xs[3 * node : 3 * node + 3]
-                col = 3 * node
-            else:
-                x = xm[3 * node : 3 * node + 3]
-                col = 3 * ks + 3 * node
-            if not deriv:
-                project_on_plane_val(x, c, p)
-                P4[e] = p
-                continue
-            project_on_plane(x, c, p, dp)
-            P4[e] = p
-            for r in range(3):
-                for j in range(nc):
-                    s = 0.0
-                    for m in range(6):
-                        s += dp[r, 3 + m] * dplane[m, j]
-                    dP4[e, r, j] = s
-                for m in range(3):
-                    dP4[e, r, col + m] += dp[r, m]
-        if kd != 2:
-            V[k] = P4[0]
-            if deriv:
-                dV[k] = dP4[0]
-            continue
-        for e in range(4):
-            vin[3 * e : 3 * e + 3] = P4[e]
-        vin[12:15] = n0
-        if not deriv:
-            edge_crossing_val(vin, X)
-            V[k] = X
-            continue
-        edge_crossing(vin, X, dX)
-        V[k] = X
-        for r in range(3):
-            for j in range(nc):
-                s = 0.0
-                for e in range(4):
-                    for m in range(3):
-                        s += dX[r, 3 * e + m] * dP4[e, m, j]
-                for m in range(3):
-                    s += dX[r, 12 + m] * dplane[3 + m, j]
-                dV[k, r, j] = s
-
-
-
 @numba.njit(cache=True)
 def _back_project_tri3(x, col, n0, xg, dxg, dplane, deriv, out, dout, N, dN, A, rhs):
     """Back projection of a point along n0 onto a tri3 facet: (xi, eta, alpha) and (when deriv) their derivative w.r.t. the pair coordinates."""
@@ -2591,6 +2335,106 @@ def _back_project_quad4(x, col, n0, xg, dxg, dplane, deriv, out, dout, N, dN, A,
 
 
 @numba.njit(cache=True)
+def _frame_tri3(x, n0, F):
+    """F^-1 of a tri3 facet, F = [x_2 - x_1, x_3 - x_1, n0]."""
+    for m in range(3):
+        F[m, 0] = x[3 + m] - x[m]
+        F[m, 1] = x[6 + m] - x[m]
+        F[m, 2] = n0[m]
+    _inverse3(F)
+
+
+
+@numba.njit(cache=True)
+def _point_tri3(x, n0, F, xg, out, N, dN, A):
+    """(xi, eta, alpha) = F^-1 (xg - x_1) on a tri3 facet."""
+    r0 = xg[0] - x[0]
+    r1 = xg[1] - x[1]
+    r2 = xg[2] - x[2]
+    for m in range(3):
+        out[m] = F[m, 0] * r0 + F[m, 1] * r1 + F[m, 2] * r2
+
+
+
+@numba.njit(cache=True)
+def _frame_quad4(x, n0, F):
+    """No frame on a quad4 facet (not affine)."""
+    pass
+
+
+
+@numba.njit(cache=True)
+def _point_quad4(x, n0, F, xg, out, N, dN, A):
+    """(xi, eta, alpha) of xg on a quad4 facet, by Newton."""
+    _back_project_quad4(x, 0, n0, xg, A, A, False, out, A, N, dN, A, A)
+
+
+
+@numba.njit(cache=True, inline="always")
+def _clip_vertices_tri3_tri3(xs, xm, n, kind, va, vb, c, dplane, deriv, V, dV, w3):
+    """Clip-polygon vertices of a tri3 slave / tri3 master pair on the auxiliary plane and (when deriv) their derivatives."""
+    ks = 3
+    km = 3
+    nc = 3 * (ks + km)
+    p, dp, P4, dP4, vin, X, dX = w3
+    n0 = c[3:6]
+    for k in range(n):
+        kd = kind[k]
+        if kd == 2:
+            # crossing of slave edge (a, a+1) with master edge (b, b+1)
+            ends = ((0, va[k]), (0, (va[k] + 1) % ks), (1, vb[k]), (1, (vb[k] + 1) % km))
+        else:
+            ends = ((kd, va[k]), (0, 0), (0, 0), (0, 0))
+        nend = 4 if kd == 2 else 1
+        for e in range(nend):
+            side, node = ends[e]
+            if side == 0:
+                x = xs[3 * node : 3 * node + 3]
+                col = 3 * node
+            else:
+                x = xm[3 * node : 3 * node + 3]
+                col = 3 * ks + 3 * node
+            if not deriv:
+                project_on_plane_val(x, c, p)
+                P4[e] = p
+                continue
+            project_on_plane(x, c, p, dp)
+            P4[e] = p
+            for r in range(3):
+                for j in range(nc):
+                    s = 0.0
+                    for m in range(6):
+                        s += dp[r, 3 + m] * dplane[m, j]
+                    dP4[e, r, j] = s
+                for m in range(3):
+                    dP4[e, r, col + m] += dp[r, m]
+        if kd != 2:
+            V[k] = P4[0]
+            if deriv:
+                dV[k] = dP4[0]
+            continue
+        for e in range(4):
+            vin[3 * e : 3 * e + 3] = P4[e]
+        vin[12:15] = n0
+        if not deriv:
+            edge_crossing_val(vin, X)
+            V[k] = X
+            continue
+        edge_crossing(vin, X, dX)
+        V[k] = X
+        for r in range(3):
+            for j in range(nc):
+                s = 0.0
+                for e in range(4):
+                    for m in range(3):
+                        s += dX[r, 3 * e + m] * dP4[e, m, j]
+                for m in range(3):
+                    s += dX[r, 12 + m] * dplane[3 + m, j]
+                dV[k, r, j] = s
+
+
+
+@numba.njit(cache=True)
 def pair_moments_tri3_tri3(xs, xm, nvert, kind, va, vb, gp, gw, need, val, jac):
     """Moments Me, De, Q of the tri3 slave / tri3 master pairs with need[i] on their clip polygons (val: (n, nv)) and their derivatives w.r.t. the 3 (ks + km) facet coordinates (jac: (n, nv, nc)); other rows untouched."""
     ks = 3
@@ -2609,6 +2453,8 @@ def pair_moments_tri3_tri3(xs, xm, nvert, kind, va, vb, gp, gw, need, val, jac):
     Jc = np.empty(1)
     dJc = np.empty((1, 9))
     dJ = np.empty(nc)
+    xg = np.empty(3)
+    dxg = np.empty((3, nc))
     xis = np.empty(3)
     dxis = np.empty((3, nc))
     xim = np.empty(3)
@@ -2643,25 +2489,27 @@ def pair_moments_tri3_tri3(xs, xm, nvert, kind, va, vb, gp, gw, need, val, jac):
             xs[i], xm[i], n, kind[i], va[i], vb[i], c, dplane, True, V, dV, w3
         )
         ncell = _fan(n, V, dV, True, cells)
-        nvtx = n if n == 3 else n + 1  # the polygon vertices and the centroid
-        # parametric coordinates of every vertex on both facets and their derivatives
-        for v in range(nvtx):
-            _back_project_tri3(
-                xs[i], 0, n0, V[v], dV[v], dplane, True, xis, dxis, Ns, dNs, Aw, rhs
-            )
-            _back_project_tri3(
-                xm[i], 3 * ks, n0, V[v], dV[v], dplane, True, xim, dxim, Nm, dNm, Aw, rhs
-            )
-            qv[v, 0] = xis[0]
-            qv[v, 1] = xis[1]
-            qv[v, 2] = xim[0]
-            qv[v, 3] = xim[1]
-            for j in range(nc):
-                dqv[v, 0, j] = dxis[0, j]
-                dqv[v, 1, j] = dxis[1, j]
-                dqv[v, 2, j] = dxim[0, j]
-                dqv[v, 3, j] = dxim[1, j]
-            E[v] = 0.0
+        if True:
+            # parametric coordinates of the polygon vertices and the centroid on both
+            # facets and their derivatives; a Gauss point takes their barycentric mean
+            nvtx = n if n == 3 else n + 1
+            for v in range(nvtx):
+                _back_project_tri3(
+                    xs[i], 0, n0, V[v], dV[v], dplane, True, xis, dxis, Ns, dNs, Aw, rhs
+                )
+                _back_project_tri3(
+                    xm[i], 3 * ks, n0, V[v], dV[v], dplane, True, xim, dxim, Nm, dNm, Aw, rhs
+                )
+                qv[v, 0] = xis[0]
+                qv[v, 1] = xis[1]
+                qv[v, 2] = xim[0]
+                qv[v, 3] = xim[1]
+                for j in range(nc):
+                    dqv[v, 0, j] = dxis[0, j]
+                    dqv[v, 1, j] = dxis[1, j]
+                    dqv[v, 2, j] = dxim[0, j]
+                    dqv[v, 3, j] = dxim[1, j]
+                E[v] = 0.0
         for ce in range(ncell):
             for a in range(3):
                 cv[3 * a : 3 * a + 3] = V[cells[ce, a]]
@@ -2675,94 +2523,20 @@ def pair_moments_tri3_tri3(xs, xm, nvert, kind, va, vb, gp, gw, need, val, jac):
             S[:] = 0.0
             for g in range(gw.shape[0]):
                 z = (1.0 - gp[g, 0] - gp[g, 1], gp[g, 0], gp[g, 1])
-                for m in range(4):
-                    q[m] = 0.0
-                    for a in range(3):
-                        q[m] += z[a] * qv[cells[ce, a], m]
-                q[4] = gw[g] * Jc[0]
-                point_moments_tri3_tri3(q, pv, dpv)
-                for r in range(nv):
-                    val[i, r] += pv[r]
-                    S[r] += dpv[r, 4] * gw[g]
-                    for a in range(3):
-                        for m in range(4):
-                            E[cells[ce, a], r, m] += z[a] * dpv[r, m]
-            for r in range(nv):
-                for j in range(nc):
-                    jac[i, r, j] += S[r] * dJ[j]
-        for v in range(nvtx):
-            for r in range(nv):
-                for j in range(nc):
-                    jac[i, r, j] += (
-                        E[v, r, 0] * dqv[v, 0, j] + E[v, r, 1] * dqv[v, 1, j]
-                        + E[v, r, 2] * dqv[v, 2, j] + E[v, r, 3] * dqv[v, 3, j]
-                    )  # fmt: skip
-
-
-
-@numba.njit(cache=True)
-def pair_moments_tri3_quad4(xs, xm, nvert, kind, va, vb, gp, gw, need, val, jac):
-    """Moments Me, De, Q of the tri3 slave / quad4 master pairs with need[i] on their clip polygons (val: (n, nv)) and their derivatives w.r.t. the 3 (ks + km) facet coordinates (jac: (n, nv, nc)); other rows untouched."""
-    ks = 3
-    km = 4
-    nc = 3 * (ks + km)
-    nv = ks * ks + ks + ks * km
-    c = np.empty(6)
-    dcs = np.empty((6, 3 * ks))
-    dplane = np.zeros((6, nc))
-    V = np.empty((9, 3))
-    dV = np.empty((9, 3, nc))
-    # work arrays of the clip vertices: p, dp, P4, dP4, vin, X, dX
-    w3 = (np.empty(3), np.empty((3, 9)), np.empty((4, 3)), np.empty((4, 3, nc)), np.empty(15),
-          np.empty(3), np.empty((3, 15)))  # fmt: skip
-    cv = np.empty(9)
-    Jc = np.empty(1)
-    dJc = np.empty((1, 9))
-    dJ = np.empty(nc)
-    xg = np.empty(3)
-    dxg = np.empty((3, nc))
-    xis = np.empty(3)
-    dxis = np.empty((3, nc))
-    xim = np.empty(3)
-    dxim = np.empty((3, nc))
-    Ns = np.empty(ks)
-    dNs = np.empty((ks, 2))
-    Nm = np.empty(km)
-    dNm = np.empty((km, 2))
-    q = np.empty(5)
-    pv = np.empty(nv)
-    dpv = np.empty((nv, 5))
-    cells = np.empty((8, 3), np.int64)
-    Aw = np.empty((3, 3))
-    rhs = np.empty((3, nc))
-    for i in range(xs.shape[0]):
-        if not need[i]:
-            continue
-        val[i] = 0.0
-        jac[i] = 0.0
-        n = nvert[i]
-        if n < 3:
-            continue
-        plane_tri3(xs[i], c, dcs)
-        dplane[:] = 0.0
-        dplane[:, : 3 * ks] = dcs
-        n0 = c[3:6]
-        _clip_vertices_tri3_quad4(
-            xs[i], xm[i], n, kind[i], va[i], vb[i], c, dplane, True, V, dV, w3
-        )
-        ncell = _fan(n, V, dV, True, cells)
-        for ce in range(ncell):
-            for a in range(3):
-                cv[3 * a : 3 * a + 3] = V[cells[ce, a]]
-            cell_jacobian(cv, Jc, dJc)
-            for j in range(nc):
-                s = 0.0
-                for a in range(3):
-                    for m in range(3):
-                        s += dJc[0, 3 * a + m] * dV[cells[ce, a], m, j]
-                dJ[j] = s
-            for g in range(gw.shape[0]):
-                z = (1.0 - gp[g, 0] - gp[g, 1], gp[g, 0], gp[g, 1])
+                if True:
+                    for m in range(4):
+                        q[m] = 0.0
+                        for a in range(3):
+                            q[m] += z[a] * qv[cells[ce, a], m]
+                    q[4] = gw[g] * Jc[0]
+                    point_moments_tri3_tri3(q, pv, dpv)
+                    for r in range(nv):
+                        val[i, r] += pv[r]
+                        S[r] += dpv[r, 4] * gw[g]
+                        for a in range(3):
+                            for m in range(4):
+                                E[cells[ce, a], r, m] += z[a] * dpv[r, m]
+                    continue
                 for m in range(3):
                     xg[m] = 0.0
                     for a in range(3):
@@ -2773,99 +2547,6 @@ def pair_moments_tri3_quad4(xs, xm, nvert, kind, va, vb, gp, gw, need, val, jac)
                             s += z[a] * dV[cells[ce, a], m, j]
                         dxg[m, j] = s
                 _back_project_tri3(xs[i], 0, n0, xg, dxg, dplane, True, xis, dxis, Ns, dNs, Aw, rhs)
-                _back_project_quad4(
-                    xm[i], 3 * ks, n0, xg, dxg, dplane, True, xim, dxim, Nm, dNm, Aw, rhs
-                )
-                q[0] = xis[0]
-                q[1] = xis[1]
-                q[2] = xim[0]
-                q[3] = xim[1]
-                q[4] = gw[g] * Jc[0]
-                point_moments_tri3_quad4(q, pv, dpv)
-                for r in range(nv):
-                    val[i, r] += pv[r]
-                    for j in range(nc):
-                        jac[i, r, j] += (
-                            dpv[r, 0] * dxis[0, j] + dpv[r, 1] * dxis[1, j]
-                            + dpv[r, 2] * dxim[0, j] + dpv[r, 3] * dxim[1, j]
-                            + dpv[r, 4] * gw[g] * dJ[j]
-                        )  # fmt: skip
-
-
-
-@numba.njit(cache=True)
-def pair_moments_quad4_tri3(xs, xm, nvert, kind, va, vb, gp, gw, need, val, jac):
-    """Moments Me, De, Q of the quad4 slave / tri3 master pairs with need[i] on their clip polygons (val: (n, nv)) and their derivatives w.r.t. the 3 (ks + km) facet coordinates (jac: (n, nv, nc)); other rows untouched."""
-    ks = 4
-    km = 3
-    nc = 3 * (ks + km)
-    nv = ks * ks + ks + ks * km
-    c = np.empty(6)
-    dcs = np.empty((6, 3 * ks))
-    dplane = np.zeros((6, nc))
-    V = np.empty((9, 3))
-    dV = np.empty((9, 3, nc))
-    # work arrays of the clip vertices: p, dp, P4, dP4, vin, X, dX
-    w3 = (np.empty(3), np.empty((3, 9)), np.empty((4, 3)), np.empty((4, 3, nc)), np.empty(15),
-          np.empty(3), np.empty((3, 15)))  # fmt: skip
-    cv = np.empty(9)
-    Jc = np.empty(1)
-    dJc = np.empty((1, 9))
-    dJ = np.empty(nc)
-    xg = np.empty(3)
-    dxg = np.empty((3, nc))
-    xis = np.empty(3)
-    dxis = np.empty((3, nc))
-    xim = np.empty(3)
-    dxim = np.empty((3, nc))
-    Ns = np.empty(ks)
-    dNs = np.empty((ks, 2))
-    Nm = np.empty(km)
-    dNm = np.empty((km, 2))
-    q = np.empty(5)
-    pv = np.empty(nv)
-    dpv = np.empty((nv, 5))
-    cells = np.empty((8, 3), np.int64)
-    Aw = np.empty((3, 3))
-    rhs = np.empty((3, nc))
-    for i in range(xs.shape[0]):
-        if not need[i]:
-            continue
-        val[i] = 0.0
-        jac[i] = 0.0
-        n = nvert[i]
-        if n < 3:
-            continue
-        plane_quad4(xs[i], c, dcs)
-        dplane[:] = 0.0
-        dplane[:, : 3 * ks] = dcs
-        n0 = c[3:6]
-        _clip_vertices_quad4_tri3(
-            xs[i], xm[i], n, kind[i], va[i], vb[i], c, dplane, True, V, dV, w3
-        )
-        ncell = _fan(n, V, dV, True, cells)
-        for ce in range(ncell):
-            for a in range(3):
-                cv[3 * a : 3 * a + 3] = V[cells[ce, a]]
-            cell_jacobian(cv, Jc, dJc)
-            for j in range(nc):
-                s = 0.0
-                for a in range(3):
-                    for m in range(3):
-                        s += dJc[0, 3 * a + m] * dV[cells[ce, a], m, j]
-                dJ[j] = s
-            for g in range(gw.shape[0]):
-                z = (1.0 - gp[g, 0] - gp[g, 1], gp[g, 0], gp[g, 1])
-                for m in range(3):
-                    xg[m] = 0.0
-                    for a in range(3):
-                        xg[m] += z[a] * V[cells[ce, a], m]
-                    for j in range(nc):
-                        s = 0.0
-                        for a in range(3):
-                            s += z[a] * dV[cells[ce, a], m, j]
-                        dxg[m, j] = s
-                _back_project_quad4(xs[i], 0, n0, xg, dxg, dplane, True, xis, dxis, Ns, dNs, Aw, rhs)
                 _back_project_tri3(
                     xm[i], 3 * ks, n0, xg, dxg, dplane, True, xim, dxim, Nm, dNm, Aw, rhs
                 )
@@ -2874,7 +2555,7 @@ def pair_moments_quad4_tri3(xs, xm, nvert, kind, va, vb, gp, gw, need, val, jac)
                 q[2] = xim[0]
                 q[3] = xim[1]
                 q[4] = gw[g] * Jc[0]
-                point_moments_quad4_tri3(q, pv, dpv)
+                point_moments_tri3_tri3(q, pv, dpv)
                 for r in range(nv):
                     val[i, r] += pv[r]
                     for j in range(nc):
@@ -2883,135 +2564,18 @@ def pair_moments_quad4_tri3(xs, xm, nvert, kind, va, vb, gp, gw, need, val, jac)
                             + dpv[r, 2] * dxim[0, j] + dpv[r, 3] * dxim[1, j]
                             + dpv[r, 4] * gw[g] * dJ[j]
                         )  # fmt: skip
-
-
-
-@numba.njit(cache=True)
-def pair_moments_quad4_quad4(xs, xm, nvert, kind, va, vb, gp, gw, need, val, jac):
-    """Moments Me, De, Q of the quad4 slave / quad4 master pairs with need[i] on their clip polygons (val: (n, nv)) and their derivatives w.r.t. the 3 (ks + km) facet coordinates (jac: (n, nv, nc)); other rows untouched."""
-    ks = 4
-    km = 4
-    nc = 3 * (ks + km)
-    nv = ks * ks + ks + ks * km
-    c = np.empty(6)
-    dcs = np.empty((6, 3 * ks))
-    dplane = np.zeros((6, nc))
-    V = np.empty((9, 3))
-    dV = np.empty((9, 3, nc))
-    # work arrays of the clip vertices: p, dp, P4, dP4, vin, X, dX
-    w3 = (np.empty(3), np.empty((3, 9)), np.empty((4, 3)), np.empty((4, 3, nc)), np.empty(15),
-          np.empty(3), np.empty((3, 15)))  # fmt: skip
-    cv = np.empty(9)
-    Jc = np.empty(1)
-    dJc = np.empty((1, 9))
-    dJ = np.empty(nc)
-    xg = np.empty(3)
-    dxg = np.empty((3, nc))
-    xis = np.empty(3)
-    dxis = np.empty((3, nc))
-    xim = np.empty(3)
-    dxim = np.empty((3, nc))
-    Ns = np.empty(ks)
-    dNs = np.empty((ks, 2))
-    Nm = np.empty(km)
-    dNm = np.empty((km, 2))
-    q = np.empty(5)
-    pv = np.empty(nv)
-    dpv = np.empty((nv, 5))
-    cells = np.empty((8, 3), np.int64)
-    Aw = np.empty((3, 3))
-    rhs = np.empty((3, nc))
-    for i in range(xs.shape[0]):
-        if not need[i]:
-            continue
-        val[i] = 0.0
-        jac[i] = 0.0
-        n = nvert[i]
-        if n < 3:
-            continue
-        plane_quad4(xs[i], c, dcs)
-        dplane[:] = 0.0
-        dplane[:, : 3 * ks] = dcs
-        n0 = c[3:6]
-        _clip_vertices_quad4_quad4(
-            xs[i], xm[i], n, kind[i], va[i], vb[i], c, dplane, True, V, dV, w3
-        )
-        ncell = _fan(n, V, dV, True, cells)
-        for ce in range(ncell):
-            for a in range(3):
-                cv[3 * a : 3 * a + 3] = V[cells[ce, a]]
-            cell_jacobian(cv, Jc, dJc)
-            for j in range(nc):
-                s = 0.0
-                for a in range(3):
-                    for m in range(3):
-                        s += dJc[0, 3 * a + m] * dV[cells[ce, a], m, j]
-                dJ[j] = s
-            for g in range(gw.shape[0]):
-                z = (1.0 - gp[g, 0] - gp[g, 1], gp[g, 0], gp[g, 1])
-                for m in range(3):
-                    xg[m] = 0.0
-                    for a in range(3):
-                        xg[m] += z[a] * V[cells[ce, a], m]
-                    for j in range(nc):
-                        s = 0.0
-                        for a in range(3):
-                            s += z[a] * dV[cells[ce, a], m, j]
-                        dxg[m, j] = s
-                _back_project_quad4(xs[i], 0, n0, xg, dxg, dplane, True, xis, dxis, Ns, dNs, Aw, rhs)
-                _back_project_quad4(
-                    xm[i], 3 * ks, n0, xg, dxg, dplane, True, xim, dxim, Nm, dNm, Aw, rhs
-                )
-                q[0] = xis[0]
-                q[1] = xis[1]
-                q[2] = xim[0]
-                q[3] = xim[1]
-                q[4] = gw[g] * Jc[0]
-                point_moments_quad4_quad4(q, pv, dpv)
+            if True:
                 for r in range(nv):
-                    val[i, r] += pv[r]
+                    for j in range(nc):
+                        jac[i, r, j] += S[r] * dJ[j]
+        if True:
+            for v in range(nvtx):
+                for r in range(nv):
                     for j in range(nc):
                         jac[i, r, j] += (
-                            dpv[r, 0] * dxis[0, j] + dpv[r, 1] * dxis[1, j]
-                            + dpv[r, 2] * dxim[0, j] + dpv[r, 3] * dxim[1, j]
-                            + dpv[r, 4] * gw[g] * dJ[j]
+                            E[v, r, 0] * dqv[v, 0, j] + E[v, r, 1] * dqv[v, 1, j]
+                            + E[v, r, 2] * dqv[v, 2, j] + E[v, r, 3] * dqv[v, 3, j]
                         )  # fmt: skip
-
-
-
-@numba.njit(cache=True)
-def _frame_tri3(x, n0, F):
-    """F^-1 of a tri3 facet, F = [x_2 - x_1, x_3 - x_1, n0]."""
-    for m in range(3):
-        F[m, 0] = x[3 + m] - x[m]
-        F[m, 1] = x[6 + m] - x[m]
-        F[m, 2] = n0[m]
-    _inverse3(F)
-
-
-
-@numba.njit(cache=True)
-def _point_tri3(x, n0, F, xg, out, N, dN, A):
-    """(xi, eta, alpha) = F^-1 (xg - x_1) on a tri3 facet."""
-    r0 = xg[0] - x[0]
-    r1 = xg[1] - x[1]
-    r2 = xg[2] - x[2]
-    for m in range(3):
-        out[m] = F[m, 0] * r0 + F[m, 1] * r1 + F[m, 2] * r2
-
-
-
-@numba.njit(cache=True)
-def _frame_quad4(x, n0, F):
-    """No frame on a quad4 facet (not affine)."""
-    pass
-
-
-
-@numba.njit(cache=True)
-def _point_quad4(x, n0, F, xg, out, N, dN, A):
-    """(xi, eta, alpha) of xg on a quad4 facet, by Newton."""
-    _back_project_quad4(x, 0, n0, xg, A, A, False, out, A, N, dN, A, A)
 
 
 
@@ -3081,6 +2645,215 @@ def pair_values_tri3_tri3(xs, xm, nvert, kind, va, vb, gp, gw, skip, val):
 
 
 
+@numba.njit(cache=True, inline="always")
+def _clip_vertices_tri3_quad4(xs, xm, n, kind, va, vb, c, dplane, deriv, V, dV, w3):
+    """Clip-polygon vertices of a tri3 slave / quad4 master pair on the auxiliary plane and (when deriv) their derivatives."""
+    ks = 3
+    km = 4
+    nc = 3 * (ks + km)
+    p, dp, P4, dP4, vin, X, dX = w3
+    n0 = c[3:6]
+    for k in range(n):
+        kd = kind[k]
+        if kd == 2:
+            # crossing of slave edge (a, a+1) with master edge (b, b+1)
+            ends = ((0, va[k]), (0, (va[k] + 1) % ks), (1, vb[k]), (1, (vb[k] + 1) % km))
+        else:
+            ends = ((kd, va[k]), (0, 0), (0, 0), (0, 0))
+        nend = 4 if kd == 2 else 1
+        for e in range(nend):
+            side, node = ends[e]
+            if side == 0:
+                x = xs[3 * node : 3 * node + 3]
+                col = 3 * node
+            else:
+                x = xm[3 * node : 3 * node + 3]
+                col = 3 * ks + 3 * node
+            if not deriv:
+                project_on_plane_val(x, c, p)
+                P4[e] = p
+                continue
+            project_on_plane(x, c, p, dp)
+            P4[e] = p
+            for r in range(3):
+                for j in range(nc):
+                    s = 0.0
+                    for m in range(6):
+                        s += dp[r, 3 + m] * dplane[m, j]
+                    dP4[e, r, j] = s
+                for m in range(3):
+                    dP4[e, r, col + m] += dp[r, m]
+        if kd != 2:
+            V[k] = P4[0]
+            if deriv:
+                dV[k] = dP4[0]
+            continue
+        for e in range(4):
+            vin[3 * e : 3 * e + 3] = P4[e]
+        vin[12:15] = n0
+        if not deriv:
+            edge_crossing_val(vin, X)
+            V[k] = X
+            continue
+        edge_crossing(vin, X, dX)
+        V[k] = X
+        for r in range(3):
+            for j in range(nc):
+                s = 0.0
+                for e in range(4):
+                    for m in range(3):
+                        s += dX[r, 3 * e + m] * dP4[e, m, j]
+                for m in range(3):
+                    s += dX[r, 12 + m] * dplane[3 + m, j]
+                dV[k, r, j] = s
+
+
+
+@numba.njit(cache=True)
+def pair_moments_tri3_quad4(xs, xm, nvert, kind, va, vb, gp, gw, need, val, jac):
+    """Moments Me, De, Q of the tri3 slave / quad4 master pairs with need[i] on their clip polygons (val: (n, nv)) and their derivatives w.r.t. the 3 (ks + km) facet coordinates (jac: (n, nv, nc)); other rows untouched."""
+    ks = 3
+    km = 4
+    nc = 3 * (ks + km)
+    nv = ks * ks + ks + ks * km
+    c = np.empty(6)
+    dcs = np.empty((6, 3 * ks))
+    dplane = np.zeros((6, nc))
+    V = np.empty((9, 3))
+    dV = np.empty((9, 3, nc))
+    # work arrays of the clip vertices: p, dp, P4, dP4, vin, X, dX
+    w3 = (np.empty(3), np.empty((3, 9)), np.empty((4, 3)), np.empty((4, 3, nc)), np.empty(15),
+          np.empty(3), np.empty((3, 15)))  # fmt: skip
+    cv = np.empty(9)
+    Jc = np.empty(1)
+    dJc = np.empty((1, 9))
+    dJ = np.empty(nc)
+    xg = np.empty(3)
+    dxg = np.empty((3, nc))
+    xis = np.empty(3)
+    dxis = np.empty((3, nc))
+    xim = np.empty(3)
+    dxim = np.empty((3, nc))
+    qv = np.empty((9, 4))
+    dqv = np.empty((9, 4, nc))
+    E = np.empty((9, nv, 4))
+    S = np.empty(nv)
+    Ns = np.empty(ks)
+    dNs = np.empty((ks, 2))
+    Nm = np.empty(km)
+    dNm = np.empty((km, 2))
+    q = np.empty(5)
+    pv = np.empty(nv)
+    dpv = np.empty((nv, 5))
+    cells = np.empty((8, 3), np.int64)
+    Aw = np.empty((3, 3))
+    rhs = np.empty((3, nc))
+    for i in range(xs.shape[0]):
+        if not need[i]:
+            continue
+        val[i] = 0.0
+        jac[i] = 0.0
+        n = nvert[i]
+        if n < 3:
+            continue
+        plane_tri3(xs[i], c, dcs)
+        dplane[:] = 0.0
+        dplane[:, : 3 * ks] = dcs
+        n0 = c[3:6]
+        _clip_vertices_tri3_quad4(
+            xs[i], xm[i], n, kind[i], va[i], vb[i], c, dplane, True, V, dV, w3
+        )
+        ncell = _fan(n, V, dV, True, cells)
+        if False:
+            # parametric coordinates of the polygon vertices and the centroid on both
+            # facets and their derivatives; a Gauss point takes their barycentric mean
+            nvtx = n if n == 3 else n + 1
+            for v in range(nvtx):
+                _back_project_tri3(
+                    xs[i], 0, n0, V[v], dV[v], dplane, True, xis, dxis, Ns, dNs, Aw, rhs
+                )
+                _back_project_quad4(
+                    xm[i], 3 * ks, n0, V[v], dV[v], dplane, True, xim, dxim, Nm, dNm, Aw, rhs
+                )
+                qv[v, 0] = xis[0]
+                qv[v, 1] = xis[1]
+                qv[v, 2] = xim[0]
+                qv[v, 3] = xim[1]
+                for j in range(nc):
+                    dqv[v, 0, j] = dxis[0, j]
+                    dqv[v, 1, j] = dxis[1, j]
+                    dqv[v, 2, j] = dxim[0, j]
+                    dqv[v, 3, j] = dxim[1, j]
+                E[v] = 0.0
+        for ce in range(ncell):
+            for a in range(3):
+                cv[3 * a : 3 * a + 3] = V[cells[ce, a]]
+            cell_jacobian(cv, Jc, dJc)
+            for j in range(nc):
+                s = 0.0
+                for a in range(3):
+                    for m in range(3):
+                        s += dJc[0, 3 * a + m] * dV[cells[ce, a], m, j]
+                dJ[j] = s
+            S[:] = 0.0
+            for g in range(gw.shape[0]):
+                z = (1.0 - gp[g, 0] - gp[g, 1], gp[g, 0], gp[g, 1])
+                if False:
+                    for m in range(4):
+                        q[m] = 0.0
+                        for a in range(3):
+                            q[m] += z[a] * qv[cells[ce, a], m]
+                    q[4] = gw[g] * Jc[0]
+                    point_moments_tri3_quad4(q, pv, dpv)
+                    for r in range(nv):
+                        val[i, r] += pv[r]
+                        S[r] += dpv[r, 4] * gw[g]
+                        for a in range(3):
+                            for m in range(4):
+                                E[cells[ce, a], r, m] += z[a] * dpv[r, m]
+                    continue
+                for m in range(3):
+                    xg[m] = 0.0
+                    for a in range(3):
+                        xg[m] += z[a] * V[cells[ce, a], m]
+                    for j in range(nc):
+                        s = 0.0
+                        for a in range(3):
+                            s += z[a] * dV[cells[ce, a], m, j]
+                        dxg[m, j] = s
+                _back_project_tri3(xs[i], 0, n0, xg, dxg, dplane, True, xis, dxis, Ns, dNs, Aw, rhs)
+                _back_project_quad4(
+                    xm[i], 3 * ks, n0, xg, dxg, dplane, True, xim, dxim, Nm, dNm, Aw, rhs
+                )
+                q[0] = xis[0]
+                q[1] = xis[1]
+                q[2] = xim[0]
+                q[3] = xim[1]
+                q[4] = gw[g] * Jc[0]
+                point_moments_tri3_quad4(q, pv, dpv)
+                for r in range(nv):
+                    val[i, r] += pv[r]
+                    for j in range(nc):
+                        jac[i, r, j] += (
+                            dpv[r, 0] * dxis[0, j] + dpv[r, 1] * dxis[1, j]
+                            + dpv[r, 2] * dxim[0, j] + dpv[r, 3] * dxim[1, j]
+                            + dpv[r, 4] * gw[g] * dJ[j]
+                        )  # fmt: skip
+            if False:
+                for r in range(nv):
+                    for j in range(nc):
+                        jac[i, r, j] += S[r] * dJ[j]
+        if False:
+            for v in range(nvtx):
+                for r in range(nv):
+                    for j in range(nc):
+                        jac[i, r, j] += (
+                            E[v, r, 0] * dqv[v, 0, j] + E[v, r, 1] * dqv[v, 1, j]
+                            + E[v, r, 2] * dqv[v, 2, j] + E[v, r, 3] * dqv[v, 3, j]
+                        )  # fmt: skip
+
+
+
 @numba.njit(cache=True)
 def pair_values_tri3_quad4(xs, xm, nvert, kind, va, vb, gp, gw, skip, val):
     """Moments Me, De, Q of the tri3 slave / quad4 master pairs with skip[i] False (val: (n, nv); other rows untouched), without derivatives."""
@@ -3147,6 +2920,215 @@ def pair_values_tri3_quad4(xs, xm, nvert, kind, va, vb, gp, gw, skip, val):
 
 
 
+@numba.njit(cache=True, inline="always")
+def _clip_vertices_quad4_tri3(xs, xm, n, kind, va, vb, c, dplane, deriv, V, dV, w3):
+    """Clip-polygon vertices of a quad4 slave / tri3 master pair on the auxiliary plane and (when deriv) their derivatives."""
+    ks = 4
+    km = 3
+    nc = 3 * (ks + km)
+    p, dp, P4, dP4, vin, X, dX = w3
+    n0 = c[3:6]
+    for k in range(n):
+        kd = kind[k]
+        if kd == 2:
+            # crossing of slave edge (a, a+1) with master edge (b, b+1)
+            ends = ((0, va[k]), (0, (va[k] + 1) % ks), (1, vb[k]), (1, (vb[k] + 1) % km))
+        else:
+            ends = ((kd, va[k]), (0, 0), (0, 0), (0, 0))
+        nend = 4 if kd == 2 else 1
+        for e in range(nend):
+            side, node = ends[e]
+            if side == 0:
+                x = xs[3 * node : 3 * node + 3]
+                col = 3 * node
+            else:
+                x = xm[3 * node : 3 * node + 3]
+                col = 3 * ks + 3 * node
+            if not deriv:
+                project_on_plane_val(x, c, p)
+                P4[e] = p
+                continue
+            project_on_plane(x, c, p, dp)
+            P4[e] = p
+            for r in range(3):
+                for j in range(nc):
+                    s = 0.0
+                    for m in range(6):
+                        s += dp[r, 3 + m] * dplane[m, j]
+                    dP4[e, r, j] = s
+                for m in range(3):
+                    dP4[e, r, col + m] += dp[r, m]
+        if kd != 2:
+            V[k] = P4[0]
+            if deriv:
+                dV[k] = dP4[0]
+            continue
+        for e in range(4):
+            vin[3 * e : 3 * e + 3] = P4[e]
+        vin[12:15] = n0
+        if not deriv:
+            edge_crossing_val(vin, X)
+            V[k] = X
+            continue
+        edge_crossing(vin, X, dX)
+        V[k] = X
+        for r in range(3):
+            for j in range(nc):
+                s = 0.0
+                for e in range(4):
+                    for m in range(3):
+                        s += dX[r, 3 * e + m] * dP4[e, m, j]
+                for m in range(3):
+                    s += dX[r, 12 + m] * dplane[3 + m, j]
+                dV[k, r, j] = s
+
+
+
+@numba.njit(cache=True)
+def pair_moments_quad4_tri3(xs, xm, nvert, kind, va, vb, gp, gw, need, val, jac):
+    """Moments Me, De, Q of the quad4 slave / tri3 master pairs with need[i] on their clip polygons (val: (n, nv)) and their derivatives w.r.t. the 3 (ks + km) facet coordinates (jac: (n, nv, nc)); other rows untouched."""
+    ks = 4
+    km = 3
+    nc = 3 * (ks + km)
+    nv = ks * ks + ks + ks * km
+    c = np.empty(6)
+    dcs = np.empty((6, 3 * ks))
+    dplane = np.zeros((6, nc))
+    V = np.empty((9, 3))
+    dV = np.empty((9, 3, nc))
+    # work arrays of the clip vertices: p, dp, P4, dP4, vin, X, dX
+    w3 = (np.empty(3), np.empty((3, 9)), np.empty((4, 3)), np.empty((4, 3, nc)), np.empty(15),
+          np.empty(3), np.empty((3, 15)))  # fmt: skip
+    cv = np.empty(9)
+    Jc = np.empty(1)
+    dJc = np.empty((1, 9))
+    dJ = np.empty(nc)
+    xg = np.empty(3)
+    dxg = np.empty((3, nc))
+    xis = np.empty(3)
+    dxis = np.empty((3, nc))
+    xim = np.empty(3)
+    dxim = np.empty((3, nc))
+    qv = np.empty((9, 4))
+    dqv = np.empty((9, 4, nc))
+    E = np.empty((9, nv, 4))
+    S = np.empty(nv)
+    Ns = np.empty(ks)
+    dNs = np.empty((ks, 2))
+    Nm = np.empty(km)
+    dNm = np.empty((km, 2))
+    q = np.empty(5)
+    pv = np.empty(nv)
+    dpv = np.empty((nv, 5))
+    cells = np.empty((8, 3), np.int64)
+    Aw = np.empty((3, 3))
+    rhs = np.empty((3, nc))
+    for i in range(xs.shape[0]):
+        if not need[i]:
+            continue
+        val[i] = 0.0
+        jac[i] = 0.0
+        n = nvert[i]
+        if n < 3:
+            continue
+        plane_quad4(xs[i], c, dcs)
+        dplane[:] = 0.0
+        dplane[:, : 3 * ks] = dcs
+        n0 = c[3:6]
+        _clip_vertices_quad4_tri3(
+            xs[i], xm[i], n, kind[i], va[i], vb[i], c, dplane, True, V, dV, w3
+        )
+        ncell = _fan(n, V, dV, True, cells)
+        if False:
+            # parametric coordinates of the polygon vertices and the centroid on both
+            # facets and their derivatives; a Gauss point takes their barycentric mean
+            nvtx = n if n == 3 else n + 1
+            for v in range(nvtx):
+                _back_project_quad4(
+                    xs[i], 0, n0, V[v], dV[v], dplane, True, xis, dxis, Ns, dNs, Aw, rhs
+                )
+                _back_project_tri3(
+                    xm[i], 3 * ks, n0, V[v], dV[v], dplane, True, xim, dxim, Nm, dNm, Aw, rhs
+                )
+                qv[v, 0] = xis[0]
+                qv[v, 1] = xis[1]
+                qv[v, 2] = xim[0]
+                qv[v, 3] = xim[1]
+                for j in range(nc):
+                    dqv[v, 0, j] = dxis[0, j]
+                    dqv[v, 1, j] = dxis[1, j]
+                    dqv[v, 2, j] = dxim[0, j]
+                    dqv[v, 3, j] = dxim[1, j]
+                E[v] = 0.0
+        for ce in range(ncell):
+            for a in range(3):
+                cv[3 * a : 3 * a + 3] = V[cells[ce, a]]
+            cell_jacobian(cv, Jc, dJc)
+            for j in range(nc):
+                s = 0.0
+                for a in range(3):
+                    for m in range(3):
+                        s += dJc[0, 3 * a + m] * dV[cells[ce, a], m, j]
+                dJ[j] = s
+            S[:] = 0.0
+            for g in range(gw.shape[0]):
+                z = (1.0 - gp[g, 0] - gp[g, 1], gp[g, 0], gp[g, 1])
+                if False:
+                    for m in range(4):
+                        q[m] = 0.0
+                        for a in range(3):
+                            q[m] += z[a] * qv[cells[ce, a], m]
+                    q[4] = gw[g] * Jc[0]
+                    point_moments_quad4_tri3(q, pv, dpv)
+                    for r in range(nv):
+                        val[i, r] += pv[r]
+                        S[r] += dpv[r, 4] * gw[g]
+                        for a in range(3):
+                            for m in range(4):
+                                E[cells[ce, a], r, m] += z[a] * dpv[r, m]
+                    continue
+                for m in range(3):
+                    xg[m] = 0.0
+                    for a in range(3):
+                        xg[m] += z[a] * V[cells[ce, a], m]
+                    for j in range(nc):
+                        s = 0.0
+                        for a in range(3):
+                            s += z[a] * dV[cells[ce, a], m, j]
+                        dxg[m, j] = s
+                _back_project_quad4(xs[i], 0, n0, xg, dxg, dplane, True, xis, dxis, Ns, dNs, Aw, rhs)
+                _back_project_tri3(
+                    xm[i], 3 * ks, n0, xg, dxg, dplane, True, xim, dxim, Nm, dNm, Aw, rhs
+                )
+                q[0] = xis[0]
+                q[1] = xis[1]
+                q[2] = xim[0]
+                q[3] = xim[1]
+                q[4] = gw[g] * Jc[0]
+                point_moments_quad4_tri3(q, pv, dpv)
+                for r in range(nv):
+                    val[i, r] += pv[r]
+                    for j in range(nc):
+                        jac[i, r, j] += (
+                            dpv[r, 0] * dxis[0, j] + dpv[r, 1] * dxis[1, j]
+                            + dpv[r, 2] * dxim[0, j] + dpv[r, 3] * dxim[1, j]
+                            + dpv[r, 4] * gw[g] * dJ[j]
+                        )  # fmt: skip
+            if False:
+                for r in range(nv):
+                    for j in range(nc):
+                        jac[i, r, j] += S[r] * dJ[j]
+        if False:
+            for v in range(nvtx):
+                for r in range(nv):
+                    for j in range(nc):
+                        jac[i, r, j] += (
+                            E[v, r, 0] * dqv[v, 0, j] + E[v, r, 1] * dqv[v, 1, j]
+                            + E[v, r, 2] * dqv[v, 2, j] + E[v, r, 3] * dqv[v, 3, j]
+                        )  # fmt: skip
+
+
+
 @numba.njit(cache=True)
 def pair_values_quad4_tri3(xs, xm, nvert, kind, va, vb, gp, gw, skip, val):
     """Moments Me, De, Q of the quad4 slave / tri3 master pairs with skip[i] False (val: (n, nv); other rows untouched), without derivatives."""
@@ -3210,6 +3192,215 @@ def pair_values_quad4_tri3(xs, xm, nvert, kind, va, vb, gp, gw, skip, val):
                 point_moments_quad4_tri3_val(q, pv)
                 for r in range(nv):
                     val[i, r] += pv[r]
+
+
+
+@numba.njit(cache=True, inline="always")
+def _clip_vertices_quad4_quad4(xs, xm, n, kind, va, vb, c, dplane, deriv, V, dV, w3):
+    """Clip-polygon vertices of a quad4 slave / quad4 master pair on the auxiliary plane and (when deriv) their derivatives."""
+    ks = 4
+    km = 4
+    nc = 3 * (ks + km)
+    p, dp, P4, dP4, vin, X, dX = w3
+    n0 = c[3:6]
+    for k in range(n):
+        kd = kind[k]
+        if kd == 2:
+            # crossing of slave edge (a, a+1) with master edge (b, b+1)
+            ends = ((0, va[k]), (0, (va[k] + 1) % ks), (1, vb[k]), (1, (vb[k] + 1) % km))
+        else:
+            ends = ((kd, va[k]), (0, 0), (0, 0), (0, 0))
+        nend = 4 if kd == 2 else 1
+        for e in range(nend):
+            side, node = ends[e]
+            if side == 0:
+                x = xs[3 * node : 3 * node + 3]
+                col = 3 * node
+            else:
+                x = xm[3 * node : 3 * node + 3]
+                col = 3 * ks + 3 * node
+            if not deriv:
+                project_on_plane_val(x, c, p)
+                P4[e] = p
+                continue
+            project_on_plane(x, c, p, dp)
+            P4[e] = p
+            for r in range(3):
+                for j in range(nc):
+                    s = 0.0
+                    for m in range(6):
+                        s += dp[r, 3 + m] * dplane[m, j]
+                    dP4[e, r, j] = s
+                for m in range(3):
+                    dP4[e, r, col + m] += dp[r, m]
+        if kd != 2:
+            V[k] = P4[0]
+            if deriv:
+                dV[k] = dP4[0]
+            continue
+        for e in range(4):
+            vin[3 * e : 3 * e + 3] = P4[e]
+        vin[12:15] = n0
+        if not deriv:
+            edge_crossing_val(vin, X)
+            V[k] = X
+            continue
+        edge_crossing(vin, X, dX)
+        V[k] = X
+        for r in range(3):
+            for j in range(nc):
+                s = 0.0
+                for e in range(4):
+                    for m in range(3):
+                        s += dX[r, 3 * e + m] * dP4[e, m, j]
+                for m in range(3):
+                    s += dX[r, 12 + m] * dplane[3 + m, j]
+                dV[k, r, j] = s
+
+
+
+@numba.njit(cache=True)
+def pair_moments_quad4_quad4(xs, xm, nvert, kind, va, vb, gp, gw, need, val, jac):
+    """Moments Me, De, Q of the quad4 slave / quad4 master pairs with need[i] on their clip polygons (val: (n, nv)) and their derivatives w.r.t. the 3 (ks + km) facet coordinates (jac: (n, nv, nc)); other rows untouched."""
+    ks = 4
+    km = 4
+    nc = 3 * (ks + km)
+    nv = ks * ks + ks + ks * km
+    c = np.empty(6)
+    dcs = np.empty((6, 3 * ks))
+    dplane = np.zeros((6, nc))
+    V = np.empty((9, 3))
+    dV = np.empty((9, 3, nc))
+    # work arrays of the clip vertices: p, dp, P4, dP4, vin, X, dX
+    w3 = (np.empty(3), np.empty((3, 9)), np.empty((4, 3)), np.empty((4, 3, nc)), np.empty(15),
+          np.empty(3), np.empty((3, 15)))  # fmt: skip
+    cv = np.empty(9)
+    Jc = np.empty(1)
+    dJc = np.empty((1, 9))
+    dJ = np.empty(nc)
+    xg = np.empty(3)
+    dxg = np.empty((3, nc))
+    xis = np.empty(3)
+    dxis = np.empty((3, nc))
+    xim = np.empty(3)
+    dxim = np.empty((3, nc))
+    qv = np.empty((9, 4))
+    dqv = np.empty((9, 4, nc))
+    E = np.empty((9, nv, 4))
+    S = np.empty(nv)
+    Ns = np.empty(ks)
+    dNs = np.empty((ks, 2))
+    Nm = np.empty(km)
+    dNm = np.empty((km, 2))
+    q = np.empty(5)
+    pv = np.empty(nv)
+    dpv = np.empty((nv, 5))
+    cells = np.empty((8, 3), np.int64)
+    Aw = np.empty((3, 3))
+    rhs = np.empty((3, nc))
+    for i in range(xs.shape[0]):
+        if not need[i]:
+            continue
+        val[i] = 0.0
+        jac[i] = 0.0
+        n = nvert[i]
+        if n < 3:
+            continue
+        plane_quad4(xs[i], c, dcs)
+        dplane[:] = 0.0
+        dplane[:, : 3 * ks] = dcs
+        n0 = c[3:6]
+        _clip_vertices_quad4_quad4(
+            xs[i], xm[i], n, kind[i], va[i], vb[i], c, dplane, True, V, dV, w3
+        )
+        ncell = _fan(n, V, dV, True, cells)
+        if False:
+            # parametric coordinates of the polygon vertices and the centroid on both
+            # facets and their derivatives; a Gauss point takes their barycentric mean
+            nvtx = n if n == 3 else n + 1
+            for v in range(nvtx):
+                _back_project_quad4(
+                    xs[i], 0, n0, V[v], dV[v], dplane, True, xis, dxis, Ns, dNs, Aw, rhs
+                )
+                _back_project_quad4(
+                    xm[i], 3 * ks, n0, V[v], dV[v], dplane, True, xim, dxim, Nm, dNm, Aw, rhs
+                )
+                qv[v, 0] = xis[0]
+                qv[v, 1] = xis[1]
+                qv[v, 2] = xim[0]
+                qv[v, 3] = xim[1]
+                for j in range(nc):
+                    dqv[v, 0, j] = dxis[0, j]
+                    dqv[v, 1, j] = dxis[1, j]
+                    dqv[v, 2, j] = dxim[0, j]
+                    dqv[v, 3, j] = dxim[1, j]
+                E[v] = 0.0
+        for ce in range(ncell):
+            for a in range(3):
+                cv[3 * a : 3 * a + 3] = V[cells[ce, a]]
+            cell_jacobian(cv, Jc, dJc)
+            for j in range(nc):
+                s = 0.0
+                for a in range(3):
+                    for m in range(3):
+                        s += dJc[0, 3 * a + m] * dV[cells[ce, a], m, j]
+                dJ[j] = s
+            S[:] = 0.0
+            for g in range(gw.shape[0]):
+                z = (1.0 - gp[g, 0] - gp[g, 1], gp[g, 0], gp[g, 1])
+                if False:
+                    for m in range(4):
+                        q[m] = 0.0
+                        for a in range(3):
+                            q[m] += z[a] * qv[cells[ce, a], m]
+                    q[4] = gw[g] * Jc[0]
+                    point_moments_quad4_quad4(q, pv, dpv)
+                    for r in range(nv):
+                        val[i, r] += pv[r]
+                        S[r] += dpv[r, 4] * gw[g]
+                        for a in range(3):
+                            for m in range(4):
+                                E[cells[ce, a], r, m] += z[a] * dpv[r, m]
+                    continue
+                for m in range(3):
+                    xg[m] = 0.0
+                    for a in range(3):
+                        xg[m] += z[a] * V[cells[ce, a], m]
+                    for j in range(nc):
+                        s = 0.0
+                        for a in range(3):
+                            s += z[a] * dV[cells[ce, a], m, j]
+                        dxg[m, j] = s
+                _back_project_quad4(xs[i], 0, n0, xg, dxg, dplane, True, xis, dxis, Ns, dNs, Aw, rhs)
+                _back_project_quad4(
+                    xm[i], 3 * ks, n0, xg, dxg, dplane, True, xim, dxim, Nm, dNm, Aw, rhs
+                )
+                q[0] = xis[0]
+                q[1] = xis[1]
+                q[2] = xim[0]
+                q[3] = xim[1]
+                q[4] = gw[g] * Jc[0]
+                point_moments_quad4_quad4(q, pv, dpv)
+                for r in range(nv):
+                    val[i, r] += pv[r]
+                    for j in range(nc):
+                        jac[i, r, j] += (
+                            dpv[r, 0] * dxis[0, j] + dpv[r, 1] * dxis[1, j]
+                            + dpv[r, 2] * dxim[0, j] + dpv[r, 3] * dxim[1, j]
+                            + dpv[r, 4] * gw[g] * dJ[j]
+                        )  # fmt: skip
+            if False:
+                for r in range(nv):
+                    for j in range(nc):
+                        jac[i, r, j] += S[r] * dJ[j]
+        if False:
+            for v in range(nvtx):
+                for r in range(nv):
+                    for j in range(nc):
+                        jac[i, r, j] += (
+                            E[v, r, 0] * dqv[v, 0, j] + E[v, r, 1] * dqv[v, 1, j]
+                            + E[v, r, 2] * dqv[v, 2, j] + E[v, r, 3] * dqv[v, 3, j]
+                        )  # fmt: skip
 
 
 

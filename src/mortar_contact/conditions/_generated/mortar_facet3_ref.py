@@ -3,7 +3,7 @@
 Generator: codegen/generate_mortar_facet3.py
 Command: python -m codegen.generate_mortar_facet3
 sympy: 1.14.0
-Generator source hash: 8c41bbcf063793bb
+Generator source hash: dadee07764c3ee6e
 """
 
 # fmt: off
