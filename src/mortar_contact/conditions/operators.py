@@ -136,7 +136,8 @@ def _assemble(
     dl = np.zeros(cap)
     crow = np.zeros(cap, dtype=np.bool_)
     Cl = np.zeros((cap, cap))
-    dA = np.empty((cap, ks, ks))
+    H = np.empty((ks, dim, nmom))
+    EH = np.empty((ks, dim))
     Wg = np.empty(ks)
     vg = np.empty(nmom)
     mmark = np.full(xm.shape[0], -1, dtype=np.int64)
@@ -148,12 +149,12 @@ def _assemble(
         npair = p1 - p0
         if npair == 0:
             continue
-        # C needs dA, the derivative of the dual coefficients, at a loaded node
+        # C has entries only for an element with a loaded node
         loaded = False
         for i in range(ks):
             if with_c and lam[sf[e, i]] != 0.0:
                 loaded = True
-        # global DOF of each local coordinate (q, k), its distinct index, dA/d(q, k); the
+        # global DOF of each local coordinate (q, k) and its distinct index; the
         # distinct master nodes of the element (mmark maps a master node to its index)
         nu = 0
         nmn = 0
@@ -176,14 +177,6 @@ def _assemble(
                     ud[nu] = dof
                     nu += 1
                 loc[nc * q + k] = mark[dof]
-                if standard or not loaded:
-                    continue  # dA = 0 for standard multipliers
-                for i in range(ks):
-                    for r in range(ks):
-                        s = 0.0
-                        for c in range(nmom):
-                            s += da[e, i * ks + r, c] * jac[p, c, k]
-                        dA[nc * q + k, i, r] = s
         if loaded:
             for r in range(nu):
                 crow[r] = False
@@ -254,14 +247,13 @@ def _assemble(
                                 crow[r] = True
             # master part: M_jl = sum_r a_ir Q_rl per pair, gap += M_jl n_j . x_l. Its
             # derivative has the own-pair term a_ir dQ_rl and the dual-basis term
-            # dA_ir Q_rl; the latter is summed before it is spread: over all (pair, l)
-            # with weight n_j . x_l for G (through da, with no dA), per master node for C
+            # dA_ir Q_rl; the latter is summed before it is spread: for G over all
+            # (pair, l) with weight n_j . x_l (through da, with no dA), for C per element
+            # after this loop
             need_d = rj or lj != 0.0
             if need_d:
                 for r in range(ks):
                     Wg[r] = 0.0
-                    for mi in range(nmn):
-                        Wm[mi, r] = 0.0
             for pp in range(npair):
                 p = p0 + pp
                 for l in range(km):  # noqa: E741
@@ -288,11 +280,8 @@ def _assemble(
                             ib += 1
                     if not need_d:
                         continue
-                    mi = mmark[ml]
                     for r in range(ks):
-                        qv = vals[p, qoff + r * km + l]
-                        Wg[r] += nxm * qv
-                        Wm[mi, r] += qv
+                        Wg[r] += nxm * vals[p, qoff + r * km + l]
                     for k in range(nc):
                         dm = 0.0
                         for r in range(ks):
@@ -318,24 +307,52 @@ def _assemble(
                             for c in range(nmom):
                                 s += vg[c] * jac[p0 + q, c, k]
                             gl[loc[nc * q + k]] += s
-                if lj != 0.0:
-                    for mi in range(nmn):
-                        ml = mnode[mi]
-                        for qk in range(npair * nc):
-                            s = 0.0
-                            for r in range(ks):
-                                s += dA[qk, i, r] * Wm[mi, r]
-                            u = loc[qk]
-                            for c in range(dim):
-                                r = mark[m_dofs[ml, c]]
-                                Cl[r, u] += lj * nrm[j, c] * s
-                                crow[r] = True
             if rj:
                 for u in range(nu):
                     Gr[ig] = j
                     Gc[ig] = ud[u]
                     Gv[ig] = gl[u]
                     ig += 1
+        if loaded and not standard:
+            # dual-basis term of C: sum_i lam_i n_i,c sum_r dA_ir Q_rl, summed per distinct
+            # master node (W_mr = sum of Q_rl over the (pair, l) at that node, the same for
+            # every row i) and through H_rcc' = sum_i lam_i n_i,c da_ir,c' (no dA is formed)
+            for mi in range(nmn):
+                for r in range(ks):
+                    Wm[mi, r] = 0.0
+            for pp in range(npair):
+                p = p0 + pp
+                for l in range(km):  # noqa: E741
+                    mi = mmark[mf[p_mf[p], l]]
+                    for r in range(ks):
+                        Wm[mi, r] += vals[p, qoff + r * km + l]
+            for r in range(ks):
+                for c in range(dim):
+                    for cc in range(nmom):
+                        s = 0.0
+                        for i in range(ks):
+                            j = sf[e, i]
+                            s += lam[j] * nrm[j, c] * da[e, i * ks + r, cc]
+                        H[r, c, cc] = s
+            for q in range(npair):
+                p = p0 + q
+                for k in range(nc):
+                    for r in range(ks):
+                        for c in range(dim):
+                            s = 0.0
+                            for cc in range(nmom):
+                                s += H[r, c, cc] * jac[p, cc, k]
+                            EH[r, c] = s
+                    u = loc[nc * q + k]
+                    for mi in range(nmn):
+                        ml = mnode[mi]
+                        for c in range(dim):
+                            s = 0.0
+                            for r in range(ks):
+                                s += EH[r, c] * Wm[mi, r]
+                            row = mark[m_dofs[ml, c]]
+                            Cl[row, u] += s
+                            crow[row] = True
         if loaded:
             for r in range(nu):
                 if not crow[r]:
