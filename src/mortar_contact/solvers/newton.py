@@ -328,7 +328,13 @@ def _missed_pairs(pd: _PairData, x: np.ndarray, reach, active: np.ndarray):
     cs, cm = find_pairs(xs, pd.sf[hot], xm, pd.mf, reach[0][hot], margin=0.0)
     cs = hot[cs]
     n_mf = pd.mf.shape[0]
-    new = ~np.isin(cs * n_mf + cm, pd.cand_s * n_mf + pd.cand_m)
+    keys = pd.cand_s * n_mf + pd.cand_m  # sorted: candidates come by slave, then master
+    query = cs * n_mf + cm
+    if keys.size and np.all(keys[1:] >= keys[:-1]):
+        pos = np.minimum(np.searchsorted(keys, query), keys.size - 1)
+        new = keys[pos] != query
+    else:
+        new = ~np.isin(query, keys)
     _TIMINGS["search"] += time.perf_counter() - t0
     if not new.any():
         return None
