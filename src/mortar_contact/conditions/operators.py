@@ -129,7 +129,6 @@ def _assemble(
     for e in range(ptr.shape[0] - 1):
         max_pairs = max(max_pairs, ptr[e + 1] - ptr[e])
     cap = nc * max_pairs
-    kd = np.empty(cap, dtype=np.int64)
     loc = np.empty(cap, dtype=np.int64)
     ud = np.empty(cap, dtype=np.int64)
     gl = np.zeros(cap)
@@ -171,7 +170,6 @@ def _assemble(
                     dof = s_dofs[sf[e, k // dim], k % dim]
                 else:
                     dof = m_dofs[mf[p_mf[p], (k - dim * ks) // dim], k % dim]
-                kd[nc * q + k] = dof
                 if mark[dof] < 0:
                     mark[dof] = nu
                     ud[nu] = dof
