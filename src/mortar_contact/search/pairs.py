@@ -1,7 +1,8 @@
 """Broad and narrow phase of the contact search (2D segments, 3D tri3/quad4 facets).
 
 Broad phase: axis-aligned bounding boxes of the segments, inflated by the search radius,
-with a ``scipy.spatial.cKDTree`` over the master segment centres (cost O(n log n)).
+with ``scipy.spatial.cKDTree`` trees over the box centres of each size class, queried tree
+against tree (cost O(n log n)).
 Narrow phase: the slave and master outward normals must oppose each other
 (:math:`n_s\\cdot n_m < \\cos\\theta_{max}`, default :math:`\\theta_{max}=90^\\circ`) and the
 master segment must lie within the search radius of the slave segment along the slave
