@@ -286,7 +286,9 @@ def _segment(xs, sfac, xm, mfac, cs, cm, tol_rel, min_area, src, nvert, verts, k
             continue
         nvert[o] = m
         src[o] = p
-        frame[o] = fr
+        for r in range(4):  # element-wise: a slice assignment costs seconds of compile
+            for c in range(3):
+                frame[o, r, c] = fr[r, c]
         for k in range(m, MAX_VERTICES):  # unused slots are zero
             out_v[k, 0] = 0.0
             out_v[k, 1] = 0.0
