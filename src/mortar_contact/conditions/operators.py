@@ -153,18 +153,10 @@ def _assemble(
         for i in range(ks):
             if with_c and lam[sf[e, i]] != 0.0:
                 loaded = True
-        # global DOF of each local coordinate (q, k) and its distinct index; the
-        # distinct master nodes of the element (mmark maps a master node to its index)
+        # global DOF of each local coordinate (q, k) and its distinct index
         nu = 0
-        nmn = 0
         for q in range(npair):
             p = p0 + q
-            for l in range(km):  # noqa: E741
-                ml = mf[p_mf[p], l]
-                if mmark[ml] < 0:
-                    mmark[ml] = nmn
-                    mnode[nmn] = ml
-                    nmn += 1
             for k in range(nc):
                 if k < dim * ks:
                     dof = s_dofs[sf[e, k // dim], k % dim]
@@ -314,14 +306,20 @@ def _assemble(
         if loaded and not standard:
             # dual-basis term of C: sum_i lam_i n_i,c sum_r dA_ir Q_rl, summed per distinct
             # master node (W_mr = sum of Q_rl over the (pair, l) at that node, the same for
-            # every row i) and through H_rcc' = sum_i lam_i n_i,c da_ir,c' (no dA is formed)
-            for mi in range(nmn):
-                for r in range(ks):
-                    Wm[mi, r] = 0.0
+            # every row i) and through H_rcc' = sum_i lam_i n_i,c da_ir,c' (no dA is formed);
+            # mmark maps a master node to its index among the element's distinct ones
+            nmn = 0
             for pp in range(npair):
                 p = p0 + pp
                 for l in range(km):  # noqa: E741
-                    mi = mmark[mf[p_mf[p], l]]
+                    ml = mf[p_mf[p], l]
+                    if mmark[ml] < 0:
+                        mmark[ml] = nmn
+                        mnode[nmn] = ml
+                        for r in range(ks):
+                            Wm[nmn, r] = 0.0
+                        nmn += 1
+                    mi = mmark[ml]
                     for r in range(ks):
                         Wm[mi, r] += vals[p, qoff + r * km + l]
             for r in range(ks):
@@ -351,6 +349,8 @@ def _assemble(
                             row = mark[m_dofs[ml, c]]
                             Cl[row, u] += s
                             crow[row] = True
+            for mi in range(nmn):
+                mmark[mnode[mi]] = -1
         if loaded:
             for r in range(nu):
                 if not crow[r]:
@@ -362,8 +362,6 @@ def _assemble(
                     ic += 1
         for u in range(nu):
             mark[ud[u]] = -1
-        for mi in range(nmn):
-            mmark[mnode[mi]] = -1
     return im, ig, ib, idd, ic, ids
 
 
