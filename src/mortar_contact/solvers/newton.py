@@ -75,6 +75,8 @@ class _PairData:
     m_dofs: np.ndarray
     sf: np.ndarray
     mf: np.ndarray
+    #: candidate pairs, sorted by slave facet, then master facet (find_pairs; the extra
+    #: pairs of a repeated step are merged by np.unique)
     cand_s: np.ndarray
     cand_m: np.ndarray
     h: np.ndarray
@@ -328,13 +330,12 @@ def _missed_pairs(pd: _PairData, x: np.ndarray, reach, active: np.ndarray):
     cs, cm = find_pairs(xs, pd.sf[hot], xm, pd.mf, reach[0][hot], margin=0.0)
     cs = hot[cs]
     n_mf = pd.mf.shape[0]
-    keys = pd.cand_s * n_mf + pd.cand_m  # sorted: candidates come by slave, then master
+    keys = pd.cand_s * n_mf + pd.cand_m  # sorted, as the candidates are
     query = cs * n_mf + cm
-    if keys.size and np.all(keys[1:] >= keys[:-1]):
-        pos = np.minimum(np.searchsorted(keys, query), keys.size - 1)
-        new = keys[pos] != query
+    if keys.size:
+        new = keys[np.minimum(np.searchsorted(keys, query), keys.size - 1)] != query
     else:
-        new = ~np.isin(query, keys)
+        new = np.ones(query.shape, dtype=bool)
     _TIMINGS["search"] += time.perf_counter() - t0
     if not new.any():
         return None
