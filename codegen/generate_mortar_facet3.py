@@ -650,6 +650,8 @@ def _bilinear_frame_template(x, n0, F):  # pragma: no cover
 
 
 def _bilinear_point_template(x, n0, F, xg, out, N, dN, A):  # pragma: no cover
+    # without derivatives the back projection reads none of dxg, dplane, dout and rhs;
+    # the work matrix A stands in for them
     _back_project_quad4(x, 0, n0, xg, A, A, False, out, A, N, dN, A, A)  # noqa: F821
 
 

@@ -3,7 +3,7 @@
 Generator: codegen/generate_mortar_facet3.py
 Command: python -m codegen.generate_mortar_facet3
 sympy: 1.14.0
-Generator source hash: dadee07764c3ee6e
+Generator source hash: eb1f7dc797494a3a
 """
 
 # fmt: off
@@ -2366,6 +2366,8 @@ def _frame_quad4(x, n0, F):
 @numba.njit(cache=True)
 def _point_quad4(x, n0, F, xg, out, N, dN, A):
     """(xi, eta, alpha) of xg on a quad4 facet, by Newton."""
+    # without derivatives the back projection reads none of dxg, dplane, dout and rhs;
+    # the work matrix A stands in for them
     _back_project_quad4(x, 0, n0, xg, A, A, False, out, A, N, dN, A, A)
 
 
