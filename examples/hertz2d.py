@@ -177,6 +177,7 @@ def run_case(load, method: str, repeat: int = 1) -> dict:
         predictor_passes=int(result.predictor_passes),
         linear_solver=result.linear_solver,
         converged=bool(result.converged),
+        size_ratio=float(result.size_ratio[0]),
         time_first_s=t_first,
         time_solve_s=statistics.median(times),
     )

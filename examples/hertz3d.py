@@ -228,7 +228,7 @@ def run_case(load, method, repeat: int = 1, settings=None) -> dict:
         slave_facet_type=problem.pairs[0].slave.facet_type,
         master_facet_type=problem.pairs[0].master.facet_type,
         newton_iterations=int(result.newton_iterations), converged=bool(result.converged),
-        linear_solver=result.linear_solver,
+        linear_solver=result.linear_solver, size_ratio=float(result.size_ratio[0]),
         time_first_s=t_first, time_solve_s=statistics.median(times),
         time_solve_runs_s=times, time_assembly_s=asm[k],
         time_search_s=phases[k].get("search", 0.0),

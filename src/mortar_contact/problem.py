@@ -7,6 +7,7 @@ last converged state (``u``, multipliers) and leaves it intact when a step fails
 
 from __future__ import annotations
 
+import logging
 from collections.abc import Sequence
 from dataclasses import dataclass, field
 
@@ -19,6 +20,8 @@ from mortar_contact.formulation import ALM, Penalty, formulation_from_method
 from mortar_contact.solid import Solid, _check_finite
 from mortar_contact.solvers.settings import NewtonSettings
 from mortar_contact.surface import Surface
+
+log = logging.getLogger(__name__)
 
 
 @dataclass(frozen=True)
@@ -96,6 +99,9 @@ class StepResult:
     #: wall time (s) of the phases of the step: ``search``, ``segmentation``, ``kernels``
     #: (mortar integrals and operator assembly), ``linear_solve``
     timings: dict = field(default_factory=dict)
+    #: per pair: median over the active slave nodes of the slave / master mesh size
+    #: (below 1 the slave is finer where the surfaces touch; nan with no active node)
+    size_ratio: list[float] = field(default_factory=list)
 
 
 class ContactProblem:
@@ -172,6 +178,8 @@ class ContactProblem:
         self.u = np.zeros(self.n_dofs)
         self.multipliers = [np.zeros(p.slave.n_nodes) for p in self.pairs]
         self.load_factor = 0.0
+        #: pairs already warned about a slave finer than its master
+        self._slave_finer_warned: set[int] = set()
 
     # --- global numbering -------------------------------------------------------------
     def surface_nodes(self, surface: Surface) -> np.ndarray:
@@ -247,7 +255,24 @@ class ContactProblem:
         from mortar_contact.solvers.newton import solve_step
 
         result = solve_step(self, float(load_factor))
+        self._warn_slave_finer(result.size_ratio)
         self.u = result.u
         self.multipliers = result.multipliers
         self.load_factor = float(load_factor)
         return result
+
+    def _warn_slave_finer(self, ratios: Sequence[float]) -> None:
+        """Warn once per pair when its active slave facets are finer than the master's."""
+        from mortar_contact.resolution import SLAVE_FINER_WARNING
+
+        for k, ratio in enumerate(ratios):
+            if ratio < SLAVE_FINER_WARNING and k not in self._slave_finer_warned:
+                self._slave_finer_warned.add(k)
+                pair = self.pairs[k]
+                log.warning(
+                    "contact pair %d (slave %r, master %r): where the surfaces touch the slave "
+                    "facets are %.2f times the size of the master facets (median); the "
+                    "multiplier pressure then oscillates at the master's node spacing. Make "
+                    "the coarser surface the slave or refine the master (docs/usage.md)",
+                    k, pair.slave.boundary, pair.master.boundary, ratio,
+                )  # fmt: skip

@@ -425,7 +425,20 @@ def solve_step(problem, load_factor: float) -> StepResult:
         timings=dict(_TIMINGS),
         history=history,
         weights=[D[offs[k] : offs[k + 1]] for k in range(len(pdata))],
+        size_ratio=[
+            _size_ratio(problem, pair, pd, x, active[offs[k] : offs[k + 1]])
+            for k, (pair, pd) in enumerate(zip(problem.pairs, pdata, strict=True))
+        ],
     )
+
+
+def _size_ratio(problem, pair, pd: _PairData, x: np.ndarray, active: np.ndarray) -> float:
+    """Slave / master mesh size over the pair's active slave nodes (resolution.size_ratio)."""
+    from mortar_contact.resolution import size_ratio
+
+    h_s = pair.slave.element_sizes(problem.X[pd.s_nodes])
+    h_m = pair.master.element_sizes(problem.X[pd.m_nodes])
+    return size_ratio(h_s, h_m, x[pd.s_nodes], x[pd.m_nodes], active)
 
 
 def _active_set(form, lam, c: _Contact, covered, first: bool, check: float, motion: float = 0.0):
