@@ -352,10 +352,12 @@ def _clip_vertices_template(xs, xm, n, kind, va, vb, c, dplane, deriv, V, dV, w3
                 col = 3 * ks + 3 * node
             if not deriv:
                 project_on_plane_val(x, c, p)  # noqa: F821
-                P4[e] = p
+                for m in range(3):
+                    P4[e, m] = p[m]
                 continue
             project_on_plane(x, c, p, dp)  # noqa: F821
-            P4[e] = p
+            for m in range(3):
+                P4[e, m] = p[m]
             for r in range(3):
                 for j in range(nc):
                     s = 0.0
@@ -365,19 +367,25 @@ def _clip_vertices_template(xs, xm, n, kind, va, vb, c, dplane, deriv, V, dV, w3
                 for m in range(3):
                     dP4[e, r, col + m] += dp[r, m]
         if kd != 2:
-            V[k] = P4[0]
-            if deriv:
-                dV[k] = dP4[0]
+            for r in range(3):
+                V[k, r] = P4[0, r]
+                if deriv:
+                    for j in range(nc):
+                        dV[k, r, j] = dP4[0, r, j]
             continue
         for e in range(4):
-            vin[3 * e : 3 * e + 3] = P4[e]
-        vin[12:15] = n0
+            for m in range(3):
+                vin[3 * e + m] = P4[e, m]
+        for m in range(3):
+            vin[12 + m] = n0[m]
         if not deriv:
             edge_crossing_val(vin, X)  # noqa: F821
-            V[k] = X
+            for m in range(3):
+                V[k, m] = X[m]
             continue
         edge_crossing(vin, X, dX)  # noqa: F821
-        V[k] = X
+        for m in range(3):
+            V[k, m] = X[m]
         for r in range(3):
             for j in range(nc):
                 s = 0.0
@@ -398,13 +406,20 @@ def _fan_template(n, V, dV, deriv, cells):  # pragma: no cover
         cells[0, 1] = 1
         cells[0, 2] = 2
         return 1
-    V[n] = 0.0
-    for k in range(n):
-        V[n] += V[k] / n
-    if deriv:
-        dV[n] = 0.0
+    # element loops, not array expressions: an array assigned into a slice makes numba
+    # compile its shape-mismatch message (string formatting, seconds of first-call JIT)
+    for m in range(3):
+        s = 0.0
         for k in range(n):
-            dV[n] += dV[k] / n
+            s += V[k, m] / n
+        V[n, m] = s
+    if deriv:
+        for m in range(dV.shape[1]):
+            for j in range(dV.shape[2]):
+                s = 0.0
+                for k in range(n):
+                    s += dV[k, m, j] / n
+                dV[n, m, j] = s
     for k in range(n):
         cells[k, 0] = n
         cells[k, 1] = k
@@ -466,7 +481,9 @@ def _pair_moments_template(xs, xm, nvert, kind, va, vb, gp, gw, need, val, jac):
             continue
         PLANE(xs[i], c, dcs)  # noqa: F821
         dplane[:] = 0.0
-        dplane[:, : 3 * ks] = dcs
+        for m in range(dcs.shape[0]):
+            for j in range(3 * ks):
+                dplane[m, j] = dcs[m, j]
         n0 = c[3:6]
         CLIP_VERTICES(  # noqa: F821
             xs[i], xm[i], n, kind[i], va[i], vb[i], c, dplane, True, V, dV, w3
@@ -495,7 +512,8 @@ def _pair_moments_template(xs, xm, nvert, kind, va, vb, gp, gw, need, val, jac):
                 E[v] = 0.0
         for ce in range(ncell):
             for a in range(3):
-                cv[3 * a : 3 * a + 3] = V[cells[ce, a]]
+                for m in range(3):
+                    cv[3 * a + m] = V[cells[ce, a], m]
             cell_jacobian(cv, Jc, dJc)  # noqa: F821
             for j in range(nc):
                 s = 0.0
@@ -607,7 +625,8 @@ def _pair_values_template(xs, xm, nvert, kind, va, vb, gp, gw, skip, val):  # pr
         FRAME_MASTER(xm[i], n0, Fm)  # noqa: F821
         for ce in range(ncell):
             for a in range(3):
-                cv[3 * a : 3 * a + 3] = V[cells[ce, a]]
+                for m in range(3):
+                    cv[3 * a + m] = V[cells[ce, a], m]
             cell_jacobian_val(cv, Jc)  # noqa: F821
             for g in range(gw.shape[0]):
                 z = (1.0 - gp[g, 0] - gp[g, 1], gp[g, 0], gp[g, 1])

@@ -3,7 +3,7 @@
 Generator: codegen/generate_mortar_facet3.py
 Command: python -m codegen.generate_mortar_facet3
 sympy: 1.14.0
-Generator source hash: da4a3979db15d172
+Generator source hash: 9ab4b6494f1c4374
 """
 
 # fmt: off
@@ -2203,13 +2203,20 @@ def _fan(n, V, dV, deriv, cells):
         cells[0, 1] = 1
         cells[0, 2] = 2
         return 1
-    V[n] = 0.0
-    for k in range(n):
-        V[n] += V[k] / n
-    if deriv:
-        dV[n] = 0.0
+    # element loops, not array expressions: an array assigned into a slice makes numba
+    # compile its shape-mismatch message (string formatting, seconds of first-call JIT)
+    for m in range(3):
+        s = 0.0
         for k in range(n):
-            dV[n] += dV[k] / n
+            s += V[k, m] / n
+        V[n, m] = s
+    if deriv:
+        for m in range(dV.shape[1]):
+            for j in range(dV.shape[2]):
+                s = 0.0
+                for k in range(n):
+                    s += dV[k, m, j] / n
+                dV[n, m, j] = s
     for k in range(n):
         cells[k, 0] = n
         cells[k, 1] = k
@@ -2398,10 +2405,12 @@ def _clip_vertices_tri3_tri3(xs, xm, n, kind, va, vb, c, dplane, deriv, V, dV, w
                 col = 3 * ks + 3 * node
             if not deriv:
                 project_on_plane_val(x, c, p)
-                P4[e] = p
+                for m in range(3):
+                    P4[e, m] = p[m]
                 continue
             project_on_plane(x, c, p, dp)
-            P4[e] = p
+            for m in range(3):
+                P4[e, m] = p[m]
             for r in range(3):
                 for j in range(nc):
                     s = 0.0
@@ -2411,19 +2420,25 @@ def _clip_vertices_tri3_tri3(xs, xm, n, kind, va, vb, c, dplane, deriv, V, dV, w
                 for m in range(3):
                     dP4[e, r, col + m] += dp[r, m]
         if kd != 2:
-            V[k] = P4[0]
-            if deriv:
-                dV[k] = dP4[0]
+            for r in range(3):
+                V[k, r] = P4[0, r]
+                if deriv:
+                    for j in range(nc):
+                        dV[k, r, j] = dP4[0, r, j]
             continue
         for e in range(4):
-            vin[3 * e : 3 * e + 3] = P4[e]
-        vin[12:15] = n0
+            for m in range(3):
+                vin[3 * e + m] = P4[e, m]
+        for m in range(3):
+            vin[12 + m] = n0[m]
         if not deriv:
             edge_crossing_val(vin, X)
-            V[k] = X
+            for m in range(3):
+                V[k, m] = X[m]
             continue
         edge_crossing(vin, X, dX)
-        V[k] = X
+        for m in range(3):
+            V[k, m] = X[m]
         for r in range(3):
             for j in range(nc):
                 s = 0.0
@@ -2485,7 +2500,9 @@ def pair_moments_tri3_tri3(xs, xm, nvert, kind, va, vb, gp, gw, need, val, jac):
             continue
         plane_tri3(xs[i], c, dcs)
         dplane[:] = 0.0
-        dplane[:, : 3 * ks] = dcs
+        for m in range(dcs.shape[0]):
+            for j in range(3 * ks):
+                dplane[m, j] = dcs[m, j]
         n0 = c[3:6]
         _clip_vertices_tri3_tri3(
             xs[i], xm[i], n, kind[i], va[i], vb[i], c, dplane, True, V, dV, w3
@@ -2514,7 +2531,8 @@ def pair_moments_tri3_tri3(xs, xm, nvert, kind, va, vb, gp, gw, need, val, jac):
                 E[v] = 0.0
         for ce in range(ncell):
             for a in range(3):
-                cv[3 * a : 3 * a + 3] = V[cells[ce, a]]
+                for m in range(3):
+                    cv[3 * a + m] = V[cells[ce, a], m]
             cell_jacobian(cv, Jc, dJc)
             for j in range(nc):
                 s = 0.0
@@ -2626,7 +2644,8 @@ def pair_values_tri3_tri3(xs, xm, nvert, kind, va, vb, gp, gw, skip, val):
         _frame_tri3(xm[i], n0, Fm)
         for ce in range(ncell):
             for a in range(3):
-                cv[3 * a : 3 * a + 3] = V[cells[ce, a]]
+                for m in range(3):
+                    cv[3 * a + m] = V[cells[ce, a], m]
             cell_jacobian_val(cv, Jc)
             for g in range(gw.shape[0]):
                 z = (1.0 - gp[g, 0] - gp[g, 1], gp[g, 0], gp[g, 1])
@@ -2673,10 +2692,12 @@ def _clip_vertices_tri3_quad4(xs, xm, n, kind, va, vb, c, dplane, deriv, V, dV, 
                 col = 3 * ks + 3 * node
             if not deriv:
                 project_on_plane_val(x, c, p)
-                P4[e] = p
+                for m in range(3):
+                    P4[e, m] = p[m]
                 continue
             project_on_plane(x, c, p, dp)
-            P4[e] = p
+            for m in range(3):
+                P4[e, m] = p[m]
             for r in range(3):
                 for j in range(nc):
                     s = 0.0
@@ -2686,19 +2707,25 @@ def _clip_vertices_tri3_quad4(xs, xm, n, kind, va, vb, c, dplane, deriv, V, dV, 
                 for m in range(3):
                     dP4[e, r, col + m] += dp[r, m]
         if kd != 2:
-            V[k] = P4[0]
-            if deriv:
-                dV[k] = dP4[0]
+            for r in range(3):
+                V[k, r] = P4[0, r]
+                if deriv:
+                    for j in range(nc):
+                        dV[k, r, j] = dP4[0, r, j]
             continue
         for e in range(4):
-            vin[3 * e : 3 * e + 3] = P4[e]
-        vin[12:15] = n0
+            for m in range(3):
+                vin[3 * e + m] = P4[e, m]
+        for m in range(3):
+            vin[12 + m] = n0[m]
         if not deriv:
             edge_crossing_val(vin, X)
-            V[k] = X
+            for m in range(3):
+                V[k, m] = X[m]
             continue
         edge_crossing(vin, X, dX)
-        V[k] = X
+        for m in range(3):
+            V[k, m] = X[m]
         for r in range(3):
             for j in range(nc):
                 s = 0.0
@@ -2760,7 +2787,9 @@ def pair_moments_tri3_quad4(xs, xm, nvert, kind, va, vb, gp, gw, need, val, jac)
             continue
         plane_tri3(xs[i], c, dcs)
         dplane[:] = 0.0
-        dplane[:, : 3 * ks] = dcs
+        for m in range(dcs.shape[0]):
+            for j in range(3 * ks):
+                dplane[m, j] = dcs[m, j]
         n0 = c[3:6]
         _clip_vertices_tri3_quad4(
             xs[i], xm[i], n, kind[i], va[i], vb[i], c, dplane, True, V, dV, w3
@@ -2789,7 +2818,8 @@ def pair_moments_tri3_quad4(xs, xm, nvert, kind, va, vb, gp, gw, need, val, jac)
                 E[v] = 0.0
         for ce in range(ncell):
             for a in range(3):
-                cv[3 * a : 3 * a + 3] = V[cells[ce, a]]
+                for m in range(3):
+                    cv[3 * a + m] = V[cells[ce, a], m]
             cell_jacobian(cv, Jc, dJc)
             for j in range(nc):
                 s = 0.0
@@ -2901,7 +2931,8 @@ def pair_values_tri3_quad4(xs, xm, nvert, kind, va, vb, gp, gw, skip, val):
         _frame_quad4(xm[i], n0, Fm)
         for ce in range(ncell):
             for a in range(3):
-                cv[3 * a : 3 * a + 3] = V[cells[ce, a]]
+                for m in range(3):
+                    cv[3 * a + m] = V[cells[ce, a], m]
             cell_jacobian_val(cv, Jc)
             for g in range(gw.shape[0]):
                 z = (1.0 - gp[g, 0] - gp[g, 1], gp[g, 0], gp[g, 1])
@@ -2948,10 +2979,12 @@ def _clip_vertices_quad4_tri3(xs, xm, n, kind, va, vb, c, dplane, deriv, V, dV, 
                 col = 3 * ks + 3 * node
             if not deriv:
                 project_on_plane_val(x, c, p)
-                P4[e] = p
+                for m in range(3):
+                    P4[e, m] = p[m]
                 continue
             project_on_plane(x, c, p, dp)
-            P4[e] = p
+            for m in range(3):
+                P4[e, m] = p[m]
             for r in range(3):
                 for j in range(nc):
                     s = 0.0
@@ -2961,19 +2994,25 @@ def _clip_vertices_quad4_tri3(xs, xm, n, kind, va, vb, c, dplane, deriv, V, dV, 
                 for m in range(3):
                     dP4[e, r, col + m] += dp[r, m]
         if kd != 2:
-            V[k] = P4[0]
-            if deriv:
-                dV[k] = dP4[0]
+            for r in range(3):
+                V[k, r] = P4[0, r]
+                if deriv:
+                    for j in range(nc):
+                        dV[k, r, j] = dP4[0, r, j]
             continue
         for e in range(4):
-            vin[3 * e : 3 * e + 3] = P4[e]
-        vin[12:15] = n0
+            for m in range(3):
+                vin[3 * e + m] = P4[e, m]
+        for m in range(3):
+            vin[12 + m] = n0[m]
         if not deriv:
             edge_crossing_val(vin, X)
-            V[k] = X
+            for m in range(3):
+                V[k, m] = X[m]
             continue
         edge_crossing(vin, X, dX)
-        V[k] = X
+        for m in range(3):
+            V[k, m] = X[m]
         for r in range(3):
             for j in range(nc):
                 s = 0.0
@@ -3035,7 +3074,9 @@ def pair_moments_quad4_tri3(xs, xm, nvert, kind, va, vb, gp, gw, need, val, jac)
             continue
         plane_quad4(xs[i], c, dcs)
         dplane[:] = 0.0
-        dplane[:, : 3 * ks] = dcs
+        for m in range(dcs.shape[0]):
+            for j in range(3 * ks):
+                dplane[m, j] = dcs[m, j]
         n0 = c[3:6]
         _clip_vertices_quad4_tri3(
             xs[i], xm[i], n, kind[i], va[i], vb[i], c, dplane, True, V, dV, w3
@@ -3064,7 +3105,8 @@ def pair_moments_quad4_tri3(xs, xm, nvert, kind, va, vb, gp, gw, need, val, jac)
                 E[v] = 0.0
         for ce in range(ncell):
             for a in range(3):
-                cv[3 * a : 3 * a + 3] = V[cells[ce, a]]
+                for m in range(3):
+                    cv[3 * a + m] = V[cells[ce, a], m]
             cell_jacobian(cv, Jc, dJc)
             for j in range(nc):
                 s = 0.0
@@ -3176,7 +3218,8 @@ def pair_values_quad4_tri3(xs, xm, nvert, kind, va, vb, gp, gw, skip, val):
         _frame_tri3(xm[i], n0, Fm)
         for ce in range(ncell):
             for a in range(3):
-                cv[3 * a : 3 * a + 3] = V[cells[ce, a]]
+                for m in range(3):
+                    cv[3 * a + m] = V[cells[ce, a], m]
             cell_jacobian_val(cv, Jc)
             for g in range(gw.shape[0]):
                 z = (1.0 - gp[g, 0] - gp[g, 1], gp[g, 0], gp[g, 1])
@@ -3223,10 +3266,12 @@ def _clip_vertices_quad4_quad4(xs, xm, n, kind, va, vb, c, dplane, deriv, V, dV,
                 col = 3 * ks + 3 * node
             if not deriv:
                 project_on_plane_val(x, c, p)
-                P4[e] = p
+                for m in range(3):
+                    P4[e, m] = p[m]
                 continue
             project_on_plane(x, c, p, dp)
-            P4[e] = p
+            for m in range(3):
+                P4[e, m] = p[m]
             for r in range(3):
                 for j in range(nc):
                     s = 0.0
@@ -3236,19 +3281,25 @@ def _clip_vertices_quad4_quad4(xs, xm, n, kind, va, vb, c, dplane, deriv, V, dV,
                 for m in range(3):
                     dP4[e, r, col + m] += dp[r, m]
         if kd != 2:
-            V[k] = P4[0]
-            if deriv:
-                dV[k] = dP4[0]
+            for r in range(3):
+                V[k, r] = P4[0, r]
+                if deriv:
+                    for j in range(nc):
+                        dV[k, r, j] = dP4[0, r, j]
             continue
         for e in range(4):
-            vin[3 * e : 3 * e + 3] = P4[e]
-        vin[12:15] = n0
+            for m in range(3):
+                vin[3 * e + m] = P4[e, m]
+        for m in range(3):
+            vin[12 + m] = n0[m]
         if not deriv:
             edge_crossing_val(vin, X)
-            V[k] = X
+            for m in range(3):
+                V[k, m] = X[m]
             continue
         edge_crossing(vin, X, dX)
-        V[k] = X
+        for m in range(3):
+            V[k, m] = X[m]
         for r in range(3):
             for j in range(nc):
                 s = 0.0
@@ -3310,7 +3361,9 @@ def pair_moments_quad4_quad4(xs, xm, nvert, kind, va, vb, gp, gw, need, val, jac
             continue
         plane_quad4(xs[i], c, dcs)
         dplane[:] = 0.0
-        dplane[:, : 3 * ks] = dcs
+        for m in range(dcs.shape[0]):
+            for j in range(3 * ks):
+                dplane[m, j] = dcs[m, j]
         n0 = c[3:6]
         _clip_vertices_quad4_quad4(
             xs[i], xm[i], n, kind[i], va[i], vb[i], c, dplane, True, V, dV, w3
@@ -3339,7 +3392,8 @@ def pair_moments_quad4_quad4(xs, xm, nvert, kind, va, vb, gp, gw, need, val, jac
                 E[v] = 0.0
         for ce in range(ncell):
             for a in range(3):
-                cv[3 * a : 3 * a + 3] = V[cells[ce, a]]
+                for m in range(3):
+                    cv[3 * a + m] = V[cells[ce, a], m]
             cell_jacobian(cv, Jc, dJc)
             for j in range(nc):
                 s = 0.0
@@ -3451,7 +3505,8 @@ def pair_values_quad4_quad4(xs, xm, nvert, kind, va, vb, gp, gw, skip, val):
         _frame_quad4(xm[i], n0, Fm)
         for ce in range(ncell):
             for a in range(3):
-                cv[3 * a : 3 * a + 3] = V[cells[ce, a]]
+                for m in range(3):
+                    cv[3 * a + m] = V[cells[ce, a], m]
             cell_jacobian_val(cv, Jc)
             for g in range(gw.shape[0]):
                 z = (1.0 - gp[g, 0] - gp[g, 1], gp[g, 0], gp[g, 1])
