@@ -24,6 +24,10 @@ from dataclasses import dataclass
 import numpy as np
 import scipy.sparse as sp
 
+#: A slave node whose normal has less than this (squared) length on its free components,
+#: :math:`d_j\cdot n_j`, has no row left for its multiplier.
+MIN_FREE_NORMAL = 1e-8
+
 
 @dataclass
 class Condensed:
@@ -60,7 +64,7 @@ def condense(
     free = sdof[act] >= 0
     d = normals[act] * free
     dn = np.einsum("ij,ij->i", d, normals[act])
-    ok = np.abs(dn) > 1e-8
+    ok = np.abs(dn) > MIN_FREE_NORMAL
     dropped = act[~ok]
     act, d, dn, free = act[ok], d[ok], dn[ok], free[ok]
     na = act.shape[0]

@@ -38,6 +38,7 @@ from mortar_contact.errors import ConvergenceError
 from mortar_contact.formulation import ALM
 from mortar_contact.search import find_pairs, penetrating_unpaired
 from mortar_contact.segmentation import segment_line2
+from mortar_contact.solvers.condensation import MIN_FREE_NORMAL
 from mortar_contact.solvers.linear import STIFF_PENALTY, make_linear_solver, penalty_scale
 
 if TYPE_CHECKING:
@@ -441,6 +442,28 @@ def _size_ratio(problem, pair, pd: _PairData, x: np.ndarray, active: np.ndarray)
     return size_ratio(h_s, h_m, x[pd.s_nodes], x[pd.m_nodes], active)
 
 
+def _contact_nodes(problem, c: _Contact, st: _State) -> np.ndarray:
+    r"""Slave nodes that can carry a multiplier: covered by the master
+    (:math:`D_{jj}` above ``MIN_COVERAGE`` of the nodal length or area) and with a free
+    component along the normal, :math:`d_j\cdot n_j > ` ``MIN_FREE_NORMAL``
+    (:math:`d_j` = :math:`n_j` on the free components).
+
+    A node whose displacement along its normal is prescribed keeps its Dirichlet value
+    and carries no contact pressure (the condensation has no row left for its
+    multiplier); the first time a step meets such covered nodes it says so.
+    """
+    covered = c.D > MIN_COVERAGE * c.w
+    free = problem.dof_to_free[c.sdofs] >= 0
+    dn = np.einsum("ij,ij->i", c.normals * free, c.normals)
+    fixed = covered & ~(dn > MIN_FREE_NORMAL)
+    if fixed.any() and not st.warned_fixed_normal:
+        st.warned_fixed_normal = True
+        log.warning("%d covered slave nodes have their displacement along the normal "
+                    "prescribed; the Dirichlet condition holds there and they carry no "
+                    "contact pressure", int(fixed.sum()))  # fmt: skip
+    return covered & ~fixed
+
+
 def _active_set(form, lam, c: _Contact, covered, first: bool, check: float, motion: float = 0.0):
     r"""Active set from the NCP function; in the first iteration of a step, nodes whose
     nodal gap is below ``check * h_j`` or below half the step's largest prescribed motion
@@ -475,6 +498,8 @@ class _State:
     motion: float = 0.0
     active_prev: np.ndarray | None = None
     ref: float | None = None
+    #: covered slave nodes with a prescribed normal displacement were reported
+    warned_fixed_normal: bool = False
 
 
 def _newton(problem, pdata, u_start, load_factor):
@@ -534,7 +559,7 @@ def _linear_predictor(problem, st: _State, solver, base) -> bool:
     if predict is None:
         return False
     c0, B = base
-    covered = c0.D > MIN_COVERAGE * c0.w
+    covered = _contact_nodes(problem, c0, st)
     form = problem.formulation
     compliance = None if isinstance(form, ALM) else np.where(covered, c0.D, 0.0) / c0.eps
     t0 = time.perf_counter()
@@ -624,7 +649,7 @@ def _iterate(problem, pdata, st: _State, solver, load_factor, base, kinematics,
     growth, res_prev = 0, np.inf
     while True:
         c = _evaluate(problem, pdata, problem.pairs, st.u, s.normal_variation, base)
-        covered = c.D > MIN_COVERAGE * c.w
+        covered = _contact_nodes(problem, c, st)
         trial = _active_set(form, st.lam, c, covered, st.first, s.active_check_factor,
                             st.motion)  # fmt: skip
         st.first = False
