@@ -19,7 +19,7 @@ from mortar_contact.errors import ContactInputError
 from mortar_contact.formulation import ALM, Penalty, formulation_from_method
 from mortar_contact.solid import Solid, _check_finite
 from mortar_contact.solvers.settings import NewtonSettings
-from mortar_contact.surface import Surface
+from mortar_contact.surface import Surface, SurfaceUnion, surface_solids
 
 log = logging.getLogger(__name__)
 
@@ -64,20 +64,36 @@ class TractionLoad:
 
 @dataclass
 class ContactPair:
-    """Slave and master surfaces: ``ContactPair(slave=(solid, "name"), master=(solid, "name"))``."""
+    """Slave and master surfaces: ``ContactPair(slave=(solid, "name"), master=(solid, "name"))``.
+
+    ``master`` may also be a list of such surfaces (``[(left, "top"), (right, "top")]``),
+    taken together as one master (:class:`~mortar_contact.surface.SurfaceUnion`): a slave
+    node carries one multiplier, so a slave surface that touches several bodies belongs to
+    one pair with all of them as its master.
+    """
 
     slave: Surface | tuple[Solid, str]
-    master: Surface | tuple[Solid, str]
+    master: Surface | SurfaceUnion | tuple[Solid, str] | list
 
     def __post_init__(self) -> None:
         if isinstance(self.slave, tuple):
             self.slave = Surface(*self.slave)
-        if isinstance(self.master, tuple):
+        if isinstance(self.master, list):
+            parts = [Surface(*m) if isinstance(m, tuple) else m for m in self.master]
+            self.master = parts[0] if len(parts) == 1 else SurfaceUnion(parts)
+        elif isinstance(self.master, tuple):
             self.master = Surface(*self.master)
-        if self.slave.solid is self.master.solid and self.slave.boundary == self.master.boundary:
-            raise ContactInputError(
-                f"ContactPair: slave and master are the same boundary {self.slave.boundary!r}"
-            )
+        for m in getattr(self.master, "parts", [self.master]):
+            if self.slave.solid is m.solid and self.slave.boundary == m.boundary:
+                raise ContactInputError(
+                    f"ContactPair: slave and master are the same boundary {m.boundary!r}"
+                )
+
+    @property
+    def e_min(self) -> float:
+        """The smallest Young's modulus of the slave and master solids."""
+        solids = [self.slave.solid, *surface_solids(self.master)]
+        return min(s.material.E for s in solids)
 
 
 @dataclass
@@ -145,7 +161,7 @@ class ContactProblem:
         self.settings = settings or NewtonSettings()
         ids = {id(s): k for k, s in enumerate(self.solids)}
         for p in self.pairs:
-            for side in (p.slave, p.master):
+            for side in (p.slave, *getattr(p.master, "parts", [p.master])):
                 if id(side.solid) not in ids:
                     raise ContactInputError(
                         f"ContactPair surface {side.boundary!r} belongs to a solid that is not "
@@ -161,6 +177,7 @@ class ContactProblem:
         self.node_dofs = np.concatenate(
             [s.node_dofs + self.dof_offset[k] for k, s in enumerate(self.solids)], axis=0
         )
+        self._check_shared_slave_nodes()
         self.dirichlet = list(dirichlet)
         self.loads = list(loads)
         fixed, values = self._dirichlet_dofs()
@@ -178,15 +195,38 @@ class ContactProblem:
         self.u = np.zeros(self.n_dofs)
         self.multipliers = [np.zeros(p.slave.n_nodes) for p in self.pairs]
         self.load_factor = 0.0
+        self._rigid_checked = False
         #: pairs already warned about a slave finer than its master
         self._slave_finer_warned: set[int] = set()
 
     # --- global numbering -------------------------------------------------------------
-    def surface_nodes(self, surface: Surface) -> np.ndarray:
-        """Global node ids of a surface's nodes."""
+    def surface_nodes(self, surface: Surface | SurfaceUnion) -> np.ndarray:
+        """Global node ids of a surface's nodes (of a union: its parts' nodes, stacked)."""
+        if isinstance(surface, SurfaceUnion):
+            return np.concatenate([self.surface_nodes(p) for p in surface.parts])
         return surface.nodes + self.node_offset[self._index[id(surface.solid)]]
 
-    def surface_dofs(self, surface: Surface) -> np.ndarray:
+    def _check_shared_slave_nodes(self) -> None:
+        """A slave node carries one multiplier: no node may be a slave node of two pairs."""
+        owner = {}
+        for k, p in enumerate(self.pairs):
+            nodes = self.surface_nodes(p.slave)
+            for j, other in enumerate(self.pairs[:k]):
+                shared = np.intersect1d(nodes, owner[j])
+                if shared.size:
+                    raise ContactInputError(
+                        f"ContactPair {j} (slave {other.slave.boundary!r} of solid "
+                        f"'{other.slave.solid.name}') and ContactPair {k} (slave "
+                        f"{p.slave.boundary!r} of solid '{p.slave.solid.name}') share "
+                        f"{shared.size} slave nodes; a slave node carries one multiplier. Give "
+                        "a slave surface one pair with all the surfaces it touches as its "
+                        "master, ContactPair(slave=(solid, name), master=[(solid_a, name_a), "
+                        "(solid_b, name_b)]), and name one boundary for slave surfaces that "
+                        "meet (skfem Mesh.with_boundaries)"
+                    )
+            owner[k] = nodes
+
+    def surface_dofs(self, surface: Surface | SurfaceUnion) -> np.ndarray:
         """(n, dim) global DOFs of a surface's nodes."""
         return self.node_dofs[self.surface_nodes(surface)]
 
@@ -254,12 +294,31 @@ class ContactProblem:
             raise ContactInputError(f"load_factor = {load_factor!r}: must be finite")
         from mortar_contact.solvers.newton import solve_step
 
+        if not self._rigid_checked:
+            self._check_rigid_motions()
+            self._rigid_checked = True
         result = solve_step(self, float(load_factor))
         self._warn_slave_finer(result.size_ratio)
         self.u = result.u
         self.multipliers = result.multipliers
         self.load_factor = float(load_factor)
         return result
+
+    def _check_rigid_motions(self) -> None:
+        """Refuse a problem in which a body can move rigidly with nothing resisting it."""
+        from mortar_contact.rigid_modes import describe, unrestrained_motions
+
+        free = unrestrained_motions(self)
+        if free:
+            k, nodes, motion = free[0]
+            solid = self.solids[k]
+            raise ContactInputError(
+                f"solid '{solid.name}' (a part of {nodes.size} nodes) can move rigidly with "
+                f"no Dirichlet condition and no contact normal resisting it: "
+                f"{describe(motion, self.X[nodes])}. Frictionless contact acts only along the "
+                "normals; add a Dirichlet condition (a symmetry plane, a roller) that holds "
+                "that motion"
+            )
 
     def _warn_slave_finer(self, ratios: Sequence[float]) -> None:
         """Warn once per pair when its active slave facets are finer than the master's."""

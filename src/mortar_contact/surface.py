@@ -119,3 +119,67 @@ class Surface:
         flags = np.stack([has_p, has_q], axis=1).astype(float)
         nodes = np.stack([np.where(has_p, p, -1), idx, np.where(has_q, q, -1)], axis=1)
         return stencil, flags, nodes
+
+
+class SurfaceUnion:
+    """Several named boundaries, of one solid or of several, taken together as one master
+    surface (a body resting on two supports: ``master=[(left, "top"), (right, "top")]``).
+
+    The parts keep their own nodes; ``facets`` numbers the nodes of all parts in order
+    (part k's nodes follow those of parts 0..k-1). A node that two parts share appears
+    once per part; the mortar coupling acts on its DOFs, so both copies add up there.
+
+    Attributes
+    ----------
+    parts : list of Surface
+    boundary : str
+        The part names joined by ``"+"``.
+    facets : (n_facets, 2 | 3 | 4) int
+        Facets of all parts, into the stacked part nodes.
+    """
+
+    def __init__(self, parts) -> None:
+        self.parts = list(parts)
+        if not self.parts:
+            raise ContactInputError("ContactPair field 'master': the list of surfaces is empty")
+        dims = {p.solid.dim for p in self.parts}
+        k = {p.facets.shape[1] for p in self.parts}
+        if len(dims) > 1 or len(k) > 1:
+            names = [f"{p.boundary!r} of '{p.solid.name}' ({p.facets.shape[1]} nodes per facet)"
+                     for p in self.parts]  # fmt: skip
+            raise ContactInputError(
+                "ContactPair field 'master': the surfaces of one master must have facets of "
+                f"one type; got {', '.join(names)}"
+            )
+        self.boundary = "+".join(p.boundary for p in self.parts)
+        offsets = np.cumsum([0] + [p.n_nodes for p in self.parts])
+        self.facets = np.concatenate(
+            [p.facets + o for p, o in zip(self.parts, offsets[:-1], strict=True)]
+        )
+        self._offsets = offsets
+        if dims == {3}:
+            self.facet_type = self.parts[0].facet_type
+
+    @property
+    def n_nodes(self) -> int:
+        return int(self._offsets[-1])
+
+    @property
+    def n_facets(self) -> int:
+        return int(self.facets.shape[0])
+
+    @property
+    def solids(self) -> list[Solid]:
+        return [p.solid for p in self.parts]
+
+    def element_sizes(self, x: np.ndarray) -> np.ndarray:
+        """The parts' local mesh sizes, stacked (``x``: the stacked part nodes)."""
+        o = self._offsets
+        return np.concatenate(
+            [p.element_sizes(x[o[k] : o[k + 1]]) for k, p in enumerate(self.parts)]
+        )
+
+
+def surface_solids(surface) -> list[Solid]:
+    """The solids a Surface or SurfaceUnion lies on."""
+    return surface.solids if isinstance(surface, SurfaceUnion) else [surface.solid]

@@ -190,7 +190,7 @@ def penalty_scale(problem) -> float:
         return float(form.penalty_factor)
     out = 0.0
     for pair in problem.pairs:
-        e_min = min(pair.slave.solid.material.E, pair.master.solid.material.E)
+        e_min = pair.e_min
         h = pair.slave.element_sizes(problem.X[problem.surface_nodes(pair.slave)])
         out = max(out, float(form.penalty * h.max() / e_min))
     return out

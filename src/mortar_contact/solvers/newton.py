@@ -165,7 +165,7 @@ def _pair_data(problem, pair, u0: np.ndarray, reach, extra=None) -> _PairData:
     # a length per slave node: the tributary length in 2D, the local facet size in 3D
     h = w if xs.shape[1] == 2 else pair.slave.element_sizes(problem.X[s_nodes])
     form = problem.formulation
-    e_min = min(pair.slave.solid.material.E, pair.master.solid.material.E)
+    e_min = pair.e_min
     h_elem = pair.slave.element_sizes(problem.X[s_nodes])
     eps = (
         np.full(h.shape, form.penalty)
