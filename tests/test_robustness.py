@@ -131,3 +131,30 @@ def test_3d_moduli_ratio_of_1e3(ratio):
     # as for equal moduli (a = 1.04 on this coarse mesh; sqrt(R d) = 1): measured 1.03, 1.05
     assert 0.9 * np.sqrt(R * d) < a < 1.1 * np.sqrt(R * d)
     assert r.active[0].sum() >= 3
+
+
+@pytest.mark.parametrize("dim", [2, 3])
+def test_unloading_releases_the_contact_and_reloading_repeats_the_step(dim):
+    """Load, unload to the touching state (load factor 0) and load again: the unloaded
+    state is u = 0 with no pressure (the bodies touch at one point, with zero gap), and
+    the reloaded one repeats the first (3D: the AMG back end, through an empty active set
+    and a displacement criterion at u = 0)."""
+    if dim == 2:
+        from examples import hertz2d as example
+
+        meshes = mc.meshing.hertz2d_meshes(0.25)
+    else:
+        from examples import hertz3d as example
+
+        meshes = mc.meshing3d.hertz3d_meshes(0.5, "tet")
+    pr, _, _ = example.build_problem(*meshes, "alm")
+    first = pr.solve(1.0)
+    unloaded = pr.solve(0.0)
+    scale = np.abs(first.u).max()
+    assert unloaded.converged and np.abs(unloaded.u).max() < 1e-12 * scale
+    assert np.abs(unloaded.multipliers[0]).max() < 1e-10 * first.multipliers[0].max()
+    again = pr.solve(1.0)
+    if dim == 3:
+        assert again.linear_solver == "amg"
+    # the GMRES tolerance bounds the difference (measured 2e-11 relative in 3D)
+    np.testing.assert_allclose(again.u, first.u, rtol=0, atol=1e-8 * scale)

@@ -370,6 +370,12 @@ class KrylovAMG(DirectCondensed):
         slot = np.argmax(np.abs(d), axis=1)
         ok = np.abs(d[np.arange(act.size), slot]) > 1e-8
         act, slot = act[ok], slot[ok]
+        if act.size == 0:
+            # no constraint (the bodies separated): the bulk and geometric stiffness alone
+            self._hierarchy()
+            r = -(R + c.Bt @ lam)[free]
+            du = self._gmres(lambda x: A @ x, self._vcycle, r, self._tolerance(active))
+            return du, np.zeros(c.D.shape[0])
         sl = sdof[act, slot]
         Ba = c.Bt[free][:, act].T.tocsr()  # (na, n)
         bj = np.asarray(Ba[np.arange(act.size), sl]).ravel()

@@ -49,6 +49,10 @@ log = logging.getLogger(__name__)
 #: A slave node with D_jj below this fraction of its tributary length (area in 3D) carries
 #: no multiplier.
 MIN_COVERAGE = 1e-10
+
+#: The displacement criterion compares |du| with max(|u|, DU_FLOOR h_min sqrt(n)): near
+#: u = 0 a relative test would chase round-off.
+DU_FLOOR = 1e-10
 MAX_RESEARCH = 3
 #: Largest ALM parameter used in the NCP function, in units of E_min / h_j.
 ALM_NCP_CAP = 1e4
@@ -755,7 +759,10 @@ def _iterate(problem, pdata, st: _State, solver, load_factor, base, kinematics,
         if not np.all(np.isfinite(du)):
             raise ConvergenceError("linear solve returned non-finite values", st.history)
         st.u += du
-        du_rel = float(np.linalg.norm(du[unknowns]) / max(np.linalg.norm(st.u[unknowns]), 1e-300))
+        # relative to |u|, with a floor for states near u = 0 (a step back to no load):
+        # lengths of 1e-10 of the smallest slave facet are round-off there
+        u_floor = DU_FLOOR * h_min * np.sqrt(max(unknowns.size, 1))
+        du_rel = float(np.linalg.norm(du[unknowns]) / max(np.linalg.norm(st.u[unknowns]), u_floor))
         st.active_prev = active
 
 
