@@ -514,6 +514,11 @@ def _pair_moments_template(xs, xm, nvert, kind, va, vb, gp, gw, need, val, jac):
             for a in range(3):
                 for m in range(3):
                     cv[3 * a + m] = V[cells[ce, a], m]
+            # a cell of zero area (coincident clip vertices) adds nothing, and |J| has no
+            # derivative there
+            cell_jacobian_val(cv, Jc)  # noqa: F821
+            if Jc[0] == 0.0:
+                continue
             cell_jacobian(cv, Jc, dJc)  # noqa: F821
             for j in range(nc):
                 s = 0.0

@@ -237,3 +237,32 @@ def test_derivative_rows_built_later_equal_the_full_build(ks, km, normal_variati
                                    atol=1e-15 * np.abs(Cf).max())  # fmt: skip
     # a state built with all rows is returned as it is
     assert with_derivative_rows(full, rows) is full
+
+
+def test_zero_area_integration_cell_adds_nothing_and_no_division():
+    """A slave and a master quad4 that share a corner to the last bit (the pole facets of
+    the built-in Hertz meshes on a held flat master, in centred coordinates): the clip
+    polygon repeats that corner, so one fan cell has zero area. The derivative driver
+    skips it (|J| has no derivative at 0) and gives the value-only driver's moments."""
+    xs = np.array([
+        [-5.360969700755287, -5.360969700755287, 1.9912144231633608],
+        [-5.360969700755287, -4.866485379592275, 1.9903629636895683],
+        [-4.862312327050561, -4.862312327050561, 1.989558308961312],
+        [-4.866485379592275, -5.360969700755287, 1.9903629636895666],
+    ])[None]  # fmt: skip
+    xm = np.array([
+        [-4.860969700755287, -5.360969700755287, 1.9912144231633606],
+        [-4.860969700755287, -4.860969700755287, 1.9912144231633606],
+        [-5.360969700755287, -4.860969700755287, 1.9912144231633606],
+        [-5.360969700755287, -5.360969700755287, 1.9912144231633606],
+    ])[None]  # fmt: skip
+    seg = segment_facets3(xs, xm, np.array([0]), np.array([0]))
+    assert seg.slave_facet.size == 1
+    vals, jac = pair_moments(xs, xm, seg)
+    only, _ = pair_moments(xs, xm, seg, need=np.zeros(1, dtype=bool))
+    assert np.all(np.isfinite(vals)) and np.all(np.isfinite(jac))
+    np.testing.assert_allclose(vals, only, rtol=1e-13, atol=1e-15)
+    # De sums to the overlap area: the slave facet lies inside the master in projection
+    De = vals[0, 16:20]
+    area = 0.5 * np.linalg.norm(np.cross(xs[0, 2] - xs[0, 0], xs[0, 3] - xs[0, 1]))
+    assert De.sum() == pytest.approx(area, rel=1e-12)  # measured 2e-16

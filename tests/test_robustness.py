@@ -158,3 +158,30 @@ def test_unloading_releases_the_contact_and_reloading_repeats_the_step(dim):
         assert again.linear_solver == "amg"
     # the GMRES tolerance bounds the difference (measured 2e-11 relative in 3D)
     np.testing.assert_allclose(again.u, first.u, rtol=0, atol=1e-8 * scale)
+
+
+@pytest.mark.parametrize("dim", [2, 3])
+def test_a_model_far_from_the_origin_gives_the_same_contact(dim):
+    """The same Hertz problem moved by 1e5 (100000 times the contact radius): the contact
+    works in coordinates centred on the model, so the multipliers agree with the
+    untranslated ones to the round-off of the bulk stiffness at that position (measured
+    2e-10 in 2D, 4e-12 in 3D; with uncentred coordinates the 2D step does not converge)."""
+    if dim == 2:
+        from examples import hertz2d as example
+
+        meshes = mc.meshing.hertz2d_meshes(0.25)
+    else:
+        from examples import hertz3d as example
+
+        meshes = mc.meshing3d.hertz3d_meshes(0.5, "tet")
+    shift = np.array([1e5, -1e5, 1e5][:dim])[:, None]
+    moved = [type(m)(m.p + shift, m.t, _boundaries=m._boundaries) for m in meshes]
+    results = []
+    for ms in (meshes, moved):
+        pr, _, _ = example.build_problem(*ms, "alm")
+        results.append(pr.solve())
+    ref, far = results
+    assert far.newton_iterations == ref.newton_iterations
+    np.testing.assert_array_equal(far.active[0], ref.active[0])
+    np.testing.assert_allclose(far.multipliers[0], ref.multipliers[0], rtol=0,
+                               atol=1e-8 * ref.multipliers[0].max())  # fmt: skip

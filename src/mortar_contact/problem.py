@@ -196,6 +196,7 @@ class ContactProblem:
         self.multipliers = [np.zeros(p.slave.n_nodes) for p in self.pairs]
         self.load_factor = 0.0
         self._rigid_checked = False
+        self._X_centred: np.ndarray | None = None
         #: pairs already warned about a slave finer than its master
         self._slave_finer_warned: set[int] = set()
 
@@ -234,6 +235,17 @@ class ContactProblem:
         """(n_nodes, dim) current coordinates ``X + u``."""
         u = self.u if u is None else u
         return self.X + u[self.node_dofs]
+
+    def contact_coordinates(self, u: np.ndarray | None = None) -> np.ndarray:
+        """(n_nodes, dim) current coordinates relative to the centroid of all nodes,
+        :math:`(X - \bar X) + u`. Gaps and mortar integrals depend on coordinate
+        differences only; centred coordinates keep their round-off at the size of the
+        model instead of its distance from the origin (a model placed at 1e5 would
+        otherwise lose 1e-11 of every displacement)."""
+        if self._X_centred is None:
+            self._X_centred = self.X - self.X.mean(axis=0)
+        u = self.u if u is None else u
+        return self._X_centred + u[self.node_dofs]
 
     def dof_coordinates(self) -> np.ndarray:
         """(n_dofs, dim) reference coordinates of every DOF (its node, edge midpoint, ...)."""

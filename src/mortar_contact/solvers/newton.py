@@ -154,7 +154,7 @@ def _pair_data(problem, pair, u0: np.ndarray, reach, extra=None) -> _PairData:
     """Candidate pairs at ``u0`` within ``reach = (radius, margin)`` (plus the ``extra``
     pairs ``(cs, cm)`` found missing at the end of an earlier attempt) and the per-node
     data of one contact pair."""
-    x = problem.coordinates(u0)
+    x = problem.contact_coordinates(u0)
     s_nodes = problem.surface_nodes(pair.slave)
     m_nodes = problem.surface_nodes(pair.master)
     xs, xm = x[s_nodes], x[m_nodes]
@@ -256,7 +256,7 @@ def _evaluate(problem, pdata: list[_PairData], pairs, u, nv: bool, base=None) ->
 def _evaluate_current(problem, pdata, pairs, u, nv: bool = False) -> _Contact:
     """Values of the mortar quantities at the current coordinates (see :func:`_operators`;
     C is None until :meth:`_Contact.with_multipliers`)."""
-    x = problem.coordinates(u)
+    x = problem.contact_coordinates(u)
     parts = []
     for pd, pair in zip(pdata, pairs, strict=True):
         xs, xm = x[pd.s_nodes], x[pd.m_nodes]
@@ -311,7 +311,7 @@ def search_radii(problem, u0: np.ndarray, u_target: np.ndarray) -> list[tuple]:
     master facet whose projection meets the slave facet at a normal distance below the
     radius is found with no margin at all). Pairs that the converged state overlaps but
     the search missed are added by :func:`solve_step`, which then repeats the step."""
-    x = problem.coordinates(u0)
+    x = problem.contact_coordinates(u0)
     du = (u_target - u0)[problem.fixed]
     motion = float(np.abs(du).max()) if du.size else 0.0
     out = []
@@ -384,7 +384,7 @@ def solve_step(problem, load_factor: float) -> StepResult:
                  for p, r, e in zip(problem.pairs, radii, extra, strict=True)]  # fmt: skip
         st, active, D = _newton(problem, pdata, target, load_factor)
         u, lam, history = st.u, st.lam, st.history
-        x = problem.coordinates(u)
+        x = problem.contact_coordinates(u)
         offs = np.cumsum([0] + [pd.s_nodes.shape[0] for pd in pdata])
         found = [
             _missed_pairs(pd, x, r, active[offs[k] : offs[k + 1]])

@@ -3,7 +3,7 @@
 Generator: codegen/generate_mortar_facet3.py
 Command: python -m codegen.generate_mortar_facet3
 sympy: 1.14.0
-Generator source hash: 9ab4b6494f1c4374
+Generator source hash: 507eee7501f66e93
 """
 
 # fmt: off
@@ -2533,6 +2533,11 @@ def pair_moments_tri3_tri3(xs, xm, nvert, kind, va, vb, gp, gw, need, val, jac):
             for a in range(3):
                 for m in range(3):
                     cv[3 * a + m] = V[cells[ce, a], m]
+            # a cell of zero area (coincident clip vertices) adds nothing, and |J| has no
+            # derivative there
+            cell_jacobian_val(cv, Jc)
+            if Jc[0] == 0.0:
+                continue
             cell_jacobian(cv, Jc, dJc)
             for j in range(nc):
                 s = 0.0
@@ -2820,6 +2825,11 @@ def pair_moments_tri3_quad4(xs, xm, nvert, kind, va, vb, gp, gw, need, val, jac)
             for a in range(3):
                 for m in range(3):
                     cv[3 * a + m] = V[cells[ce, a], m]
+            # a cell of zero area (coincident clip vertices) adds nothing, and |J| has no
+            # derivative there
+            cell_jacobian_val(cv, Jc)
+            if Jc[0] == 0.0:
+                continue
             cell_jacobian(cv, Jc, dJc)
             for j in range(nc):
                 s = 0.0
@@ -3107,6 +3117,11 @@ def pair_moments_quad4_tri3(xs, xm, nvert, kind, va, vb, gp, gw, need, val, jac)
             for a in range(3):
                 for m in range(3):
                     cv[3 * a + m] = V[cells[ce, a], m]
+            # a cell of zero area (coincident clip vertices) adds nothing, and |J| has no
+            # derivative there
+            cell_jacobian_val(cv, Jc)
+            if Jc[0] == 0.0:
+                continue
             cell_jacobian(cv, Jc, dJc)
             for j in range(nc):
                 s = 0.0
@@ -3394,6 +3409,11 @@ def pair_moments_quad4_quad4(xs, xm, nvert, kind, va, vb, gp, gw, need, val, jac
             for a in range(3):
                 for m in range(3):
                     cv[3 * a + m] = V[cells[ce, a], m]
+            # a cell of zero area (coincident clip vertices) adds nothing, and |J| has no
+            # derivative there
+            cell_jacobian_val(cv, Jc)
+            if Jc[0] == 0.0:
+                continue
             cell_jacobian(cv, Jc, dJc)
             for j in range(nc):
                 s = 0.0

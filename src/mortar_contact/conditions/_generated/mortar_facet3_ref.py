@@ -3,7 +3,7 @@
 Generator: codegen/generate_mortar_facet3.py
 Command: python -m codegen.generate_mortar_facet3
 sympy: 1.14.0
-Generator source hash: 9ab4b6494f1c4374
+Generator source hash: 507eee7501f66e93
 """
 
 # fmt: off
