@@ -238,7 +238,7 @@ class ContactProblem:
 
     def contact_coordinates(self, u: np.ndarray | None = None) -> np.ndarray:
         """(n_nodes, dim) current coordinates relative to the centroid of all nodes,
-        :math:`(X - \bar X) + u`. Gaps and mortar integrals depend on coordinate
+        :math:`(X - \\bar X) + u`. Gaps and mortar integrals depend on coordinate
         differences only; centred coordinates keep their round-off at the size of the
         model instead of its distance from the origin (a model placed at 1e5 would
         otherwise lose 1e-11 of every displacement)."""
