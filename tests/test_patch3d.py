@@ -110,3 +110,17 @@ def test_pairs_missed_by_the_search_are_added(lower, upper, monkeypatch, caplog)
     assert "not candidates; step repeated" in caplog.text
     scale = np.abs(reference.u).max()
     np.testing.assert_allclose(repeated.u, reference.u, rtol=0, atol=1e-10 * scale)
+
+
+@pytest.mark.parametrize("linear_solver", ["direct", "interface"])
+@pytest.mark.parametrize("lower, upper, n_lower, n_upper", CASES)
+def test_patch_standard_multipliers_exact(lower, upper, n_lower, n_upper, linear_solver):
+    """Standard (non-dual) multipliers pass the same patch test (measured 1e-15 to 7e-15)."""
+    pr = patch_problem(lower, upper, n_lower, n_upper, mc.ALM(basis="standard"),
+                       mc.NewtonSettings(linear_solver=linear_solver))  # fmt: skip
+    r = pr.solve()
+    X = pr.X
+    u = r.u[pr.node_dofs]
+    ue = np.stack([EXX * X[:, 0], EXX * X[:, 1], -P / E * (X[:, 2] + 1)], axis=1)
+    assert np.abs(u - ue).max() / np.abs(ue).max() < 1e-10
+    np.testing.assert_allclose(r.multipliers[0], P / (1 + EXX) ** 2, rtol=1e-10)
