@@ -185,3 +185,41 @@ def test_a_model_far_from_the_origin_gives_the_same_contact(dim):
     np.testing.assert_array_equal(far.active[0], ref.active[0])
     np.testing.assert_allclose(far.multipliers[0], ref.multipliers[0], rtol=0,
                                atol=1e-8 * ref.multipliers[0].max())  # fmt: skip
+
+
+@pytest.mark.parametrize("lower, upper", [("hex", "hex"), ("hex", "tet"), ("tet", "hex")])
+def test_initial_penetration_alone_drives_the_step(lower, upper):
+    """A block placed 0.01 into another, with no load and nothing prescribed but zeros:
+    the step's only driver is the initial gap, so the residual has no scale at u = 0.
+    The scale is taken at the first iterate that moves; a tiny fixed floor would make the
+    next residual read as 1e286 and stop the step as diverged."""
+    import skfem
+
+    def block(kind, z0, z1, n):
+        cls = {"tet": skfem.MeshTet, "hex": skfem.MeshHex}[kind]
+        g = np.linspace(0.0, 1.0, n + 1)
+        m = cls.init_tensor(g, g, np.linspace(z0, z1, n + 1))
+        return m.with_boundaries({
+            "bottom": lambda x: np.isclose(x[2], z0),
+            "top": lambda x: np.isclose(x[2], z1),
+            "x0": lambda x: np.isclose(x[0], 0.0),
+            "y0": lambda x: np.isclose(x[1], 0.0),
+        })  # fmt: skip
+
+    lo = mc.Solid(block(lower, -1.0, 0.0, 3), E=1e3, nu=0.3, name="lower")
+    up = mc.Solid(block(upper, -0.01, 0.99, 4), E=1e3, nu=0.3, name="upper")
+    bcs = [mc.DirichletBC(lo, "bottom"), mc.DirichletBC(up, "top", (2,))]
+    bcs += [mc.DirichletBC(b, "x0", (0,)) for b in (lo, up)]
+    bcs += [mc.DirichletBC(b, "y0", (1,)) for b in (lo, up)]
+    pr = mc.ContactProblem(
+        [lo, up], [mc.ContactPair(slave=(up, "bottom"), master=(lo, "top"))], bcs,
+        settings=mc.NewtonSettings(linear_solver="direct"),
+    )  # fmt: skip
+    r = pr.solve()
+    assert r.converged and r.newton_iterations <= 6  # measured 3
+    assert r.active[0].all()
+    reaction = float((pr.stiffness() @ r.u)[lo.boundary_dofs("bottom", (2,))].sum())
+    contact = float(np.sum(r.weights[0] * r.multipliers[0]))
+    # closing 0.01 over two unit blocks: about E 0.01 / 2 on the unit area
+    assert 4.5 < contact < 5.5
+    assert reaction == pytest.approx(contact, rel=1e-8)

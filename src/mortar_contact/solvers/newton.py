@@ -673,10 +673,14 @@ def _iterate(problem, pdata, st: _State, solver, load_factor, base, kinematics,
             rows = active | (covered & (nodal_gap <= 1.5 * st.motion + c.h))
         R = solver.residual(st.u, c, st.lam)
         if st.ref is None:
+            # the force scale of the step: the first nonzero of |R|, |K u|, |f|. A step
+            # driven only by an initial penetration (no load, nothing prescribed) has none
+            # at u = 0; its scale is then taken at the first iterate that moved
             Ku = problem.stiffness() @ st.u
-            st.ref = max(np.linalg.norm(R[unknowns]), np.linalg.norm(Ku), np.linalg.norm(f))
-            st.ref = max(st.ref, 1e-300)
-        res = float(np.linalg.norm(R[unknowns]) / st.ref)
+            ref = max(np.linalg.norm(R[unknowns]), np.linalg.norm(Ku), np.linalg.norm(f))
+            st.ref = ref if ref > 0.0 else None
+        norm_r = float(np.linalg.norm(R[unknowns]))
+        res = norm_r / st.ref if st.ref is not None else (0.0 if norm_r == 0.0 else np.inf)
         ng = (
             float(np.abs(c.gap[active] / c.D[active]).max() / h_min)
             if is_alm and active.any()
@@ -713,7 +717,7 @@ def _iterate(problem, pdata, st: _State, solver, load_factor, base, kinematics,
             # a predictor only starts the current-kinematics iteration: an iterative back end
             # may stop it at its own (looser) tolerance
             tol = max(tol, getattr(solver, "predictor_tolerance", 0.0))
-        res_ok = res <= max(tol, floor / st.ref)
+        res_ok = res <= max(tol, floor / st.ref) if st.ref is not None else norm_r == 0.0
         tol_gap = max(s.tol_gap, tol) if predictor else s.tol_gap
         ok = res_ok and ng <= tol_gap and (linear or du_rel <= s.tol_displacement)
         if s.mode == "full":
