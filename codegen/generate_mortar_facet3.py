@@ -227,14 +227,19 @@ def cell_jacobian_kernel() -> Kernel:
     J = sp.Symbol("jc", real=True)
     steps = [(ws[r], w[r]) for r in range(3)]
     steps.append((J, sp.sqrt(ws[0] ** 2 + ws[1] ** 2 + ws[2] ** 2)))
+    # 1/J, and 0 for a cell of zero area (coincident clip vertices): such a cell adds
+    # nothing, and |J| has no derivative there
+    inv = sp.Symbol("jinv", real=True)
+    steps.append((inv, sp.Piecewise((1 / J, J > 0), (0, True))))
     jac = {}
     for j, s in enumerate(v):
-        terms = [ws[r] / J * sp.diff(w[r], s) for r in range(3) if sp.diff(w[r], s) != 0]
+        terms = [ws[r] * inv * sp.diff(w[r], s) for r in range(3) if sp.diff(w[r], s) != 0]
         if terms:
             jac[(0, j)] = sp.Add(*terms)
     return Kernel(
         name="cell_jacobian",
-        doc="J = |(v2 - v1) x (v3 - v1)| (twice the cell area) and dJ/d(v1, v2, v3).",
+        doc="J = |(v2 - v1) x (v3 - v1)| (twice the cell area) and dJ/d(v1, v2, v3) "
+        "(0 where J = 0).",
         inputs=[("v", v)],
         outputs=[("J", (1,), {(0,): J}), ("dJ", (1, 9), jac)],
         steps=steps,
@@ -514,11 +519,6 @@ def _pair_moments_template(xs, xm, nvert, kind, va, vb, gp, gw, need, val, jac):
             for a in range(3):
                 for m in range(3):
                     cv[3 * a + m] = V[cells[ce, a], m]
-            # a cell of zero area (coincident clip vertices) adds nothing, and |J| has no
-            # derivative there
-            cell_jacobian_val(cv, Jc)  # noqa: F821
-            if Jc[0] == 0.0:
-                continue
             cell_jacobian(cv, Jc, dJc)  # noqa: F821
             for j in range(nc):
                 s = 0.0

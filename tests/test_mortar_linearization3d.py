@@ -242,8 +242,9 @@ def test_derivative_rows_built_later_equal_the_full_build(ks, km, normal_variati
 def test_zero_area_integration_cell_adds_nothing_and_no_division():
     """A slave and a master quad4 that share a corner to the last bit (the pole facets of
     the built-in Hertz meshes on a held flat master, in centred coordinates): the clip
-    polygon repeats that corner, so one fan cell has zero area. The derivative driver
-    skips it (|J| has no derivative at 0) and gives the value-only driver's moments."""
+    polygon repeats that corner, so one fan cell has zero area. Its cell Jacobian has a zero
+    derivative there (|J| has none at 0), and the derivative driver gives the value-only
+    driver's moments."""
     xs = np.array([
         [-5.360969700755287, -5.360969700755287, 1.9912144231633608],
         [-5.360969700755287, -4.866485379592275, 1.9903629636895683],

@@ -15,22 +15,20 @@ from mortar_contact.rigid_modes import unrestrained_motions
 
 
 def _blocks(dim, kind):
-    cls = {"tri": skfem.MeshTri, "hex": skfem.MeshHex}[kind]
+    """The patch-test blocks: 2D ``bottom, top, left``; 3D ``bottom, top, x0, y0``."""
+    if dim == 2:
+        from tests.test_patch import block
 
-    def block(z0, z1, n):
-        g = np.linspace(0.0, 1.0, n + 1)
-        m = cls.init_tensor(*([g] * (dim - 1) + [np.linspace(z0, z1, n + 1)]))
-        up = dim - 1
-        return m.with_boundaries({
-            "bottom": lambda x: np.isclose(x[up], z0),
-            "top": lambda x: np.isclose(x[up], z1),
-            "x0": lambda x: np.isclose(x[0], 0.0),
-            "y0": lambda x: np.isclose(x[1], 0.0),
-        })  # fmt: skip
+        return (
+            mc.Solid(block(-1.0, 0.0, 2, 2, kind == "quad"), E=1e3, nu=0.3, name="lower"),
+            mc.Solid(block(0.0, 1.0, 3, 3, kind == "quad"), E=1e3, nu=0.3, name="upper"),
+        )
+    from tests.test_patch3d import block
 
-    lo = mc.Solid(block(-1.0, 0.0, 2), E=1e3, nu=0.3, name="lower")
-    up = mc.Solid(block(0.0, 1.0, 3), E=1e3, nu=0.3, name="upper")
-    return lo, up
+    return (
+        mc.Solid(block(-1.0, 0.0, 2, kind), E=1e3, nu=0.3, name="lower"),
+        mc.Solid(block(0.0, 1.0, 3, kind), E=1e3, nu=0.3, name="upper"),
+    )
 
 
 def _problem(dim, kind, bcs_upper):
@@ -62,7 +60,7 @@ def test_sliding_body_is_refused_with_its_motion(dim, kind, bcs, motion):
 
 @pytest.mark.parametrize(
     "dim, kind, bcs",
-    [(2, "tri", [("x0", (0,))]), (3, "hex", [("x0", (0,)), ("y0", (1,))])],
+    [(2, "tri", [("left", (0,))]), (3, "hex", [("x0", (0,)), ("y0", (1,))])],
 )
 def test_held_bodies_pass(dim, kind, bcs):
     problem = _problem(dim, kind, bcs)

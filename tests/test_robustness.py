@@ -193,21 +193,10 @@ def test_initial_penetration_alone_drives_the_step(lower, upper):
     the step's only driver is the initial gap, so the residual has no scale at u = 0.
     The scale is taken at the first iterate that moves; a tiny fixed floor would make the
     next residual read as 1e286 and stop the step as diverged."""
-    import skfem
+    from tests.test_patch3d import block
 
-    def block(kind, z0, z1, n):
-        cls = {"tet": skfem.MeshTet, "hex": skfem.MeshHex}[kind]
-        g = np.linspace(0.0, 1.0, n + 1)
-        m = cls.init_tensor(g, g, np.linspace(z0, z1, n + 1))
-        return m.with_boundaries({
-            "bottom": lambda x: np.isclose(x[2], z0),
-            "top": lambda x: np.isclose(x[2], z1),
-            "x0": lambda x: np.isclose(x[0], 0.0),
-            "y0": lambda x: np.isclose(x[1], 0.0),
-        })  # fmt: skip
-
-    lo = mc.Solid(block(lower, -1.0, 0.0, 3), E=1e3, nu=0.3, name="lower")
-    up = mc.Solid(block(upper, -0.01, 0.99, 4), E=1e3, nu=0.3, name="upper")
+    lo = mc.Solid(block(-1.0, 0.0, 3, lower), E=1e3, nu=0.3, name="lower")
+    up = mc.Solid(block(-0.01, 0.99, 4, upper), E=1e3, nu=0.3, name="upper")
     bcs = [mc.DirichletBC(lo, "bottom"), mc.DirichletBC(up, "top", (2,))]
     bcs += [mc.DirichletBC(b, "x0", (0,)) for b in (lo, up)]
     bcs += [mc.DirichletBC(b, "y0", (1,)) for b in (lo, up)]

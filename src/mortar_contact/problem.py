@@ -19,7 +19,7 @@ from mortar_contact.errors import ContactInputError
 from mortar_contact.formulation import ALM, Penalty, formulation_from_method
 from mortar_contact.solid import Solid, _check_finite
 from mortar_contact.solvers.settings import NewtonSettings
-from mortar_contact.surface import Surface, SurfaceUnion, surface_solids
+from mortar_contact.surface import Surface, SurfaceUnion, surface_parts
 
 log = logging.getLogger(__name__)
 
@@ -83,7 +83,7 @@ class ContactPair:
             self.master = parts[0] if len(parts) == 1 else SurfaceUnion(parts)
         elif isinstance(self.master, tuple):
             self.master = Surface(*self.master)
-        for m in getattr(self.master, "parts", [self.master]):
+        for m in surface_parts(self.master):
             if self.slave.solid is m.solid and self.slave.boundary == m.boundary:
                 raise ContactInputError(
                     f"ContactPair: slave and master are the same boundary {m.boundary!r}"
@@ -92,8 +92,8 @@ class ContactPair:
     @property
     def e_min(self) -> float:
         """The smallest Young's modulus of the slave and master solids."""
-        solids = [self.slave.solid, *surface_solids(self.master)]
-        return min(s.material.E for s in solids)
+        sides = [self.slave, *surface_parts(self.master)]
+        return min(side.solid.material.E for side in sides)
 
 
 @dataclass
@@ -161,7 +161,7 @@ class ContactProblem:
         self.settings = settings or NewtonSettings()
         ids = {id(s): k for k, s in enumerate(self.solids)}
         for p in self.pairs:
-            for side in (p.slave, *getattr(p.master, "parts", [p.master])):
+            for side in (p.slave, *surface_parts(p.master)):
                 if id(side.solid) not in ids:
                     raise ContactInputError(
                         f"ContactPair surface {side.boundary!r} belongs to a solid that is not "

@@ -39,18 +39,16 @@ def _rigid_motions(x: np.ndarray) -> np.ndarray:
     return R / np.where(scale > 0, scale, 1.0)
 
 
-def _null_space(A: np.ndarray) -> np.ndarray:
-    """Orthonormal basis (columns) of the null space of ``A`` (k, m), relative to TOL."""
+def null_space(A: np.ndarray, atol: float = 0.0, rtol: float = 0.0) -> np.ndarray:
+    """Orthonormal columns (m, q): the right singular vectors of ``A`` (k, m) whose singular
+    value is at most ``max(atol, rtol * max(s_max, 1))``. They come from the (m, m)
+    triangle of A's QR, which has A's singular values and right vectors (the SVD of a
+    tall A would build its square U); rows of zeros stand in when k < m."""
     m = A.shape[1]
-    if A.shape[0] == 0:
-        return np.eye(m)
     if A.shape[0] < m:
         A = np.vstack([A, np.zeros((m - A.shape[0], m))])
-    # the (m, m) triangle of A's QR has A's singular values and right vectors
     _, s, vt = np.linalg.svd(np.linalg.qr(A, mode="r"))
-    ref = max(float(s[0]), 1.0)
-    rank = int(np.sum(s > TOL * ref))
-    return vt[rank:].T
+    return vt[s <= max(atol, rtol * max(float(s[0]), 1.0))].T
 
 
 def _surface_normals(surface, x: np.ndarray) -> np.ndarray:
@@ -104,14 +102,14 @@ def unrestrained_motions(problem) -> list[tuple[int, np.ndarray, np.ndarray]]:
             nodes = local + offset
             R = _rigid_motions(problem.X[nodes])  # (n_p, dim, m)
             dofs = problem.node_dofs[nodes]  # (n_p, dim)
-            Z = _null_space(R[fixed[dofs]])  # modes that move no fixed DOF
+            Z = null_space(R[fixed[dofs]], rtol=TOL)  # modes that move no fixed DOF
             if Z.shape[1] == 0:
                 continue
             where = np.flatnonzero(np.isin(c_nodes, nodes))
             if where.size:
                 index = np.searchsorted(nodes, c_nodes[where])
                 NR = np.einsum("jc,jcm->jm", c_normals[where], R[index]) @ Z
-                W = _null_space(NR)
+                W = null_space(NR, rtol=TOL)
             else:
                 W = np.eye(Z.shape[1])
             if W.shape[1]:
@@ -132,14 +130,9 @@ def describe(motion: np.ndarray, x: np.ndarray) -> str:
         w = float(np.sum(r[:, 0] * d[:, 1] - r[:, 1] * d[:, 0]) / max(np.sum(r**2), 1e-300))
         rot = f"rotation {w if abs(w) > 1e-10 else 0.0:.3g} rad"
     else:
-        # least-squares rotation vector: d = w x r
-        A = np.zeros((3, 3))
-        b = np.zeros(3)
-        for ri, di in zip(r, d, strict=True):
-            K = np.array([[0, ri[2], -ri[1]], [-ri[2], 0, ri[0]], [ri[1], -ri[0], 0]])
-            A += K.T @ K
-            b += K.T @ di
-        w = np.linalg.lstsq(A, b, rcond=None)[0]
+        # least-squares rotation vector of d = w x r: sum(|r|^2 I - r r^T) w = sum(r x d)
+        A = np.sum(r**2) * np.eye(3) - r.T @ r
+        w = np.linalg.lstsq(A, np.cross(r, d).sum(axis=0), rcond=None)[0]
         w = np.where(np.abs(w) > 1e-10, w, 0.0)
         rot = "rotation (" + ", ".join(f"{v:.3g}" for v in w) + ") rad"
     t = np.where(np.abs(t) > 1e-10, t, 0.0)

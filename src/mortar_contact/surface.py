@@ -168,10 +168,6 @@ class SurfaceUnion:
     def n_facets(self) -> int:
         return int(self.facets.shape[0])
 
-    @property
-    def solids(self) -> list[Solid]:
-        return [p.solid for p in self.parts]
-
     def element_sizes(self, x: np.ndarray) -> np.ndarray:
         """The parts' local mesh sizes, stacked (``x``: the stacked part nodes)."""
         o = self._offsets
@@ -180,6 +176,6 @@ class SurfaceUnion:
         )
 
 
-def surface_solids(surface) -> list[Solid]:
-    """The solids a Surface or SurfaceUnion lies on."""
-    return surface.solids if isinstance(surface, SurfaceUnion) else [surface.solid]
+def surface_parts(surface) -> list:
+    """The named boundaries of a Surface (itself) or a SurfaceUnion (its parts)."""
+    return surface.parts if isinstance(surface, SurfaceUnion) else [surface]

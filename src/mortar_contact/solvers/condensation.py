@@ -37,7 +37,6 @@ class Condensed:
     rhs: np.ndarray
     active: np.ndarray  # slave indices carrying a multiplier
     ehat: sp.csr_matrix  # (n_active, n): lam_a = ehat @ (r - A du)
-    dropped: np.ndarray  # active slave nodes whose normal is fully constrained
 
 
 def condense(
@@ -65,7 +64,6 @@ def condense(
     d = normals[act] * free
     dn = np.einsum("ij,ij->i", d, normals[act])
     ok = np.abs(dn) > MIN_FREE_NORMAL
-    dropped = act[~ok]
     act, d, dn, free = act[ok], d[ok], dn[ok], free[ok]
     na = act.shape[0]
     delta = D[act] * dn
@@ -120,7 +118,7 @@ def condense(
     else:
         K = QT @ A + (E @ Gs).toarray()
     rhs = QT @ r - E @ (scale * gap[act])
-    return Condensed(matrix=K, rhs=np.asarray(rhs).ravel(), active=act, ehat=ehat, dropped=dropped)
+    return Condensed(matrix=K, rhs=np.asarray(rhs).ravel(), active=act, ehat=ehat)
 
 
 def recover_multipliers(

@@ -38,6 +38,7 @@ import scipy.sparse as sp
 import scipy.sparse.linalg as sla
 
 from mortar_contact.errors import ContactInputError, ConvergenceError
+from mortar_contact.rigid_modes import null_space
 from mortar_contact.solvers.linear import DirectCondensed, penalty_tangent, row_scale
 
 log = logging.getLogger(__name__)
@@ -103,17 +104,10 @@ def floating_modes(problem, modes: np.ndarray) -> np.ndarray:
         m = modes[lo:hi]
         scale = np.abs(m).max(axis=0)
         m = m / np.where(scale > 0, scale, 1.0)
-        # singular values and right vectors of the held rows, through the small triangular
-        # factor of a QR (the SVD of the tall block itself would build its square U)
-        held = m[fixed[lo:hi]]
-        if held.shape[0] < m.shape[1]:
-            held = np.vstack([held, np.zeros((m.shape[1] - held.shape[0], m.shape[1]))])
-        _, sv, vt = np.linalg.svd(np.linalg.qr(held, mode="r"))
-        for v, sigma in zip(vt, sv, strict=True):
-            if sigma <= 1e-8 * max(np.sqrt(hi - lo), 1.0):
-                z = np.zeros(problem.n_dofs)
-                z[lo:hi] = m @ v
-                out.append(z[problem.free])
+        for v in null_space(m[fixed[lo:hi]], atol=1e-8 * max(np.sqrt(hi - lo), 1.0)).T:
+            z = np.zeros(problem.n_dofs)
+            z[lo:hi] = m @ v
+            out.append(z[problem.free])
     return np.stack(out, axis=1) if out else np.zeros((problem.free.shape[0], 0))
 
 

@@ -85,6 +85,8 @@ class _PairData:
     cand_s: np.ndarray
     cand_m: np.ndarray
     h: np.ndarray
+    #: local mesh size of every slave node (Surface.element_sizes, reference geometry)
+    h_elem: np.ndarray
     w: np.ndarray
     eps: np.ndarray
     normals0: np.ndarray
@@ -166,11 +168,11 @@ def _pair_data(problem, pair, u0: np.ndarray, reach, extra=None) -> _PairData:
         cs, cm = both[0], both[1]
     _TIMINGS["search"] += time.perf_counter() - t0
     w = _tributary(pair.slave, problem.X[s_nodes])
+    h_elem = pair.slave.element_sizes(problem.X[s_nodes])
     # a length per slave node: the tributary length in 2D, the local facet size in 3D
-    h = w if xs.shape[1] == 2 else pair.slave.element_sizes(problem.X[s_nodes])
+    h = w if xs.shape[1] == 2 else h_elem
     form = problem.formulation
     e_min = pair.e_min
-    h_elem = pair.slave.element_sizes(problem.X[s_nodes])
     eps = (
         np.full(h.shape, form.penalty)
         if form.penalty is not None
@@ -186,7 +188,7 @@ def _pair_data(problem, pair, u0: np.ndarray, reach, extra=None) -> _PairData:
     return _PairData(
         s_nodes=s_nodes, m_nodes=m_nodes, s_dofs=s_dofs, m_dofs=problem.node_dofs[m_nodes],
         sf=pair.slave.facets, mf=pair.master.facets, cand_s=cs, cand_m=cm,
-        h=h, w=w, eps=eps, normals0=n0,
+        h=h, h_elem=h_elem, w=w, eps=eps, normals0=n0,
     )  # fmt: skip
 
 
@@ -441,9 +443,8 @@ def _size_ratio(problem, pair, pd: _PairData, x: np.ndarray, active: np.ndarray)
     """Slave / master mesh size over the pair's active slave nodes (resolution.size_ratio)."""
     from mortar_contact.resolution import size_ratio
 
-    h_s = pair.slave.element_sizes(problem.X[pd.s_nodes])
     h_m = pair.master.element_sizes(problem.X[pd.m_nodes])
-    return size_ratio(h_s, h_m, x[pd.s_nodes], x[pd.m_nodes], active)
+    return size_ratio(pd.h_elem, h_m, x[pd.s_nodes], x[pd.m_nodes], active)
 
 
 def _contact_nodes(problem, c: _Contact, st: _State) -> np.ndarray:

@@ -3,7 +3,7 @@
 Generator: codegen/generate_mortar_facet3.py
 Command: python -m codegen.generate_mortar_facet3
 sympy: 1.14.0
-Generator source hash: 507eee7501f66e93
+Generator source hash: 5703120d8e3197bb
 """
 
 # fmt: off
@@ -653,7 +653,7 @@ def edge_crossing(v):
 
 
 def cell_jacobian(v):
-    """J = |(v2 - v1) x (v3 - v1)| (twice the cell area) and dJ/d(v1, v2, v3). (NumPy reference twin; returns the outputs)."""
+    """J = |(v2 - v1) x (v3 - v1)| (twice the cell area) and dJ/d(v1, v2, v3) (0 where J = 0). (NumPy reference twin; returns the outputs)."""
     n_rows = v.shape[0]
     v0 = v[:, 0]
     v1 = v[:, 1]
@@ -680,28 +680,28 @@ def cell_jacobian(v):
     t13 = t12 + v0
     t14 = -t13
     t15 = t2 + v5
-    t18 = t5 + v4
-    t21 = t12 + v3
+    t17 = t5 + v4
+    t20 = t12 + v3
     w0 = t1*t4 - t7*t9
     w1 = -t11*t4 + t14*t9
     w2 = -t1*t14 + t11*t7
     jc = numpy.sqrt(w0**2 + w1**2 + w2**2)
-    t16 = jc**(-1.0)
-    t17 = t16*w1
-    t19 = t16*w2
-    t20 = t16*w0
+    jinv = numpy.select([numpy.greater(jc, 0),True], [jc**(-1.0),0], default=numpy.nan)
+    t16 = jinv*w1
+    t18 = jinv*w2
+    t19 = jinv*w0
     J = numpy.zeros((n_rows, 1))
     dJ = numpy.zeros((n_rows, 1, 9))
     J[:, 0] = jc
-    dJ[:, 0, 0] = -t15*t17 + t18*t19
-    dJ[:, 0, 1] = t15*t20 - t19*t21
-    dJ[:, 0, 2] = t17*t21 - t18*t20
-    dJ[:, 0, 3] = t17*t3 + t19*t7
-    dJ[:, 0, 4] = t13*t19 + t20*t4
-    dJ[:, 0, 5] = t14*t17 + t20*t6
-    dJ[:, 0, 6] = t0*t19 + t17*t9
-    dJ[:, 0, 7] = t11*t19 + t20*t8
-    dJ[:, 0, 8] = t1*t20 + t10*t17
+    dJ[:, 0, 0] = -t15*t16 + t17*t18
+    dJ[:, 0, 1] = t15*t19 - t18*t20
+    dJ[:, 0, 2] = t16*t20 - t17*t19
+    dJ[:, 0, 3] = t16*t3 + t18*t7
+    dJ[:, 0, 4] = t13*t18 + t19*t4
+    dJ[:, 0, 5] = t14*t16 + t19*t6
+    dJ[:, 0, 6] = t0*t18 + t16*t9
+    dJ[:, 0, 7] = t11*t18 + t19*t8
+    dJ[:, 0, 8] = t1*t19 + t10*t16
     return J, dJ
 
 
@@ -1679,7 +1679,7 @@ def edge_crossing_val(v):
 
 
 def cell_jacobian_val(v):
-    """J = |(v2 - v1) x (v3 - v1)| (twice the cell area) and dJ/d(v1, v2, v3). Values only: the derivative output is left out. (NumPy reference twin; returns the outputs)."""
+    """J = |(v2 - v1) x (v3 - v1)| (twice the cell area) and dJ/d(v1, v2, v3) (0 where J = 0). Values only: the derivative output is left out. (NumPy reference twin; returns the outputs)."""
     n_rows = v.shape[0]
     v0 = v[:, 0]
     v1 = v[:, 1]
