@@ -220,26 +220,27 @@ def crossing_kernel() -> Kernel:
 
 
 def cell_jacobian_kernel() -> Kernel:
-    v = _syms("v", 9)
+    v = _syms("v", 12)
     a, b, c = (_vec(v[3 * i : 3 * i + 3]) for i in range(3))
+    n0 = _vec(v[9:12])
     w = (b - a).cross(c - a)
     ws = sp.symbols("w0:3", real=True)
     J = sp.Symbol("jc", real=True)
     steps = [(ws[r], w[r]) for r in range(3)]
-    steps.append((J, sp.sqrt(ws[0] ** 2 + ws[1] ** 2 + ws[2] ** 2)))
-    # 1/J, and 0 for a cell of zero area (coincident clip vertices): such a cell adds
-    # nothing, and |J| has no derivative there
-    inv = sp.Symbol("jinv", real=True)
-    steps.append((inv, sp.Piecewise((1 / J, J > 0), (0, True))))
+    # signed: a fan triangle that the recomputed vertices fold over (the crossing of two
+    # nearly parallel edges) subtracts what its neighbour adds, as in the shoelace area
+    steps.append((J, n0[0] * ws[0] + n0[1] * ws[1] + n0[2] * ws[2]))
     jac = {}
-    for j, s in enumerate(v):
-        terms = [ws[r] * inv * sp.diff(w[r], s) for r in range(3) if sp.diff(w[r], s) != 0]
+    for j, s in enumerate(v[:9]):
+        terms = [n0[r] * sp.diff(w[r], s) for r in range(3) if sp.diff(w[r], s) != 0]
         if terms:
             jac[(0, j)] = sp.Add(*terms)
     return Kernel(
         name="cell_jacobian",
-        doc="J = |(v2 - v1) x (v3 - v1)| (twice the cell area) and dJ/d(v1, v2, v3) "
-        "(0 where J = 0).",
+        doc="J = n0 . ((v2 - v1) x (v3 - v1)), twice the signed cell area on the auxiliary "
+        "plane of unit normal n0, and dJ/d(v1, v2, v3). The vertices lie in the plane, so "
+        "(v2 - v1) x (v3 - v1) is parallel to n0 and J does not vary with n0 to first "
+        "order (n0 . dn0 = 0).",
         inputs=[("v", v)],
         outputs=[("J", (1,), {(0,): J}), ("dJ", (1, 9), jac)],
         steps=steps,
@@ -452,7 +453,7 @@ def _pair_moments_template(xs, xm, nvert, kind, va, vb, gp, gw, need, val, jac):
     # work arrays of the clip vertices: p, dp, P4, dP4, vin, X, dX
     w3 = (np.empty(3), np.empty((3, 9)), np.empty((4, 3)), np.empty((4, 3, nc)), np.empty(15),
           np.empty(3), np.empty((3, 15)))  # fmt: skip
-    cv = np.empty(9)
+    cv = np.empty(12)
     Jc = np.empty(1)
     dJc = np.empty((1, 9))
     dJ = np.empty(nc)
@@ -519,6 +520,8 @@ def _pair_moments_template(xs, xm, nvert, kind, va, vb, gp, gw, need, val, jac):
             for a in range(3):
                 for m in range(3):
                     cv[3 * a + m] = V[cells[ce, a], m]
+            for m in range(3):
+                cv[9 + m] = n0[m]
             cell_jacobian(cv, Jc, dJc)  # noqa: F821
             for j in range(nc):
                 s = 0.0
@@ -598,7 +601,7 @@ def _pair_values_template(xs, xm, nvert, kind, va, vb, gp, gw, skip, val):  # pr
           np.empty(3), np.empty((3, 1)))  # fmt: skip
     no_dplane = np.empty((6, 1))
     no_dV = np.empty((9, 3, 1))
-    cv = np.empty(9)
+    cv = np.empty(12)
     Jc = np.empty(1)
     xg = np.empty(3)
     xis = np.empty(3)
@@ -632,6 +635,8 @@ def _pair_values_template(xs, xm, nvert, kind, va, vb, gp, gw, skip, val):  # pr
             for a in range(3):
                 for m in range(3):
                     cv[3 * a + m] = V[cells[ce, a], m]
+            for m in range(3):
+                cv[9 + m] = n0[m]
             cell_jacobian_val(cv, Jc)  # noqa: F821
             for g in range(gw.shape[0]):
                 z = (1.0 - gp[g, 0] - gp[g, 1], gp[g, 0], gp[g, 1])

@@ -242,9 +242,9 @@ def test_derivative_rows_built_later_equal_the_full_build(ks, km, normal_variati
 def test_zero_area_integration_cell_adds_nothing_and_no_division():
     """A slave and a master quad4 that share a corner to the last bit (the pole facets of
     the built-in Hertz meshes on a held flat master, in centred coordinates): the clip
-    polygon repeats that corner, so one fan cell has zero area. Its cell Jacobian has a zero
-    derivative there (|J| has none at 0), and the derivative driver gives the value-only
-    driver's moments."""
+    polygon repeats that corner, so one fan cell has zero area. It adds nothing, its
+    derivative is finite, and the derivative driver gives the value-only driver's
+    moments."""
     xs = np.array([
         [-5.360969700755287, -5.360969700755287, 1.9912144231633608],
         [-5.360969700755287, -4.866485379592275, 1.9903629636895683],
@@ -267,3 +267,75 @@ def test_zero_area_integration_cell_adds_nothing_and_no_division():
     De = vals[0, 16:20]
     area = 0.5 * np.linalg.norm(np.cross(xs[0, 2] - xs[0, 0], xs[0, 3] - xs[0, 1]))
     assert De.sum() == pytest.approx(area, rel=1e-12)  # measured 2e-16
+
+
+def _exact_clip(P, Q):
+    """Q (counter-clockwise) clipped by the convex P, in exact rationals."""
+    from fractions import Fraction
+
+    poly = [tuple(Fraction(c) for c in q) for q in Q]
+    P = [tuple(Fraction(c) for c in p) for p in P]
+    for a, b in zip(P, P[1:] + P[:1], strict=True):
+
+        def side(v, a=a, b=b):
+            return (b[0] - a[0]) * (v[1] - a[1]) - (b[1] - a[1]) * (v[0] - a[0])
+
+        out = []
+        for u, v in zip(poly, poly[1:] + poly[:1], strict=True):
+            su, sv = side(u), side(v)
+            if su >= 0:
+                out.append(u)
+            if (su >= 0) != (sv >= 0):
+                t = su / (su - sv)
+                out.append((u[0] + t * (v[0] - u[0]), u[1] + t * (v[1] - u[1])))
+        poly = out
+    return poly
+
+
+def _exact_linear_moments(poly, P):
+    """int over the polygon of the linear shape functions of the triangle P, exactly."""
+    from fractions import Fraction
+
+    P = [tuple(Fraction(c) for c in p) for p in P]
+
+    def bary(v):
+        d = [(P[k][0] - v[0], P[k][1] - v[1]) for k in range(3)]
+        w = [d[(k + 1) % 3][0] * d[(k + 2) % 3][1] - d[(k + 2) % 3][0] * d[(k + 1) % 3][1]
+             for k in range(3)]  # fmt: skip
+        return [wk / sum(w) for wk in w]
+
+    out = [Fraction(0)] * 3
+    c = poly[0]
+    for a, b in zip(poly[1:-1], poly[2:], strict=True):
+        area = ((a[0] - c[0]) * (b[1] - c[1]) - (b[0] - c[0]) * (a[1] - c[1])) / 2
+        for i in range(3):
+            out[i] += area * (bary(c)[i] + bary(a)[i] + bary(b)[i]) / 3
+    return [float(v) for v in out]
+
+
+@pytest.mark.parametrize("km", [3, 4])
+@pytest.mark.parametrize("offset, angle", [(3e-13, 1e-9), (-3e-13, 1e-9), (3e-13, -1e-9),
+                                           (2e-12, 1e-9), (0.0, 1e-10)])  # fmt: skip
+def test_nearly_parallel_edge_crossing_keeps_the_exact_moments(km, offset, angle):
+    """A master edge at an angle of 1e-9 to the slave diagonal, with its end within the clip
+    tolerance of that diagonal (both surfaces of a tet block split along x = y): the
+    kernel recomputes the crossing of the two lines, which lies up to 1e-3 beyond the
+    vertex that the clip kept, so the fan folds over itself there. The signed cell
+    Jacobian cancels the fold; |J| counted it twice (errors of 1e-4 in D_e, and a residual
+    that jumps as the lines turn by 1e-13). Reference: the overlap clipped in rationals."""
+    P = np.array([[0.0, 0.0], [1.0, 0.0], [1.0, 1.0]])
+    out = np.array([-1.0, 1.0]) / np.sqrt(2.0)  # off the diagonal, away from the slave
+    q_near = np.array([0.05, 0.05]) + offset * out
+    q_far = np.array([0.9, 0.9]) + (offset + angle * 0.85 * np.sqrt(2.0)) * out
+    Q = [q_far, q_near, np.array([0.6, -0.3])] + ([np.array([1.3, 0.3])] if km == 4 else [])
+    Q = np.array(Q)  # counter-clockwise
+    xs = np.c_[P, np.zeros(3)][None]
+    xm = np.c_[Q[::-1], np.zeros(km)][None]  # the master faces the slave
+    seg = segment_facets3(xs, xm, np.array([0]), np.array([0]))
+    assert seg.n_pairs == 1 and np.any(seg.kind[0, : seg.n_vertices[0]] == 2)
+    vals, jac = pair_moments(xs, xm, seg)
+    exact = _exact_linear_moments(_exact_clip(P.tolist(), Q.tolist()), P.tolist())
+    De = vals[0, 9:12]
+    # the clip tolerance (1e-12 of the facet size) bounds what may differ
+    np.testing.assert_allclose(De, exact, rtol=0, atol=2e-12 * sum(exact))
+    assert np.all(np.isfinite(jac))

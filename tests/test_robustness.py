@@ -187,12 +187,16 @@ def test_a_model_far_from_the_origin_gives_the_same_contact(dim):
                                atol=1e-8 * ref.multipliers[0].max())  # fmt: skip
 
 
-@pytest.mark.parametrize("lower, upper", [("hex", "hex"), ("hex", "tet"), ("tet", "hex")])
+@pytest.mark.parametrize(
+    "lower, upper", [("hex", "hex"), ("hex", "tet"), ("tet", "hex"), ("tet", "tet")]
+)
 def test_initial_penetration_alone_drives_the_step(lower, upper):
     """A block placed 0.01 into another, with no load and nothing prescribed but zeros:
     the step's only driver is the initial gap, so the residual has no scale at u = 0.
     The scale is taken at the first iterate that moves; a tiny fixed floor would make the
-    next residual read as 1e286 and stop the step as diverged."""
+    next residual read as 1e286 and stop the step as diverged. On tets both surfaces have
+    diagonals along x = y, so clip polygons have vertices at crossings of nearly parallel
+    edges (see test_nearly_parallel_edge_crossing_keeps_the_exact_moments)."""
     from tests.test_patch3d import block
 
     lo = mc.Solid(block(-1.0, 0.0, 3, lower), E=1e3, nu=0.3, name="lower")

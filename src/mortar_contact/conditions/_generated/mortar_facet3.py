@@ -3,7 +3,7 @@
 Generator: codegen/generate_mortar_facet3.py
 Command: python -m codegen.generate_mortar_facet3
 sympy: 1.14.0
-Generator source hash: 5703120d8e3197bb
+Generator source hash: 3635efbcac0d20ed
 """
 
 # fmt: off
@@ -744,7 +744,7 @@ def edge_crossing(v, X, dX):
 
 @numba.njit(cache=True)
 def cell_jacobian(v, J, dJ):
-    """J = |(v2 - v1) x (v3 - v1)| (twice the cell area) and dJ/d(v1, v2, v3) (0 where J = 0)."""
+    """J = n0 . ((v2 - v1) x (v3 - v1)), twice the signed cell area on the auxiliary plane of unit normal n0, and dJ/d(v1, v2, v3). The vertices lie in the plane, so (v2 - v1) x (v3 - v1) is parallel to n0 and J does not vary with n0 to first order (n0 . dn0 = 0)."""
     v0 = v[0]
     v1 = v[1]
     v2 = v[2]
@@ -754,6 +754,9 @@ def cell_jacobian(v, J, dJ):
     v6 = v[6]
     v7 = v[7]
     v8 = v[8]
+    v9 = v[9]
+    v10 = v[10]
+    v11 = v[11]
     t0 = v1 - v4
     t1 = -t0
     t2 = -v8
@@ -770,26 +773,22 @@ def cell_jacobian(v, J, dJ):
     t13 = t12 + v0
     t14 = -t13
     t15 = t2 + v5
-    t17 = t5 + v4
-    t20 = t12 + v3
+    t16 = t5 + v4
+    t17 = t12 + v3
     w0 = t1*t4 - t7*t9
     w1 = -t11*t4 + t14*t9
     w2 = -t1*t14 + t11*t7
-    jc = math.sqrt(w0**2 + w1**2 + w2**2)
-    jinv = ((1/jc) if (jc > 0) else (0))
-    t16 = jinv*w1
-    t18 = jinv*w2
-    t19 = jinv*w0
+    jc = v10*w1 + v11*w2 + v9*w0
     J[0] = jc
-    dJ[0, 0] = -t15*t16 + t17*t18
-    dJ[0, 1] = t15*t19 - t18*t20
-    dJ[0, 2] = t16*t20 - t17*t19
-    dJ[0, 3] = t16*t3 + t18*t7
-    dJ[0, 4] = t13*t18 + t19*t4
-    dJ[0, 5] = t14*t16 + t19*t6
-    dJ[0, 6] = t0*t18 + t16*t9
-    dJ[0, 7] = t11*t18 + t19*t8
-    dJ[0, 8] = t1*t19 + t10*t16
+    dJ[0, 0] = -t15*v10 + t16*v11
+    dJ[0, 1] = t15*v9 - t17*v11
+    dJ[0, 2] = -t16*v9 + t17*v10
+    dJ[0, 3] = t3*v10 + t7*v11
+    dJ[0, 4] = t13*v11 + t4*v9
+    dJ[0, 5] = t14*v10 + t6*v9
+    dJ[0, 6] = t0*v11 + t9*v10
+    dJ[0, 7] = t11*v11 + t8*v9
+    dJ[0, 8] = t1*v9 + t10*v10
 
 
 @numba.njit(cache=True)
@@ -1911,7 +1910,7 @@ def edge_crossing_val(v, X):
 
 @numba.njit(cache=True)
 def cell_jacobian_val(v, J):
-    """J = |(v2 - v1) x (v3 - v1)| (twice the cell area) and dJ/d(v1, v2, v3) (0 where J = 0). Values only: the derivative output is left out."""
+    """J = n0 . ((v2 - v1) x (v3 - v1)), twice the signed cell area on the auxiliary plane of unit normal n0, and dJ/d(v1, v2, v3). The vertices lie in the plane, so (v2 - v1) x (v3 - v1) is parallel to n0 and J does not vary with n0 to first order (n0 . dn0 = 0). Values only: the derivative output is left out."""
     v0 = v[0]
     v1 = v[1]
     v2 = v[2]
@@ -1921,6 +1920,9 @@ def cell_jacobian_val(v, J):
     v6 = v[6]
     v7 = v[7]
     v8 = v[8]
+    v9 = v[9]
+    v10 = v[10]
+    v11 = v[11]
     t0 = -v1 + v4
     t1 = -v2 + v8
     t2 = -v1 + v7
@@ -1930,7 +1932,7 @@ def cell_jacobian_val(v, J):
     w0 = t0*t1 - t2*t3
     w1 = -t1*t4 + t3*t5
     w2 = -t0*t5 + t2*t4
-    jc = math.sqrt(w0**2 + w1**2 + w2**2)
+    jc = v10*w1 + v11*w2 + v9*w0
     J[0] = jc
 
 
@@ -2466,7 +2468,7 @@ def pair_moments_tri3_tri3(xs, xm, nvert, kind, va, vb, gp, gw, need, val, jac):
     # work arrays of the clip vertices: p, dp, P4, dP4, vin, X, dX
     w3 = (np.empty(3), np.empty((3, 9)), np.empty((4, 3)), np.empty((4, 3, nc)), np.empty(15),
           np.empty(3), np.empty((3, 15)))  # fmt: skip
-    cv = np.empty(9)
+    cv = np.empty(12)
     Jc = np.empty(1)
     dJc = np.empty((1, 9))
     dJ = np.empty(nc)
@@ -2533,6 +2535,8 @@ def pair_moments_tri3_tri3(xs, xm, nvert, kind, va, vb, gp, gw, need, val, jac):
             for a in range(3):
                 for m in range(3):
                     cv[3 * a + m] = V[cells[ce, a], m]
+            for m in range(3):
+                cv[9 + m] = n0[m]
             cell_jacobian(cv, Jc, dJc)
             for j in range(nc):
                 s = 0.0
@@ -2612,7 +2616,7 @@ def pair_values_tri3_tri3(xs, xm, nvert, kind, va, vb, gp, gw, skip, val):
           np.empty(3), np.empty((3, 1)))  # fmt: skip
     no_dplane = np.empty((6, 1))
     no_dV = np.empty((9, 3, 1))
-    cv = np.empty(9)
+    cv = np.empty(12)
     Jc = np.empty(1)
     xg = np.empty(3)
     xis = np.empty(3)
@@ -2646,6 +2650,8 @@ def pair_values_tri3_tri3(xs, xm, nvert, kind, va, vb, gp, gw, skip, val):
             for a in range(3):
                 for m in range(3):
                     cv[3 * a + m] = V[cells[ce, a], m]
+            for m in range(3):
+                cv[9 + m] = n0[m]
             cell_jacobian_val(cv, Jc)
             for g in range(gw.shape[0]):
                 z = (1.0 - gp[g, 0] - gp[g, 1], gp[g, 0], gp[g, 1])
@@ -2753,7 +2759,7 @@ def pair_moments_tri3_quad4(xs, xm, nvert, kind, va, vb, gp, gw, need, val, jac)
     # work arrays of the clip vertices: p, dp, P4, dP4, vin, X, dX
     w3 = (np.empty(3), np.empty((3, 9)), np.empty((4, 3)), np.empty((4, 3, nc)), np.empty(15),
           np.empty(3), np.empty((3, 15)))  # fmt: skip
-    cv = np.empty(9)
+    cv = np.empty(12)
     Jc = np.empty(1)
     dJc = np.empty((1, 9))
     dJ = np.empty(nc)
@@ -2820,6 +2826,8 @@ def pair_moments_tri3_quad4(xs, xm, nvert, kind, va, vb, gp, gw, need, val, jac)
             for a in range(3):
                 for m in range(3):
                     cv[3 * a + m] = V[cells[ce, a], m]
+            for m in range(3):
+                cv[9 + m] = n0[m]
             cell_jacobian(cv, Jc, dJc)
             for j in range(nc):
                 s = 0.0
@@ -2899,7 +2907,7 @@ def pair_values_tri3_quad4(xs, xm, nvert, kind, va, vb, gp, gw, skip, val):
           np.empty(3), np.empty((3, 1)))  # fmt: skip
     no_dplane = np.empty((6, 1))
     no_dV = np.empty((9, 3, 1))
-    cv = np.empty(9)
+    cv = np.empty(12)
     Jc = np.empty(1)
     xg = np.empty(3)
     xis = np.empty(3)
@@ -2933,6 +2941,8 @@ def pair_values_tri3_quad4(xs, xm, nvert, kind, va, vb, gp, gw, skip, val):
             for a in range(3):
                 for m in range(3):
                     cv[3 * a + m] = V[cells[ce, a], m]
+            for m in range(3):
+                cv[9 + m] = n0[m]
             cell_jacobian_val(cv, Jc)
             for g in range(gw.shape[0]):
                 z = (1.0 - gp[g, 0] - gp[g, 1], gp[g, 0], gp[g, 1])
@@ -3040,7 +3050,7 @@ def pair_moments_quad4_tri3(xs, xm, nvert, kind, va, vb, gp, gw, need, val, jac)
     # work arrays of the clip vertices: p, dp, P4, dP4, vin, X, dX
     w3 = (np.empty(3), np.empty((3, 9)), np.empty((4, 3)), np.empty((4, 3, nc)), np.empty(15),
           np.empty(3), np.empty((3, 15)))  # fmt: skip
-    cv = np.empty(9)
+    cv = np.empty(12)
     Jc = np.empty(1)
     dJc = np.empty((1, 9))
     dJ = np.empty(nc)
@@ -3107,6 +3117,8 @@ def pair_moments_quad4_tri3(xs, xm, nvert, kind, va, vb, gp, gw, need, val, jac)
             for a in range(3):
                 for m in range(3):
                     cv[3 * a + m] = V[cells[ce, a], m]
+            for m in range(3):
+                cv[9 + m] = n0[m]
             cell_jacobian(cv, Jc, dJc)
             for j in range(nc):
                 s = 0.0
@@ -3186,7 +3198,7 @@ def pair_values_quad4_tri3(xs, xm, nvert, kind, va, vb, gp, gw, skip, val):
           np.empty(3), np.empty((3, 1)))  # fmt: skip
     no_dplane = np.empty((6, 1))
     no_dV = np.empty((9, 3, 1))
-    cv = np.empty(9)
+    cv = np.empty(12)
     Jc = np.empty(1)
     xg = np.empty(3)
     xis = np.empty(3)
@@ -3220,6 +3232,8 @@ def pair_values_quad4_tri3(xs, xm, nvert, kind, va, vb, gp, gw, skip, val):
             for a in range(3):
                 for m in range(3):
                     cv[3 * a + m] = V[cells[ce, a], m]
+            for m in range(3):
+                cv[9 + m] = n0[m]
             cell_jacobian_val(cv, Jc)
             for g in range(gw.shape[0]):
                 z = (1.0 - gp[g, 0] - gp[g, 1], gp[g, 0], gp[g, 1])
@@ -3327,7 +3341,7 @@ def pair_moments_quad4_quad4(xs, xm, nvert, kind, va, vb, gp, gw, need, val, jac
     # work arrays of the clip vertices: p, dp, P4, dP4, vin, X, dX
     w3 = (np.empty(3), np.empty((3, 9)), np.empty((4, 3)), np.empty((4, 3, nc)), np.empty(15),
           np.empty(3), np.empty((3, 15)))  # fmt: skip
-    cv = np.empty(9)
+    cv = np.empty(12)
     Jc = np.empty(1)
     dJc = np.empty((1, 9))
     dJ = np.empty(nc)
@@ -3394,6 +3408,8 @@ def pair_moments_quad4_quad4(xs, xm, nvert, kind, va, vb, gp, gw, need, val, jac
             for a in range(3):
                 for m in range(3):
                     cv[3 * a + m] = V[cells[ce, a], m]
+            for m in range(3):
+                cv[9 + m] = n0[m]
             cell_jacobian(cv, Jc, dJc)
             for j in range(nc):
                 s = 0.0
@@ -3473,7 +3489,7 @@ def pair_values_quad4_quad4(xs, xm, nvert, kind, va, vb, gp, gw, skip, val):
           np.empty(3), np.empty((3, 1)))  # fmt: skip
     no_dplane = np.empty((6, 1))
     no_dV = np.empty((9, 3, 1))
-    cv = np.empty(9)
+    cv = np.empty(12)
     Jc = np.empty(1)
     xg = np.empty(3)
     xis = np.empty(3)
@@ -3507,6 +3523,8 @@ def pair_values_quad4_quad4(xs, xm, nvert, kind, va, vb, gp, gw, skip, val):
             for a in range(3):
                 for m in range(3):
                     cv[3 * a + m] = V[cells[ce, a], m]
+            for m in range(3):
+                cv[9 + m] = n0[m]
             cell_jacobian_val(cv, Jc)
             for g in range(gw.shape[0]):
                 z = (1.0 - gp[g, 0] - gp[g, 1], gp[g, 0], gp[g, 1])

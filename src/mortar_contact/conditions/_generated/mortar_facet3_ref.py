@@ -3,7 +3,7 @@
 Generator: codegen/generate_mortar_facet3.py
 Command: python -m codegen.generate_mortar_facet3
 sympy: 1.14.0
-Generator source hash: 5703120d8e3197bb
+Generator source hash: 3635efbcac0d20ed
 """
 
 # fmt: off
@@ -653,7 +653,7 @@ def edge_crossing(v):
 
 
 def cell_jacobian(v):
-    """J = |(v2 - v1) x (v3 - v1)| (twice the cell area) and dJ/d(v1, v2, v3) (0 where J = 0). (NumPy reference twin; returns the outputs)."""
+    """J = n0 . ((v2 - v1) x (v3 - v1)), twice the signed cell area on the auxiliary plane of unit normal n0, and dJ/d(v1, v2, v3). The vertices lie in the plane, so (v2 - v1) x (v3 - v1) is parallel to n0 and J does not vary with n0 to first order (n0 . dn0 = 0). (NumPy reference twin; returns the outputs)."""
     n_rows = v.shape[0]
     v0 = v[:, 0]
     v1 = v[:, 1]
@@ -664,6 +664,9 @@ def cell_jacobian(v):
     v6 = v[:, 6]
     v7 = v[:, 7]
     v8 = v[:, 8]
+    v9 = v[:, 9]
+    v10 = v[:, 10]
+    v11 = v[:, 11]
     t0 = v1 - v4
     t1 = -t0
     t2 = -v8
@@ -680,28 +683,24 @@ def cell_jacobian(v):
     t13 = t12 + v0
     t14 = -t13
     t15 = t2 + v5
-    t17 = t5 + v4
-    t20 = t12 + v3
+    t16 = t5 + v4
+    t17 = t12 + v3
     w0 = t1*t4 - t7*t9
     w1 = -t11*t4 + t14*t9
     w2 = -t1*t14 + t11*t7
-    jc = numpy.sqrt(w0**2 + w1**2 + w2**2)
-    jinv = numpy.select([numpy.greater(jc, 0),True], [jc**(-1.0),0], default=numpy.nan)
-    t16 = jinv*w1
-    t18 = jinv*w2
-    t19 = jinv*w0
+    jc = v10*w1 + v11*w2 + v9*w0
     J = numpy.zeros((n_rows, 1))
     dJ = numpy.zeros((n_rows, 1, 9))
     J[:, 0] = jc
-    dJ[:, 0, 0] = -t15*t16 + t17*t18
-    dJ[:, 0, 1] = t15*t19 - t18*t20
-    dJ[:, 0, 2] = t16*t20 - t17*t19
-    dJ[:, 0, 3] = t16*t3 + t18*t7
-    dJ[:, 0, 4] = t13*t18 + t19*t4
-    dJ[:, 0, 5] = t14*t16 + t19*t6
-    dJ[:, 0, 6] = t0*t18 + t16*t9
-    dJ[:, 0, 7] = t11*t18 + t19*t8
-    dJ[:, 0, 8] = t1*t19 + t10*t16
+    dJ[:, 0, 0] = -t15*v10 + t16*v11
+    dJ[:, 0, 1] = t15*v9 - t17*v11
+    dJ[:, 0, 2] = -t16*v9 + t17*v10
+    dJ[:, 0, 3] = t3*v10 + t7*v11
+    dJ[:, 0, 4] = t13*v11 + t4*v9
+    dJ[:, 0, 5] = t14*v10 + t6*v9
+    dJ[:, 0, 6] = t0*v11 + t9*v10
+    dJ[:, 0, 7] = t11*v11 + t8*v9
+    dJ[:, 0, 8] = t1*v9 + t10*v10
     return J, dJ
 
 
@@ -1679,7 +1678,7 @@ def edge_crossing_val(v):
 
 
 def cell_jacobian_val(v):
-    """J = |(v2 - v1) x (v3 - v1)| (twice the cell area) and dJ/d(v1, v2, v3) (0 where J = 0). Values only: the derivative output is left out. (NumPy reference twin; returns the outputs)."""
+    """J = n0 . ((v2 - v1) x (v3 - v1)), twice the signed cell area on the auxiliary plane of unit normal n0, and dJ/d(v1, v2, v3). The vertices lie in the plane, so (v2 - v1) x (v3 - v1) is parallel to n0 and J does not vary with n0 to first order (n0 . dn0 = 0). Values only: the derivative output is left out. (NumPy reference twin; returns the outputs)."""
     n_rows = v.shape[0]
     v0 = v[:, 0]
     v1 = v[:, 1]
@@ -1690,6 +1689,9 @@ def cell_jacobian_val(v):
     v6 = v[:, 6]
     v7 = v[:, 7]
     v8 = v[:, 8]
+    v9 = v[:, 9]
+    v10 = v[:, 10]
+    v11 = v[:, 11]
     t0 = -v1 + v4
     t1 = -v2 + v8
     t2 = -v1 + v7
@@ -1699,7 +1701,7 @@ def cell_jacobian_val(v):
     w0 = t0*t1 - t2*t3
     w1 = -t1*t4 + t3*t5
     w2 = -t0*t5 + t2*t4
-    jc = numpy.sqrt(w0**2 + w1**2 + w2**2)
+    jc = v10*w1 + v11*w2 + v9*w0
     J = numpy.zeros((n_rows, 1))
     J[:, 0] = jc
     return J
