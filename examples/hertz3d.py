@@ -17,15 +17,16 @@ force-consistent nodal pressure ``-f_i . n_i / A_i`` (f_i the nodal force of the
 n_i the reference sphere normal, A_i the nodal area).
 
 The multiplier pressure lives on the slave mesh and resolves the facets of the master; a
-block finer than the sphere (``--master-ratio 0.5``, or gmsh files written with
-``hertz3d_gmsh.py --master-ratio``) gives the smoother pressure (docs/usage.md).
+block finer than the sphere (``--master-ratio 0.5``, the default of the built-in
+tetrahedra, or gmsh files written with ``hertz3d_gmsh.py --master-ratio``) gives the
+smoother pressure (docs/usage.md).
 
 Usage::
 
     python examples/hertz3d.py                          # built-in tet meshes, 3 levels
     python examples/hertz3d.py --kind hex               # the same with hexahedra
     python examples/hertz3d.py --h 0.1 0.07 --core 1.5 --growth 3   # other built-in grading
-    python examples/hertz3d.py --master-ratio 0.5       # a block twice as fine as the sphere
+    python examples/hertz3d.py --master-ratio 1         # a block as fine as the sphere
     python examples/hertz3d.py --mesh a.msh --method alm --repeat 3 --json out.json
 
 With ``--mesh`` the gmsh files hold both bodies with the physical groups ``sphere``,
@@ -65,14 +66,17 @@ E = 200000.0
 NU = 0.3
 APPROACH = 0.1
 E_STAR = 1.0 / (2.0 * (1.0 - NU**2) / E)
-#: built-in levels: contact-zone cell size h_c (the finest has a / h_c = 8.6)
-LEVELS = {1: 0.5, 2: 0.25, 3: 0.1}
-#: built-in meshes: core cube edge and shell growth (see mortar_contact.meshing3d)
-CORE = 2.0
+#: built-in levels: contact-zone cell size h_c of the sphere (a / h 4.0, 6.7 and 9.9)
+LEVELS = {1: 0.2, 2: 0.125, 3: 0.085}
+#: built-in meshes: core cube edge (about 1.3 a) and shell growth (mortar_contact.meshing3d)
+CORE = 1.3
 GROWTH = 1.5
-#: built-in block with ``--master-ratio`` below 1: its own core (just beyond the contact
+#: default block (master) cell size over the sphere's: tetrahedra carry an error of their
+#: own in the block (docs/benchmarks.md), which a finer block lowers; hexahedra do not
+MASTER_RATIO = {"tet": 0.5, "hex": 1.0}
+#: built-in block with a master ratio below 1: its own core (just beyond the contact
 #: radius, a = 1.0 here) and growth, so that the finer master stays affordable
-MASTER_CORE = 1.25
+MASTER_CORE = 1.0
 MASTER_GROWTH = 3.0
 
 
@@ -296,9 +300,10 @@ def main(argv=None) -> list[dict]:
     ap.add_argument(
         "--master-ratio",
         type=float,
-        default=1.0,
-        help="built-in meshes: block (master) cell size over the sphere's; below 1 the "
-        "block gets its own core MASTER_CORE and growth MASTER_GROWTH",
+        default=None,
+        help="built-in meshes: block (master) cell size over the sphere's (default 0.5 for "
+        "tet, 1 for hex); below 1 the block gets its own core MASTER_CORE and growth "
+        "MASTER_GROWTH",
     )
     ap.add_argument("--approach", type=float, default=APPROACH)
     ap.add_argument("--linear-solver", default="auto",
@@ -308,6 +313,8 @@ def main(argv=None) -> list[dict]:
     args = ap.parse_args(argv)
     if not (np.isfinite(args.approach) and args.approach > 0):
         ap.error(f"--approach {args.approach}: must be a finite number > 0")
+    if args.master_ratio is None:
+        args.master_ratio = MASTER_RATIO[args.kind]
     if not (np.isfinite(args.master_ratio) and args.master_ratio > 0):
         ap.error(f"--master-ratio {args.master_ratio}: must be a finite number > 0")
     APPROACH = args.approach

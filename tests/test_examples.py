@@ -90,7 +90,7 @@ def test_hertz3d_smallest_builtin_level(kind):
     # Hertz: the approach 0.1 of the sphere's top gives a ~ 1 (a^2 / R is the approach of
     # a half-space pair; the finite bodies and the loaded top make it somewhat smaller)
     assert 0.9 < rec["a"] < 1.1
-    # coarse level (h_c = a / 2, two elements across the contact radius): peak within
+    # coarse level (h_c = a / 4, four elements across the contact radius): peak within
     # 5 %, e_L2 dominated by the nodes next to the contact edge, edge within one element
     assert rec["e_p0"] < 0.05 and rec["e_L2"] < 0.2
     assert abs(rec["a_h"] - rec["a"]) < rec["h_zone"]
@@ -102,8 +102,8 @@ def test_hertz3d_smallest_builtin_level(kind):
 def test_hertz3d_finer_master_option():
     from examples import hertz3d
 
-    (rec,) = hertz3d.main(["--levels", "1", "--master-ratio", "0.5"])
-    (matched,) = hertz3d.main(["--levels", "1"])
+    (rec,) = hertz3d.main(["--levels", "1"])  # tet: a block twice as fine by default
+    (matched,) = hertz3d.main(["--levels", "1", "--master-ratio", "1"])
     assert rec["master_ratio"] == 0.5 and rec["converged"] and rec["newton_iterations"] <= 8
     # the same sphere (slave), a finer block
     assert rec["n_slave_nodes"] == matched["n_slave_nodes"]
@@ -161,7 +161,8 @@ def test_hertz3d_reads_gmsh_files_with_both_bodies(tmp_path):
     path = tmp_path / "hertz3d.msh"
     _write_hertz3d_msh(str(path), 0.5)
     (from_file,) = hertz3d.main(["--mesh", str(path)])
-    (builtin,) = hertz3d.main(["--levels", "1"])
+    # the same meshes built in: the library's default core, a matched block
+    (builtin,) = hertz3d.main(["--h", "0.5", "--core", "2.0", "--master-ratio", "1"])
     assert from_file["n_dofs"] == builtin["n_dofs"]
     for key in ("P_bottom", "a", "p0", "e_p0", "e_L2", "a_h"):
         assert from_file[key] == pytest.approx(builtin[key], rel=1e-8, abs=1e-12)
