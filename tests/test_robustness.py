@@ -216,3 +216,64 @@ def test_initial_penetration_alone_drives_the_step(lower, upper):
     # closing 0.01 over two unit blocks: about E 0.01 / 2 on the unit area
     assert 4.5 < contact < 5.5
     assert reaction == pytest.approx(contact, rel=1e-8)
+
+
+def _rotated_blocks(dim, lower, upper, Q):
+    """Two unit blocks, the upper one shifted so that it overhangs in x (and y), both
+    rotated by Q about (0.37, ...): lower bottom held, upper top moved by Q (0.005, ...,
+    -0.02), prescribed in every component, so that the problem is the image under Q."""
+    import skfem
+
+    cls = {"tri": skfem.MeshTri, "quad": skfem.MeshQuad, "tet": skfem.MeshTet,
+           "hex": skfem.MeshHex}  # fmt: skip
+    c = np.full(dim, 0.37)[:, None]
+
+    def block(z0, z1, n, kind, shift):
+        g = np.linspace(0.0, 1.0, n + 1)
+        m = cls[kind].init_tensor(*([g + s for s in shift] + [np.linspace(z0, z1, n + 1)]))
+        m = m.with_boundaries({"bottom": lambda x: np.isclose(x[dim - 1], z0),
+                               "top": lambda x: np.isclose(x[dim - 1], z1)})  # fmt: skip
+        return type(m)(Q @ (m.p - c) + c, m.t, _boundaries=m.boundaries)
+
+    lo = mc.Solid(block(-1.0, 0.0, 3, lower, [0.0] * (dim - 1)), E=1e3, nu=0.3, name="lower")
+    up = mc.Solid(block(0.0, 1.0, 4, upper, [0.13, 0.07][: dim - 1]), E=1e3, nu=0.3,
+                  name="upper")  # fmt: skip
+    d = Q @ np.r_[0.005, [0.0] * (dim - 2), -0.02]
+    bcs = [mc.DirichletBC(lo, "bottom")]
+    bcs += [mc.DirichletBC(up, "top", (k,), float(d[k])) for k in range(dim)]
+    return mc.ContactProblem(
+        [lo, up], [mc.ContactPair(slave=(up, "bottom"), master=(lo, "top"))], bcs,
+        settings=mc.NewtonSettings(linear_solver="direct"),
+    )  # fmt: skip
+
+
+@pytest.mark.parametrize(
+    "dim, lower, upper",
+    [(2, "tri", "tri"), (2, "tri", "quad"), (3, "tet", "tet"), (3, "tet", "hex")],  # fmt: skip
+)
+def test_a_rotated_model_gives_the_rotated_solution(dim, lower, upper):
+    """Nothing in the search, segmentation or kernels prefers the coordinate axes: the
+    same overhanging contact rotated by Q gives u_Q = Q u at every node and the same
+    multipliers, to round-off (measured 1e-14 and 1e-13)."""
+    from scipy.spatial.transform import Rotation
+
+    if dim == 2:
+        Q = np.array([[np.cos(0.5), -np.sin(0.5)], [np.sin(0.5), np.cos(0.5)]])
+    else:
+        Q = Rotation.from_rotvec([0.3, -0.5, 0.4]).as_matrix()
+    results = []
+    for R in (np.eye(dim), Q):
+        pr = _rotated_blocks(dim, lower, upper, R)
+        r = pr.solve()
+        assert r.converged and r.newton_iterations <= 5
+        results.append((pr.node_dofs, r))
+    (dofs0, r0), (dofs1, r1) = results
+    u0, u1 = r0.u[dofs0], r1.u[dofs1]
+    # the slave overhangs the master by 0.13 (and 0.07): its covered measure sum D_jj is
+    # the overlap 0.87 (0.87 x 0.93) of the unit face, up to the deformation
+    overlap = 0.87 if dim == 2 else 0.87 * 0.93
+    assert r0.weights[0].sum() == pytest.approx(overlap, rel=0.02)
+    np.testing.assert_array_equal(r1.active[0], r0.active[0])
+    np.testing.assert_allclose(u1, u0 @ Q.T, rtol=0, atol=1e-11 * np.abs(u0).max())
+    np.testing.assert_allclose(r1.multipliers[0], r0.multipliers[0], rtol=0,
+                               atol=1e-10 * r0.multipliers[0].max())  # fmt: skip
