@@ -66,16 +66,19 @@ E = 200000.0
 NU = 0.3
 APPROACH = 0.1
 E_STAR = 1.0 / (2.0 * (1.0 - NU**2) / E)
-#: built-in levels: contact-zone cell size h_c of the sphere (a / h 4.0, 6.7 and 9.9)
+#: The built-in meshes are sized by the Hertz radius of the prescribed approach,
+#: a_d = sqrt(R d) (1.0 at the default d = 0.1; the solved a is 1.02 there), so that the
+#: fine zone follows the contact when ``--approach`` changes.
+#: Levels: the sphere's contact-zone cell size h_c / a_d (a / h 4.0, 6.7 and 9.9)
 LEVELS = {1: 0.2, 2: 0.125, 3: 0.085}
-#: built-in meshes: core cube edge (about 1.3 a) and shell growth (mortar_contact.meshing3d)
+#: core cube edge / a_d and shell growth (mortar_contact.meshing3d)
 CORE = 1.3
 GROWTH = 1.5
 #: default block (master) cell size over the sphere's: tetrahedra carry an error of their
 #: own in the block (docs/benchmarks.md), which a finer block lowers; hexahedra do not
 MASTER_RATIO = {"tet": 0.5, "hex": 1.0}
-#: built-in block with a master ratio below 1: its own core (just beyond the contact
-#: radius, a = 1.0 here) and growth, so that the finer master stays affordable
+#: built-in block with a master ratio below 1: its own core / a_d (just beyond the
+#: contact radius) and growth, so that the finer master stays affordable
 MASTER_CORE = 1.0
 MASTER_GROWTH = 3.0
 
@@ -248,6 +251,12 @@ def run_case(load, method, repeat: int = 1, settings=None) -> dict:
     return rec
 
 
+def hertz_radius_estimate(approach: float) -> float:
+    """a_d = sqrt(R d), the Hertz contact radius of a rigid sphere pressed by d into a
+    half-space (a^2 = R d): the length scale of the built-in meshes."""
+    return float(np.sqrt(R * approach))
+
+
 def _loader(source, master_ratio: float = 1.0, **grading):
     if isinstance(source, tuple):
         h_c, kind = source
@@ -257,7 +266,10 @@ def _loader(source, master_ratio: float = 1.0, **grading):
         def load_builtin():
             sphere, _ = mc.meshing3d.hertz3d_meshes(h_c, kind, **grading)
             _, block = mc.meshing3d.hertz3d_meshes(
-                master_ratio * h_c, kind, core=MASTER_CORE, growth=MASTER_GROWTH
+                master_ratio * h_c,
+                kind,
+                core=MASTER_CORE * hertz_radius_estimate(APPROACH),
+                growth=MASTER_GROWTH,
             )
             return sphere, block
 
@@ -288,8 +300,9 @@ def main(argv=None) -> list[dict]:
     ap.add_argument(
         "--core",
         type=float,
-        default=CORE,
-        help="built-in meshes: edge of the uniform core cube around the contact",
+        default=None,
+        help="built-in meshes: edge of the uniform core cube around the contact (default "
+        "CORE sqrt(R d))",
     )
     ap.add_argument(
         "--growth",
@@ -321,7 +334,10 @@ def main(argv=None) -> list[dict]:
     if args.mesh:
         cases = [(p, p) for p in args.mesh]
     else:
-        hs = args.h or [LEVELS[k] for k in args.levels]
+        a_d = hertz_radius_estimate(APPROACH)
+        hs = args.h or [round(LEVELS[k] * a_d, 12) for k in args.levels]
+        if args.core is None:
+            args.core = CORE * a_d
         tag = "" if args.master_ratio == 1.0 else f" m={args.master_ratio:g}"
         cases = [(f"builtin {args.kind} h_c={h:g}{tag}", (h, args.kind)) for h in hs]
     settings = mc.NewtonSettings(linear_solver=args.linear_solver)
