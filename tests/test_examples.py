@@ -112,6 +112,22 @@ def test_hertz3d_finer_master_option():
     assert rec["e_p0"] < 0.05 and rec["e_L2"] < 0.2
 
 
+def test_hertz3d_builtin_meshes_follow_the_approach():
+    """The built-in sizes are multiples of a_d = sqrt(R d): at d = 0.3 (a = 1.8) the fine
+    core still holds the contact zone, and the smallest level keeps its a / h and its
+    accuracy (fixed sizes gave e_L2 13 % there, the contact edge outside the core)."""
+    from examples import hertz3d
+
+    try:
+        (rec,) = hertz3d.main(["--levels", "1", "--approach", "0.3"])
+    finally:
+        hertz3d.APPROACH = 0.1
+    assert rec["converged"] and 1.6 < rec["a"] < 2.0
+    assert 3.5 < rec["a_over_h"] < 4.5  # 4.0 at the default approach
+    assert rec["e_p0"] < 0.05 and rec["e_L2"] < 0.07  # measured 2.9 % and 4.7 %
+    assert abs(rec["a_h"] - rec["a"]) < rec["h_zone"]
+
+
 @pytest.mark.parametrize("kind", ["tet", "hex"])
 def test_hertz3d_nodal_projections_are_exact_for_linear_fields(kind):
     """The dual coefficients of a field linear in x are its nodal values (tri3 and the
