@@ -257,7 +257,9 @@ def hertz_radius_estimate(approach: float) -> float:
     return float(np.sqrt(R * approach))
 
 
-def _loader(source, master_ratio: float = 1.0, **grading):
+def _loader(source, master_ratio: float = 1.0, master_core: float = MASTER_CORE, **grading):
+    """Mesh loader of one case: built-in ``(h_c, kind)`` (the block with ``master_core``
+    and ``MASTER_GROWTH`` when ``master_ratio`` < 1) or a gmsh file."""
     if isinstance(source, tuple):
         h_c, kind = source
         if master_ratio == 1.0:
@@ -266,10 +268,7 @@ def _loader(source, master_ratio: float = 1.0, **grading):
         def load_builtin():
             sphere, _ = mc.meshing3d.hertz3d_meshes(h_c, kind, **grading)
             _, block = mc.meshing3d.hertz3d_meshes(
-                master_ratio * h_c,
-                kind,
-                core=MASTER_CORE * hertz_radius_estimate(APPROACH),
-                growth=MASTER_GROWTH,
+                master_ratio * h_c, kind, core=master_core, growth=MASTER_GROWTH
             )
             return sphere, block
 
@@ -331,10 +330,10 @@ def main(argv=None) -> list[dict]:
     if not (np.isfinite(args.master_ratio) and args.master_ratio > 0):
         ap.error(f"--master-ratio {args.master_ratio}: must be a finite number > 0")
     APPROACH = args.approach
+    a_d = hertz_radius_estimate(APPROACH)
     if args.mesh:
         cases = [(p, p) for p in args.mesh]
     else:
-        a_d = hertz_radius_estimate(APPROACH)
         hs = args.h or [round(LEVELS[k] * a_d, 12) for k in args.levels]
         if args.core is None:
             args.core = CORE * a_d
@@ -348,7 +347,8 @@ def main(argv=None) -> list[dict]:
           f"{'e_p0_f':>6} {'e_L2_f':>6} {'floor':>6}")  # fmt: skip
     records = []
     for name, source in cases:
-        load = _loader(source, args.master_ratio, core=args.core, growth=args.growth)
+        load = _loader(source, args.master_ratio, MASTER_CORE * a_d, core=args.core,
+                       growth=args.growth)  # fmt: skip
         rec = run_case(load, args.method, args.repeat, settings)
         rec["mesh"] = str(name)
         rec["approach"] = APPROACH
