@@ -39,7 +39,7 @@ def test_interface_matches_direct_on_hertz(method):
     (_, rd), (pi, ri) = res["direct"], res["interface"]
     # the direct path runs the linear predictor's active-set passes as Newton iterations;
     # the interface path solves that predictor exactly in one (dense LCP)
-    assert rd.predictor_passes == 0 and ri.predictor_passes > 1
+    assert rd.predictor_passes == 0 and ri.predictor_passes >= 1
     assert ri.newton_iterations < rd.newton_iterations
     assert _rel(ri.u, rd.u) < 1e-9
     assert _rel(ri.multipliers[0], rd.multipliers[0]) < 1e-8
@@ -89,6 +89,44 @@ def test_lcp_against_enumeration():
             lam_s, _, ok_s = solve_lcp(M, q, start=start)
             assert ok_s
             np.testing.assert_allclose(lam_s, x, atol=1e-12)
+
+
+def _half_plane_lcp(n: int, R: float = 10.0, approach: float = 0.02):
+    r"""Collocation LCP of a rigid cylinder pressed into an elastic half-plane (E* = 1):
+    panels of width h centred at x_i on [-1, 1], surface displacement of a uniform panel
+    pressure :math:`\frac{2}{\pi}\int \log(L/|x - s|)\,ds` (L = 100), initial gap
+    :math:`x^2/(2R) - \delta`."""
+    x = np.linspace(-1.0, 1.0, n)
+    h = x[1] - x[0]
+
+    def G(t):
+        return t * np.log(np.abs(t) + 1e-300) - t
+
+    t = x[None, :] - x[:, None]
+    M = 2.0 / np.pi * (h * np.log(100.0) - (G(t + 0.5 * h) - G(t - 0.5 * h)))
+    return M, x * x / (2.0 * R) - approach
+
+
+@pytest.mark.parametrize("n", [41, 81, 161])
+def test_lcp_gradient_start_on_a_half_plane_contact(n):
+    from mortar_contact.solvers.lcp import solve_lcp
+
+    M, q = _half_plane_lcp(n)
+    assert np.linalg.eigvalsh(M)[0] > 0
+    lam, passes, ok = solve_lcp(M, q)
+    lam_q, passes_q, ok_q = solve_lcp(M, q, start=q < 0)
+    assert ok and ok_q
+    # the solution: complementarity to round-off, and the same from either start
+    w = q + M @ lam
+    scale = np.abs(q).max()
+    assert lam.min() >= 0 and w.min() > -1e-12 * scale
+    assert np.abs(lam * w).max() < 1e-12 * scale * lam.max()
+    np.testing.assert_allclose(lam, lam_q, atol=1e-12 * lam.max())
+    # the contact zone is a proper part of the penetrating one (q < 0)
+    assert 0 < np.count_nonzero(lam) < np.count_nonzero(q < 0)
+    # the projected gradient start is the solution's set, or one pass away from it,
+    # while the penetration start needs at least three passes
+    assert passes <= 2 < passes_q
 
 
 def test_interface_handles_a_body_held_only_by_contact():

@@ -230,12 +230,7 @@ class InterfaceSchur:
         M = Bt.T @ FB
         if compliance is not None:
             M[np.diag_indices_from(M)] += compliance[cov]
-        # start: the nodes whose contact-free penetration is at least half the largest
-        # one (a Hertz contact pressed by delta ends where g0 = delta / 2; a flat one has
-        # the same penetration everywhere)
-        nodal = q / c0.D[cov]
-        start = nodal <= 0.5 * nodal.min() if nodal.size and nodal.min() < 0 else None
-        lam_c, passes, ok = solve_lcp(M, q, start=start)
+        lam_c, passes, ok = solve_lcp(M, q)
         if not ok:
             return None
         lam = np.zeros(covered.shape[0])
