@@ -86,6 +86,24 @@ def hertz_errors(problem, result, sc, sb) -> dict:
     return line_contact_errors(problem, result, (sb, "block_bottom"), (sc, "cyl_top"), R, R, E_STAR)
 
 
+def slave_pressures(problem, result, fint: np.ndarray, R_slave: float):
+    """Slave nodes of pair 0 sorted by their reference x: ``(x, w, p_mult, p_force)``
+    with the reference tributary lengths w, the multiplier as nominal pressure
+    :math:`D_{jj}\lambda_j / w_j` and the force-consistent pressure
+    :math:`-f_j\cdot n_j / w_j` (f the internal force, n the reference normal of the arc
+    of radius ``R_slave`` centred at (0, R_slave))."""
+    slave = problem.pairs[0].slave
+    X = problem.X[problem.surface_nodes(slave)]
+    w = slave.tributary_lengths(X)
+    order = np.argsort(X[:, 0])
+    x, w = X[order, 0], w[order]
+    p_mult = (result.multipliers[0] * result.weights[0])[order] / w
+    f_c = fint[problem.surface_dofs(slave)[order]]
+    n_ref = np.stack([X[order, 0], X[order, 1] - R_slave], axis=1) / R_slave
+    p_force = -np.einsum("ij,ij->i", f_c, n_ref) / w
+    return x, w, p_mult, p_force
+
+
 def line_contact_errors(problem, result, bottom, top, R_slave, R_eff, e_star) -> dict:
     """Hertz line contact (plane strain) against the slave pressure of pair 0.
 
@@ -103,16 +121,7 @@ def line_contact_errors(problem, result, bottom, top, R_slave, R_eff, e_star) ->
     P = P_bottom
     a = float(np.sqrt(4 * P * R_eff / (np.pi * e_star)))
     p0 = 2 * P / (np.pi * a)
-    slave = problem.pairs[0].slave
-    X = problem.X[problem.surface_nodes(slave)]
-    w = slave.tributary_lengths(X)
-    order = np.argsort(X[:, 0])
-    x, w = X[order, 0], w[order]
-    # multiplier as nominal pressure: nodal force D_jj lam_j per reference tributary length
-    p_mult = (result.multipliers[0] * result.weights[0])[order] / w
-    f_c = fint[problem.surface_dofs(slave)[order]]
-    n_ref = np.stack([X[order, 0], X[order, 1] - R_slave], axis=1) / R_slave
-    p_force = -np.einsum("ij,ij->i", f_c, n_ref) / w
+    x, w, p_mult, p_force = slave_pressures(problem, result, fint, R_slave)
     p_exact = p0 * np.sqrt(np.clip(1.0 - x**2 / a**2, 0.0, None))
     sel = x <= 1.5 * a
 

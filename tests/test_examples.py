@@ -75,6 +75,40 @@ def test_hertz2d_floor_runs_on_the_smallest_level():
     assert 0.0 < rec["e_L2_force_floor"] < 0.1 and 0.0 < rec["e_L2_dual_floor"] < 0.1
 
 
+def test_converged_pressure_continues_a_square_root_edge():
+    from examples.hertz2d_truth import converged_pressure
+
+    a, p0, h = 1.3, 7000.0, 1.3 / 97.3  # the edge between two nodes
+    x = np.arange(0.0, 1.5 * a, h)
+    p = p0 * np.sqrt(np.clip(1.0 - x**2 / a**2, 0.0, None))
+    value, edge = converged_pressure(x, p, k=4)
+    # the fitted edge: p^2 is linear in x up to a relative O((a - x)/a), here up to 5 h/a
+    # over the four fitted nodes (measured 3.6e-4 a)
+    assert abs(edge - a) < 5e-4 * a
+    s = np.linspace(0.9 * a, 1.1 * a, 401)
+    exact = p0 * np.sqrt(np.clip(1.0 - s**2 / a**2, 0.0, None))
+    got = np.array([value(t) for t in s])
+    # away from the edge itself (where p' is unbounded) within 1 % of p0; over the whole
+    # range 0.2 % of p0 in the mean square (measured 1.5e-3)
+    away = np.abs(s - a) > 3e-3 * a
+    assert np.abs(got - exact)[away].max() < 0.01 * p0
+    assert np.sqrt(np.mean((got - exact) ** 2)) < 2e-3 * p0
+
+
+def test_hertz2d_truth_runs_on_the_smallest_level():
+    from examples import hertz2d, hertz2d_truth
+
+    (rec,) = hertz2d_truth.main(["--levels", "1", "--reference-h", "0.125"])
+    (base,) = hertz2d.main(["--levels", "1"])
+    # the discrete measure is hertz2d's own
+    assert rec["e_L2"] == pytest.approx(base["e_L2"], rel=1e-9)
+    # the reference (h_c = a/10) ends near the Hertz edge; its sampled pressure is a
+    # few per cent from Hertz at this resolution, and so is the discrete one from it
+    assert abs(rec["a_truth_over_a"] - 1.0) < 0.1
+    assert 0.0 < rec["e_L2_truth"] < 0.05 and 0.0 < rec["e_L2_vs_truth"] < 0.05
+    assert rec["e_L2_no_edge"] <= rec["e_L2"] + 1e-15
+
+
 @pytest.mark.parametrize("kind", ["tet", "hex"])
 def test_hertz3d_smallest_builtin_level(kind):
     from examples import hertz3d
