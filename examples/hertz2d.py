@@ -87,7 +87,7 @@ def hertz_errors(problem, result, sc, sb) -> dict:
 
 
 def slave_pressures(problem, result, fint: np.ndarray, R_slave: float):
-    """Slave nodes of pair 0 sorted by their reference x: ``(x, w, p_mult, p_force)``
+    r"""Slave nodes of pair 0 sorted by their reference x: ``(x, w, p_mult, p_force)``
     with the reference tributary lengths w, the multiplier as nominal pressure
     :math:`D_{jj}\lambda_j / w_j` and the force-consistent pressure
     :math:`-f_j\cdot n_j / w_j` (f the internal force, n the reference normal of the arc
