@@ -25,7 +25,7 @@ SETTLE = 10
 MAX_GRADIENT = 500
 
 
-def gradient_start(M: np.ndarray, q: np.ndarray) -> tuple[np.ndarray, int]:
+def gradient_start(M: np.ndarray, q: np.ndarray) -> np.ndarray:
     """Active-set guess from the accelerated projected gradient method (FISTA, Beck and
     Teboulle 2009, with gradient restart) on
 
@@ -34,29 +34,34 @@ def gradient_start(M: np.ndarray, q: np.ndarray) -> tuple[np.ndarray, int]:
 
     the Jacobi-scaled form of the LCP (:math:`\\lambda = S\\mu`), with the step
     :math:`1/\\|\\hat M\\|_\\infty` (a bound of its largest eigenvalue). Returns the set
-    :math:`\\{j : \\mu_j - (\\hat q + \\hat M\\mu)_j > 0\\}` and the iterations used.
+    :math:`\\{j : \\mu_j - (\\hat q + \\hat M\\mu)_j > 0\\}`. One product with
+    :math:`\\hat M` per iteration: that of the extrapolated point y is the same
+    combination of the last two products.
     """
     s = 1.0 / np.sqrt(np.diag(M))
     Ms = M * s[:, None] * s[None, :]
     qs = q * s
     step = 1.0 / np.abs(Ms).sum(axis=1).max()
-    x = y = np.zeros_like(qs)
+    x = y = Mx = My = np.zeros_like(qs)
     t = 1.0
     active = np.zeros(qs.shape[0], dtype=bool)
     same = 0
     for k in range(1, MAX_GRADIENT + 1):
-        x_new = np.maximum(0.0, y - step * (Ms @ y + qs))
+        x_new = np.maximum(0.0, y - step * (My + qs))
+        Mx_new = Ms @ x_new
         if np.dot(y - x_new, x_new - x) > 0.0:
             t = 1.0  # the momentum points uphill: restart it
         t_new = 0.5 * (1.0 + np.sqrt(1.0 + 4.0 * t * t))
-        y = x_new + (t - 1.0) / t_new * (x_new - x)
-        x, t = x_new, t_new
-        new = x - (Ms @ x + qs) > 0.0
+        beta = (t - 1.0) / t_new
+        y = x_new + beta * (x_new - x)
+        My = Mx_new + beta * (Mx_new - Mx)
+        x, Mx, t = x_new, Mx_new, t_new
+        new = x - (Mx + qs) > 0.0
         same = same + 1 if np.array_equal(new, active) else 0
         active = new
         if k >= MIN_GRADIENT and same >= SETTLE:
             break
-    return active, k
+    return active
 
 
 def solve_lcp(
@@ -76,7 +81,7 @@ def solve_lcp(
     if n == 0:
         return lam, 0, True
     c = 1.0 / np.diag(M)
-    active = gradient_start(M, q)[0] if start is None else np.asarray(start, dtype=bool).copy()
+    active = gradient_start(M, q) if start is None else np.asarray(start, dtype=bool).copy()
     for k in range(1, max_passes + 1):
         lam = np.zeros(n)
         a = np.flatnonzero(active)
