@@ -86,18 +86,20 @@ def hertz_errors(problem, result, sc, sb) -> dict:
     return line_contact_errors(problem, result, (sb, "block_bottom"), (sc, "cyl_top"), R, R, E_STAR)
 
 
-def slave_pressures(problem, result, fint: np.ndarray, R_slave: float):
+def slave_pressures(problem, result, fint: np.ndarray | None = None, R_slave: float = R):
     r"""Slave nodes of pair 0 sorted by their reference x: ``(x, w, p_mult, p_force)``
     with the reference tributary lengths w, the multiplier as nominal pressure
     :math:`D_{jj}\lambda_j / w_j` and the force-consistent pressure
-    :math:`-f_j\cdot n_j / w_j` (f the internal force, n the reference normal of the arc
-    of radius ``R_slave`` centred at (0, R_slave))."""
+    :math:`-f_j\cdot n_j / w_j` (f the internal force ``fint``, n the reference normal of
+    the arc of radius ``R_slave`` centred at (0, R_slave); None without ``fint``)."""
     slave = problem.pairs[0].slave
     X = problem.X[problem.surface_nodes(slave)]
     w = slave.tributary_lengths(X)
     order = np.argsort(X[:, 0])
     x, w = X[order, 0], w[order]
     p_mult = (result.multipliers[0] * result.weights[0])[order] / w
+    if fint is None:
+        return x, w, p_mult, None
     f_c = fint[problem.surface_dofs(slave)[order]]
     n_ref = np.stack([X[order, 0], X[order, 1] - R_slave], axis=1) / R_slave
     p_force = -np.einsum("ij,ij->i", f_c, n_ref) / w

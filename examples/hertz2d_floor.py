@@ -62,11 +62,7 @@ def floors(path: str) -> dict:
     problem, sc, sb = hertz2d.build_problem(cyl, block, "alm")
     result = problem.solve()
     e = hertz2d.hertz_errors(problem, result, sc, sb)
-    slave = problem.pairs[0].slave
-    X = problem.X[problem.surface_nodes(slave)]
-    w = slave.tributary_lengths(X)
-    order = np.argsort(X[:, 0])
-    x, w = X[order, 0], w[order]
+    x, w, _, _ = hertz2d.slave_pressures(problem, result)
     a, p0 = e["a"], e["p0"]
 
     def p(s):

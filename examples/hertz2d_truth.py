@@ -48,8 +48,7 @@ def solve_profile(cyl, block) -> dict:
     result = problem.solve()
     t = time.perf_counter() - t0
     e = hertz2d.hertz_errors(problem, result, sc, sb)
-    fint = problem.stiffness() @ result.u
-    x, w, p, _ = hertz2d.slave_pressures(problem, result, fint, hertz2d.R)
+    x, w, p, _ = hertz2d.slave_pressures(problem, result)
     return dict(x=x, w=w, p=p, errors=e, time_s=t, n_dofs=int(problem.n_dofs))
 
 
