@@ -34,8 +34,11 @@ sys.path.insert(0, str(Path(__file__).resolve().parent))
 import hertz2d  # noqa: E402
 
 
-def nodal_projection(x: np.ndarray, p, a: float, dual: bool) -> np.ndarray:
-    """Nodal values of p on the sorted slave abscissae x (hat or dual weights)."""
+def nodal_projection(x: np.ndarray, p, breaks, dual: bool) -> np.ndarray:
+    """Nodal values of p on the sorted slave abscissae x (hat or dual weights); ``breaks``
+    (a number or an array) are the abscissae where p is not smooth, integrated across
+    piece by piece."""
+    breaks = np.atleast_1d(np.asarray(breaks, dtype=float))
     out = np.zeros(x.shape[0])
     for j in range(x.shape[0]):
         num = den = 0.0
@@ -49,8 +52,10 @@ def nodal_projection(x: np.ndarray, p, a: float, dual: bool) -> np.ndarray:
                 nj = 1.0 - abs(s - xj) / L
                 return 2.0 * nj - (1.0 - abs(s - xk) / L) if dual else nj
 
-            pts = [a] if lo < a < hi else None
-            num += quad(lambda s, w=weight: p(s) * w(s), lo, hi, points=pts, limit=200)[0]
+            inside = breaks[(breaks > lo) & (breaks < hi)]
+            ends = np.concatenate([[lo], np.sort(inside), [hi]])
+            for s0, s1 in zip(ends[:-1], ends[1:], strict=True):
+                num += quad(lambda s, w=weight: p(s) * w(s), s0, s1, limit=200)[0]
             den += 0.5 * L
         out[j] = num / den
     return out

@@ -9,11 +9,16 @@ mesh (``--reference-h``) and reports, on the slave nodes of each given mesh:
 * ``e_L2_truth``: the converged pressure, sampled at the same nodes, against Hertz, i.e.
   what an exact solution of the finite problem scores in that measure;
 * ``e_L2_vs_truth``: the discrete solution against the converged pressure;
+* ``e_L2_truth_dual``, ``e_L2_truth_force``: the converged pressure made nodal on the same
+  mesh the way a discrete solution is, by its dual coefficients ``int p psi_i / int N_i``
+  (what the multiplier of an exact dual-mortar solution would be) and by its
+  force-consistent values ``int p N_i / int N_i``, against Hertz;
 
-each also without the last node inside the Hertz zone (``*_no_edge``), and the pressures at
-that node. Near its edge the converged pressure is continued by the square-root law
-(p^2 linear in x) fitted to the ``--edge-nodes`` nodes inside its last loaded node; the
-edge of that fit is reported as ``a_truth / a`` (a from the fine solution's reaction).
+each of the first three also without the last node inside the Hertz zone (``*_no_edge``),
+and the pressures at that node. Near its edge the converged pressure is continued by the
+square-root law (p^2 linear in x) fitted to the ``--edge-nodes`` nodes inside its last
+loaded node; the edge of that fit is reported as ``a_truth / a`` (a from the fine
+solution's reaction).
 
 Usage::
 
@@ -33,6 +38,7 @@ import numpy as np
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 
 import hertz2d  # noqa: E402
+from hertz2d_floor import nodal_projection  # noqa: E402
 
 import mortar_contact as mc  # noqa: E402
 
@@ -73,9 +79,10 @@ def converged_pressure(x: np.ndarray, p: np.ndarray, k: int = EDGE_NODES):
     return value, float(-c[0] / c[1])
 
 
-def compare(mesh: dict, truth, a: float, p0: float) -> dict:
+def compare(mesh: dict, truth, breaks: np.ndarray, a: float, p0: float) -> dict:
     """e_L2 (SPEC section 4 weights, nodes x <= 1.5 a) of the discrete, the sampled
-    converged and the Hertz pressures against each other."""
+    converged and the Hertz pressures against each other, and of the converged pressure
+    made nodal (``breaks``: where it is not smooth) against Hertz."""
     x, w, p = mesh["x"], mesh["w"], mesh["p"]
     hertz = p0 * np.sqrt(np.clip(1.0 - x**2 / a**2, 0.0, None))
     exact = np.array([truth(s) for s in x])
@@ -93,6 +100,10 @@ def compare(mesh: dict, truth, a: float, p0: float) -> dict:
                          ("e_L2_vs_truth", p, exact)):  # fmt: skip
         rec[name] = e_l2(v, ref)
         rec[name + "_no_edge"] = e_l2(v, ref, True)
+    for name, dual in (("dual", True), ("force", False)):
+        nodal = nodal_projection(x, truth, breaks, dual)
+        rec[f"e_L2_truth_{name}"] = e_l2(nodal, hertz)
+        rec[f"edge_truth_{name}"] = float(nodal[edge] / p0)
     rec.update(edge_x_over_a=float(x[edge] / a), edge_discrete=float(p[edge] / p0),
                edge_hertz=float(hertz[edge] / p0), edge_truth=float(exact[edge] / p0))  # fmt: skip
     return rec
@@ -114,7 +125,8 @@ def main(argv=None) -> list[dict]:
           f"{ref['time_s']:.1f} s; a_truth / a = {a_truth / ref_e['a']:.5f}")  # fmt: skip
     sources = args.mesh or [hertz2d.LEVELS[k] for k in args.levels]
     print(f"{'mesh':>22} {'e_L2':>7} {'truth':>7} {'vs tr.':>7} | no edge node: {'e_L2':>6} "
-          f"{'truth':>6} {'vs tr.':>6} | edge x/a  disc. Hertz truth | {'time':>5}")  # fmt: skip
+          f"{'truth':>6} {'vs tr.':>6} | edge x/a  disc. Hertz truth | truth made nodal: "
+          f"{'dual':>6} {'force':>6} | {'time':>5}")  # fmt: skip
     out = []
     for src in sources:
         mesh = solve_profile(*hertz2d._loader(src)())
@@ -123,7 +135,7 @@ def main(argv=None) -> list[dict]:
                    a=e["a"], p0=e["p0"], reference_h=args.reference_h,
                    reference_dofs=ref["n_dofs"], reference_time_s=ref["time_s"],
                    a_truth_over_a=a_truth / ref_e["a"])  # fmt: skip
-        rec.update(compare(mesh, truth, e["a"], e["p0"]))
+        rec.update(compare(mesh, truth, np.append(ref["x"], a_truth), e["a"], e["p0"]))
         out.append(rec)
         name = Path(src).name if isinstance(src, str) else f"builtin h_c={src}"
         print(f"{name:>22} {100 * rec['e_L2']:>6.3f}% {100 * rec['e_L2_truth']:>6.3f}% "
@@ -131,7 +143,8 @@ def main(argv=None) -> list[dict]:
               f"{100 * rec['e_L2_no_edge']:>5.3f}% {100 * rec['e_L2_truth_no_edge']:>5.3f}% "
               f"{100 * rec['e_L2_vs_truth_no_edge']:>5.3f}% | {rec['edge_x_over_a']:.4f} "
               f"{rec['edge_discrete']:.4f} {rec['edge_hertz']:.4f} {rec['edge_truth']:.4f} "
-              f"| {rec['time_solve_s']:>5.2f}")  # fmt: skip
+              f"|                   {100 * rec['e_L2_truth_dual']:>5.3f}% "
+              f"{100 * rec['e_L2_truth_force']:>5.3f}% | {rec['time_solve_s']:>5.2f}")  # fmt: skip
     hertz2d.write_records(args.json, out)
     return out
 

@@ -67,6 +67,36 @@ def test_dual_projection_reproduces_linear_functions():
     np.testing.assert_allclose(hat[1:-1], p(xu[1:-1]), rtol=1e-12)
 
 
+def test_nodal_projection_integrates_across_given_kinks():
+    from examples.hertz2d_floor import nodal_projection
+
+    x = np.linspace(0.0, 2.0, 9)
+    kinks = np.array([0.77, 1.1])  # inside two elements
+    p = lambda s: np.maximum(0.0, 1.0 - s / 0.77) + np.maximum(0.0, s - 1.1)  # noqa: E731
+
+    def weighted_integral(j, k, dual):
+        """int p w over the element (x_j, x_k), w = N_j or the dual 2 N_j - N_k; the
+        integrand is quadratic between kinks, where Simpson's rule is exact."""
+        lo, hi = sorted((x[j], x[k]))
+        ends = np.concatenate([[lo], kinks[(kinks > lo) & (kinks < hi)], [hi]])
+        total = 0.0
+        for s0, s1 in zip(ends[:-1], ends[1:], strict=True):
+            s = np.array([s0, 0.5 * (s0 + s1), s1])
+            nj = 1.0 - np.abs(s - x[j]) / (hi - lo)
+            w = 2.0 * nj - (1.0 - nj) if dual else nj
+            total += (s1 - s0) / 6.0 * np.dot([1.0, 4.0, 1.0], p(s) * w)
+        return total
+
+    for dual in (False, True):
+        expected = np.zeros(x.size)
+        for j in range(x.size):
+            ks = [k for k in (j - 1, j + 1) if 0 <= k < x.size]
+            num = sum(weighted_integral(j, k, dual) for k in ks)
+            expected[j] = num / sum(0.5 * abs(x[k] - x[j]) for k in ks)
+        got = nodal_projection(x, p, kinks, dual=dual)
+        np.testing.assert_allclose(got, expected, rtol=0, atol=1e-13)
+
+
 def test_hertz2d_floor_runs_on_the_smallest_level():
     from examples import hertz2d_floor
 
@@ -106,6 +136,10 @@ def test_hertz2d_truth_runs_on_the_smallest_level():
     # few per cent from Hertz at this resolution, and so is the discrete one from it
     assert abs(rec["a_truth_over_a"] - 1.0) < 0.1
     assert 0.0 < rec["e_L2_truth"] < 0.05 and 0.0 < rec["e_L2_vs_truth"] < 0.05
+    # made nodal like a discrete solution, the reference scores a few per cent as well
+    # (measured 4.0 / 6.9 %; 2.1 / 4.0 % with an h_c/8 reference, like the analytic
+    # floors 2.2 / 4.1 % of hertz2d_floor on this mesh)
+    assert 0.0 < rec["e_L2_truth_dual"] < 0.1 and 0.0 < rec["e_L2_truth_force"] < 0.1
     assert rec["e_L2_no_edge"] <= rec["e_L2"] + 1e-15
 
 
