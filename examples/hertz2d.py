@@ -28,7 +28,8 @@ conditions without contact (basis, assembly, condensation,
 MMD(A^T + A) ordering and symmetric-mode pivoting; ``contact_over_elastic`` is
 ``time_solve_s`` over the faster of the two. ``--memory`` runs each mesh once more in a
 fresh process and reports its peak resident memory (``peak_memory_mb``) and the part the
-solve adds to the loaded mesh (``solve_memory_mb``).
+solve adds to the loaded mesh (``solve_memory_mb``). BLAS runs on one thread unless
+``OPENBLAS_NUM_THREADS`` is set (key ``blas_threads``).
 """
 
 from __future__ import annotations
@@ -36,14 +37,22 @@ from __future__ import annotations
 import argparse
 import gc
 import json
+import os
 import statistics
 import sys
 import time
 from pathlib import Path
 
-import numpy as np
+# One BLAS thread unless the caller sets one: numpy and scipy each bundle their own
+# OpenBLAS, and on a small machine the idle threads of one pool spin against the work of
+# the other (on 2 cores, median warm L1-L4 solves of 42 / 87 / 226 / 850 ms against
+# 40 / 71 / 204 / 842 ms with one thread, and single runs up to 3x slower). The plain elastic
+# solve it is compared with runs under the same setting.
+os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
 
-import mortar_contact as mc
+import numpy as np  # noqa: E402
+
+import mortar_contact as mc  # noqa: E402
 
 R = 10.0
 E = 200000.0
@@ -187,6 +196,7 @@ def run_case(load, method: str, repeat: int = 1) -> dict:
         newton_iterations=int(result.newton_iterations),
         predictor_passes=int(result.predictor_passes),
         linear_solver=result.linear_solver,
+        blas_threads=os.environ.get("OPENBLAS_NUM_THREADS"),
         converged=bool(result.converged),
         size_ratio=float(result.size_ratio[0]),
         time_first_s=t_first,
@@ -318,7 +328,8 @@ def main(argv=None) -> list[dict]:
     if not (np.isfinite(args.approach) and args.approach > 0):
         ap.error(f"--approach {args.approach}: must be a finite number > 0")
     APPROACH = args.approach
-    print(f"hertz2d, method={args.method}, basis={BASIS}, approach d={APPROACH}")
+    print(f"hertz2d, method={args.method}, basis={BASIS}, approach d={APPROACH}, "
+          f"OPENBLAS_NUM_THREADS={os.environ.get('OPENBLAS_NUM_THREADS')}")  # fmt: skip
     print("its(p): Newton iterations (predictor passes); times in s; ratio = t_solve / t_elast;")
     print("edge: share of e_L2^2 from the last slave node inside the Hertz contact zone")
     print(head)
