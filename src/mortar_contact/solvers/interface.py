@@ -32,7 +32,11 @@ from mortar_contact.solvers.linear import contact_correction, row_scale, singula
 from mortar_contact.solvers.ordering import nested_dissection
 
 #: Largest interface (free DOFs) for which the dense interface system is used by "auto".
-MAX_AUTO_INTERFACE = 2000
+#: Near it the dense work is a few seconds per iteration, against tens of seconds for one
+#: sparse factorisation of the ~1e6 DOFs that the separator rule below then requires
+#: (built-in Hertz mesh h_c = 0.0078, 1.2e6 DOFs, n_I = 3227: 5 iterations in 66 s and
+#: 10.4 GB against 331 s and 6 GB for direct).
+MAX_AUTO_INTERFACE = 4000
 #: "auto" also needs n_I <= AUTO_SEPARATOR_FACTOR * sqrt(n_free): the dense interface work
 #: (~n_I^3 per iteration) then stays within a small multiple of one sparse factorisation
 #: of the bulk (~n^1.5 for 2D meshes), which the direct solver pays per iteration.

@@ -39,7 +39,7 @@ class NewtonSettings:
         preconditioner, dual multipliers only) or ``"auto"`` (amg for 3D problems with more
         than 3000 free DOFs and dual multipliers, 20000 with a penalty of 1e5 E/h or
         more; else interface when there are contact pairs and at most
-        min(2000, 4 sqrt(n_free)) free surface DOFs; direct otherwise).
+        min(4000, 4 sqrt(n_free)) free surface DOFs; direct otherwise).
     """
 
     max_iterations: int = 30
