@@ -29,7 +29,7 @@ MMD(A^T + A) ordering and symmetric-mode pivoting; ``contact_over_elastic`` is
 ``time_solve_s`` over the faster of the two. ``--memory`` runs each mesh once more in a
 fresh process and reports its peak resident memory (``peak_memory_mb``) and the part the
 solve adds to the loaded mesh (``solve_memory_mb``). BLAS runs on one thread unless
-``OPENBLAS_NUM_THREADS`` is set (key ``blas_threads``).
+``OPENBLAS_NUM_THREADS`` is set or numpy was imported first (key ``blas_threads``).
 """
 
 from __future__ import annotations
@@ -48,7 +48,11 @@ from pathlib import Path
 # the other (on 2 cores, median warm L1-L4 solves of 42 / 87 / 226 / 850 ms against
 # 40 / 71 / 204 / 842 ms with one thread, and single runs up to 3x slower). The plain elastic
 # solve it is compared with runs under the same setting.
-os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
+# (Once numpy is loaded the setting no longer takes effect, so it is then left alone.)
+if "OPENBLAS_NUM_THREADS" not in os.environ and "numpy" not in sys.modules:
+    os.environ["OPENBLAS_NUM_THREADS"] = "1"
+#: OpenBLAS threads of this process (None: OpenBLAS's default, one per core)
+BLAS_THREADS = os.environ.get("OPENBLAS_NUM_THREADS")
 
 import numpy as np  # noqa: E402
 
@@ -196,7 +200,7 @@ def run_case(load, method: str, repeat: int = 1) -> dict:
         newton_iterations=int(result.newton_iterations),
         predictor_passes=int(result.predictor_passes),
         linear_solver=result.linear_solver,
-        blas_threads=os.environ.get("OPENBLAS_NUM_THREADS"),
+        blas_threads=BLAS_THREADS,
         converged=bool(result.converged),
         size_ratio=float(result.size_ratio[0]),
         time_first_s=t_first,
@@ -329,7 +333,7 @@ def main(argv=None) -> list[dict]:
         ap.error(f"--approach {args.approach}: must be a finite number > 0")
     APPROACH = args.approach
     print(f"hertz2d, method={args.method}, basis={BASIS}, approach d={APPROACH}, "
-          f"OPENBLAS_NUM_THREADS={os.environ.get('OPENBLAS_NUM_THREADS')}")  # fmt: skip
+          f"OPENBLAS_NUM_THREADS={BLAS_THREADS}")  # fmt: skip
     print("its(p): Newton iterations (predictor passes); times in s; ratio = t_solve / t_elast;")
     print("edge: share of e_L2^2 from the last slave node inside the Hertz contact zone")
     print(head)

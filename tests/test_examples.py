@@ -1,6 +1,9 @@
 """The README usage example and the hertz2d example (smallest level) run, with checked results."""
 
+import os
 import re
+import subprocess
+import sys
 from pathlib import Path
 
 import numpy as np
@@ -95,6 +98,24 @@ def test_nodal_projection_integrates_across_given_kinks():
             expected[j] = num / sum(0.5 * abs(x[k] - x[j]) for k in ks)
         got = nodal_projection(x, p, kinks, dual=dual)
         np.testing.assert_allclose(got, expected, rtol=0, atol=1e-13)
+
+
+@pytest.mark.parametrize(
+    ("preset", "numpy_first", "expected"),
+    [(None, False, "1"), (None, True, "None"), ("2", False, "2"), ("2", True, "2")],
+)
+def test_hertz2d_blas_threads(preset, numpy_first, expected):
+    # one BLAS thread only where it can still take effect (before numpy loads its BLAS),
+    # and never over the caller's setting
+    env = {k: v for k, v in os.environ.items() if k != "OPENBLAS_NUM_THREADS"}
+    if preset is not None:
+        env["OPENBLAS_NUM_THREADS"] = preset
+    code = (("import numpy; " if numpy_first else "")
+            + f"import sys; sys.path.insert(0, {str(ROOT / 'examples')!r}); import hertz2d, os; "
+            "print(hertz2d.BLAS_THREADS, os.environ.get('OPENBLAS_NUM_THREADS'))")  # fmt: skip
+    out = subprocess.run([sys.executable, "-c", code], env=env, capture_output=True, text=True,
+                         check=True).stdout.split()  # fmt: skip
+    assert out == [expected, expected]
 
 
 def test_hertz2d_floor_runs_on_the_smallest_level():
