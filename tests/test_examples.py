@@ -331,3 +331,28 @@ def test_hertz2d_builtin_block_size():
     assert n_contact == len(block40.boundaries["block_contact"])
     with pytest.raises(ValueError, match="block = 5.0"):
         mc.meshing.hertz2d_meshes(0.25, block=5.0)
+
+
+def test_hertz2d_gmsh_writes_the_benchmark_recipe(tmp_path):
+    """The SPEC's recipe at h_c = 0.5: every physical group, node and triangle counts near
+    the shared L0 (623 nodes, 299 + 820 triangles, 20 slave and 11 master nodes; gmsh
+    versions differ in the last few elements), and hertz2d solves it."""
+    pytest.importorskip("gmsh")
+    import contextlib
+    import io
+
+    import meshio
+
+    from examples import hertz2d, hertz2d_gmsh
+
+    (rec,) = hertz2d_gmsh.main(["--h", "0.5", "--out", str(tmp_path)])
+    with contextlib.redirect_stdout(io.StringIO()):
+        m = meshio.read(rec["path"])
+    sets = {k: sum(len(v) for v in d.values()) for k, d in m.cell_sets_dict.items()}
+    assert {name for _, name in hertz2d_gmsh.GROUPS_1D + hertz2d_gmsh.GROUPS_2D} <= set(sets)
+    assert sets["cylinder"] == 299 and abs(sets["block"] - 820) <= 0.02 * 820
+    assert abs(rec["n_nodes"] - 623) <= 0.02 * 623
+    # the arc's 19 and the contact edge's 10 segments, as in L0
+    assert sets["cyl_contact"] == 19 and sets["block_contact"] == 10
+    (out,) = hertz2d.main(["--mesh", rec["path"]])
+    assert out["converged"] and out["newton_iterations"] <= 6 and out["dP_rel"] < 1e-10
