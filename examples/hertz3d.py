@@ -53,11 +53,11 @@ import sys
 import time
 from pathlib import Path
 
-import numpy as np
-
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 
-import hertz2d  # noqa: E402  (the body set-up)
+# hertz2d (the body set-up) comes before numpy: it sets one BLAS thread (see there)
+import hertz2d  # noqa: E402
+import numpy as np  # noqa: E402
 
 import mortar_contact as mc  # noqa: E402
 
@@ -236,6 +236,7 @@ def run_case(load, method, repeat: int = 1, settings=None) -> dict:
         master_facet_type=problem.pairs[0].master.facet_type,
         newton_iterations=int(result.newton_iterations), converged=bool(result.converged),
         linear_solver=result.linear_solver, size_ratio=float(result.size_ratio[0]),
+        blas_threads=hertz2d.BLAS_THREADS,
         time_first_s=t_first, time_solve_s=statistics.median(times),
         time_solve_runs_s=times, time_assembly_s=asm[k],
         time_search_s=phases[k].get("search", 0.0),
@@ -340,7 +341,10 @@ def main(argv=None) -> list[dict]:
         tag = "" if args.master_ratio == 1.0 else f" m={args.master_ratio:g}"
         cases = [(f"builtin {args.kind} h_c={h:g}{tag}", (h, args.kind)) for h in hs]
     settings = mc.NewtonSettings(linear_solver=args.linear_solver)
-    print(f"hertz3d, method={args.method}, approach d={APPROACH}")
+    print(
+        f"hertz3d, method={args.method}, approach d={APPROACH}, "
+        f"OPENBLAS_NUM_THREADS={hertz2d.BLAS_THREADS}"
+    )
     print("its: Newton iterations; times in s (t_solve warm, incl. bulk assembly t_asm)")
     print(f"{'mesh':>24} {'dofs':>7} {'a/h':>5} {'its':>3} {'t_first':>7} {'t_solve':>7} "
           f"{'t_asm':>6} {'t_lin':>6} {'t_mortar':>8} {'e_p0':>6} {'e_L2':>6} {'e_a':>6} "
