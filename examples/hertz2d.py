@@ -44,11 +44,9 @@ import time
 from pathlib import Path
 
 # One BLAS thread unless the caller sets one: numpy and scipy each bundle their own
-# OpenBLAS, and on a small machine the idle threads of one pool spin against the work of
-# the other (on 2 cores, median warm L1-L4 solves of 42 / 87 / 226 / 850 ms against
-# 40 / 71 / 204 / 842 ms with one thread, and single runs up to 3x slower). The plain elastic
-# solve it is compared with runs under the same setting.
-# (Once numpy is loaded the setting no longer takes effect, so it is then left alone.)
+# OpenBLAS, whose idle threads spin against each other on a small machine (docs/usage.md,
+# "Threads"; measured in docs/benchmarks.md). The plain elastic solve it is compared with
+# runs under the same setting. Once numpy is loaded the setting no longer takes effect.
 if "OPENBLAS_NUM_THREADS" not in os.environ and "numpy" not in sys.modules:
     os.environ["OPENBLAS_NUM_THREADS"] = "1"
 #: OpenBLAS threads of this process (None: OpenBLAS's default, one per core)

@@ -38,7 +38,7 @@ def nodal_projection(x: np.ndarray, p, breaks, dual: bool) -> np.ndarray:
     """Nodal values of p on the sorted slave abscissae x (hat or dual weights); ``breaks``
     (a number or an array) are the abscissae where p is not smooth, integrated across
     piece by piece."""
-    breaks = np.atleast_1d(np.asarray(breaks, dtype=float))
+    breaks = np.sort(np.atleast_1d(np.asarray(breaks, dtype=float)))
     out = np.zeros(x.shape[0])
     for j in range(x.shape[0]):
         num = den = 0.0
@@ -53,7 +53,7 @@ def nodal_projection(x: np.ndarray, p, breaks, dual: bool) -> np.ndarray:
                 return 2.0 * nj - (1.0 - abs(s - xk) / L) if dual else nj
 
             inside = breaks[(breaks > lo) & (breaks < hi)]
-            ends = np.concatenate([[lo], np.sort(inside), [hi]])
+            ends = np.concatenate([[lo], inside, [hi]])
             for s0, s1 in zip(ends[:-1], ends[1:], strict=True):
                 num += quad(lambda s, w=weight: p(s) * w(s), s0, s1, limit=200)[0]
             den += 0.5 * L
