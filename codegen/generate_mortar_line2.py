@@ -31,9 +31,12 @@ Three kernels are derived, each with its exact derivatives:
     all pairs of the element, and :math:`\\partial A/\\partial(M^e, D^e)`.
 
 ``line2_nodal_normal``
-    The nodal normal of a slave node from its (up to two) adjacent segments, weighted with
-    the inverse segment length (exact to second order for nodes on a circle),
-    :math:`n = v/|v|,\\ v = \\sum_s u_s / L_s`, and its derivative.
+    The nodal normal of a slave node from its (up to two) adjacent segments, each unit
+    normal weighted with the inverse segment length (exact to second order for nodes on a
+    circle) times a weight :math:`w_s` (the covered fraction of the segment, see
+    :mod:`mortar_contact.conditions.normals`),
+    :math:`n = v/|v|,\\ v = \\sum_s w_s u_s / L_s`, and its derivatives with respect to
+    the coordinates and to the weights.
 """
 
 from __future__ import annotations
@@ -183,8 +186,12 @@ def nodal_normal() -> Kernel:
         dv.append((gx, gy))
     steps.append((nv, sp.sqrt(vx**2 + vy**2)))
     n = [vx / nv, vy / nv]
+    # the weights enter v linearly: dv/dw_k is the k-th weighted segment normal
+    up = weighted_unit_normal(p, c)
+    un = weighted_unit_normal(c, q)
     out = {(0,): n[0], (1,): n[1]}
     jac = {}
+    jac_w = {}
     for r, e in enumerate(n):
         ex, ey = (
             sp.diff(e, vx) + sp.diff(e, nv) * vx / nv,
@@ -192,14 +199,17 @@ def nodal_normal() -> Kernel:
         )
         for k in range(6):
             jac[(r, k)] = ex * dv[k][0] + ey * dv[k][1]
+        for k, u in enumerate((up, un)):
+            jac_w[(r, k)] = ex * u[0] + ey * u[1]
     return Kernel(
         name="line2_nodal_normal",
         doc=(
             "Unit nodal normal from the segments (prev, node) and (node, next), each unit "
-            "normal weighted by 1/length, and its derivative w.r.t. (prev, node, next)."
+            "normal weighted by w/length, and its derivatives w.r.t. (prev, node, next) and "
+            "w."
         ),
         inputs=[("x", x), ("w", [hp, hn])],
-        outputs=[("n", (2,), out), ("dn", (2, 6), jac)],
+        outputs=[("n", (2,), out), ("dn", (2, 6), jac), ("dnw", (2, 2), jac_w)],
         steps=steps,
     )
 

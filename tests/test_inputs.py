@@ -141,3 +141,31 @@ def test_problem_without_contact_pairs_is_a_linear_elastic_solve():
     ue = np.stack([0.3 * 7 * 1.3 / 1e3 * X[:, 0], -7 * 0.91 / 1e3 * (X[:, 1] + 1)], axis=1)
     assert np.abs(u - ue).max() < 1e-12 * np.abs(ue).max()
     assert r.newton_iterations == 1 and r.multipliers == []
+
+
+def test_dirichlet_components_must_be_a_tuple():
+    s = mc.Solid(mesh(), E=1.0, nu=0.3)
+    with pytest.raises(ContactInputError, match=r"'components' = 1: must be a tuple .*\(1,\)"):
+        mc.DirichletBC(s, "bottom", 1)
+    with pytest.raises(ContactInputError, match=r"'components': 2; allowed 0 \(x\), 1 \(y\)"):
+        mc.DirichletBC(s, "bottom", (2,))
+
+
+def test_dirichlet_on_a_node_set():
+    """Single nodes and node masks are held like a boundary; bad ids are named."""
+    m = mesh()
+    s = mc.Solid(m, E=1.0, nu=0.3)
+    corner = int(np.flatnonzero((m.p[0] == 0) & (m.p[1] == 0))[0])
+    bc = mc.DirichletBC(s, [corner], (0, 1))
+    np.testing.assert_array_equal(bc.dofs(), np.sort(s.node_dofs[corner]))
+    left = np.isclose(m.p[0], 0.0)
+    bc = mc.DirichletBC(s, left, (0,))
+    np.testing.assert_array_equal(bc.dofs(), np.sort(s.node_dofs[left, 0]))
+    with pytest.raises(ContactInputError, match=rf"vertex id {m.p.shape[1]} is outside"):
+        mc.DirichletBC(s, [m.p.shape[1]])
+    with pytest.raises(ContactInputError, match="must be a non-empty array of mesh vertex ids"):
+        mc.DirichletBC(s, [])
+    with pytest.raises(ContactInputError, match=r"node mask .* has shape \(3,\)"):
+        mc.DirichletBC(s, np.ones(3, dtype=bool))
+    with pytest.raises(ContactInputError, match="field 'value' = '1': must be a number"):
+        mc.DirichletBC(s, "bottom", (0,), "1")

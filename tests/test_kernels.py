@@ -125,17 +125,31 @@ def test_nodal_normal_fd_and_circle(flags):
     w = np.tile(np.array(flags), (40, 1))
     n = np.empty((40, 2))
     dn = np.empty((40, 2, 6))
-    gen.line2_nodal_normal(x, w, n, dn)
-    rn, rdn = ref.line2_nodal_normal(x, w)
+    dnw = np.empty((40, 2, 2))
+    gen.line2_nodal_normal(x, w, n, dn, dnw)
+    rn, rdn, rdnw = ref.line2_nodal_normal(x, w)
     np.testing.assert_allclose(n, rn, rtol=1e-13)
     np.testing.assert_allclose(dn, rdn, rtol=1e-12, atol=1e-14)
+    np.testing.assert_allclose(dnw, rdnw, rtol=1e-12, atol=1e-14)
     h = 1e-6
     for k in range(6):
         e = np.zeros(6)
         e[k] = h
-        npl, _ = ref.line2_nodal_normal(x + e, w)
-        nmi, _ = ref.line2_nodal_normal(x - e, w)
+        npl = ref.line2_nodal_normal(x + e, w)[0]
+        nmi = ref.line2_nodal_normal(x - e, w)[0]
         assert np.abs((npl - nmi) / (2 * h) - dn[:, :, k]).max() <= 1e-6 * np.abs(dn).max()
+    # the derivative with respect to the weights (the covered fractions of the segments),
+    # at weights inside (0, 1)
+    wc = np.where(w > 0, RNG.uniform(0.2, 0.9, w.shape), 0.0)
+    _, _, dnw = ref.line2_nodal_normal(x, wc)
+    for k in range(2):
+        if not w[0, k]:
+            continue
+        e = np.zeros(2)
+        e[k] = h
+        npl = ref.line2_nodal_normal(x, wc + e)[0]
+        nmi = ref.line2_nodal_normal(x, wc - e)[0]
+        assert np.abs((npl - nmi) / (2 * h) - dnw[:, :, k]).max() <= 1e-6 * np.abs(dnw).max()
     if flags == (1.0, 1.0):
         # circle traversed counter-clockwise: outward radial normal, exact to second order
         radial = x[:, 2:4] / R

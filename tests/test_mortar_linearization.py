@@ -3,31 +3,38 @@
 import numpy as np
 import pytest
 
-from mortar_contact.conditions._generated import mortar_line2_ref as ref
 from mortar_contact.conditions.mortar_line2 import assemble_mortar_line2
+from mortar_contact.conditions.normals import line2_normals
 from mortar_contact.segmentation.line2 import segment_line2
+from mortar_contact.surface import Surface
 
 
-def normals(xs):
-    idx = [(None, 0, 1), (0, 1, 2), (1, 2, None)]
-    x = np.zeros((3, 6))
-    w = np.zeros((3, 2))
-    for a, (p, c, q) in enumerate(idx):
-        xp = xs[p] if p is not None else 2 * xs[c] - xs[q]
-        xq = xs[q] if q is not None else 2 * xs[c] - xs[p]
-        x[a] = np.r_[xp, xs[c], xq]
-        w[a] = [p is not None, q is not None]
-    n, dn = ref.line2_nodal_normal(x, w)
-    return n, dn, np.array([[-1, 0, 1], [0, 1, 2], [1, 2, -1]])
+def chain(facets: np.ndarray) -> Surface:
+    """A 2D slave surface made of the segments ``facets`` (no solid behind it)."""
+    s = object.__new__(Surface)
+    n = int(facets.max()) + 1
+    s.nodes = np.arange(n)
+    s.facets = facets
+    s.next_node, s.prev_node = -np.ones(n, dtype=np.int64), -np.ones(n, dtype=np.int64)
+    s.next_node[facets[:, 0]], s.prev_node[facets[:, 1]] = facets[:, 1], facets[:, 0]
+    s.prev_facet, s.next_facet = -np.ones(n, dtype=np.int64), -np.ones(n, dtype=np.int64)
+    s.prev_facet[facets[:, 1]] = s.next_facet[facets[:, 0]] = np.arange(facets.shape[0])
+    return s
 
 
 @pytest.mark.parametrize("seed", [0, 1, 2])
 @pytest.mark.parametrize("normal_variation", [False, True])
 @pytest.mark.parametrize("basis", ["dual", "standard"])
-def test_tangent_matches_finite_differences(seed, normal_variation, basis):
+@pytest.mark.parametrize("overhang", [False, True])
+def test_tangent_matches_finite_differences(seed, normal_variation, basis, overhang):
+    """With ``overhang`` the master covers 0.3 and 0.9 of the two slave segments, so the
+    coverage weights of the normals and their derivative take part."""
     rng = np.random.default_rng(seed)
     xs = np.array([[0.0, 0.05], [1.0, 0.0], [2.1, 0.08]]) + 0.03 * rng.standard_normal((3, 2))
-    xm = np.array([[2.5, -0.01], [1.6, 0.0], [0.7, -0.02], [-0.3, 0.01]])
+    if overhang:
+        xm = np.array([[2.0, -0.01], [1.5, 0.0], [1.1, -0.02], [0.7, 0.01]])
+    else:
+        xm = np.array([[2.5, -0.01], [1.6, 0.0], [0.7, -0.02], [-0.3, 0.01]])
     xm += 0.03 * rng.standard_normal((4, 2))
     sf = np.array([[0, 1], [1, 2]])
     mf = np.array([[0, 1], [1, 2], [2, 3]])
@@ -35,21 +42,32 @@ def test_tangent_matches_finite_differences(seed, normal_variation, basis):
     m_dofs = 6 + np.arange(8).reshape(4, 2)
     lam = rng.uniform(0.2, 1.5, 3)
 
+    surface = chain(sf)
+    n_fixed = line2_normals(surface, xs)[0]
+
     def evaluate(u):
         X = xs + u[s_dofs]
         Y = xm + u[m_dofs]
         cs, cm = np.repeat(np.arange(2), 3), np.tile(np.arange(3), 2)
         seg = segment_line2(X[sf[cs]], Y[mf[cm]], cs, cm)
-        n, dn, st = normals(X if normal_variation else xs)
-        nd = (dn, st) if normal_variation else None
+        # current normals weighted by the coverage of this segmentation, with their
+        # derivative (through the coverage too), or normals fixed at the start
+        if normal_variation:
+            normals = lambda cov: line2_normals(surface, X, cov, s_dofs, 14)  # noqa: E731
+        else:
+            normals = n_fixed
         out = assemble_mortar_line2(
             X, Y, sf, mf, seg.slave_facet, seg.master_facet, seg.case,
-            n, s_dofs, m_dofs, 14, lam=lam, normal_derivative=nd, basis=basis,
+            normals, s_dofs, m_dofs, 14, lam=lam, basis=basis,
         )  # fmt: skip
         return out, seg
 
     o, seg = evaluate(np.zeros(14))
     assert seg.case.sum() > 0  # partial overlaps are part of the test
+    if overhang and normal_variation:
+        # the middle node's normal follows the coverage: another one than the geometric
+        n_geo = line2_normals(surface, xs)[0]
+        assert np.abs(o.normals[1] - n_geo[1]).max() > 1e-3
     h = 1e-6
     Gfd, Cfd, Dfd = np.zeros((3, 14)), np.zeros((14, 14)), np.zeros((3, 14))
     for k in range(14):
@@ -68,7 +86,7 @@ def test_tangent_matches_finite_differences(seed, normal_variation, basis):
     # variation of D, M and normals, i.e. its slave block is -D_jk n_j
     Bt = o.Bt.toarray()
     Ds = o.Ds.toarray()
-    n0 = normals(xs)[0]
+    n0 = o.normals
     for j in range(3):
         for k in range(3):
             np.testing.assert_allclose(Bt[s_dofs[k], j], -Ds[j, k] * n0[j], rtol=1e-12, atol=0)

@@ -10,6 +10,7 @@ from mortar_contact.conditions.mortar_facet3 import (
     nodal_normals,
     pair_moments,
 )
+from mortar_contact.conditions.normals import facet3_normals
 from mortar_contact.search import find_pairs
 from mortar_contact.segmentation.facet3 import segment_facets3
 
@@ -33,25 +34,30 @@ def grid(n, lo, hi, z, tri, rng, amp, flip):
     return x, f
 
 
-def configuration(ks, km, seed):
+def configuration(ks, km, seed, overhang=False):
+    """A perturbed slave patch on [0, 1]^2 and a master facing it, on [-0.2, 1.3]^2 or,
+    with ``overhang``, on [-0.2, 0.62]^2 (the slave's outer facets partly covered)."""
     rng = np.random.default_rng(seed)
     xs, sf = grid(2, 0.0, 1.0, 0.0, ks == 3, rng, 0.06, False)  # normal +z
-    xm, mf = grid(3, -0.2, 1.3, 0.02, km == 3, rng, 0.05, True)  # faces the slave
+    hi = 0.62 if overhang else 1.3
+    xm, mf = grid(3, -0.2, hi, 0.02, km == 3, rng, 0.05, True)  # faces the slave
     return xs, sf, xm, mf
 
 
 def evaluate(xs, sf, xm, mf, u, s_dofs, m_dofs, n_dofs, lam, nv, basis):
+    """Operators at ``u``; with ``nv`` the normals are those of the current configuration
+    weighted by the coverage of its segmentation, with their derivative (through the
+    coverage too); otherwise fixed at the start."""
     X = xs + u[s_dofs]
     Y = xm + u[m_dofs]
     cs, cm = find_pairs(X, sf, Y, mf, 0.5)
     seg = segment_facets3(X[sf[cs]], Y[mf[cm]], cs, cm)
     if nv:
-        n, dn = nodal_normals(X, sf, s_dofs, n_dofs)
+        n = lambda cov: facet3_normals(sf, X, cov, s_dofs, n_dofs)  # noqa: E731
     else:
-        n, dn = nodal_normals(xs, sf)
-    out = assemble_mortar_facet3(
-        X, Y, sf, mf, seg, n, s_dofs, m_dofs, n_dofs, lam=lam, normal_derivative=dn, basis=basis
-    )
+        n = nodal_normals(xs, sf)[0]
+    out = assemble_mortar_facet3(X, Y, sf, mf, seg, n, s_dofs, m_dofs, n_dofs, lam=lam,
+                                 basis=basis)  # fmt: skip
     return out, seg
 
 
@@ -116,8 +122,11 @@ def test_pair_moments_match_finite_differences(ks, km, monkeypatch):
 @pytest.mark.parametrize("ks, km", [(3, 3), (4, 4), (3, 4), (4, 3)])
 @pytest.mark.parametrize("normal_variation", [False, True])
 @pytest.mark.parametrize("basis", ["dual", "standard"])
-def test_tangent_matches_finite_differences(ks, km, normal_variation, basis):
-    xs, sf, xm, mf = configuration(ks, km, seed=ks + 2 * km)
+@pytest.mark.parametrize("overhang", [False, True])
+def test_tangent_matches_finite_differences(ks, km, normal_variation, basis, overhang):
+    if overhang and basis == "standard":
+        pytest.skip("the coverage weights do not depend on the basis")
+    xs, sf, xm, mf = configuration(ks, km, seed=ks + 2 * km, overhang=overhang)
     ns, nm = xs.shape[0], xm.shape[0]
     s_dofs = np.arange(3 * ns).reshape(ns, 3)
     m_dofs = 3 * ns + np.arange(3 * nm).reshape(nm, 3)
@@ -128,6 +137,9 @@ def test_tangent_matches_finite_differences(ks, km, normal_variation, basis):
     o, seg = evaluate(*args, np.zeros(n_dofs), s_dofs, m_dofs, n_dofs, lam, normal_variation,
                       basis)  # fmt: skip
     assert np.any(seg.kind == 2)
+    if overhang and normal_variation:
+        # the normals of the partly covered facets' nodes follow the coverage
+        assert np.abs(o.normals - nodal_normals(xs, sf)[0]).max() > 1e-3
     h = 1e-6
     Gfd = np.zeros((ns, n_dofs))
     Cfd = np.zeros((n_dofs, n_dofs))

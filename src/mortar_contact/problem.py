@@ -24,23 +24,46 @@ from mortar_contact.surface import Surface, SurfaceUnion, surface_parts
 log = logging.getLogger(__name__)
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, eq=False)
 class DirichletBC:
-    """Prescribed displacement ``value`` (scaled by the load factor) on a named boundary.
+    """Prescribed displacement ``value`` (scaled by the load factor) on a named boundary
+    or on a set of mesh vertices.
 
+    ``boundary``: the name of a boundary of the solid's mesh, or the vertex ids (or a
+    boolean mask over the vertices) of a node set, such as
+    ``np.flatnonzero(np.isclose(mesh.p[0], 0.0))`` or a single corner ``[k]``.
     ``components``: None (all), or a tuple of 0 (x) / 1 (y) / 2 (z).
     """
 
     solid: Solid
-    boundary: str
+    boundary: str | np.ndarray | Sequence[int]
     components: tuple[int, ...] | None = None
     value: float = 0.0
 
     def __post_init__(self) -> None:
+        where = self.where
+        if not isinstance(self.value, int | float | np.number) or isinstance(self.value, bool):
+            raise ContactInputError(
+                f"DirichletBC on {where} field 'value' = {self.value!r}: must be a number"
+            )
         if not np.isfinite(self.value):
             raise ContactInputError(
-                f"DirichletBC on {self.boundary!r} field 'value' = {self.value!r}: must be finite"
+                f"DirichletBC on {where} field 'value' = {self.value!r}: must be finite"
             )
+        self.dofs()  # checks the boundary or node set and the components
+
+    @property
+    def where(self) -> str:
+        """The boundary name, or a description of the node set, for messages."""
+        if isinstance(self.boundary, str):
+            return repr(self.boundary)
+        return f"a node set of {np.size(self.boundary)} entries"
+
+    def dofs(self) -> np.ndarray:
+        """DOFs (local to the solid) that the condition prescribes."""
+        if isinstance(self.boundary, str):
+            return self.solid.boundary_dofs(self.boundary, self.components)
+        return self.solid.node_set_dofs(self.boundary, self.components)
 
 
 @dataclass(frozen=True)
@@ -118,6 +141,9 @@ class StepResult:
     #: per pair: median over the active slave nodes of the slave / master mesh size
     #: (below 1 the slave is finer where the surfaces touch; nan with no active node)
     size_ratio: list[float] = field(default_factory=list)
+    #: per pair: nominal contact pressure of every slave node, the normal contact force
+    #: per reference area of the covered surface (``multipliers`` are per current area)
+    pressure: list[np.ndarray] = field(default_factory=list)
 
 
 class ContactProblem:
@@ -287,12 +313,12 @@ class ContactProblem:
         for bc in self.dirichlet:
             k = self._index.get(id(bc.solid))
             if k is None:
-                raise ContactInputError(f"DirichletBC on {bc.boundary!r}: solid not in 'solids'")
-            dofs = bc.solid.boundary_dofs(bc.boundary, bc.components) + self.dof_offset[k]
+                raise ContactInputError(f"DirichletBC on {bc.where}: solid not in 'solids'")
+            dofs = bc.dofs() + self.dof_offset[k]
             clash = seen[dofs] & (values[dofs] != bc.value)
             if clash.any():
                 raise ContactInputError(
-                    f"DirichletBC on {bc.boundary!r}: value {bc.value} conflicts with an earlier "
+                    f"DirichletBC on {bc.where}: value {bc.value} conflicts with an earlier "
                     f"condition on {int(clash.sum())} DOFs"
                 )
             values[dofs] = bc.value

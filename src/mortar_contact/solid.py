@@ -174,16 +174,56 @@ class Solid:
             raise ContactInputError(f"boundary {boundary!r} of solid '{self.name}' has no facets")
         return f
 
+    def _components(self, where: str, components: Sequence[int] | None) -> tuple[int, ...]:
+        """Checked component tuple (None: all)."""
+        allowed = tuple(range(self.dim))
+        names = ", ".join(f"{k} ({'xyz'[k]})" for k in allowed)
+        if components is None:
+            return allowed
+        if isinstance(components, int | np.integer) or not isinstance(
+            components, Sequence | np.ndarray
+        ):
+            raise ContactInputError(
+                f"DirichletBC on {where} field 'components' = {components!r}: must be a tuple "
+                f"of components, e.g. ({components!r},); allowed {names}"
+            )
+        comps = tuple(components)
+        for c in comps:
+            if isinstance(c, bool) or c not in allowed:
+                raise ContactInputError(
+                    f"DirichletBC on {where} field 'components': {c!r}; allowed {names}"
+                )
+        return comps
+
     def boundary_dofs(self, boundary: str, components: Sequence[int] | None = None) -> np.ndarray:
         """DOFs (local) of a named boundary, for the given components (0 = x, 1 = y, 2 = z)."""
+        comps = self._components(repr(boundary), components)
         facets = self.boundary_facets(boundary)
-        allowed = tuple(range(self.dim))
-        comps = allowed if components is None else tuple(components)
-        for c in comps:
-            if c not in allowed:
-                names = ", ".join(f"{k} ({'xyz'[k]})" for k in allowed)
-                raise ContactInputError(
-                    f"DirichletBC on {boundary!r} field 'components': {c!r}; allowed {names}"
-                )
         view = self.dofs.get_facet_dofs(facets)
         return np.unique(np.concatenate([view.all(f"u^{c + 1}") for c in comps]))
+
+    def node_set_dofs(
+        self, nodes: np.ndarray, components: Sequence[int] | None = None
+    ) -> np.ndarray:
+        """DOFs (local) of the mesh vertices ``nodes`` for the given components."""
+        comps = self._components(f"a node set of solid '{self.name}'", components)
+        nodes = np.asarray(nodes)
+        if nodes.dtype == bool:
+            if nodes.shape != (self.n_nodes,):
+                raise ContactInputError(
+                    f"DirichletBC node mask of solid '{self.name}' has shape {nodes.shape}; "
+                    f"must be ({self.n_nodes},), one entry per mesh vertex"
+                )
+            nodes = np.flatnonzero(nodes)
+        if nodes.size == 0 or not np.issubdtype(nodes.dtype, np.integer):
+            raise ContactInputError(
+                f"DirichletBC node set of solid '{self.name}': {nodes!r}; must be a non-empty "
+                "array of mesh vertex ids or a boolean mask over the vertices"
+            )
+        bad = (nodes < 0) | (nodes >= self.n_nodes)
+        if bad.any():
+            raise ContactInputError(
+                f"DirichletBC node set of solid '{self.name}': vertex id {int(nodes[bad][0])} "
+                f"is outside 0..{self.n_nodes - 1}"
+            )
+        return np.unique(self.dofs.nodal_dofs[list(comps)][:, nodes].ravel())

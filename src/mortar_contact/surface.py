@@ -2,9 +2,8 @@
 
 In 2D a surface is a chain of straight segments. Every segment is oriented so that its
 normal :math:`n = (t_y, -t_x)/|t|`, :math:`t = x_2 - x_1`, points out of the body; the
-nodal normal is the average of the adjacent segment normals weighted by the inverse
-segment length (see ``codegen/generate_mortar_line2.py``), computed deterministically from
-the given coordinates.
+nodal normals (:mod:`mortar_contact.conditions.normals`) average the adjacent segment
+normals weighted by the inverse segment length and by the covered part of each segment.
 """
 
 from __future__ import annotations
@@ -31,6 +30,9 @@ class Surface:
         Facet connectivity into ``nodes``, oriented with the outward normal on the right.
     prev_node, next_node : (n_nodes,) int
         Neighbour along the chain (into ``nodes``), ``-1`` at an end.
+    prev_facet, next_facet : (n_nodes,) int
+        Segment ``(prev_node, node)`` and ``(node, next_node)`` (into ``facets``), ``-1``
+        at an end.
     """
 
     def __new__(cls, solid: Solid, boundary: str):
@@ -76,6 +78,11 @@ class Surface:
         self.prev_node = -np.ones(n_nodes, dtype=np.int64)
         self.next_node[self.facets[:, 0]] = self.facets[:, 1]
         self.prev_node[self.facets[:, 1]] = self.facets[:, 0]
+        #: segment (prev, node) and (node, next) of each node, -1 at an end
+        self.prev_facet = -np.ones(n_nodes, dtype=np.int64)
+        self.next_facet = -np.ones(n_nodes, dtype=np.int64)
+        self.prev_facet[self.facets[:, 1]] = np.arange(self.facets.shape[0])
+        self.next_facet[self.facets[:, 0]] = np.arange(self.facets.shape[0])
         self.facet_ids = facets
 
     @property

@@ -7,9 +7,8 @@ when a quad4 takes part. Their derivatives include the variation of the auxiliar
 the clip polygon and of the back projection. :mod:`mortar_contact.conditions.operators` then
 builds the dual basis, D, M and the weighted gap.
 
-Nodal normals are the normalised sums of the adjacent facet area vectors,
-:math:`n_j = v_j/|v_j|,\\ v_j = \\sum_{e \\ni j} a_e`, with
-:math:`\\delta n_j = (I - n_j n_j^T)\\,\\delta v_j / |v_j|`.
+Nodal normals are the normalised sums of the adjacent facet area vectors weighted by the
+covered part of each facet (:mod:`mortar_contact.conditions.normals`).
 """
 
 from __future__ import annotations
@@ -21,11 +20,18 @@ import numpy as np
 import scipy.sparse as sp
 
 from mortar_contact.conditions._generated import mortar_facet3 as gen
+from mortar_contact.conditions.normals import (
+    FacetCoverage,
+    NormalRule,
+    facet3_normals,
+    pair_coverage_derivative,
+)
 from mortar_contact.conditions.operators import (
     MortarOperators,
     add_normal_variation,
     assemble_operators,
     dual_coefficients,
+    reference_weights,
 )
 from mortar_contact.segmentation.facet3 import Segmentation3D
 
@@ -137,7 +143,7 @@ def assemble_mortar_facet3(
     slave_facets: np.ndarray,
     master_facets: np.ndarray,
     seg: Segmentation3D,
-    normals: np.ndarray,
+    normals: np.ndarray | NormalRule,
     s_dofs: np.ndarray,
     m_dofs: np.ndarray,
     n_dofs: int,
@@ -145,6 +151,7 @@ def assemble_mortar_facet3(
     normal_derivative: sp.spmatrix | None = None,
     basis: str = "dual",
     rows: np.ndarray | None = None,
+    reference_sizes: np.ndarray | None = None,
 ) -> MortarOperators:
     """Assemble D, M, the weighted gap and their linearisation of a 3D interface.
 
@@ -156,8 +163,10 @@ def assemble_mortar_facet3(
         Facet connectivity into the node arrays.
     seg : Segmentation3D
         Clip polygons of the candidate pairs at ``xs``, ``xm``.
-    normals : (n_slave, 3)
-        Nodal normals.
+    normals : (n_slave, 3) array, or a callable
+        Nodal normals, or a rule that returns ``(normals, normal_derivative or None)``
+        from the :class:`~mortar_contact.conditions.normals.FacetCoverage` of this
+        segmentation.
     s_dofs, m_dofs : (n_slave, 3), (n_master, 3)
         Global DOFs of the surface nodes.
     lam : (n_slave,), optional
@@ -169,6 +178,9 @@ def assemble_mortar_facet3(
     rows : (n_slave,) bool, optional
         Slave nodes whose rows of ``G`` and ``dD`` are assembled (default all; see
         :func:`~mortar_contact.conditions.operators.with_derivative_rows`).
+    reference_sizes : (n_sf,), optional
+        Slave facet areas in the reference configuration: ``D_ref`` of the result then
+        holds the covered parts :math:`\\int N_j` measured in the reference areas.
     """
     standard = basis == "standard"
     sub = seg.take(np.argsort(seg.slave_facet, kind="stable"))
@@ -197,6 +209,19 @@ def assemble_mortar_facet3(
     nmom = ks * ks + ks
     me = np.zeros((n_sf, nmom))
     np.add.at(me, ps, vals[:, :nmom])
+    if callable(normals):
+        kk = ks * ks
+
+        def d_covered() -> sp.csr_matrix:
+            fill_jac(np.ones(xs.shape[0], dtype=bool))
+            return pair_coverage_derivative(
+                ps, pm, jac[:, kk : kk + ks].sum(axis=1), slave_facets, master_facets,
+                s_dofs, m_dofs, n_dofs,
+            )  # fmt: skip
+
+        normals, normal_derivative = normals(
+            FacetCoverage(covered=me[:, kk : kk + ks].sum(axis=1), d_covered=d_covered)
+        )
     from mortar_contact.surface3d import facet_area_vectors
 
     area = np.linalg.norm(facet_area_vectors(xs, slave_facets), axis=1)
@@ -218,6 +243,10 @@ def assemble_mortar_facet3(
     if normal_derivative is not None:
         lam_arr = None if lam is None else np.asarray(lam, dtype=float)
         mo = add_normal_variation(mo, normal_derivative, xs, xm, lam_arr, s_dofs, m_dofs)
+    if reference_sizes is not None:
+        mo.D_ref = reference_weights(vals[:, ks * ks : ks * ks + ks], ps, slave_facets,
+                                     reference_sizes / area, xs.shape[0])  # fmt: skip
+    mo.normals = normals
     return mo
 
 
@@ -227,43 +256,8 @@ def nodal_normals(
     dofs: np.ndarray | None = None,
     n_dofs: int = 0,
 ) -> tuple[np.ndarray, sp.csr_matrix | None]:
-    """Unit nodal normals of a tri3 / quad4 surface and, when ``dofs`` (n_nodes, 3) is
-    given, their derivative as a sparse (3 n_nodes, n_dofs) matrix (row 3 j + c)."""
-    n_f, k = facets.shape
-    a = np.empty((n_f, 3))
-    da = np.empty((n_f, 3, 3 * k))
-    getattr(gen, f"area_vector_{FACET_NAMES[k]}")(
-        np.ascontiguousarray(x[facets].reshape(n_f, -1)), a, da
-    )
-    n_nodes = x.shape[0]
-    v = np.zeros((n_nodes, 3))
-    for i in range(k):
-        np.add.at(v, facets[:, i], a)
-    nv = np.linalg.norm(v, axis=1)
-    n = v / nv[:, None]
-    if dofs is None:
-        return n, None
-    # dv_j / dx: every facet around j contributes da (3, 3k) at the DOFs of its nodes
-    rows, cols, vals = [], [], []
-    col = dofs[facets].reshape(n_f, 3 * k)  # coordinate 3 node + comp
-    for i in range(k):
-        j = facets[:, i]
-        rows.append(np.broadcast_to((3 * j)[:, None, None] + np.arange(3)[None, :, None], da.shape))
-        cols.append(np.broadcast_to(col[:, None, :], da.shape))
-        vals.append(da)
-    dv = sp.csr_matrix(
-        (
-            np.concatenate([q.ravel() for q in vals]),
-            (np.concatenate([q.ravel() for q in rows]), np.concatenate([q.ravel() for q in cols])),
-        ),
-        shape=(3 * n_nodes, n_dofs),
-    )
-    # projector (I - n n^T) / |v| per node, block diagonal
-    P = (np.eye(3)[None] - n[:, :, None] * n[:, None, :]) / nv[:, None, None]
-    r = (3 * np.arange(n_nodes)[:, None, None] + np.arange(3)[None, :, None]) * np.ones((1, 1, 3))
-    c = (3 * np.arange(n_nodes)[:, None, None] + np.arange(3)[None, None, :]) * np.ones((1, 3, 1))
-    Pm = sp.csr_matrix(
-        (P.ravel(), (r.ravel().astype(np.int64), c.ravel().astype(np.int64))),
-        shape=(3 * n_nodes, 3 * n_nodes),
-    )
-    return n, (Pm @ dv).tocsr()
+    """Unit nodal normals of a tri3 / quad4 surface with every facet counted fully
+    (:func:`~mortar_contact.conditions.normals.facet3_normals` without a coverage) and,
+    when ``dofs`` (n_nodes, 3) is given, their derivative as a sparse (3 n_nodes, n_dofs)
+    matrix (row 3 j + c)."""
+    return facet3_normals(facets, x, None, dofs, n_dofs)

@@ -23,10 +23,16 @@ import numpy as np
 import scipy.sparse as sp
 
 from mortar_contact.conditions._generated import mortar_line2 as gen
+from mortar_contact.conditions.normals import (
+    FacetCoverage,
+    NormalRule,
+    pair_coverage_derivative,
+)
 from mortar_contact.conditions.operators import (
     MortarOperators,
     add_normal_variation,
     assemble_operators,
+    reference_weights,
 )
 
 #: Covered fraction of a slave element below which it carries no dual basis.
@@ -49,14 +55,15 @@ def assemble_mortar_line2(
     pair_slave: np.ndarray,
     pair_master: np.ndarray,
     case: np.ndarray,
-    normals: np.ndarray,
+    normals: np.ndarray | NormalRule,
     s_dofs: np.ndarray,
     m_dofs: np.ndarray,
     n_dofs: int,
     lam: np.ndarray | None = None,
-    normal_derivative: tuple[np.ndarray, np.ndarray] | None = None,
+    normal_derivative: sp.spmatrix | None = None,
     basis: str = "dual",
     rows: np.ndarray | None = None,
+    reference_sizes: np.ndarray | None = None,
 ) -> MortarLine2:
     """Assemble D, M, the weighted gap and their linearisation.
 
@@ -68,22 +75,28 @@ def assemble_mortar_line2(
         Surface facet connectivity into the node arrays.
     pair_slave, pair_master, case :
         The segmentation (pairs with a non-empty overlap and their overlap case flags).
-    normals : (n_slave, 2)
-        Nodal normals.
+    normals : (n_slave, 2) array, or a callable
+        Nodal normals, or a rule that returns ``(normals, normal_derivative or None)``
+        from the :class:`~mortar_contact.conditions.normals.FacetCoverage` of this
+        segmentation (the covered-area weighted normals of
+        :mod:`mortar_contact.conditions.normals`).
     s_dofs, m_dofs : (n_slave, 2), (n_master, 2)
         Global DOFs of the surface nodes (``-1`` is not allowed; use a dummy DOF).
     lam : (n_slave,), optional
         Multipliers at which the force tangent ``C`` is evaluated.
-    normal_derivative : (dn, stencil_nodes), optional
-        ``dn`` (n_slave, 2, 6) derivative of the nodal normals w.r.t. the coordinates of
-        (prev, node, next) and ``stencil_nodes`` (n_slave, 3) slave indices (-1 missing):
-        adds the normal variation to ``G`` and ``C``.
+    normal_derivative : (2 n_slave, n_dofs) sparse, optional
+        Derivative of the nodal normals (row 2 j + c): adds the normal variation to ``G``
+        and ``C``.
     basis : ``"dual"`` (biorthogonal multipliers, D diagonal) or ``"standard"``
         (:math:`\\Phi_j = N_j`: :math:`D_{jk} = \\int N_j N_k`, :math:`M_{jl} = \\int N_j
         \\hat N_l`; ``D`` then holds the row sums :math:`\\int N_j` and ``Ds`` the matrix).
     rows : (n_slave,) bool, optional
         Slave nodes whose rows of ``G`` and ``dD`` are assembled (default all; see
         :func:`~mortar_contact.conditions.operators.with_derivative_rows`).
+    reference_sizes : (n_sf,), optional
+        Slave segment lengths in the reference configuration: ``D_ref`` of the result
+        then holds the covered parts :math:`\\int N_j` measured in the reference lengths
+        (the area of the nominal pressure).
     """
     standard = basis == "standard"
     order = np.argsort(pair_slave, kind="stable")
@@ -100,10 +113,21 @@ def assemble_mortar_line2(
     gen.line2_pair_moments(xsp, xmp, case, vals, jac)
     me = np.zeros((n_sf, 5))
     np.add.at(me, pair_slave, vals[:, :5])
+    if callable(normals):
+        normals, normal_derivative = normals(
+            FacetCoverage(
+                covered=me[:, 3] + me[:, 4],
+                d_covered=lambda: pair_coverage_derivative(
+                    pair_slave, pair_master, jac[:, 3] + jac[:, 4], slave_facets,
+                    master_facets, s_dofs, m_dofs, n_dofs,
+                ),
+            )
+        )  # fmt: skip
     # an element covered on a sliver (below 1e-10 of its length) gets no dual basis: its
     # moment matrix is singular to round-off, and its share of D and M is negligible
     d = xs[slave_facets[:, 1]] - xs[slave_facets[:, 0]]
-    covered = (npair > 0) & (me[:, 3] + me[:, 4] > SLIVER * np.hypot(d[:, 0], d[:, 1]))
+    length = np.hypot(d[:, 0], d[:, 1])
+    covered = (npair > 0) & (me[:, 3] + me[:, 4] > SLIVER * length)
     a = np.zeros((n_sf, 2, 2))
     da = np.zeros((n_sf, 4, 6))
     if standard:
@@ -124,22 +148,12 @@ def assemble_mortar_line2(
         pair_slave, pair_master, normals, s_dofs, m_dofs, n_dofs, lam, standard, rows=rows,
     )  # fmt: skip
     if normal_derivative is not None:
-        dn, stencil = normal_derivative
         mo = add_normal_variation(
-            mo, _normal_matrix(dn, stencil, s_dofs, n_dofs), xs, xm,
+            mo, normal_derivative, xs, xm,
             None if lam is None else np.asarray(lam, dtype=float), s_dofs, m_dofs,
         )  # fmt: skip
+    if reference_sizes is not None:
+        mo.D_ref = reference_weights(vals[:, 3:5], pair_slave, slave_facets,
+                                     reference_sizes / length, xs.shape[0])  # fmt: skip
+    mo.normals = normals
     return mo
-
-
-def _normal_matrix(dn: np.ndarray, stencil: np.ndarray, s_dofs: np.ndarray, n_dofs: int):
-    """Sparse (2 n_slave, n_dofs) derivative of the nodal normals from the line2 stencil
-    ``dn`` (n_slave, 2, 6) over (prev, node, next) (``stencil`` -1 where missing)."""
-    n_s = dn.shape[0]
-    valid = stencil >= 0
-    cols = s_dofs[np.where(valid, stencil, 0)].reshape(n_s, 6)  # coordinate 2 slot + comp
-    mask = np.repeat(valid, 2, axis=1)
-    rows = (2 * np.arange(n_s)[:, None, None] + np.arange(2)[None, :, None]) * np.ones((1, 1, 6))
-    c = np.broadcast_to(cols[:, None, :], dn.shape)
-    m = np.broadcast_to(mask[:, None, :], dn.shape)
-    return sp.csr_matrix((dn[m], (rows[m].astype(np.int64), c[m])), shape=(2 * n_s, n_dofs))

@@ -59,6 +59,25 @@ class MortarOperators:
     derivatives: Callable[[np.ndarray], tuple[sp.csr_matrix, sp.csr_matrix]] | None = None
     #: builds ``C`` at other multipliers from the stored moments (the geometry is the same)
     force_tangent: Callable[[np.ndarray], sp.csr_matrix] | None = None
+    #: the covered parts :math:`\int N_j` measured in reference facet sizes (the area of
+    #: the nominal pressure), when the assembler was given them
+    D_ref: np.ndarray | None = None
+    #: the nodal normals the operators were assembled with
+    normals: np.ndarray | None = None
+
+
+def reference_weights(
+    de: np.ndarray, pair_slave: np.ndarray, slave_facets: np.ndarray, scale: np.ndarray,
+    n_nodes: int,
+) -> np.ndarray:  # fmt: skip
+    """:math:`D^0_j = \\sum_e (A^0_e / A_e) \\sum_{\\text{pairs of } e} D^e_j`: the covered
+    part of every slave node's shape function with each facet's area taken in the
+    reference configuration (``scale`` (n_sf,) = reference / current facet size). The
+    nodal force :math:`D_{jj}\\lambda_j` divided by it is the nominal pressure, force per
+    reference area; ``de`` (n_pairs, ks) are the pair moments :math:`\\int N_i`."""
+    out = np.zeros(n_nodes)
+    np.add.at(out, slave_facets[pair_slave].ravel(), (de * scale[pair_slave, None]).ravel())
+    return out
 
 
 def with_derivative_rows(mo: MortarOperators, rows: np.ndarray) -> MortarOperators:

@@ -89,25 +89,24 @@ class _PairData:
     h_elem: np.ndarray
     w: np.ndarray
     eps: np.ndarray
-    normals0: np.ndarray
+    #: slave facet sizes (length, area) in the reference configuration
+    size0: np.ndarray
+    #: the nodal normals of the reference configuration, weighted by its coverage (set by
+    #: the first evaluation there, :func:`_reference_base`)
+    normals0: np.ndarray | None = None
 
 
-def _nodal_normals(surface, xs: np.ndarray, s_dofs: np.ndarray, n_dofs: int, derivative: bool):
-    """Nodal normals of a slave surface and, when asked, their derivative in the form the
-    dimension's assembler takes (2D: stencil arrays; 3D: a sparse matrix)."""
+def _normal_rule(surface, xs: np.ndarray, s_dofs: np.ndarray, n_dofs: int, derivative: bool):
+    """The covered-area weighted nodal normals of a slave surface at the coordinates
+    ``xs`` (:mod:`mortar_contact.conditions.normals`), as the rule the assemblers call
+    with the coverage of their segmentation; with ``derivative`` it also returns the
+    sparse derivative of the normals."""
+    from mortar_contact.conditions.normals import facet3_normals, line2_normals
+
+    dofs = s_dofs if derivative else None
     if xs.shape[1] == 3:
-        from mortar_contact.conditions.mortar_facet3 import nodal_normals
-
-        if derivative:
-            return nodal_normals(xs, surface.facets, s_dofs, n_dofs)
-        return nodal_normals(xs, surface.facets)[0], None
-    from mortar_contact.conditions._generated import mortar_line2 as gen
-
-    stencil, flags, nodes = surface.normal_stencil(xs)
-    n = np.empty((xs.shape[0], 2))
-    dn = np.empty((xs.shape[0], 2, 6))
-    gen.line2_nodal_normal(np.ascontiguousarray(stencil), flags, n, dn)
-    return n, ((dn, nodes) if derivative else None)
+        return lambda cov: facet3_normals(surface.facets, xs, cov, dofs, n_dofs)
+    return lambda cov: line2_normals(surface, xs, cov, dofs, n_dofs)
 
 
 #: Wall time of the phases of the step being solved (search, segmentation, kernels,
@@ -115,11 +114,13 @@ def _nodal_normals(surface, xs: np.ndarray, s_dofs: np.ndarray, n_dofs: int, der
 _TIMINGS: dict = defaultdict(float)
 
 
-def _operators(pd: _PairData, xs, xm, normals, nder, n_dofs: int, basis: str):
+def _operators(pd: _PairData, xs, xm, normals, n_dofs: int, basis: str):
     """Segment the candidate pairs at the current coordinates and assemble the values of
     the mortar operators (2D line2 or 3D tri3 / quad4): no rows of G and dD and no C, which
     :meth:`_Contact.with_rows` and :meth:`_Contact.with_multipliers` add from the stored
-    pair moments for a state that goes on to a solve."""
+    pair moments for a state that goes on to a solve. ``normals``: the nodal normals, or
+    the rule that computes them (and their derivative) from the coverage of this
+    segmentation."""
     rows = np.zeros(pd.s_nodes.shape[0], dtype=bool)
     t0 = time.perf_counter()
     if xs.shape[1] == 3:
@@ -130,7 +131,7 @@ def _operators(pd: _PairData, xs, xm, normals, nder, n_dofs: int, basis: str):
         t1 = time.perf_counter()
         out = assemble_mortar_facet3(
             xs, xm, pd.sf, pd.mf, seg, normals, pd.s_dofs, pd.m_dofs, n_dofs,
-            normal_derivative=nder, basis=basis, rows=rows,
+            basis=basis, rows=rows, reference_sizes=pd.size0,
         )  # fmt: skip
     else:
         from mortar_contact.conditions.mortar_line2 import assemble_mortar_line2
@@ -139,7 +140,7 @@ def _operators(pd: _PairData, xs, xm, normals, nder, n_dofs: int, basis: str):
         t1 = time.perf_counter()
         out = assemble_mortar_line2(
             xs, xm, pd.sf, pd.mf, seg.slave_facet, seg.master_facet, seg.case, normals,
-            pd.s_dofs, pd.m_dofs, n_dofs, normal_derivative=nder, basis=basis, rows=rows,
+            pd.s_dofs, pd.m_dofs, n_dofs, basis=basis, rows=rows, reference_sizes=pd.size0,
         )  # fmt: skip
     t2 = time.perf_counter()
     _TIMINGS["segmentation"] += t1 - t0
@@ -182,13 +183,12 @@ def _pair_data(problem, pair, u0: np.ndarray, reach, extra=None) -> _PairData:
         # the ALM parameter only steers the active-set test; above ~1e4 E/h that test
         # follows the round-off and linearisation error of the gap instead of the pressure
         eps = np.minimum(eps, ALM_NCP_CAP * e_min / h_elem)
-    x_normals = problem.X[s_nodes] if problem.settings.geometry == "reference" else xs
-    s_dofs = problem.node_dofs[s_nodes]
-    n0, _ = _nodal_normals(pair.slave, x_normals, s_dofs, problem.n_dofs, False)
+    X = problem.X[s_nodes]
+    size0 = pair.slave.facet_areas(X) if xs.shape[1] == 3 else pair.slave.facet_lengths(X)
     return _PairData(
-        s_nodes=s_nodes, m_nodes=m_nodes, s_dofs=s_dofs, m_dofs=problem.node_dofs[m_nodes],
-        sf=pair.slave.facets, mf=pair.master.facets, cand_s=cs, cand_m=cm,
-        h=h, h_elem=h_elem, w=w, eps=eps, normals0=n0,
+        s_nodes=s_nodes, m_nodes=m_nodes, s_dofs=problem.node_dofs[s_nodes],
+        m_dofs=problem.node_dofs[m_nodes], sf=pair.slave.facets, mf=pair.master.facets,
+        cand_s=cs, cand_m=cm, h=h, h_elem=h_elem, w=w, eps=eps, size0=size0,
     )  # fmt: skip
 
 
@@ -197,6 +197,9 @@ class _Contact:
     """Stacked mortar quantities of all pairs at one state."""
 
     D: np.ndarray
+    #: the covered parts of the slave shape functions in reference facet sizes (the area
+    #: of the nominal pressure, MortarOperators.D_ref)
+    D_ref: np.ndarray
     gap: np.ndarray
     normals: np.ndarray
     Bt: sp.csr_matrix
@@ -262,14 +265,20 @@ def _evaluate_current(problem, pdata, pairs, u, nv: bool = False) -> _Contact:
     parts = []
     for pd, pair in zip(pdata, pairs, strict=True):
         xs, xm = x[pd.s_nodes], x[pd.m_nodes]
-        if nv:
-            n, nder = _nodal_normals(pair.slave, xs, pd.s_dofs, problem.n_dofs, True)
+        if nv or pd.normals0 is None:
+            # current normals (with their derivative), or the reference ones at the first
+            # evaluation of a step, which is at the reference configuration
+            normals = _normal_rule(pair.slave, xs, pd.s_dofs, problem.n_dofs, nv)
         else:
-            n, nder = pd.normals0, None
-        mo = _operators(pd, xs, xm, n, nder, problem.n_dofs, problem.formulation.basis)
+            normals = pd.normals0
+        mo = _operators(pd, xs, xm, normals, problem.n_dofs, problem.formulation.basis)
+        n = mo.normals
+        if not nv and pd.normals0 is None:
+            pd.normals0 = n
         parts.append((mo, n))
     return _Contact(
         D=np.concatenate([m.D for m, _ in parts]),
+        D_ref=np.concatenate([m.D_ref for m, _ in parts]),
         gap=np.concatenate([m.gap for m, _ in parts]),
         normals=np.concatenate([n for _, n in parts]),
         Bt=sp.hstack([m.Bt for m, _ in parts]).tocsr(),
@@ -286,6 +295,8 @@ def _evaluate_current(problem, pdata, pairs, u, nv: bool = False) -> _Contact:
 
 def _reference_base(problem, pdata, pairs):
     """Mortar quantities at the undeformed configuration (computed once per step)."""
+    for pd in pdata:
+        pd.normals0 = None  # weighted by the coverage of this step's candidate pairs
     c0 = _evaluate_current(problem, pdata, pairs, np.zeros(problem.n_dofs))
     return c0, c0.Bt.T.tocsr()
 
@@ -297,7 +308,7 @@ def _evaluate_reference(problem, base, u) -> _Contact:
     c0, B = base
     n = problem.n_dofs
     return _Contact(
-        D=c0.D, gap=c0.gap + B @ u, normals=c0.normals, Bt=c0.Bt, G=B,
+        D=c0.D, D_ref=c0.D_ref, gap=c0.gap + B @ u, normals=c0.normals, Bt=c0.Bt, G=B,
         dD=sp.csr_matrix((c0.D.shape[0], n)), C=sp.csr_matrix((n, n)),
         sdofs=c0.sdofs, h=c0.h, w=c0.w, eps=c0.eps,
     )  # fmt: skip
@@ -384,7 +395,7 @@ def solve_step(problem, load_factor: float) -> StepResult:
     for attempt in range(MAX_RESEARCH + 1):
         pdata = [_pair_data(problem, p, u0, r, e)
                  for p, r, e in zip(problem.pairs, radii, extra, strict=True)]  # fmt: skip
-        st, active, D = _newton(problem, pdata, target, load_factor)
+        st, active, c = _newton(problem, pdata, target, load_factor)
         u, lam, history = st.u, st.lam, st.history
         x = problem.contact_coordinates(u)
         offs = np.cumsum([0] + [pd.s_nodes.shape[0] for pd in pdata])
@@ -431,12 +442,24 @@ def solve_step(problem, load_factor: float) -> StepResult:
         linear_solver=st.linear_solver,
         timings=dict(_TIMINGS),
         history=history,
-        weights=[D[offs[k] : offs[k + 1]] for k in range(len(pdata))],
+        weights=[c.D[offs[k] : offs[k + 1]] for k in range(len(pdata))],
+        pressure=[_nominal_pressure(c, lam)[offs[k] : offs[k + 1]] for k in range(len(pdata))],
         size_ratio=[
             _size_ratio(problem, pair, pd, x, active[offs[k] : offs[k + 1]])
             for k, (pair, pd) in enumerate(zip(problem.pairs, pdata, strict=True))
         ],
     )
+
+
+def _nominal_pressure(c: _Contact, lam: np.ndarray) -> np.ndarray:
+    r"""Contact force per reference area of every slave node,
+    :math:`p^0_j = -n_j\cdot f_j / D^0_j` with the slave force
+    :math:`f = B^T\lambda` (dual multipliers: :math:`f_j = -D_{jj}\lambda_j n_j`) and the
+    covered part of the node's shape function in reference facet sizes :math:`D^0_j`
+    (zero where nothing is covered)."""
+    f = (c.Bt @ lam)[c.sdofs]  # (n_slave, dim) force on each slave node
+    fn = -np.einsum("ij,ij->i", f, c.normals)
+    return np.where(c.D_ref > 0, fn / np.where(c.D_ref > 0, c.D_ref, 1.0), 0.0)
 
 
 def _size_ratio(problem, pair, pd: _PairData, x: np.ndarray, active: np.ndarray) -> float:
@@ -533,7 +556,7 @@ def _newton(problem, pdata, u_start, load_factor):
     t0 = time.perf_counter()
     st.u = solver.complete(st.u)
     _TIMINGS["linear_solve"] += time.perf_counter() - t0
-    return st, active, c.D
+    return st, active, c
 
 
 def _elastic_step(problem, u: np.ndarray, load_factor: float) -> StepResult:

@@ -3,7 +3,7 @@
 Generator: codegen/generate_mortar_line2.py
 Command: python -m codegen.generate_mortar_line2
 sympy: 1.14.0
-Generator source hash: 87b99b228052b8a7
+Generator source hash: a9a86fbc2ab8afb7
 """
 
 # fmt: off
@@ -345,7 +345,7 @@ def line2_dual_coefficients(me):
 
 
 def line2_nodal_normal(x, w):
-    """Unit nodal normal from the segments (prev, node) and (node, next), each unit normal weighted by 1/length, and its derivative w.r.t. (prev, node, next). (NumPy reference twin; returns the outputs)."""
+    """Unit nodal normal from the segments (prev, node) and (node, next), each unit normal weighted by w/length, and its derivatives w.r.t. (prev, node, next) and w. (NumPy reference twin; returns the outputs)."""
     n_rows = x.shape[0]
     x0 = x[:, 0]
     x1 = x[:, 1]
@@ -358,65 +358,76 @@ def line2_nodal_normal(x, w):
     t0 = -x3 + x5
     t1 = x2 - x4
     t2 = t0**2 + t1**2
-    t3 = hn/t2
-    t4 = -x1 + x3
-    t5 = x0 - x2
-    t6 = t4**2 + t5**2
-    t7 = hp/t6
-    t8 = 2*x2
-    t9 = -t8 + 2*x0
-    t10 = hp/t6**2
-    t11 = -t10*t9
-    t12 = -t7
-    t13 = 2*x3
-    t14 = -t13 + 2*x1
-    t15 = -t10*t14
-    t16 = t8 - 2*x4
-    t17 = hn/t2**2
-    t18 = -t16*t17
-    t19 = t10*t9
-    t20 = -t3
-    t21 = t13 - 2*x5
-    t22 = -t17*t21
-    t23 = t10*t14
-    t24 = t16*t17
-    t25 = t17*t21
-    vx = t0*t3 + t4*t7
-    t26 = vx**2
-    vy = t1*t3 + t5*t7
-    t27 = vy**2
-    dvx_0 = t11*t4
-    dvy_0 = t11*t5 + t7
-    dvx_1 = t12 + t15*t4
-    dvy_1 = t15*t5
-    dvx_2 = t0*t18 + t19*t4
-    dvy_2 = t1*t18 + t12 + t19*t5 + t3
-    dvx_3 = t0*t22 + t20 + t23*t4 + t7
-    dvy_3 = t1*t22 + t23*t5
-    dvx_4 = t0*t24
-    dvy_4 = t1*t24 + t20
-    dvx_5 = t0*t25 + t3
-    dvy_5 = t1*t25
-    nv = numpy.sqrt(t26 + t27)
-    t28 = nv**(-1.0)
-    t29 = nv**(-3.0)
-    t30 = t29*vx*vy
-    t31 = -t26*t29 + t28
-    t32 = -t27*t29 + t28
+    t3 = t2**(-1.0)
+    t4 = hn*t3
+    t5 = -x1 + x3
+    t6 = x0 - x2
+    t7 = t5**2 + t6**2
+    t8 = t7**(-1.0)
+    t9 = hp*t8
+    t10 = 2*x2
+    t11 = -t10 + 2*x0
+    t12 = hp/t7**2
+    t13 = -t11*t12
+    t14 = -t9
+    t15 = 2*x3
+    t16 = -t15 + 2*x1
+    t17 = -t12*t16
+    t18 = t10 - 2*x4
+    t19 = hn/t2**2
+    t20 = -t18*t19
+    t21 = t11*t12
+    t22 = -t4
+    t23 = t15 - 2*x5
+    t24 = -t19*t23
+    t25 = t12*t16
+    t26 = t18*t19
+    t27 = t19*t23
+    t35 = t6*t8
+    t36 = t5*t8
+    t37 = t1*t3
+    t38 = t0*t3
+    vx = t0*t4 + t5*t9
+    t28 = vx**2
+    vy = t1*t4 + t6*t9
+    t29 = vy**2
+    dvx_0 = t13*t5
+    dvy_0 = t13*t6 + t9
+    dvx_1 = t14 + t17*t5
+    dvy_1 = t17*t6
+    dvx_2 = t0*t20 + t21*t5
+    dvy_2 = t1*t20 + t14 + t21*t6 + t4
+    dvx_3 = t0*t24 + t22 + t25*t5 + t9
+    dvy_3 = t1*t24 + t25*t6
+    dvx_4 = t0*t26
+    dvy_4 = t1*t26 + t22
+    dvx_5 = t0*t27 + t4
+    dvy_5 = t1*t27
+    nv = numpy.sqrt(t28 + t29)
+    t30 = nv**(-1.0)
+    t31 = nv**(-3.0)
+    t32 = t31*vx*vy
+    t33 = -t28*t31 + t30
+    t34 = -t29*t31 + t30
     n = numpy.zeros((n_rows, 2))
     dn = numpy.zeros((n_rows, 2, 6))
-    n[:, 0] = t28*vx
-    n[:, 1] = t28*vy
-    dn[:, 0, 0] = dvx_0*t31 - dvy_0*t30
-    dn[:, 0, 1] = dvx_1*t31 - dvy_1*t30
-    dn[:, 0, 2] = dvx_2*t31 - dvy_2*t30
-    dn[:, 0, 3] = dvx_3*t31 - dvy_3*t30
-    dn[:, 0, 4] = dvx_4*t31 - dvy_4*t30
-    dn[:, 0, 5] = dvx_5*t31 - dvy_5*t30
-    dn[:, 1, 0] = -dvx_0*t30 + dvy_0*t32
-    dn[:, 1, 1] = -dvx_1*t30 + dvy_1*t32
-    dn[:, 1, 2] = -dvx_2*t30 + dvy_2*t32
-    dn[:, 1, 3] = -dvx_3*t30 + dvy_3*t32
-    dn[:, 1, 4] = -dvx_4*t30 + dvy_4*t32
-    dn[:, 1, 5] = -dvx_5*t30 + dvy_5*t32
-    return n, dn
+    dnw = numpy.zeros((n_rows, 2, 2))
+    n[:, 0] = t30*vx
+    n[:, 1] = t30*vy
+    dn[:, 0, 0] = dvx_0*t33 - dvy_0*t32
+    dn[:, 0, 1] = dvx_1*t33 - dvy_1*t32
+    dn[:, 0, 2] = dvx_2*t33 - dvy_2*t32
+    dn[:, 0, 3] = dvx_3*t33 - dvy_3*t32
+    dn[:, 0, 4] = dvx_4*t33 - dvy_4*t32
+    dn[:, 0, 5] = dvx_5*t33 - dvy_5*t32
+    dn[:, 1, 0] = -dvx_0*t32 + dvy_0*t34
+    dn[:, 1, 1] = -dvx_1*t32 + dvy_1*t34
+    dn[:, 1, 2] = -dvx_2*t32 + dvy_2*t34
+    dn[:, 1, 3] = -dvx_3*t32 + dvy_3*t34
+    dn[:, 1, 4] = -dvx_4*t32 + dvy_4*t34
+    dn[:, 1, 5] = -dvx_5*t32 + dvy_5*t34
+    dnw[:, 0, 0] = -t32*t35 + t33*t36
+    dnw[:, 0, 1] = -t32*t37 + t33*t38
+    dnw[:, 1, 0] = -t32*t36 + t34*t35
+    dnw[:, 1, 1] = -t32*t38 + t34*t37
+    return n, dn, dnw

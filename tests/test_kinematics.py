@@ -1,0 +1,173 @@
+"""What the default small-strain kinematics mean, checked on the set-ups users write first.
+
+* The nodal normals are those of the reference configuration, weighted by the covered
+  area of each facet: a slave surface that wraps a corner (top and side, only the top
+  touches) gives the solution of the top alone, and a sloped interface that rotates under
+  a 10 % strain gives the same answer in one load step and in ten.
+* ``StepResult.pressure`` is the nominal pressure (force per reference area); patch tests
+  report the applied traction to round-off in it. The multipliers are per current area.
+"""
+
+import numpy as np
+import pytest
+import skfem
+
+import mortar_contact as mc
+
+P = 7.0
+
+
+def block2d(y0, y1, n, quad=False):
+    M = skfem.MeshQuad if quad else skfem.MeshTri
+    m = M.init_tensor(np.linspace(0, 1, n + 1), np.linspace(y0, y1, n + 1))
+    return m.with_boundaries({
+        "bottom": lambda x: np.isclose(x[1], y0),
+        "top": lambda x: np.isclose(x[1], y1),
+        "left": lambda x: np.isclose(x[0], 0.0),
+        "top_right": lambda x: np.isclose(x[1], y1) | np.isclose(x[0], 1.0),
+    })  # fmt: skip
+
+
+def readme_problem(slave: str, E=1000.0, settings=None, quad=False):
+    """The README's usage problem; ``slave`` names the lower block's slave boundary."""
+    lower = mc.Solid(block2d(-1.0, 0.0, 4, quad), E=E, nu=0.3, name="lower")
+    upper = mc.Solid(block2d(0.0, 1.0, 7, quad), E=E, nu=0.3, name="upper")
+    return mc.ContactProblem(
+        [lower, upper],
+        [mc.ContactPair(slave=(lower, slave), master=(upper, "bottom"))],
+        dirichlet=[
+            mc.DirichletBC(lower, "bottom", (1,)),
+            mc.DirichletBC(lower, "left", (0,)),
+            mc.DirichletBC(upper, "left", (0,)),
+        ],
+        loads=[mc.TractionLoad(upper, "top", (0.0, -P))],
+        settings=settings,
+    )
+
+
+@pytest.mark.parametrize("geometry", ["current", "reference"])
+@pytest.mark.parametrize("quad", [False, True], ids=["P1", "Q1"])
+def test_corner_wrapping_slave_gives_the_solution_of_the_top_alone_2d(geometry, quad):
+    settings = mc.NewtonSettings(geometry=geometry)
+    top = readme_problem("top", settings=settings, quad=quad)
+    wrap = readme_problem("top_right", settings=settings, quad=quad)
+    rt, rw = top.solve(), wrap.solve()
+    np.testing.assert_allclose(rw.u, rt.u, rtol=0, atol=1e-10 * np.abs(rt.u).max())
+    X = wrap.X[wrap.surface_nodes(wrap.pairs[0].slave)]
+    on_top = np.isclose(X[:, 1], 0.0)
+    # the applied traction, per reference length, at every node of the top (the corner too)
+    np.testing.assert_allclose(rw.pressure[0][on_top], P, rtol=1e-10)
+    np.testing.assert_allclose(rt.pressure[0], P, rtol=1e-10)
+    assert not rw.active[0][~on_top].any()
+    assert np.all(rw.pressure[0][~on_top] == 0.0)
+
+
+def block3d(z0, z1, n, kind):
+    M = {"tet": skfem.MeshTet, "hex": skfem.MeshHex}[kind]
+    g = np.linspace(0, 1, n + 1)
+    m = M.init_tensor(g, g, np.linspace(z0, z1, n + 1))
+    return m.with_boundaries({
+        "bottom": lambda x: np.isclose(x[2], z0),
+        "top": lambda x: np.isclose(x[2], z1),
+        "top_sides": lambda x: np.isclose(x[2], z1) | np.isclose(x[0], 1.0)
+        | np.isclose(x[1], 1.0),
+        "x0": lambda x: np.isclose(x[0], 0.0),
+        "y0": lambda x: np.isclose(x[1], 0.0),
+    })  # fmt: skip
+
+
+def patch3d(lower_kind, upper_kind, slave, n=(3, 4), moduli=(1000.0, 1000.0)):
+    """Lower block (slave ``slave``) under an upper block pressed by P; rollers at x = 0,
+    y = 0 and under the lower block."""
+    lo = mc.Solid(block3d(-1, 0, n[0], lower_kind), E=moduli[0], nu=0.3, name="lower")
+    up = mc.Solid(block3d(0, 1, n[1], upper_kind), E=moduli[1], nu=0.3, name="upper")
+    bcs = [mc.DirichletBC(lo, "bottom", (2,))]
+    for s in (lo, up):
+        bcs += [mc.DirichletBC(s, "x0", (0,)), mc.DirichletBC(s, "y0", (1,))]
+    return mc.ContactProblem(
+        [lo, up],
+        [mc.ContactPair(slave=(lo, slave), master=(up, "bottom"))],
+        dirichlet=bcs,
+        loads=[mc.TractionLoad(up, "top", (0.0, 0.0, -P))],
+    )
+
+
+@pytest.mark.parametrize("kinds", [("hex", "tet"), ("tet", "hex")])
+def test_corner_wrapping_slave_gives_the_solution_of_the_top_alone_3d(kinds):
+    top = patch3d(*kinds, "top")
+    wrap = patch3d(*kinds, "top_sides")
+    rt, rw = top.solve(), wrap.solve()
+    np.testing.assert_allclose(rw.u, rt.u, rtol=0, atol=1e-10 * np.abs(rt.u).max())
+    X = wrap.X[wrap.surface_nodes(wrap.pairs[0].slave)]
+    on_top = np.isclose(X[:, 2], 0.0)
+    np.testing.assert_allclose(rw.pressure[0][on_top], P, rtol=1e-10)
+    np.testing.assert_allclose(rt.pressure[0], P, rtol=1e-10)
+
+
+def test_readme_problem_reports_the_applied_traction():
+    """The multiplier is the pressure per deformed length, P / (1 + eps_xx); the nominal
+    pressure is P."""
+    pr = readme_problem("top")
+    r = pr.solve()
+    exx = 0.3 * P * 1.3 / 1000.0
+    np.testing.assert_allclose(r.pressure[0], P, rtol=1e-12)
+    np.testing.assert_allclose(r.multipliers[0], P / (1 + exx), rtol=1e-12)
+
+
+def sloped_meshes(n_lower, n_upper):
+    """The two bodies of a 45-degree sloped interface: below (0, 0)-(1, 0)-(1, 1.5)-(0, 0.5),
+    above (0, 0.5)-(1, 1.5)-(1, 2)-(0, 2), Q1 quads mapped from a tensor grid."""
+
+    def mapped(n, lower):
+        m = skfem.MeshQuad.init_tensor(np.linspace(0, 1, n + 1), np.linspace(0, 1, n + 1))
+        s, t = m.p
+        slope = 0.5 + s
+        y = t * slope if lower else slope + t * (2.0 - slope)
+        m = skfem.MeshQuad(np.stack([s, y]), m.t)
+        names = {"slope": lambda x: np.isclose(x[1], 0.5 + x[0])}
+        names["bottom" if lower else "top"] = lambda x: np.isclose(x[1], 0.0 if lower else 2.0)
+        return m.with_boundaries(names)
+
+    return mapped(n_lower, True), mapped(n_upper, False)
+
+
+def sloped_problem(E, settings=None):
+    """Every node held in x, the lower block fixed below, a downward traction P_s on the
+    upper top: the interface force has the vertical component P_s per unit width, so the
+    pressure per reference length is P_s (its normal turns under the vertical strain)."""
+    a, b = sloped_meshes(3, 4)
+    lo = mc.Solid(a, E=E, nu=0.29, name="lower")
+    up = mc.Solid(b, E=E, nu=0.29, name="upper")
+    return mc.ContactProblem(
+        [lo, up],
+        [mc.ContactPair(slave=(up, "slope"), master=(lo, "slope"))],
+        dirichlet=[
+            mc.DirichletBC(lo, "bottom"),
+            mc.DirichletBC(lo, np.arange(lo.n_nodes), (0,)),
+            mc.DirichletBC(up, np.arange(up.n_nodes), (0,)),
+        ],
+        loads=[mc.TractionLoad(up, "top", (0.0, -1e11))],
+        settings=settings,
+    )
+
+
+@pytest.mark.parametrize("steps", [1, 10])
+def test_sloped_patch_gives_the_same_pressure_in_one_step_and_in_ten(steps):
+    E = 7.6e11  # a vertical strain of 10 % in the lower body
+    pr = sloped_problem(E)
+    for k in range(1, steps + 1):
+        r = pr.solve(k / steps)
+    u = r.u[pr.node_dofs]
+    X = pr.X
+    lower = np.arange(pr.solids[0].n_nodes)
+    strain = -u[lower, 1] / np.where(X[lower, 1] > 0, X[lower, 1], 1.0)
+    assert 0.09 < strain[X[lower, 1] > 0].max() < 0.11
+    np.testing.assert_allclose(r.pressure[0], 1e11, rtol=1e-10)
+
+
+def test_sloped_patch_with_normal_variation_follows_the_turned_normal():
+    """With current normals (NewtonSettings(normal_variation=True)) the multiplier, per
+    current length, is the load: the vertical force P_s on the turned interface."""
+    pr = sloped_problem(7.6e11, mc.NewtonSettings(normal_variation=True))
+    r = pr.solve()
+    np.testing.assert_allclose(r.multipliers[0], 1e11, rtol=1e-10)
