@@ -171,3 +171,181 @@ def test_sloped_patch_with_normal_variation_follows_the_turned_normal():
     pr = sloped_problem(7.6e11, mc.NewtonSettings(normal_variation=True))
     r = pr.solve()
     np.testing.assert_allclose(r.multipliers[0], 1e11, rtol=1e-10)
+
+
+def rotate(mesh, angle):
+    c, s = np.cos(angle), np.sin(angle)
+    R = np.array([[c, -s], [s, c]])
+    return type(mesh)(R @ mesh.p, mesh.t), R
+
+
+def inclined_problem(E_slave, E_master, nu=0.3, angle=np.radians(20.0), p=1.0, settings=None):
+    """The patch test of a tri slave block [0, 1]^2 (4 x 4 cells) on a quad master block
+    [0, 1] x [-1, 0] (3 x 3), rotated by ``angle``: pressure p on the slave top and on the
+    master bottom, the rigid motions held by prescribing the exact displacement at three
+    nodes. Both blocks are in uniaxial stress p along the rotated normal; the returned
+    exact displacement is in global components."""
+
+    def strains(E):
+        return p * nu * (1 + nu) / E, -p * (1 - nu**2) / E  # tangential, normal
+
+    et_m, en_m = strains(E_master)
+    et_s, en_s = strains(E_slave)
+    lo = skfem.MeshQuad.init_tensor(np.linspace(0, 1, 4), np.linspace(-1, 0, 4))
+    up = skfem.MeshTri.init_tensor(np.linspace(0, 1, 5), np.linspace(0, 1, 5))
+
+    def exact_local(x, master):
+        if master:
+            return np.stack([et_m * x[0], en_m * (x[1] + 1)])
+        return np.stack([et_s * x[0], en_s * x[1] + en_m])
+
+    meshes, exact = [], []
+    for m, master in ((lo, True), (up, False)):
+        X = m.p.copy()
+        mr, R = rotate(m, angle)
+        y0, y1 = X[1].min(), X[1].max()
+        mr = mr.with_boundaries({
+            "bottom": lambda x, R=R, y0=y0: np.isclose((R.T @ x)[1], y0),
+            "top": lambda x, R=R, y1=y1: np.isclose((R.T @ x)[1], y1),
+        })  # fmt: skip
+        meshes.append(mr)
+        exact.append((R @ exact_local(X, master)).T)  # (n_nodes, 2)
+    n_t = R @ np.array([0.0, 1.0])
+    ms = mc.Solid(meshes[0], E=E_master, nu=nu, name="master")
+    ss = mc.Solid(meshes[1], E=E_slave, nu=nu, name="slave")
+    X_m, X_s = lo.p, up.p
+    origin = int(np.flatnonzero((X_m[0] == 0) & (X_m[1] == -1))[0])
+    right = int(np.flatnonzero(np.isclose(X_m[0], 1) & (X_m[1] == -1))[0])
+    left = int(np.flatnonzero((X_s[0] == 0) & np.isclose(X_s[1], 0.5))[0])
+    bcs = [
+        mc.DirichletBC(ms, [origin]),
+        mc.DirichletBC(ms, [right], (1,), float(exact[0][right, 1])),
+        mc.DirichletBC(ss, [left], (0,), float(exact[1][left, 0])),
+    ]
+    pr = mc.ContactProblem(
+        [ms, ss],
+        [mc.ContactPair(slave=(ss, "bottom"), master=(ms, "top"))],
+        dirichlet=bcs,
+        loads=[
+            mc.TractionLoad(ss, "top", tuple(-p * n_t)),
+            mc.TractionLoad(ms, "bottom", tuple(p * n_t)),
+        ],
+        settings=settings,
+    )
+    return pr, np.concatenate(exact)
+
+
+@pytest.mark.parametrize(
+    "E_slave, E_master, nu",
+    [(10.0, 10.0, 0.3), (1000.0, 1000.0, 0.3), (1000.0, 10.0, 0.0), (10.0, 1000.0, 0.0)],
+    ids=["soft", "stiff", "stiff-on-soft", "soft-on-stiff"],
+)
+def test_inclined_nonmatching_patch_reports_the_applied_traction(E_slave, E_master, nu):
+    """20 degrees, tri on quad, strains up to 9 % (E = 10): exact whenever the two
+    surfaces stretch alike along the interface (equal moduli, or no lateral strain with
+    moduli 100 apart)."""
+    pr, exact = inclined_problem(E_slave, E_master, nu)
+    r = pr.solve()
+    u = r.u[pr.node_dofs]
+    assert np.abs(u - exact).max() <= 1e-10 * np.abs(exact).max()
+    np.testing.assert_allclose(r.pressure[0], 1.0, rtol=1e-10)
+    assert r.active[0].all()
+
+
+@pytest.mark.parametrize("E_slave, E_master", [(1000.0, 10.0), (10.0, 1000.0)])
+def test_inclined_patch_with_different_lateral_stretch(E_slave, E_master):
+    """With nu = 0.3 the soft block stretches 3.9 % along the interface, the stiff one
+    0.04 %: in the deformed configuration the softer surface reaches beyond the other, so
+    with current kinematics the load crosses the deformed overlap only (uniform stress is
+    not their solution: the pressure varies by several percent); the geometrically linear
+    contact (geometry="reference") pairs the reference surfaces and is exact."""
+    pr, exact = inclined_problem(E_slave, E_master)
+    r = pr.solve()
+    assert np.ptp(r.pressure[0][r.active[0]]) > 0.02
+    pr, exact = inclined_problem(E_slave, E_master, settings=mc.NewtonSettings(geometry="reference"))
+    r = pr.solve()
+    u = r.u[pr.node_dofs]
+    assert np.abs(u - exact).max() <= 1e-10 * np.abs(exact).max()
+    np.testing.assert_allclose(r.pressure[0], 1.0, rtol=1e-10)
+
+
+def soft_hex_on_stiff_tet(wide: bool):
+    """A soft hex block (E = 20, slave) pressed by p = 1 onto a stiff tet block (E = 1e4,
+    master) held at its bottom; ``wide``: the master reaches 0.2 beyond the slave on the
+    sides that the slave's lateral strain (1.5 %) moves outwards, and all its nodes are
+    held (a rigid foundation), so the slave's stress stays uniform."""
+    lo_x = np.linspace(0.0, 1.2 if wide else 1.0, 4)
+    lo = skfem.MeshTet.init_tensor(lo_x, lo_x, np.linspace(-1, 0, 4))
+    lo = lo.with_boundaries({
+        "bottom": lambda x: np.isclose(x[2], -1.0),
+        "top": lambda x: np.isclose(x[2], 0.0),
+        "x0": lambda x: np.isclose(x[0], 0.0),
+        "y0": lambda x: np.isclose(x[1], 0.0),
+    })  # fmt: skip
+    ms = mc.Solid(lo, E=1e4, nu=0.3, name="stiff tet")
+    ss = mc.Solid(block3d(0.0, 1.0, 3, "hex"), E=20.0, nu=0.3, name="soft hex")
+    bcs = [mc.DirichletBC(ss, "x0", (0,)), mc.DirichletBC(ss, "y0", (1,))]
+    if wide:
+        bcs.append(mc.DirichletBC(ms, np.arange(ms.n_nodes)))
+    else:
+        bcs += [mc.DirichletBC(ms, "bottom", (2,)), mc.DirichletBC(ms, "x0", (0,)),
+                mc.DirichletBC(ms, "y0", (1,))]  # fmt: skip
+    return mc.ContactProblem(
+        [ms, ss],
+        [mc.ContactPair(slave=(ss, "bottom"), master=(ms, "top"))],
+        dirichlet=bcs,
+        loads=[mc.TractionLoad(ss, "top", (0.0, 0.0, -1.0))],
+    )
+
+
+def test_soft_hex_on_a_stiff_tet_block_that_covers_it():
+    pr = soft_hex_on_stiff_tet(wide=True)
+    r = pr.solve()
+    np.testing.assert_allclose(r.pressure[0], 1.0, rtol=1e-10)
+    X = pr.X[pr.surface_nodes(pr.pairs[0].slave)]
+    u = r.u[pr.surface_dofs(pr.pairs[0].slave)]
+    exx = 0.3 / 20.0
+    np.testing.assert_allclose(u[:, :2], exx * X[:, :2], rtol=0, atol=1e-12)
+
+
+def sloped_problem3d(E):
+    """The 3D sloped patch: the 2D bodies extruded along y (hexahedra, 3 x 2 x 3 below and
+    4 x 3 x 4 above), every node held in x and y, the lower block fixed below, a
+    downward traction 1e11 on the upper top."""
+
+    def mapped(n, ny, lower):
+        g = np.linspace(0, 1, n + 1)
+        m = skfem.MeshHex.init_tensor(g, np.linspace(0, 1, ny + 1), g)
+        s, y, t = m.p
+        slope = 0.5 + s
+        z = t * slope if lower else slope + t * (2.0 - slope)
+        m = skfem.MeshHex(np.stack([s, y, z]), m.t)
+        names = {"slope": lambda x: np.isclose(x[2], 0.5 + x[0])}
+        names["bottom" if lower else "top"] = lambda x: np.isclose(x[2], 0.0 if lower else 2.0)
+        return m.with_boundaries(names)
+
+    lo = mc.Solid(mapped(3, 2, True), E=E, nu=0.29, name="lower")
+    up = mc.Solid(mapped(4, 3, False), E=E, nu=0.29, name="upper")
+    return mc.ContactProblem(
+        [lo, up],
+        [mc.ContactPair(slave=(up, "slope"), master=(lo, "slope"))],
+        dirichlet=[
+            mc.DirichletBC(lo, "bottom"),
+            mc.DirichletBC(lo, np.arange(lo.n_nodes), (0, 1)),
+            mc.DirichletBC(up, np.arange(up.n_nodes), (0, 1)),
+        ],
+        loads=[mc.TractionLoad(up, "top", (0.0, 0.0, -1e11))],
+    )
+
+
+@pytest.mark.parametrize("steps", [1, 10])
+def test_sloped_patch_3d_gives_the_same_pressure_in_one_step_and_in_ten(steps):
+    pr = sloped_problem3d(7.6e11)
+    for k in range(1, steps + 1):
+        r = pr.solve(k / steps)
+    u = r.u[pr.node_dofs]
+    X = pr.X
+    lower = np.arange(pr.solids[0].n_nodes)
+    up = X[lower, 2] > 0
+    assert 0.09 < (-u[lower, 2][up] / X[lower, 2][up]).max() < 0.11  # 10 % vertical strain
+    np.testing.assert_allclose(r.pressure[0], 1e11, rtol=1e-10)

@@ -16,16 +16,20 @@ class NewtonSettings:
     tol_residual : force residual relative to the step's reference force.
     tol_gap : nodal gap residual of the active set relative to the slave element size.
     tol_displacement : last correction relative to the displacement.
-    normal_variation : nodal normals from the current geometry and linearised; otherwise
-        taken from the configuration at the start of the step and frozen within it (the
-        converged state then depends on where the step started: on the coarse Hertz mesh,
-        one step and two half steps differ by 0.3 % in u; with normal variation they agree
-        to round-off).
-    geometry : ``"current"`` (default): D, M, the gap (and, with ``normal_variation``, the
-        normals) in the deformed configuration with their full consistent linearisation;
-        ``"reference"``: D, M and normals of the undeformed configuration, gap linear in u
-        (geometrically linear; the patch test is then exact also for dissimilar materials,
-        but the material pairing along tilted slave normals costs O(d/R) on curved slaves).
+    normal_variation : nodal normals of the current configuration, with their consistent
+        linearisation (finite-deformation kinematics: the multiplier is then the Cauchy
+        pressure on the turned interface). Otherwise (default) the normals are those of
+        the reference configuration, the small-strain approximation of the normal field:
+        they do not change within or between steps, so a converged step does not depend
+        on how the load was split (see ``docs/usage.md``, "Kinematics"). Either way each
+        node's normal weights its facets by their covered area
+        (:mod:`mortar_contact.conditions.normals`).
+    geometry : ``"current"`` (default): D, M and the gap in the deformed configuration
+        with their full consistent linearisation (the exact non-penetration of the
+        displaced surfaces and their relative sliding); ``"reference"``: D, M and the
+        gap of the undeformed configuration, gap linear in u (geometrically linear
+        contact; the slave surface keeps its reference coverage, but the material
+        pairing along tilted slave normals costs O(d/R) on curved slaves).
     active_check_factor : in the first iteration of a step, slave nodes with a nodal gap
         below this fraction of their element size, or below half the step's largest
         prescribed displacement increment, are predicted active.
@@ -68,6 +72,11 @@ class NewtonSettings:
             raise ContactInputError(
                 f"NewtonSettings field 'linear_solver' = {self.linear_solver!r}: "
                 "allowed 'auto', 'direct', 'interface', 'amg'"
+            )
+        if not isinstance(self.normal_variation, bool):
+            raise ContactInputError(
+                f"NewtonSettings field 'normal_variation' = {self.normal_variation!r}: "
+                "allowed True, False"
             )
         for name in ("max_iterations", "max_passes"):
             v = getattr(self, name)
