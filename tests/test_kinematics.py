@@ -179,9 +179,9 @@ def rotate(mesh, angle):
     return type(mesh)(R @ mesh.p, mesh.t), R
 
 
-def inclined_problem(E_slave, E_master, nu=0.3, angle=np.radians(20.0), p=1.0, settings=None):
+def inclined_problem(E_slave, E_master, nu=0.3, angle=0.349066, p=1.0, settings=None):
     """The patch test of a tri slave block [0, 1]^2 (4 x 4 cells) on a quad master block
-    [0, 1] x [-1, 0] (3 x 3), rotated by ``angle``: pressure p on the slave top and on the
+    [0, 1] x [-1, 0] (3 x 3), rotated by ``angle`` (20 degrees): pressure p on the slave top and on the
     master bottom, the rigid motions held by prescribing the exact displacement at three
     nodes. Both blocks are in uniaxial stress p along the rotated normal; the returned
     exact displacement is in global components."""
@@ -262,7 +262,8 @@ def test_inclined_patch_with_different_lateral_stretch(E_slave, E_master):
     pr, exact = inclined_problem(E_slave, E_master)
     r = pr.solve()
     assert np.ptp(r.pressure[0][r.active[0]]) > 0.02
-    pr, exact = inclined_problem(E_slave, E_master, settings=mc.NewtonSettings(geometry="reference"))
+    linear = mc.NewtonSettings(geometry="reference")
+    pr, exact = inclined_problem(E_slave, E_master, settings=linear)
     r = pr.solve()
     u = r.u[pr.node_dofs]
     assert np.abs(u - exact).max() <= 1e-10 * np.abs(exact).max()
