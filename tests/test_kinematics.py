@@ -179,9 +179,12 @@ def rotate(mesh, angle):
     return type(mesh)(R @ mesh.p, mesh.t), R
 
 
-def inclined_problem(E_slave, E_master, nu=0.3, angle=0.349066, p=1.0, settings=None):
+ANGLE = np.radians(20.0)
+
+
+def inclined_problem(E_slave, E_master, nu=0.3, angle=ANGLE, p=1.0, settings=None):
     """The patch test of a tri slave block [0, 1]^2 (4 x 4 cells) on a quad master block
-    [0, 1] x [-1, 0] (3 x 3), rotated by ``angle`` (20 degrees): pressure p on the slave top and on the
+    [0, 1] x [-1, 0] (3 x 3), rotated by ``angle``: pressure p on the slave top and on the
     master bottom, the rigid motions held by prescribing the exact displacement at three
     nodes. Both blocks are in uniaxial stress p along the rotated normal; the returned
     exact displacement is in global components."""
