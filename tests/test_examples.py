@@ -19,10 +19,11 @@ def test_readme_usage_example():
     code = re.search(r"## Usage\n\n```python\n(.*?)```", text, re.S).group(1)
     ns: dict = {}
     exec(compile(code, "README.md", "exec"), ns)
-    lam = ns["pressure"]
-    # uniform Cauchy pressure p / (1 + eps_xx) of the patch test
+    # the nominal pressure of the patch test is the applied traction; the multipliers are
+    # the uniform Cauchy pressure p / (1 + eps_xx) on the stretched interface
+    np.testing.assert_allclose(ns["pressure"], 7.0, rtol=1e-10)
     exx = 0.3 * 7.0 * 1.3 / 1000.0
-    np.testing.assert_allclose(lam, 7.0 / (1 + exx), rtol=1e-10)
+    np.testing.assert_allclose(ns["result"].multipliers[0], 7.0 / (1 + exx), rtol=1e-10)
 
 
 def test_hertz2d_smallest_builtin_level():

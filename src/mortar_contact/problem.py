@@ -8,8 +8,9 @@ last converged state (``u``, multipliers) and leaves it intact when a step fails
 from __future__ import annotations
 
 import logging
+import time
 from collections.abc import Sequence
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 
 import numpy as np
 import scipy.sparse as sp
@@ -17,6 +18,7 @@ import skfem
 
 from mortar_contact.errors import ContactInputError
 from mortar_contact.formulation import ALM, Penalty, formulation_from_method
+from mortar_contact.results import StepResult
 from mortar_contact.solid import Solid, _check_finite
 from mortar_contact.solvers.settings import NewtonSettings
 from mortar_contact.surface import Surface, SurfaceUnion, surface_parts
@@ -117,33 +119,6 @@ class ContactPair:
         """The smallest Young's modulus of the slave and master solids."""
         sides = [self.slave, *surface_parts(self.master)]
         return min(side.solid.material.E for side in sides)
-
-
-@dataclass
-class StepResult:
-    """Outcome of a converged load step."""
-
-    u: np.ndarray
-    multipliers: list[np.ndarray]
-    active: list[np.ndarray]
-    newton_iterations: int
-    history: list[dict] = field(default_factory=list)
-    #: D_jj of every slave node at the converged state (the nodal contact force is D_jj lam_j)
-    weights: list[np.ndarray] = field(default_factory=list)
-    converged: bool = True
-    #: active-set passes of the exact geometrically linear predictor (0 when not used)
-    predictor_passes: int = 0
-    #: linear back end that solved the step (``"interface"``, ``"direct"`` or ``"amg"``)
-    linear_solver: str = ""
-    #: wall time (s) of the phases of the step: ``search``, ``segmentation``, ``kernels``
-    #: (mortar integrals and operator assembly), ``linear_solve``
-    timings: dict = field(default_factory=dict)
-    #: per pair: median over the active slave nodes of the slave / master mesh size
-    #: (below 1 the slave is finer where the surfaces touch; nan with no active node)
-    size_ratio: list[float] = field(default_factory=list)
-    #: per pair: nominal contact pressure of every slave node, the normal contact force
-    #: per reference area of the covered surface (``multipliers`` are per current area)
-    pressure: list[np.ndarray] = field(default_factory=list)
 
 
 class ContactProblem:
@@ -330,16 +305,29 @@ class ContactProblem:
         """Solve one load step to ``load_factor``; on failure the state is unchanged."""
         if not np.isfinite(load_factor):
             raise ContactInputError(f"load_factor = {load_factor!r}: must be finite")
+        t0 = time.perf_counter()
         from mortar_contact.solvers.newton import solve_step
 
+        # bulk stiffness and loads (assembled once), the rigid-motion check (first step)
+        self.stiffness()
+        self.external_force()
         if not self._rigid_checked:
             self._check_rigid_motions()
             self._rigid_checked = True
+        t_setup = time.perf_counter() - t0
         result = solve_step(self, float(load_factor))
         self._warn_slave_finer(result.size_ratio)
         self.u = result.u
         self.multipliers = result.multipliers
         self.load_factor = float(load_factor)
+        result.load_factor = float(load_factor)
+        result.offsets = self.dof_offset
+        result.solids = tuple(self.solids)
+        total = time.perf_counter() - t0
+        phases = dict(result.timings)
+        result.timings = {"setup": t_setup, **phases,
+                          "other": max(total - t_setup - sum(phases.values()), 0.0),
+                          "total": total}  # fmt: skip
         return result
 
     def _check_rigid_motions(self) -> None:

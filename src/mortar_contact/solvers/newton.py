@@ -42,7 +42,7 @@ from mortar_contact.solvers.condensation import MIN_FREE_NORMAL
 from mortar_contact.solvers.linear import STIFF_PENALTY, make_linear_solver, penalty_scale
 
 if TYPE_CHECKING:
-    from mortar_contact.problem import StepResult
+    from mortar_contact.results import StepResult
 
 log = logging.getLogger(__name__)
 
@@ -110,7 +110,7 @@ def _normal_rule(surface, xs: np.ndarray, s_dofs: np.ndarray, n_dofs: int, deriv
 
 
 #: Wall time of the phases of the step being solved (search, segmentation, kernels,
-#: linear_solve), reset by ``solve_step``.
+#: factorisation: the linear back end's set-up, linear_solve), reset by ``solve_step``.
 _TIMINGS: dict = defaultdict(float)
 
 
@@ -382,7 +382,7 @@ def _merge_pairs(a, b):
 
 def solve_step(problem, load_factor: float) -> StepResult:
     """Solve one load step; returns a StepResult or raises ConvergenceError."""
-    from mortar_contact.problem import StepResult
+    from mortar_contact.results import StepResult
 
     _TIMINGS.clear()
     u0 = problem.u.copy()
@@ -433,33 +433,53 @@ def solve_step(problem, load_factor: float) -> StepResult:
         log.warning("%d slave nodes penetrate without a pair; search radii doubled (max %.3g)",
                     len(missing), 2 * r_max)  # fmt: skip
         radii = [(2.0 * r, 2.0 * m) for r, m in radii]
+    contact = _contact_results(problem, pdata, c, lam, active, u)
     return StepResult(
         u=u,
-        multipliers=[lam[offs[k] : offs[k + 1]] for k in range(len(pdata))],
-        active=[active[offs[k] : offs[k + 1]] for k in range(len(pdata))],
+        multipliers=[r.multiplier for r in contact],
+        active=[r.active for r in contact],
         newton_iterations=st.n_solves,
         predictor_passes=st.predictor_passes,
         linear_solver=st.linear_solver,
         timings=dict(_TIMINGS),
         history=history,
-        weights=[c.D[offs[k] : offs[k + 1]] for k in range(len(pdata))],
-        pressure=[_nominal_pressure(c, lam)[offs[k] : offs[k + 1]] for k in range(len(pdata))],
+        weights=[r.weight for r in contact],
+        pressure=[r.pressure for r in contact],
         size_ratio=[
             _size_ratio(problem, pair, pd, x, active[offs[k] : offs[k + 1]])
             for k, (pair, pd) in enumerate(zip(problem.pairs, pdata, strict=True))
         ],
+        contact=contact,
     )
 
 
-def _nominal_pressure(c: _Contact, lam: np.ndarray) -> np.ndarray:
-    r"""Contact force per reference area of every slave node,
-    :math:`p^0_j = -n_j\cdot f_j / D^0_j` with the slave force
-    :math:`f = B^T\lambda` (dual multipliers: :math:`f_j = -D_{jj}\lambda_j n_j`) and the
-    covered part of the node's shape function in reference facet sizes :math:`D^0_j`
-    (zero where nothing is covered)."""
+def _contact_results(problem, pdata, c: _Contact, lam, active, u) -> list:
+    r"""One :class:`~mortar_contact.results.ContactResult` per pair at the converged state:
+    the slave force :math:`f = B^T\lambda` on the slave DOFs, the nominal pressure
+    :math:`p^0_j = -n_j\cdot f_j / D^0_j` (dual multipliers: :math:`D_{jj}\lambda_j /
+    D^0_j`; zero where nothing is covered) and the nodal gap."""
+    from mortar_contact.results import ContactResult
+
     f = (c.Bt @ lam)[c.sdofs]  # (n_slave, dim) force on each slave node
     fn = -np.einsum("ij,ij->i", f, c.normals)
-    return np.where(c.D_ref > 0, fn / np.where(c.D_ref > 0, c.D_ref, 1.0), 0.0)
+    covered = c.D > 0
+    pressure = np.where(c.D_ref > 0, fn / np.where(c.D_ref > 0, c.D_ref, 1.0), 0.0)
+    gap = np.where(covered, c.gap / np.where(covered, c.D, 1.0), np.nan)
+    x_all = problem.coordinates(u)
+    out, off = [], 0
+    for pd, pair in zip(pdata, problem.pairs, strict=True):
+        sl = slice(off, off + pd.s_nodes.shape[0])
+        off = sl.stop
+        xs = x_all[pd.s_nodes]
+        out.append(ContactResult(
+            slave=pair.slave.boundary, master=pair.master.boundary,
+            solid=pair.slave.solid.name, nodes=pair.slave.nodes.copy(),
+            X=problem.X[pd.s_nodes], x=xs, normals=c.normals[sl], pressure=pressure[sl],
+            multiplier=lam[sl].copy(), weighted_gap=c.gap[sl], gap=gap[sl],
+            active=active[sl].copy(), weight=c.D[sl], weight_ref=c.D_ref[sl],
+            tributary=_tributary(pair.slave, xs), force=f[sl],
+        ))  # fmt: skip
+    return out
 
 
 def _size_ratio(problem, pair, pd: _PairData, x: np.ndarray, active: np.ndarray) -> float:
@@ -540,7 +560,9 @@ def _newton(problem, pdata, u_start, load_factor):
     st = _State(u=u_start.copy(), lam=np.zeros(n_slave) if lam is None else lam, history=[])
     du = (u_start - problem.u)[problem.fixed]
     st.motion = float(np.abs(du).max()) if du.size else 0.0
+    t0 = time.perf_counter()
     solver = make_linear_solver(problem)
+    _TIMINGS["factorisation"] += time.perf_counter() - t0
     st.linear_solver = solver.name
     t0 = time.perf_counter()
     solver.start(st.u, load_factor * problem.external_force())
@@ -562,7 +584,7 @@ def _newton(problem, pdata, u_start, load_factor):
 def _elastic_step(problem, u: np.ndarray, load_factor: float) -> StepResult:
     """A problem without contact pairs: one linear solve
     :math:`K_{ff} u_f = f_f - K_{fd} u_d`."""
-    from mortar_contact.problem import StepResult
+    from mortar_contact.results import StepResult
     from mortar_contact.solvers.linear import solve_checked
 
     K = problem.stiffness()
