@@ -16,7 +16,7 @@ import numpy as np
 import scipy.sparse as sp
 import skfem
 
-from mortar_contact.errors import ContactInputError
+from mortar_contact.errors import ContactInputError, ConvergenceError
 from mortar_contact.formulation import ALM, Penalty, formulation_from_method
 from mortar_contact.results import StepResult
 from mortar_contact.solid import Solid, _check_finite
@@ -146,6 +146,41 @@ class ContactProblem:
         self.solids = [solids] if isinstance(solids, Solid) else list(solids)
         if not self.solids:
             raise ContactInputError("ContactProblem field 'solids' is empty")
+        for k, s in enumerate(self.solids):
+            if not isinstance(s, Solid):
+                raise ContactInputError(
+                    f"ContactProblem field 'solids': entry {k} is a {type(s).__name__}; "
+                    "allowed: mortar_contact.Solid"
+                )
+            first = next(j for j, t in enumerate(self.solids) if t is s)
+            if first != k:
+                raise ContactInputError(
+                    f"ContactProblem field 'solids': solid '{s.name}' is listed twice "
+                    f"(entries {first} and {k}); list every solid once"
+                )
+        for name, items, allowed in (
+            ("pairs", pairs, ContactPair),
+            ("dirichlet", dirichlet, DirichletBC),
+            ("loads", loads, TractionLoad),
+        ):
+            if not isinstance(items, Sequence) or isinstance(items, str):
+                raise ContactInputError(
+                    f"ContactProblem field {name!r} = {items!r}: must be a list of "
+                    f"{allowed.__name__}"
+                )
+            for k, item in enumerate(items):
+                if not isinstance(item, allowed):
+                    raise ContactInputError(
+                        f"ContactProblem field {name!r}: entry {k} is a "
+                        f"{type(item).__name__}; allowed: mortar_contact.{allowed.__name__}"
+                    )
+        if settings is not None and not isinstance(settings, NewtonSettings):
+            hint = (" (mc.NewtonSettings(**settings) builds one from a dict)"
+                    if isinstance(settings, dict) else "")  # fmt: skip
+            raise ContactInputError(
+                f"ContactProblem field 'settings' = {settings!r}: must be a "
+                f"mortar_contact.NewtonSettings or None{hint}"
+            )
         dims = sorted({s.dim for s in self.solids})
         if len(dims) > 1:
             raise ContactInputError(
@@ -303,8 +338,14 @@ class ContactProblem:
     # --- solve -----------------------------------------------------------------------
     def solve(self, load_factor: float = 1.0) -> StepResult:
         """Solve one load step to ``load_factor``; on failure the state is unchanged."""
-        if not np.isfinite(load_factor):
-            raise ContactInputError(f"load_factor = {load_factor!r}: must be finite")
+        if (
+            not isinstance(load_factor, int | float | np.number)
+            or isinstance(load_factor, bool)
+            or not np.isfinite(load_factor)
+        ):
+            raise ContactInputError(
+                f"solve: load_factor = {load_factor!r}: must be a finite number"
+            )
         t0 = time.perf_counter()
         from mortar_contact.solvers.newton import solve_step
 
@@ -315,12 +356,16 @@ class ContactProblem:
             self._check_rigid_motions()
             self._rigid_checked = True
         t_setup = time.perf_counter() - t0
-        result = solve_step(self, float(load_factor))
+        try:
+            result = solve_step(self, float(load_factor))
+        except ConvergenceError as exc:
+            raise self._explained(exc, float(load_factor)) from exc
         self._warn_slave_finer(result.size_ratio)
+        result.load_factor = float(load_factor)
+        self._warn_validity(result)
         self.u = result.u
         self.multipliers = result.multipliers
         self.load_factor = float(load_factor)
-        result.load_factor = float(load_factor)
         result.offsets = self.dof_offset
         result.solids = tuple(self.solids)
         total = time.perf_counter() - t0
@@ -345,6 +390,38 @@ class ContactProblem:
                 "normals; add a Dirichlet condition (a symmetry plane, a roller) that holds "
                 "that motion"
             )
+
+    def _explained(self, exc: ConvergenceError, load_factor: float) -> ConvergenceError:
+        """``exc``, or a ConvergenceError that says which set-up mistake made the first
+        Newton system of the step singular (:mod:`mortar_contact.diagnosis`)."""
+        if not exc.reason.startswith("singular") or len(exc.history) > 2 or not self.pairs:
+            return exc
+        from mortar_contact.diagnosis import explain_singular
+        from mortar_contact.solvers.newton import search_radii
+
+        target = self.u.copy()
+        target[self.fixed] = load_factor * self.u_dirichlet[self.fixed]
+        why = explain_singular(self, self.u, search_radii(self, self.u, target))
+        if why is None:
+            return exc
+        return ConvergenceError(f"{why} ({exc.reason})", exc.history)
+
+    def _warn_validity(self, result: StepResult) -> None:
+        """Warn (once per step and kind) when the step leaves the range of validity of its
+        model: deep penetration, large strains, active slave nodes beyond the master's edge
+        (:mod:`mortar_contact.validity`)."""
+        from mortar_contact import validity
+
+        messages = []
+        for k, (pair, c) in enumerate(zip(self.pairs, result.contact, strict=True)):
+            h = pair.slave.element_sizes(c.X)
+            messages += [validity.penetration_message(k, c, h), validity.coverage_message(k, c)]
+        for k, solid in enumerate(self.solids):
+            u = result.u[self.dof_offset[k] : self.dof_offset[k + 1]][solid.dofs.nodal_dofs]
+            messages.append(validity.strain_message(solid, solid.mesh.p, u))
+        for m in messages:
+            if m is not None:
+                log.warning("load factor %g: %s", result.load_factor, m)
 
     def _warn_slave_finer(self, ratios: Sequence[float]) -> None:
         """Warn once per pair when its active slave facets are finer than the master's."""

@@ -69,9 +69,13 @@ def _surface_normals(surface, x: np.ndarray) -> np.ndarray:
     return n / np.where(length > 0, length, 1.0)[:, None]
 
 
-def unrestrained_motions(problem) -> list[tuple[int, np.ndarray, np.ndarray]]:
+def unrestrained_motions(
+    problem, with_contact: bool = True
+) -> list[tuple[int, np.ndarray, np.ndarray]]:
     """Parts with a rigid motion left free: ``(solid index, part nodes, motion)``, the
-    motion as (n_part_nodes, dim) nodal displacements (one per part, the first found)."""
+    motion as (n_part_nodes, dim) nodal displacements (one per part, the first found).
+    ``with_contact=False``: the motions that the Dirichlet conditions alone leave free
+    (the parts that only contact can hold)."""
     from scipy.sparse import coo_matrix
     from scipy.sparse.csgraph import connected_components
 
@@ -79,7 +83,7 @@ def unrestrained_motions(problem) -> list[tuple[int, np.ndarray, np.ndarray]]:
     fixed[problem.fixed] = True
     # the contact nodes of every pair and their normals, as global node ids
     contact_nodes, contact_normals = [], []
-    for pair in problem.pairs:
+    for pair in problem.pairs if with_contact else ():
         for side in (pair.slave, pair.master):
             nodes = problem.surface_nodes(side)
             contact_nodes.append(nodes)

@@ -1,0 +1,82 @@
+"""Checks that a converged step stays within the range of validity of its model.
+
+Each check returns a message (or None); the problem logs them as warnings, once per step:
+
+* **penetration**: the largest penetration :math:`-\\tilde g_j/D_{jj}` of an active slave
+  node exceeds ``PENETRATION_WARNING`` of its element size (a penalty too soft for the
+  load: the contact constraint is then far from held);
+* **strain**: the largest displacement gradient along a mesh edge,
+  :math:`|u_b - u_a| / |X_b - X_a|`, exceeds ``STRAIN_WARNING`` (strains or rotations
+  beyond the small-strain range of linear elasticity);
+* **coverage**: active slave nodes whose support the master covers only in part, by more
+  than ``UNCOVERED_WARNING`` of it (the deformed slave reaches beyond the master's edge:
+  the load crosses the covered part only, see "Kinematics" in ``docs/usage.md``).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+#: Largest penetration of an active slave node, as a fraction of its element size.
+PENETRATION_WARNING = 0.1
+#: Largest displacement gradient along a mesh edge of the small-strain range.
+STRAIN_WARNING = 0.1
+#: Uncovered share of an active slave node's support above which the step warns.
+UNCOVERED_WARNING = 1e-6
+
+
+def penetration_message(k: int, contact, h_elem: np.ndarray) -> str | None:
+    """The largest penetration of pair ``k``'s active nodes against their element sizes."""
+    act = contact.active & np.isfinite(contact.gap)
+    if not act.any():
+        return None
+    depth = np.where(act, -contact.gap, -np.inf)
+    j = int(np.argmax(depth / h_elem))
+    ratio = float(depth[j] / h_elem[j])
+    if ratio <= PENETRATION_WARNING:
+        return None
+    return (
+        f"contact pair {k} (slave {contact.slave!r}): slave node {int(contact.nodes[j])} at "
+        f"{np.array2string(contact.X[j], precision=4)} penetrates the master by "
+        f"{depth[j]:.4g}, {ratio:.3g} times its element size {h_elem[j]:.4g} (warned above "
+        f"{PENETRATION_WARNING}): the penalty is too soft for this load; raise "
+        "'penalty_factor' or use method='alm', which holds the constraint exactly"
+    )
+
+
+def strain_message(solid, X: np.ndarray, u: np.ndarray) -> str | None:
+    """The largest displacement gradient along an edge of ``solid``'s mesh, from its
+    (dim, n_nodes) reference coordinates ``X`` and nodal displacement ``u``."""
+    mesh = solid.mesh
+    edges = mesh.facets if solid.dim == 2 else mesh.edges
+    dX = X[:, edges[1]] - X[:, edges[0]]
+    du = u[:, edges[1]] - u[:, edges[0]]
+    grad = np.linalg.norm(du, axis=0) / np.linalg.norm(dX, axis=0)
+    e = int(np.argmax(grad))
+    if grad[e] <= STRAIN_WARNING:
+        return None
+    return (
+        f"solid '{solid.name}': the displacement changes by {grad[e]:.3g} times the length "
+        f"of the mesh edge {int(edges[0, e])}-{int(edges[1, e])} (largest |du|/|dX|, "
+        f"warned above {STRAIN_WARNING}): strains or rotations beyond the small-strain range, "
+        f"where linear elasticity no longer describes the body (largest |u| "
+        f"{np.linalg.norm(u, axis=0).max():.4g})"
+    )
+
+
+def coverage_message(k: int, contact) -> str | None:
+    """Active slave nodes of pair ``k`` whose support the master covers only in part."""
+    share = 1.0 - contact.weight / np.where(contact.tributary > 0, contact.tributary, 1.0)
+    lost = contact.active & (share > UNCOVERED_WARNING)
+    if not lost.any():
+        return None
+    j = int(np.argmax(np.where(lost, share, -1.0)))
+    return (
+        f"contact pair {k} (slave {contact.slave!r}, master {contact.master!r}): "
+        f"{int(lost.sum())} active slave nodes lie partly beyond the master's edge in the "
+        f"deformed configuration (up to {100 * share[j]:.3g} % of a node's support "
+        f"uncovered, node {int(contact.nodes[j])} at "
+        f"{np.array2string(contact.X[j], precision=4)}); the load crosses the covered part "
+        "only. Extend the master beyond the slave, or use NewtonSettings(geometry="
+        "'reference') to pair the undeformed surfaces (docs/usage.md, Kinematics)"
+    )
