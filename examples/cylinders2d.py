@@ -53,7 +53,8 @@ def build_problem(upper, lower, method: str, approach: float):
     return mc.ContactProblem([su, sl], [pair], bcs, method=method), su, sl
 
 
-def run_level(h_c: float, R2: float, method: str, approach: float, repeat: int) -> dict:
+def run_level(h_c: float, R2: float, method: str, approach: float, repeat: int,
+              vtu: str | None = None) -> dict:  # fmt: skip
     upper, lower = mc.meshing.cylinder_pair_meshes(h_c, R1, R2)
     t0 = time.perf_counter()
     problem, su, sl = build_problem(upper, lower, method, approach)
@@ -81,6 +82,7 @@ def run_level(h_c: float, R2: float, method: str, approach: float, repeat: int) 
             problem, result, (sl, "low_bottom"), (su, "cyl_top"), R1, r_eff, e_star
         )
     )
+    hertz2d.write_vtu(result, vtu, f"cylinders2d_h{h_c:g}")
     return rec
 
 
@@ -92,6 +94,7 @@ def main(argv=None) -> list[dict]:
     ap.add_argument("--levels", type=int, nargs="+", default=sorted(LEVELS))
     ap.add_argument("--repeat", type=int, default=1, help="median of N warm solves")
     ap.add_argument("--json", help="write one record per level to this file")
+    ap.add_argument("--vtu", metavar="DIR", help="write each solved level as VTU files to DIR")
     args = ap.parse_args(argv)
     for name in ("R2", "approach"):
         v = getattr(args, name)
@@ -102,7 +105,7 @@ def main(argv=None) -> list[dict]:
           f"{hertz2d.ERROR_HEADER} {'dP':>8}")  # fmt: skip
     records = []
     for lvl in args.levels:
-        rec = run_level(LEVELS[lvl], args.R2, args.method, args.approach, args.repeat)
+        rec = run_level(LEVELS[lvl], args.R2, args.method, args.approach, args.repeat, args.vtu)
         records.append(rec)
         r_eff = 1.0 / (1.0 / R1 + 1.0 / args.R2)
         its = f"{rec['newton_iterations']}({rec['predictor_passes']})"

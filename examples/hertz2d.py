@@ -175,7 +175,17 @@ def error_columns(rec: dict) -> str:
             f"{100 * rec['e_L2_edge_share']:>4.0f}%")  # fmt: skip
 
 
-def run_case(load, method: str, repeat: int = 1) -> dict:
+def write_vtu(result, directory: str | None, name: str) -> None:
+    """``--vtu DIR``: the converged step as one VTU file per solid (ParaView)."""
+    if directory:
+        base = Path(name).stem if name.endswith(".msh") else name
+        stem = "".join(ch if ch.isalnum() or ch in "-_." else "_" for ch in base)
+        for path in mc.write_vtu(result, directory, name=stem):
+            print(f"wrote {path}")
+
+
+def run_case(load, method: str, repeat: int = 1, vtu: str | None = None,
+             name: str = "hertz2d") -> dict:  # fmt: skip
     """Solve one mesh; ``load()`` returns (cylinder mesh, block mesh or None)."""
     cyl, block = load()
     t0 = time.perf_counter()
@@ -208,6 +218,7 @@ def run_case(load, method: str, repeat: int = 1) -> dict:
     rec["time_jit_s"] = max(t_first - rec["time_solve_s"], 0.0)
     rec.update(hertz_errors(problem, result, sc, sb))
     rec["residual_history"] = [h["res"] for h in result.history]
+    write_vtu(result, vtu, name)
     return rec
 
 
@@ -309,6 +320,7 @@ def main(argv=None) -> list[dict]:
                     help="built-in meshes: edge of the block (40 in the benchmark)")  # fmt: skip
     ap.add_argument("--json", help="write one record per mesh to this file")
     ap.add_argument("--memory", action="store_true", help="also report peak memory")
+    ap.add_argument("--vtu", metavar="DIR", help="write each solved mesh as VTU files to DIR")
     args = ap.parse_args(argv)
     cases = []
     if args.mesh:
@@ -337,7 +349,7 @@ def main(argv=None) -> list[dict]:
     print(head)
     for name, source in cases:
         load = _loader(source)
-        rec = run_case(load, args.method, args.repeat)
+        rec = run_case(load, args.method, args.repeat, args.vtu, str(name))
         rec["mesh"] = str(name)
         rec["basis"] = BASIS
         rec["approach"] = APPROACH
@@ -357,8 +369,20 @@ def main(argv=None) -> list[dict]:
         if args.memory:
             print(f"{'':>26} peak memory {rec['peak_memory_mb']:.0f} MiB "
                   f"(solve {rec['solve_memory_mb']:.0f} MiB)")  # fmt: skip
+    print(LEGEND)
     write_records(args.json, records)
     return records
+
+
+#: The footer of the table: what its columns measure.
+LEGEND = """\
+e_p0: |p_max - p0| / p0, the peak pressure against Hertz's p0; e_L2: the L2 error of the
+nodal pressure over x <= 1.5 a, relative to Hertz's; e_a: |a_h - a| / a with a_h the last
+loaded slave node; _f: the same from the force-consistent pressure (internal force / nodal
+length). The pressure is the nominal one (force per reference length). e_L2 need not fall
+with every refinement: Hertz's pressure ends in a square root at x = a, and most of e_L2^2
+comes from the one node next to it (column 'edge'), whose error is set by where that node
+falls within its element (docs/benchmarks.md)."""
 
 
 if __name__ == "__main__":

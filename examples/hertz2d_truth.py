@@ -46,15 +46,17 @@ import mortar_contact as mc  # noqa: E402
 EDGE_NODES = 4
 
 
-def solve_profile(cyl, block) -> dict:
+def solve_profile(cyl, block, vtu: str | None = None, name: str = "truth") -> dict:
     """ALM solution of one mesh: sorted slave abscissae, weights, nominal multiplier
-    pressure, the hertz2d errors and the wall time (set-up to convergence)."""
+    pressure, the hertz2d errors and the wall time (set-up to convergence); ``vtu``: a
+    directory to write the solution to."""
     t0 = time.perf_counter()
     problem, sc, sb = hertz2d.build_problem(cyl, block, "alm")
     result = problem.solve()
     t = time.perf_counter() - t0
     e = hertz2d.hertz_errors(problem, result, sc, sb)
     x, w, p, _ = hertz2d.slave_pressures(problem, result)
+    hertz2d.write_vtu(result, vtu, name)
     return dict(x=x, w=w, p=p, errors=e, time_s=t, n_dofs=int(problem.n_dofs))
 
 
@@ -117,8 +119,10 @@ def main(argv=None) -> list[dict]:
                     help="h_c of the built-in mesh of the converged solution")  # fmt: skip
     ap.add_argument("--edge-nodes", type=int, default=EDGE_NODES)
     ap.add_argument("--json", help="write one record per mesh to this file")
+    ap.add_argument("--vtu", metavar="DIR", help="write every solution as VTU files to DIR")
     args = ap.parse_args(argv)
-    ref = solve_profile(*mc.meshing.hertz2d_meshes(args.reference_h))
+    ref = solve_profile(*mc.meshing.hertz2d_meshes(args.reference_h), args.vtu,
+                        f"reference_h{args.reference_h:g}")  # fmt: skip
     truth, a_truth = converged_pressure(ref["x"], ref["p"], args.edge_nodes)
     ref_e = ref["errors"]
     print(f"reference: built-in h_c = {args.reference_h}, {ref['n_dofs']} DOFs, "
@@ -129,7 +133,8 @@ def main(argv=None) -> list[dict]:
           f"{'dual':>6} {'force':>6} | {'time':>5}")  # fmt: skip
     out = []
     for src in sources:
-        mesh = solve_profile(*hertz2d._loader(src)())
+        mesh = solve_profile(*hertz2d._loader(src)(), args.vtu,
+                             Path(src).stem if isinstance(src, str) else f"h{src:g}")  # fmt: skip
         e = mesh["errors"]
         rec = dict(mesh=str(src), n_dofs=mesh["n_dofs"], time_solve_s=mesh["time_s"],
                    a=e["a"], p0=e["p0"], reference_h=args.reference_h,

@@ -215,7 +215,8 @@ def _solve_once(meshes, method, settings):
     return problem, result, ss, sb, time.perf_counter() - t0, t_asm
 
 
-def run_case(load, method, repeat: int = 1, settings=None) -> dict:
+def run_case(load, method, repeat: int = 1, settings=None, vtu: str | None = None,
+             name: str = "hertz3d") -> dict:  # fmt: skip
     meshes = load()
     problem, result, ss, sb, t_first, _ = _solve_once(meshes, method, settings)
     times, asm, phases = [], [], []
@@ -249,6 +250,7 @@ def run_case(load, method, repeat: int = 1, settings=None) -> dict:
     rec["time_jit_s"] = max(t_first - rec["time_solve_s"], 0.0)
     rec.update(hertz_errors(problem, result, ss, sb))
     rec["residual_history"] = [h["res"] for h in result.history]
+    hertz2d.write_vtu(result, vtu, name)
     return rec
 
 
@@ -323,6 +325,7 @@ def main(argv=None) -> list[dict]:
                     choices=["auto", "direct", "amg", "interface"])  # fmt: skip
     ap.add_argument("--repeat", type=int, default=1, help="median of N warm solves")
     ap.add_argument("--json", help="write one record per mesh to this file")
+    ap.add_argument("--vtu", metavar="DIR", help="write each solved mesh as VTU files to DIR")
     args = ap.parse_args(argv)
     if not (np.isfinite(args.approach) and args.approach > 0):
         ap.error(f"--approach {args.approach}: must be a finite number > 0")
@@ -353,7 +356,7 @@ def main(argv=None) -> list[dict]:
     for name, source in cases:
         load = _loader(source, args.master_ratio, MASTER_CORE * a_d, core=args.core,
                        growth=args.growth)  # fmt: skip
-        rec = run_case(load, args.method, args.repeat, settings)
+        rec = run_case(load, args.method, args.repeat, settings, args.vtu, str(name))
         rec["mesh"] = str(name)
         rec["approach"] = APPROACH
         rec["master_ratio"] = args.master_ratio if not args.mesh else None

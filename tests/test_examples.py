@@ -357,3 +357,18 @@ def test_hertz2d_gmsh_writes_the_benchmark_recipe(tmp_path):
     assert sets["cyl_contact"] == 19 and sets["block_contact"] == 10
     (out,) = hertz2d.main(["--mesh", rec["path"]])
     assert out["converged"] and out["newton_iterations"] <= 6 and out["dP_rel"] < 1e-10
+
+
+def test_hertz2d_writes_vtu(tmp_path):
+    """--vtu DIR: the converged benchmark as one VTU file per solid, with the nominal
+    contact pressure on the slave nodes."""
+    meshio = pytest.importorskip("meshio")
+    from examples import hertz2d
+
+    (rec,) = hertz2d.main(["--levels", "1", "--vtu", str(tmp_path)])
+    files = sorted(tmp_path.glob("*.vtu"))
+    assert [f.name.split("_")[-2] for f in files] == ["cylinder", "block"]
+    m = meshio.read(files[0])
+    p = m.point_data["contact_pressure"]
+    assert abs(p.max() - rec["pmax"]) <= 1e-9 * rec["pmax"]
+    assert int(m.point_data["active"].sum()) > 0

@@ -29,6 +29,8 @@ class ContactResult:
         Names of the slave and master boundaries (``"a+b"`` for a master of several).
     solid : str
         Name of the slave solid.
+    solid_index : int
+        Position of the slave solid in the problem's ``solids``.
     nodes : (n,) int
         Mesh vertex ids of the slave nodes in the slave solid's mesh.
     X, x : (n, dim)
@@ -56,6 +58,7 @@ class ContactResult:
     slave: str
     master: str
     solid: str
+    solid_index: int
     nodes: np.ndarray
     X: np.ndarray
     x: np.ndarray

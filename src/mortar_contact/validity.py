@@ -21,8 +21,10 @@ import numpy as np
 PENETRATION_WARNING = 0.1
 #: Largest displacement gradient along a mesh edge of the small-strain range.
 STRAIN_WARNING = 0.1
-#: Uncovered share of an active slave node's support above which the step warns.
-UNCOVERED_WARNING = 1e-6
+#: Uncovered share of an active slave node's support above which the step warns (the
+#: support's area in the auxiliary planes of warped quad4 facets is smaller than on the
+#: curved facet by the square of the warp: 1e-5 on the built-in Hertz sphere).
+UNCOVERED_WARNING = 1e-3
 
 
 def penetration_message(k: int, contact, h_elem: np.ndarray) -> str | None:

@@ -473,7 +473,8 @@ def _contact_results(problem, pdata, c: _Contact, lam, active, u) -> list:
         xs = x_all[pd.s_nodes]
         out.append(ContactResult(
             slave=pair.slave.boundary, master=pair.master.boundary,
-            solid=pair.slave.solid.name, nodes=pair.slave.nodes.copy(),
+            solid=pair.slave.solid.name,
+            solid_index=problem.solids.index(pair.slave.solid), nodes=pair.slave.nodes.copy(),
             X=problem.X[pd.s_nodes], x=xs, normals=c.normals[sl], pressure=pressure[sl],
             multiplier=lam[sl].copy(), weighted_gap=c.gap[sl], gap=gap[sl],
             active=active[sl].copy(), weight=c.D[sl], weight_ref=c.D_ref[sl],

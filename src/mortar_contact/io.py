@@ -1,0 +1,124 @@
+"""Write converged steps as VTU files (one per solid) and load histories as a ``.pvd``
+series that ParaView opens, through meshio (imported here only).
+
+Fields of every solid's file:
+
+* point data: ``displacement`` (3 components; z = 0 in 2D), and on the slave nodes of its
+  contact pairs ``contact_pressure`` (nominal), ``contact_multiplier`` (per current area),
+  ``gap`` (nodal gap), ``active`` (1 in contact) and ``slave`` (1 on a slave surface); the
+  contact fields are 0 (``gap``: nan) on the other nodes;
+* cell data: ``stress`` (the cell average of the small-strain stress, 3 x 3; plane strain
+  adds :math:`\\sigma_{zz} = \\lambda\\,(\\varepsilon_{xx} + \\varepsilon_{yy})`) and
+  ``von_mises``.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from pathlib import Path
+from xml.sax.saxutils import quoteattr
+
+import numpy as np
+
+from mortar_contact.results import StepResult
+
+
+def cell_stress(solid, u: np.ndarray) -> np.ndarray:
+    """(n_cells, 3, 3) cell averages of the small-strain stress of ``solid`` for its DOF
+    vector ``u``, :math:`\\sigma = \\lambda\\,\\mathrm{tr}\\,\\varepsilon\\,I + 2\\mu\\,
+    \\varepsilon`."""
+    basis = solid.basis
+    grad = basis.interpolate(u).grad  # (dim, dim, n_cells, n_qp)
+    dx = basis.dx  # (n_cells, n_qp)
+    g = np.einsum("ijeq,eq->eij", grad, dx) / dx.sum(axis=1)[:, None, None]
+    eps = 0.5 * (g + np.swapaxes(g, 1, 2))
+    lam, mu = solid.material.lame()
+    dim = solid.dim
+    tr = np.trace(eps, axis1=1, axis2=2)
+    sigma = np.zeros((eps.shape[0], 3, 3))
+    sigma[:, :dim, :dim] = 2 * mu * eps + lam * tr[:, None, None] * np.eye(dim)
+    if dim == 2 and solid.material.plane == "strain":
+        sigma[:, 2, 2] = lam * tr
+    return sigma
+
+
+def von_mises(sigma: np.ndarray) -> np.ndarray:
+    """Von Mises stress of (n, 3, 3) stress tensors."""
+    dev = sigma - np.trace(sigma, axis1=1, axis2=2)[:, None, None] * np.eye(3) / 3
+    return np.sqrt(1.5 * np.einsum("nij,nij->n", dev, dev))
+
+
+def solid_fields(result: StepResult, k: int) -> tuple[dict, dict]:
+    """``(point_data, cell_data)`` of solid ``k`` of a step, as meshio takes them."""
+    solid = result.solids[k]
+    n = solid.n_nodes
+    u = result.nodal_displacement(k)  # (dim, n)
+    disp = np.zeros((n, 3))
+    disp[:, : solid.dim] = u.T
+    point = {
+        "displacement": disp,
+        "contact_pressure": np.zeros(n),
+        "contact_multiplier": np.zeros(n),
+        "gap": np.full(n, np.nan),
+        "active": np.zeros(n),
+        "slave": np.zeros(n),
+    }
+    for c in result.contact:
+        if c.solid_index != k:
+            continue
+        point["contact_pressure"][c.nodes] = c.pressure
+        point["contact_multiplier"][c.nodes] = c.multiplier
+        point["gap"][c.nodes] = c.gap
+        point["active"][c.nodes] = c.active
+        point["slave"][c.nodes] = 1.0
+    sigma = cell_stress(solid, result.displacement(k))
+    cell = {"stress": [sigma.reshape(-1, 9)], "von_mises": [von_mises(sigma)]}
+    return point, cell
+
+
+def write_vtu(result: StepResult, directory: str | Path, name: str = "step", step: int = 0):
+    """Write one ``.vtu`` per solid of a converged step into ``directory`` (created when
+    missing): ``{name}_{k}_{solid name}_{step:04d}.vtu`` for solid k. Returns the paths."""
+    import meshio  # noqa: F401  (skfem's writer needs it; imported only here)
+    from skfem.io.meshio import to_meshio
+
+    if not result.solids:
+        raise ValueError("write_vtu: the result carries no solids (a StepResult of solve())")
+    out = Path(directory)
+    out.mkdir(parents=True, exist_ok=True)
+    paths = []
+    for k, solid in enumerate(result.solids):
+        point, cell = solid_fields(result, k)
+        m = to_meshio(solid.mesh, point_data=point, cell_data=cell, encode_cell_data=False)
+        if solid.dim == 2:  # VTK points have three coordinates
+            m.points = np.hstack([m.points, np.zeros((m.points.shape[0], 1))])
+        path = out / f"{name}_{k}_{_safe(solid.name)}_{step:04d}.vtu"
+        m.write(path)
+        paths.append(path)
+    return paths
+
+
+def write_pvd(results: Sequence[StepResult], directory: str | Path, name: str = "step") -> Path:
+    """Write every step of a history (``.vtu`` per solid and step) and the ``{name}.pvd``
+    collection that lists them by load factor (ParaView: one time step per result, one
+    part per solid). Returns the ``.pvd`` path."""
+    out = Path(directory)
+    entries = []
+    for step, result in enumerate(results):
+        for part, path in enumerate(write_vtu(result, out, name, step)):
+            entries.append(
+                f'    <DataSet timestep="{result.load_factor!r}" part="{part}" '
+                f"file={quoteattr(path.name)}/>"
+            )
+    pvd = out / f"{name}.pvd"
+    pvd.write_text(
+        '<?xml version="1.0"?>\n<VTKFile type="Collection" version="0.1">\n  <Collection>\n'
+        + "\n".join(entries)
+        + "\n  </Collection>\n</VTKFile>\n"
+    )
+    return pvd
+
+
+def _safe(name: str) -> str:
+    """A solid's name as part of a file name."""
+    return "".join(ch if ch.isalnum() or ch in "-_" else "_" for ch in name)
