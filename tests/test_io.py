@@ -18,7 +18,10 @@ def test_a_load_history_is_written_and_read_back(tmp_path):
     root = ET.parse(pvd).getroot()
     sets = root.find("Collection").findall("DataSet")
     assert [(d.get("timestep"), d.get("part")) for d in sets] == [
-        ("0.5", "0"), ("0.5", "1"), ("1.0", "0"), ("1.0", "1")
+        ("0.5", "0"),
+        ("0.5", "1"),
+        ("1.0", "0"),
+        ("1.0", "1"),
     ]
     lower, upper = pr.solids
     for d, (result, k) in zip(sets, [(r, k) for r in results for k in (0, 1)], strict=True):

@@ -353,3 +353,44 @@ def test_sloped_patch_3d_gives_the_same_pressure_in_one_step_and_in_ten(steps):
     up = X[lower, 2] > 0
     assert 0.09 < (-u[lower, 2][up] / X[lower, 2][up]).max() < 0.11  # 10 % vertical strain
     np.testing.assert_allclose(r.pressure[0], 1e11, rtol=1e-10)
+
+
+def test_self_weight_on_a_foundation():
+    """A Q1 block (nu = 0, height 1) under its weight rho g = 2.5 on a wider held
+    foundation: the nominal pressure is rho g H at every slave node and the resultant the
+    weight. With nu = 0 the block deforms along y only, which Q1 reproduces at the nodes.
+    (The interface back end stalls on this floating, Poisson-free slave at |du|/|u| 3e-6
+    with the residual at round-off, so the test takes the direct one.)"""
+    f = skfem.MeshQuad.init_tensor(np.linspace(-0.2, 1.2, 6), np.linspace(-1, 0, 4))
+    f = f.with_boundaries({"top": lambda x: np.isclose(x[1], 0)})
+    lower = mc.Solid(f, E=1000.0, nu=0.3, name="foundation")
+    upper = mc.Solid(block2d(0.0, 1.0, 7, True), E=1000.0, nu=0.0, name="block")
+    pr = mc.ContactProblem(
+        [lower, upper],
+        [mc.ContactPair(slave=(upper, "bottom"), master=(lower, "top"))],
+        dirichlet=[
+            mc.DirichletBC(lower, np.arange(lower.n_nodes)),
+            mc.DirichletBC(upper, "left", (0,)),
+        ],  # fmt: skip
+        loads=[mc.BodyForce(upper, (0.0, -2.5))],
+        settings=mc.NewtonSettings(linear_solver="direct"),
+    )
+    r = pr.solve()
+    np.testing.assert_allclose(r.pressure[0], 2.5, rtol=1e-10)
+    np.testing.assert_allclose(r.contact[0].resultant, [0.0, 2.5], atol=1e-12)
+
+
+def test_point_loads_add_to_the_contact_force():
+    """Two point loads on the top corners of the README's upper block: the contact
+    resultant is their sum plus the traction."""
+    pr = readme_problem("top")
+    upper = pr.solids[1]
+    corners = np.flatnonzero(np.isclose(upper.mesh.p[1], 1.0) & (upper.mesh.p[0] % 1.0 == 0))
+    pr.loads.append(mc.PointLoad(upper, corners, (0.0, -0.5)))
+    r = pr.solve()
+    # the slave is the lower block: the force on it points down
+    np.testing.assert_allclose(r.contact[0].resultant, [0.0, -P - 1.0], rtol=1e-12, atol=1e-12)
+    with pytest.raises(mc.ContactInputError, match=r"'force_vector' = \(1.0,\): must be 2"):
+        mc.PointLoad(upper, corners, (1.0,))
+    with pytest.raises(mc.ContactInputError, match=r"BodyForce .* 'density' = 'x'"):
+        mc.BodyForce(upper, "x")

@@ -14,10 +14,10 @@ from dataclasses import dataclass
 
 import numpy as np
 import scipy.sparse as sp
-import skfem
 
 from mortar_contact.errors import ContactInputError, ConvergenceError
 from mortar_contact.formulation import ALM, Penalty, formulation_from_method
+from mortar_contact.loads import LOADS, BodyForce, PointLoad, TractionLoad
 from mortar_contact.results import StepResult
 from mortar_contact.solid import Solid, _check_finite
 from mortar_contact.solvers.settings import NewtonSettings
@@ -68,25 +68,6 @@ class DirichletBC:
         return self.solid.node_set_dofs(self.boundary, self.components)
 
 
-@dataclass(frozen=True)
-class TractionLoad:
-    """Uniform traction ``(t_x, t_y[, t_z])`` (force per length in 2D, per area in 3D,
-    scaled by the load factor)."""
-
-    solid: Solid
-    boundary: str
-    traction: tuple[float, ...]
-
-    def __post_init__(self) -> None:
-        t = np.asarray(self.traction, dtype=float)
-        dim = self.solid.dim
-        if t.shape != (dim,) or not np.all(np.isfinite(t)):
-            raise ContactInputError(
-                f"TractionLoad on {self.boundary!r} field 'traction' = {self.traction!r}: "
-                f"must be {dim} finite numbers (the dimension of the solid)"
-            )
-
-
 @dataclass
 class ContactPair:
     """Slave and master surfaces: ``ContactPair(slave=(solid, "name"), master=(solid, "name"))``.
@@ -129,7 +110,7 @@ class ContactProblem:
     solids : Solid or sequence of Solid
     pairs : sequence of ContactPair
     dirichlet : sequence of DirichletBC
-    loads : sequence of TractionLoad
+    loads : sequence of TractionLoad, BodyForce, PointLoad
     method : ``"alm"`` / ``"penalty"`` or an ``ALM`` / ``Penalty`` instance
     settings : NewtonSettings
     """
@@ -139,7 +120,7 @@ class ContactProblem:
         solids: Solid | Sequence[Solid],
         pairs: Sequence[ContactPair],
         dirichlet: Sequence[DirichletBC] = (),
-        loads: Sequence[TractionLoad] = (),
+        loads: Sequence[TractionLoad | BodyForce | PointLoad] = (),
         method: str | ALM | Penalty = "alm",
         settings: NewtonSettings | None = None,
     ) -> None:
@@ -161,18 +142,19 @@ class ContactProblem:
         for name, items, allowed in (
             ("pairs", pairs, ContactPair),
             ("dirichlet", dirichlet, DirichletBC),
-            ("loads", loads, TractionLoad),
+            ("loads", loads, LOADS),
         ):
             if not isinstance(items, Sequence) or isinstance(items, str):
                 raise ContactInputError(
-                    f"ContactProblem field {name!r} = {items!r}: must be a list of "
-                    f"{allowed.__name__}"
+                    f"ContactProblem field {name!r} = {items!r}: must be a list"
                 )
             for k, item in enumerate(items):
                 if not isinstance(item, allowed):
+                    kinds = allowed if isinstance(allowed, tuple) else (allowed,)
+                    names = ", ".join(f"mortar_contact.{a.__name__}" for a in kinds)
                     raise ContactInputError(
                         f"ContactProblem field {name!r}: entry {k} is a "
-                        f"{type(item).__name__}; allowed: mortar_contact.{allowed.__name__}"
+                        f"{type(item).__name__}; allowed: {names}"
                     )
         if settings is not None and not isinstance(settings, NewtonSettings):
             hint = (" (mc.NewtonSettings(**settings) builds one from a dict)"
@@ -302,17 +284,9 @@ class ContactProblem:
                 k = self._index.get(id(ld.solid))
                 if k is None:
                     raise ContactInputError(
-                        f"TractionLoad on {ld.boundary!r}: solid not in 'solids'"
+                        f"{type(ld).__name__} on solid '{ld.solid.name}': solid not in 'solids'"
                     )
-                s = ld.solid
-                fb = skfem.FacetBasis(s.mesh, s.element, facets=s.boundary_facets(ld.boundary))
-                t = tuple(float(v) for v in ld.traction)
-
-                @skfem.LinearForm
-                def traction(v, w, t=t):
-                    return sum(tc * v[c] for c, tc in enumerate(t))
-
-                f[self.dof_offset[k] : self.dof_offset[k + 1]] += skfem.asm(traction, fb)
+                f[self.dof_offset[k] : self.dof_offset[k + 1]] += ld.force()
             _check_finite("external force", f)
             self._f = f
         return self._f

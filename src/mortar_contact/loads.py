@@ -1,0 +1,108 @@
+"""External loads of a contact problem, each scaled by the load factor (dead loads: they
+act on the reference configuration, as small-strain theory has them).
+
+* :class:`TractionLoad`: a uniform traction on a named boundary, :math:`f = \\int_\\Gamma
+  t\\cdot v\\,ds`;
+* :class:`BodyForce`: a uniform force per volume (self-weight :math:`\\rho g`),
+  :math:`f = \\int_\\Omega b\\cdot v\\,dx`;
+* :class:`PointLoad`: a force on each vertex of a node set.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from dataclasses import dataclass
+
+import numpy as np
+import skfem
+
+from mortar_contact.errors import ContactInputError
+from mortar_contact.solid import Solid
+
+
+def _vector(owner: str, field: str, value, dim: int) -> np.ndarray:
+    """A finite vector of the solid's dimension, or a clear error."""
+    try:
+        v = np.asarray(value, dtype=float)
+    except (TypeError, ValueError):
+        v = None
+    if v is None or v.shape != (dim,) or not np.all(np.isfinite(v)):
+        raise ContactInputError(
+            f"{owner} field {field!r} = {value!r}: must be {dim} finite numbers (the "
+            "dimension of the solid)"
+        )
+    return v
+
+
+def _linear_form(b: np.ndarray):
+    @skfem.LinearForm
+    def load(v, w):
+        return sum(float(bc) * v[c] for c, bc in enumerate(b))
+
+    return load
+
+
+@dataclass(frozen=True)
+class TractionLoad:
+    """Uniform traction ``(t_x, t_y[, t_z])`` on a named boundary (force per length in
+    2D, per area in 3D, scaled by the load factor)."""
+
+    solid: Solid
+    boundary: str
+    traction: tuple[float, ...]
+
+    def __post_init__(self) -> None:
+        _vector(f"TractionLoad on {self.boundary!r}", "traction", self.traction, self.solid.dim)
+
+    def force(self) -> np.ndarray:
+        """The solid's nodal force vector at load factor 1."""
+        s = self.solid
+        fb = skfem.FacetBasis(s.mesh, s.element, facets=s.boundary_facets(self.boundary))
+        return skfem.asm(_linear_form(np.asarray(self.traction, dtype=float)), fb)
+
+
+@dataclass(frozen=True)
+class BodyForce:
+    """Uniform force per volume (per area in 2D) ``(b_x, b_y[, b_z])`` over the whole
+    solid, scaled by the load factor: self-weight is ``BodyForce(solid, (0, -rho * g))``."""
+
+    solid: Solid
+    density: tuple[float, ...]
+
+    def __post_init__(self) -> None:
+        _vector(f"BodyForce on solid '{self.solid.name}'", "density", self.density,
+                self.solid.dim)  # fmt: skip
+
+    def force(self) -> np.ndarray:
+        """The solid's nodal force vector at load factor 1."""
+        return skfem.asm(_linear_form(np.asarray(self.density, dtype=float)), self.solid.basis)
+
+
+@dataclass(frozen=True, eq=False)
+class PointLoad:
+    """Force ``(F_x, F_y[, F_z])`` on each mesh vertex of ``nodes`` (vertex ids or a
+    boolean mask over the vertices), scaled by the load factor."""
+
+    solid: Solid
+    nodes: np.ndarray | Sequence[int]
+    force_vector: tuple[float, ...]
+
+    def __post_init__(self) -> None:
+        _vector(f"PointLoad on solid '{self.solid.name}'", "force_vector", self.force_vector,
+                self.solid.dim)  # fmt: skip
+        self.solid.node_set_dofs(self.nodes)  # checks the node set
+
+    def force(self) -> np.ndarray:
+        """The solid's nodal force vector at load factor 1."""
+        s = self.solid
+        nodes = np.asarray(self.nodes)
+        if nodes.dtype == bool:
+            nodes = np.flatnonzero(nodes)
+        f = np.zeros(s.n_dofs)
+        dofs = s.dofs.nodal_dofs[:, nodes]  # (dim, n)
+        np.add.at(f, dofs, np.asarray(self.force_vector, dtype=float)[:, None])
+        return f
+
+
+#: The load types a ContactProblem takes.
+LOADS = (TractionLoad, BodyForce, PointLoad)
