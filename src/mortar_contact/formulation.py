@@ -13,6 +13,17 @@ below have the dimension of a stiffness per area (pressure per length), like E/h
 
 Default :math:`\\varepsilon_j = \\kappa\\,E_{min}/h_j` with the smaller Young's modulus of the
 two bodies and the slave tributary length :math:`h_j` (κ = 1 for ALM, 100 for penalty).
+
+**Nodes covered on a sliver (ALM).** A slave node whose support the master covers only on
+a small part, :math:`\\rho_j = D^0_j / \\int N_j <` ``COVERAGE_EXACT`` (at the master's
+edge; both in reference sizes), has a dual basis function built on that part alone. Its
+constraint :math:`\\tilde g_j = 0` then holds the gap extrapolated from the sliver to the
+node, with a finite force while :math:`D_{jj} \\to 0`, and the force jumps to zero when the
+sliver vanishes. Such a node takes the perturbed constraint
+:math:`\\tilde g_j/D_{jj} + \\kappa_j\\lambda_j \\ge 0` with the compliance
+:math:`\\kappa_j = (\\rho_0/\\rho_j - 1)/(100\\,\\varepsilon_j)`: exact at :math:`\\rho_0`,
+below it a penalty :math:`100\\,\\varepsilon_j \\rho_j / (\\rho_0 - \\rho_j)` whose force
+:math:`D_{jj}\\lambda_j` vanishes with the sliver (:func:`coverage_penalty`).
 """
 
 from __future__ import annotations
@@ -20,7 +31,40 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 
+import numpy as np
+
 from mortar_contact.errors import ContactInputError
+
+#: Covered share of a slave node's support from which ALM holds its constraint exactly.
+COVERAGE_EXACT = 0.1
+#: Scale of the coverage penalty, in units of the ALM parameter (the default penalty of
+#: ``Penalty`` against the ALM default: 100 E/h at half the exact share).
+COVERAGE_PENALTY_FACTOR = 100.0
+
+
+def coverage_penalty(D_ref: np.ndarray, w: np.ndarray, eps: np.ndarray) -> np.ndarray:
+    """Penalty :math:`100\\,\\varepsilon_j\\rho_j/(\\rho_0 - \\rho_j)` of the ALM nodes covered on
+    less than ``COVERAGE_EXACT`` of their support, :math:`\\rho_j = D^0_j / w_j` (``D_ref``
+    the covered part in reference sizes, ``w`` the reference tributary); inf where the
+    constraint is exact (:math:`\\rho_j \\ge \\rho_0`), 0 where nothing is covered."""
+    return coverage_penalty_and_slope(D_ref, w, eps)[0]
+
+
+def coverage_penalty_and_slope(
+    D_ref: np.ndarray, w: np.ndarray, eps: np.ndarray
+) -> tuple[np.ndarray, np.ndarray]:
+    """:func:`coverage_penalty` and its derivative with respect to the covered share,
+    :math:`100\\,\\varepsilon_j\\rho_0/(\\rho_0 - \\rho_j)^2` (0 where the constraint is
+    exact)."""
+    rho = D_ref / np.where(w > 0, w, 1.0)
+    out = np.full(rho.shape, np.inf)
+    slope = np.zeros(rho.shape)
+    soft = rho < COVERAGE_EXACT
+    gap = COVERAGE_EXACT - rho[soft]
+    base = COVERAGE_PENALTY_FACTOR * eps[soft]
+    out[soft] = base * rho[soft] / gap
+    slope[soft] = base * COVERAGE_EXACT / gap**2
+    return out, slope
 
 
 def _positive(owner: str, name: str, value: float | None) -> None:

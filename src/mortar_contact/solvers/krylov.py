@@ -39,7 +39,7 @@ import scipy.sparse.linalg as sla
 
 from mortar_contact.errors import ContactInputError, ConvergenceError
 from mortar_contact.rigid_modes import null_space
-from mortar_contact.solvers.linear import DirectCondensed, penalty_tangent, row_scale
+from mortar_contact.solvers.linear import DirectCondensed, penalty_tangent, row_scale, soft_split
 
 log = logging.getLogger(__name__)
 
@@ -355,6 +355,17 @@ class KrylovAMG(DirectCondensed):
         return self._gmres(lambda x: A @ x - Bt @ (L @ x), zone, -R[free], rtol)
 
     def _alm(self, A, c, R, lam, active, free):
+        active, soft, L, lam_exact = soft_split(c, lam, active, free)
+        if soft is None:
+            return self._alm_exact(A, c, R, lam, active, free)
+        # sliver nodes under the coverage penalty: their force in the operator
+        Bt = c.Bt[free]
+        A0 = A
+        A = sla.LinearOperator(A0.shape, matvec=lambda x: A0 @ x - Bt @ (L @ x), dtype=float)
+        du, lam_new = self._alm_exact(A, c, R, lam_exact, active, free)
+        return du, np.where(soft, lam + L @ du, lam_new)
+
+    def _alm_exact(self, A, c, R, lam, active, free):
         p = self.problem
         n = free.shape[0]
         sdof = np.where(c.sdofs >= 0, p.dof_to_free[c.sdofs], -1)

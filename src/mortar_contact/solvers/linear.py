@@ -73,13 +73,15 @@ def solve_checked(A: sp.spmatrix | np.ndarray, b: np.ndarray) -> np.ndarray:
     return x
 
 
-def penalty_tangent(c, active: np.ndarray, cols: np.ndarray) -> sp.csr_matrix:
+def penalty_tangent(c, active: np.ndarray, cols: np.ndarray, eps=None) -> sp.csr_matrix:
     """:math:`\\partial\\lambda/\\partial u` of the penalty law
     :math:`\\lambda_j = -\\varepsilon_j\\tilde g_j/D_{jj}` on the active set (rows: slave
-    nodes, columns: the DOFs ``cols``)."""
+    nodes, columns: the DOFs ``cols``); ``eps`` replaces ``c.eps`` (the coverage penalty
+    of sliver nodes)."""
+    eps = c.eps if eps is None else np.where(active, eps, 0.0)
     Dsafe = np.where(active, c.D, 1.0)
-    a = np.where(active, -c.eps / Dsafe, 0.0)
-    b = np.where(active, c.eps * c.gap / Dsafe**2, 0.0)
+    a = np.where(active, -eps / Dsafe, 0.0)
+    b = np.where(active, eps * c.gap / Dsafe**2, 0.0)
     L = sp.diags(a) @ c.G + sp.diags(b) @ c.dD
     return L.tocsr()[:, cols]
 
@@ -89,6 +91,27 @@ def row_scale(kdiag: np.ndarray, c) -> np.ndarray:
     stiffness diagonal of the slave node over D_jj."""
     kd = kdiag[c.sdofs].mean(axis=1)
     return kd / np.where(c.D > 0, c.D, 1.0)
+
+
+def soft_split(c, lam: np.ndarray, active: np.ndarray, cols: np.ndarray):
+    """The active nodes that take the coverage penalty instead of an exact constraint
+    (ALM nodes covered on a sliver, :func:`~mortar_contact.formulation.coverage_penalty`):
+    ``(exact, soft, L, lam_exact)`` with the penalty tangent ``L`` (rows: slave nodes,
+    columns ``cols``) of the soft ones, and the multipliers with those of the soft nodes
+    zeroed; ``soft`` is None when there are none. A soft node's multiplier is
+    :math:`\\lambda_j(u) + L_j\\Delta u` after the correction, and its force enters the
+    tangent as :math:`-B^T L`."""
+    soft = active & (c.eps_soft < np.inf) if c.eps_soft is not None else None
+    if soft is None or not soft.any():
+        return active, None, None, lam
+    L = penalty_tangent(c, soft, cols, c.eps_soft)
+    # the penalty follows the covered share rho_j = D^0_j / w_j, which moves with D_jj
+    # (rho_j proportional to D_jj at a fixed stretch): d eps / d D = slope rho / D
+    Dsafe = np.where(soft, c.D, 1.0)
+    rho = np.where(soft, c.D_ref / np.where(c.w > 0, c.w, 1.0), 0.0)
+    b = np.where(soft, -c.gap / Dsafe * c.eps_soft_slope * rho / Dsafe, 0.0)
+    L = (L + (sp.diags(b) @ c.dD).tocsr()[:, cols]).tocsr()
+    return active & ~soft, soft, L, np.where(soft, 0.0, lam)
 
 
 def contact_correction(A, c, R, lam, active, is_alm: bool, standard: bool, cols, sdof, scale):
@@ -109,14 +132,22 @@ def contact_correction(A, c, R, lam, active, is_alm: bool, standard: bool, cols,
     if not is_alm:
         BL = Bt @ penalty_tangent(c, active, cols)
         return solve_checked(A - (BL if sp.issparse(A) else BL.toarray()), -R[cols]), lam
-    r = -(R + c.Bt @ lam)[cols]
+    active, soft, L, lam_exact = soft_split(c, lam, active, cols)
+    if soft is not None:
+        BL = Bt @ L
+        A = A - (BL if sp.issparse(A) else BL.toarray())
+    r = -(R + c.Bt @ lam_exact)[cols]
     G = c.G[:, cols]
     if standard:
         K, rhs, act, s = saddle_system(A, r, Bt, G, c.gap, active, scale)
-        return split_solution(solve_checked(K, rhs), cols.shape[0], act, s, c.D.shape[0])
-    cond = condense(A, r, Bt, G, c.gap, c.D, c.normals, active, sdof, scale)
-    du = solve_checked(cond.matrix, cond.rhs)
-    return du, recover_multipliers(cond, A, du, r, c.D.shape[0])
+        du, lam_new = split_solution(solve_checked(K, rhs), cols.shape[0], act, s, c.D.shape[0])
+    else:
+        cond = condense(A, r, Bt, G, c.gap, c.D, c.normals, active, sdof, scale)
+        du = solve_checked(cond.matrix, cond.rhs)
+        lam_new = recover_multipliers(cond, A, du, r, c.D.shape[0])
+    if soft is not None:
+        lam_new = np.where(soft, lam + L @ du, lam_new)
+    return du, lam_new
 
 
 class DirectCondensed:

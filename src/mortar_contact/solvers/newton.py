@@ -35,7 +35,7 @@ import scipy.sparse as sp
 
 from mortar_contact.conditions.operators import with_derivative_rows
 from mortar_contact.errors import ConvergenceError
-from mortar_contact.formulation import ALM
+from mortar_contact.formulation import ALM, coverage_penalty_and_slope
 from mortar_contact.search import find_pairs, penetrating_unpaired
 from mortar_contact.segmentation import segment_line2
 from mortar_contact.solvers.condensation import MIN_FREE_NORMAL
@@ -213,6 +213,11 @@ class _Contact:
     #: the operators of each pair, from which with_rows and with_multipliers build the
     #: tangent (None for the reference kinematics, whose G and C are fixed)
     parts: list | None = None
+    #: ALM: the coverage penalty of the slave nodes covered on a sliver, inf where the
+    #: constraint is exact (formulation.coverage_penalty); None for penalty
+    eps_soft: np.ndarray | None = None
+    #: its derivative with respect to the covered share (0 where exact)
+    eps_soft_slope: np.ndarray | None = None
 
     def with_rows(self, rows: np.ndarray) -> _Contact:
         """This state with the rows of G and dD of the slave nodes ``rows`` (stacked
@@ -258,6 +263,14 @@ def _evaluate(problem, pdata: list[_PairData], pairs, u, nv: bool, base=None) ->
     return _evaluate_current(problem, pdata, pairs, u, nv)
 
 
+def _soft_nodes(problem, c: _Contact) -> _Contact:
+    """``c`` with the coverage penalty of the ALM nodes covered on a sliver."""
+    if not isinstance(problem.formulation, ALM):
+        return c
+    eps, slope = coverage_penalty_and_slope(c.D_ref, c.w, c.eps)
+    return replace(c, eps_soft=eps, eps_soft_slope=slope)
+
+
 def _evaluate_current(problem, pdata, pairs, u, nv: bool = False) -> _Contact:
     """Values of the mortar quantities at the current coordinates (see :func:`_operators`;
     C is None until :meth:`_Contact.with_multipliers`)."""
@@ -276,7 +289,7 @@ def _evaluate_current(problem, pdata, pairs, u, nv: bool = False) -> _Contact:
         if not nv and pd.normals0 is None:
             pd.normals0 = n
         parts.append((mo, n))
-    return _Contact(
+    c = _Contact(
         D=np.concatenate([m.D for m, _ in parts]),
         D_ref=np.concatenate([m.D_ref for m, _ in parts]),
         gap=np.concatenate([m.gap for m, _ in parts]),
@@ -291,13 +304,14 @@ def _evaluate_current(problem, pdata, pairs, u, nv: bool = False) -> _Contact:
         eps=np.concatenate([pd.eps for pd in pdata]),
         parts=[m for m, _ in parts],
     )
+    return _soft_nodes(problem, c)
 
 
 def _reference_base(problem, pdata, pairs):
     """Mortar quantities at the undeformed configuration (computed once per step)."""
     for pd in pdata:
         pd.normals0 = None  # weighted by the coverage of this step's candidate pairs
-    c0 = _evaluate_current(problem, pdata, pairs, np.zeros(problem.n_dofs))
+    c0 = _soft_nodes(problem, _evaluate_current(problem, pdata, pairs, np.zeros(problem.n_dofs)))
     return c0, c0.Bt.T.tocsr()
 
 
@@ -310,7 +324,8 @@ def _evaluate_reference(problem, base, u) -> _Contact:
     return _Contact(
         D=c0.D, D_ref=c0.D_ref, gap=c0.gap + B @ u, normals=c0.normals, Bt=c0.Bt, G=B,
         dD=sp.csr_matrix((c0.D.shape[0], n)), C=sp.csr_matrix((n, n)),
-        sdofs=c0.sdofs, h=c0.h, w=c0.w, eps=c0.eps,
+        sdofs=c0.sdofs, h=c0.h, w=c0.w, eps=c0.eps, eps_soft=c0.eps_soft,
+        eps_soft_slope=c0.eps_soft_slope,
     )  # fmt: skip
 
 
@@ -525,6 +540,9 @@ def _active_set(form, lam, c: _Contact, covered, first: bool, check: float, moti
     nodal_gap = np.where(covered, c.gap / np.where(covered, c.D, 1.0), 0.0)
     if isinstance(form, ALM):
         act = form.scale_factor * lam - c.eps * nodal_gap > 0
+        if c.eps_soft is not None:
+            # sliver nodes follow their penalty law lam = eps_soft max(0, -g)
+            act = np.where(c.eps_soft < np.inf, nodal_gap < 0, act)
     else:
         act = nodal_gap < 0
     if first:
@@ -612,7 +630,13 @@ def _linear_predictor(problem, st: _State, solver, base) -> bool:
     c0, B = base
     covered = _contact_nodes(problem, c0, st)
     form = problem.formulation
-    compliance = None if isinstance(form, ALM) else np.where(covered, c0.D, 0.0) / c0.eps
+    if isinstance(form, ALM):
+        # exact constraints, but the coverage penalty of sliver nodes
+        soft = covered & (c0.eps_soft < np.inf)
+        compliance = (np.where(soft, c0.D / np.where(soft, c0.eps_soft, 1.0), 0.0)
+                      if soft.any() else None)  # fmt: skip
+    else:
+        compliance = np.where(covered, c0.D, 0.0) / c0.eps
     t0 = time.perf_counter()
     out = predict(c0, B, st.u, covered, compliance)
     _TIMINGS["linear_solve"] += time.perf_counter() - t0
@@ -710,6 +734,11 @@ def _iterate(problem, pdata, st: _State, solver, load_factor, base, kinematics,
         if not is_alm:
             # the penalty pressure of this state (the geometric stiffness C is taken at it)
             st.lam = np.where(active, -c.eps * c.gap / np.where(covered, c.D, 1.0), 0.0)
+        elif c.eps_soft is not None and np.any(c.eps_soft < np.inf):
+            # the sliver nodes' penalty pressure of this state
+            soft = c.eps_soft < np.inf
+            lam_soft = -np.where(soft, c.eps_soft, 0.0) * c.gap / np.where(covered, c.D, 1.0)
+            st.lam = np.where(soft, np.where(active, lam_soft, 0.0), st.lam)
         # the constraint rows of this iteration: the active set (ALM); for penalty also the
         # covered nodes whose linearised gap the penalty passes test, those close enough to
         # close within the step (a node left out is caught by the next active-set update)
@@ -728,9 +757,10 @@ def _iterate(problem, pdata, st: _State, solver, load_factor, base, kinematics,
             st.ref = ref if ref > 0.0 else None
         norm_r = float(np.linalg.norm(R[unknowns]))
         res = norm_r / st.ref if st.ref is not None else (0.0 if norm_r == 0.0 else np.inf)
+        exact = active if c.eps_soft is None else active & (c.eps_soft == np.inf)
         ng = (
-            float(np.abs(c.gap[active] / c.D[active]).max() / h_min)
-            if is_alm and active.any()
+            float(np.abs(c.gap[exact] / c.D[exact]).max() / h_min)
+            if is_alm and exact.any()
             else 0.0
         )
         prev = st.active_prev
