@@ -1,6 +1,7 @@
-"""A 2D frictionless run compiles only its six kernels (four mortar kernels, the narrow
-phase of the search and the nested-dissection ordering), imports no 3D kernel module, and
-a new process loads them from the numba cache instead of compiling again."""
+"""A small 2D frictionless run compiles only the narrow phase of the search (its mortar
+kernels, assembly and ordering run in NumPy), imports no 3D kernel module, and a new
+process loads it from the numba cache instead of compiling again; a larger 2D interface
+takes the compiled kernels, which equal the NumPy ones."""
 
 import json
 import os
@@ -42,11 +43,9 @@ def _run(cache_dir):
 def test_second_process_loads_kernels_from_cache(tmp_path):
     first = _run(tmp_path)
     second = _run(tmp_path)
-    used = {"_assemble", "line2_pair_moments", "line2_dual_coefficients", "line2_nodal_normal",
-            "_narrow", "_dissect"}  # fmt: skip
-    callees = {"_argsort", "_sift"}  # of _dissect, compiled with it
+    used = {"_narrow"}
     compiled = {n for n, (_, _, nsig) in first["kernels"].items() if nsig > 0}
-    assert compiled - callees == used  # nothing else is compiled by a 2D frictionless run
+    assert compiled == used  # nothing else is compiled by a small 2D frictionless run
     assert not [m for m in first["modules"] if "3" in m.rsplit(".", 1)[-1]]  # no 3D module
     for name in used:
         hits, misses, nsig = first["kernels"][name]
@@ -80,3 +79,24 @@ def test_tri_only_3d_run_compiles_no_quad_kernel(tmp_path):
     assert "pair_moments_tri3_tri3" in rec["compiled"]
     assert not [k for k in rec["compiled"] if "quad4" in k]
     assert not [k for k in rec["compiled"] if k.startswith("line2")]  # nor a 2D kernel
+
+
+def test_compiled_2d_path_equals_the_numpy_one(monkeypatch):
+    """Above the NumPy sizes the same 2D patch runs on the compiled mortar kernels, the
+    compiled assembly and the compiled ordering, and gives the same solution."""
+    import numpy as np
+
+    from mortar_contact.conditions import operators
+    from mortar_contact.solvers import ordering
+    from tests.test_patch import make_problem
+
+    pr, _, _ = make_problem(False)
+    u_numpy = pr.solve().u
+    monkeypatch.setattr(operators, "NUMPY_MAX_PAIRS", 0)
+    monkeypatch.setattr(ordering, "NUMPY_MAX_VERTICES", 0)
+    pr, _, _ = make_problem(False)
+    r = pr.solve()
+    np.testing.assert_allclose(r.u, u_numpy, rtol=0, atol=1e-13 * np.abs(u_numpy).max())
+    from mortar_contact.conditions._generated import mortar_line2 as gen
+
+    assert gen.line2_pair_moments.signatures and operators._assemble.signatures

@@ -23,6 +23,7 @@ import numpy as np
 import scipy.sparse as sp
 
 from mortar_contact.conditions._generated import mortar_line2 as gen
+from mortar_contact.conditions._generated import mortar_line2_ref as ref
 from mortar_contact.conditions.normals import (
     FacetCoverage,
     NormalRule,
@@ -33,6 +34,7 @@ from mortar_contact.conditions.operators import (
     add_normal_variation,
     assemble_operators,
     reference_weights,
+    vectorised,
 )
 
 #: Covered fraction of a slave element below which it carries no dual basis.
@@ -108,9 +110,12 @@ def assemble_mortar_line2(
     n_p = pair_slave.shape[0]
     xsp = np.ascontiguousarray(xs[slave_facets[pair_slave]].reshape(n_p, 4))
     xmp = np.ascontiguousarray(xm[master_facets[pair_master]].reshape(n_p, 4))
-    vals = np.empty((n_p, 9))
-    jac = np.empty((n_p, 9, 8))
-    gen.line2_pair_moments(xsp, xmp, case, vals, jac)
+    if vectorised(n_p):
+        vals, jac = (np.ascontiguousarray(v) for v in ref.line2_pair_moments(xsp, xmp, case))
+    else:
+        vals = np.empty((n_p, 9))
+        jac = np.empty((n_p, 9, 8))
+        gen.line2_pair_moments(xsp, xmp, case, vals, jac)
     me = np.zeros((n_sf, 5))
     np.add.at(me, pair_slave, vals[:, :5])
     if callable(normals):
@@ -134,9 +139,12 @@ def assemble_mortar_line2(
         a[:, 0, 0] = a[:, 1, 1] = 1.0  # Phi = N
     elif covered.any():
         nc = int(covered.sum())
-        ac = np.empty((nc, 4))
-        dac = np.empty((nc, 4, 5))
-        gen.line2_dual_coefficients(np.ascontiguousarray(me[covered]), ac, dac)
+        if vectorised(n_p):
+            ac, dac = ref.line2_dual_coefficients(np.ascontiguousarray(me[covered]))
+        else:
+            ac = np.empty((nc, 4))
+            dac = np.empty((nc, 4, 5))
+            gen.line2_dual_coefficients(np.ascontiguousarray(me[covered]), ac, dac)
         a[covered] = ac.reshape(nc, 2, 2)
         # symmetric Me12 = Me21: its derivative is carried by the Me12 column alone
         da[covered] = np.stack(

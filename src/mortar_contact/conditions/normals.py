@@ -117,7 +117,7 @@ def line2_normals(
     """Nodal normals of a 2D slave surface at the coordinates ``x`` (n_nodes, 2), weighted
     by ``coverage`` (None: every facet counts fully); with ``s_dofs`` also their
     derivative, a sparse (2 n_nodes, n_dofs) matrix (row 2 j + c)."""
-    from mortar_contact.conditions._generated import mortar_line2 as gen
+    from mortar_contact.conditions.operators import vectorised
 
     stencil, flags, nodes = surface.normal_stencil(x)
     length = surface.facet_lengths(x)
@@ -133,10 +133,18 @@ def line2_normals(
         axis=1,
     )
     n_s = x.shape[0]
-    n = np.empty((n_s, 2))
-    dn = np.empty((n_s, 2, 6))
-    dnw = np.empty((n_s, 2, 2))
-    gen.line2_nodal_normal(np.ascontiguousarray(stencil), np.ascontiguousarray(w), n, dn, dnw)
+    if vectorised(n_s):
+        from mortar_contact.conditions._generated import mortar_line2_ref as ref
+
+        n, dn, dnw = ref.line2_nodal_normal(stencil, w)
+    else:
+        from mortar_contact.conditions._generated import mortar_line2 as gen
+
+        n = np.empty((n_s, 2))
+        dn = np.empty((n_s, 2, 6))
+        dnw = np.empty((n_s, 2, 2))
+        gen.line2_nodal_normal(np.ascontiguousarray(stencil), np.ascontiguousarray(w), n, dn,
+                               dnw)  # fmt: skip
     if s_dofs is None:
         return n, None
     valid = nodes >= 0

@@ -31,7 +31,21 @@ import numba
 import numpy as np
 import scipy.sparse as sp
 
+from mortar_contact.conditions.assembly_numpy import assemble_numpy
 from mortar_contact.sparse import csr_from_triplets
+
+#: 2D interfaces up to this many segmented pairs are assembled by the vectorised NumPy
+#: loop (:mod:`mortar_contact.conditions.assembly_numpy`), larger ones and 3D by the
+#: compiled element loop, whose compilation costs seconds
+NUMPY_MAX_PAIRS = 20000
+NUMPY_DIMS = (2,)
+
+
+def vectorised(n_pairs: int, dim: int = 2) -> bool:
+    """Whether an interface of ``n_pairs`` segmented pairs in ``dim`` dimensions takes the
+    NumPy implementations (the assembly and, in 2D, the NumPy twins of the generated
+    kernels, equal to them to round-off) instead of the compiled ones."""
+    return dim in NUMPY_DIMS and n_pairs <= NUMPY_MAX_PAIRS
 
 
 @dataclass
@@ -504,7 +518,15 @@ def assemble_operators(
     )
     mark = np.full(n_dofs, -1, dtype=np.int64)
 
+    numpy_loop = vectorised(pair_slave.shape[0], dim)
+
     def run(mask: np.ndarray, c: bool, ops: bool, lam_c: np.ndarray = lam_arr):
+        if numpy_loop:
+            return assemble_numpy(
+                dim, ks, km, args[5], args[6], args[7], args[8], args[9], args[10],
+                np.asarray(pair_slave, dtype=np.int64), args[4], args[11], args[12], args[13],
+                lam_c, *dofs, c, standard, np.asarray(mask, dtype=bool), ops, n_dofs,
+            )  # fmt: skip
         loaded = np.count_nonzero(lam_c[slave_facets] != 0.0, axis=1) if c else npair * 0
         nrows = np.count_nonzero(mask[slave_facets], axis=1)
         n_m, n_g, n_b, n_d, n_c, n_ds = _counts(npair, nu, dim, ks, km, standard, loaded,

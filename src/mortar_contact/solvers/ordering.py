@@ -38,14 +38,88 @@ def nested_dissection(
     keep = (ei != ej) & ~last[ei] & ~last[ej]
     adj = sp.csr_matrix((np.ones(int(keep.sum())), (ei[keep], ej[keep])), shape=(n, n))
     work = np.flatnonzero(~last).astype(np.int64)
-    _dissect(
-        np.ascontiguousarray(coords, dtype=float),
-        adj.indptr.astype(np.int64),
-        adj.indices.astype(np.int64),
-        work,
-        int(leaf),
-    )
+    if work.shape[0] <= NUMPY_MAX_VERTICES:
+        work = _dissect_levels(np.asarray(coords, dtype=float), adj, work, int(leaf))
+    else:
+        _dissect(
+            np.ascontiguousarray(coords, dtype=float),
+            adj.indptr.astype(np.int64),
+            adj.indices.astype(np.int64),
+            work,
+            int(leaf),
+        )
     return np.concatenate([work, np.flatnonzero(last)])
+
+
+#: Graphs up to this many vertices are dissected by the NumPy version (every part of a
+#: level split at once, no compilation); larger ones by the compiled recursion.
+NUMPY_MAX_VERTICES = 200_000
+
+
+def _dissect_levels(coords, adj, work, leaf: int) -> np.ndarray:
+    """The nested-dissection order of the vertices ``work`` (see the module docstring),
+    computed level by level: every part of a level is split at once, and each vertex
+    records per level whether it went to the lower half (0), the upper half (1) or the
+    separator (2, its last digit). The order is lexicographic in these digits, the
+    vertex id last (a part of at most ``leaf`` vertices stays in vertex order)."""
+    n_w = work.shape[0]
+    pos = -np.ones(coords.shape[0], dtype=np.int64)
+    pos[work] = np.arange(n_w)
+    sub = adj[work][:, work].tocoo()  # edges among the work vertices, by position
+    ea, eb = sub.row.astype(np.int64), sub.col.astype(np.int64)
+    x = coords[work]
+    part = np.zeros(n_w, dtype=np.int64)
+    done = np.zeros(n_w, dtype=bool)
+    digits = []
+    while not done.all():
+        live = np.flatnonzero(~done)
+        size = np.bincount(part[live])
+        split = size[part[live]] > leaf
+        done[live[~split]] = True  # leaves: in vertex order
+        live = live[split]
+        if live.size == 0:
+            break
+        # the parts being split, numbered 0..n_parts-1
+        used = np.flatnonzero(size > leaf)
+        remap = np.zeros(size.shape[0], dtype=np.int64)
+        remap[used] = np.arange(used.shape[0])
+        local = remap[part[live]]
+        size = size[used]
+        n_parts = used.shape[0]
+        grouped = np.argsort(local, kind="stable")
+        start = np.concatenate([[0], np.cumsum(size)[:-1]])
+        xg = x[live[grouped]]
+        lo = np.minimum.reduceat(xg, start)
+        ext = np.maximum.reduceat(xg, start) - lo
+        axis = np.argmax(ext, axis=1)
+        ax = axis[local]
+        # by part, then coordinate along the part's longest extent, then vertex id (the
+        # stable sort keeps the increasing positions of equal keys)
+        width = np.where(ext[local, ax] > 0, ext[local, ax], 1.0)
+        order = np.argsort(local + 0.5 * (x[live, ax] - lo[local, ax]) / width, kind="stable")
+        rank = np.empty(live.size, dtype=np.int64)
+        rank[order] = np.arange(live.size) - start[local[order]]
+        upper = np.zeros(n_w, dtype=bool)
+        upper[live] = rank >= size[local] // 2
+        # the edges inside a part being split; those with ends on both sides give the
+        # vertices with a neighbour across (both directions are present)
+        in_split = np.zeros(n_w, dtype=bool)
+        in_split[live] = True
+        inner = in_split[ea] & in_split[eb] & (part[ea] == part[eb])
+        ea, eb = ea[inner], eb[inner]
+        touch = np.zeros(n_w, dtype=bool)
+        touch[ea[upper[ea] != upper[eb]]] = True
+        tl = touch[live]
+        n_up = np.bincount(local[tl], weights=upper[live[tl]], minlength=n_parts)
+        n_lo = np.bincount(local[tl], weights=~upper[live[tl]], minlength=n_parts)
+        sep_upper = n_up < n_lo  # the smaller one-sided separator
+        sep = tl & (upper[live] == sep_upper[local])
+        d = np.zeros(n_w, dtype=np.int8)
+        d[live] = np.where(sep, 2, upper[live])
+        digits.append(d)
+        done[live[sep]] = True
+        part[live] = 3 * local + d[live]
+    return work[np.lexsort((work, *digits[::-1]))] if digits else np.sort(work)
 
 
 @numba.njit(cache=True)
