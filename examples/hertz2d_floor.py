@@ -61,11 +61,12 @@ def nodal_projection(x: np.ndarray, p, breaks, dual: bool) -> np.ndarray:
     return out
 
 
-def floors(path: str) -> dict:
+def floors(path: str, vtu: str | None = None) -> dict:
     cyl, block = hertz2d._loader(path)()
     t0 = time.perf_counter()
     problem, sc, sb = hertz2d.build_problem(cyl, block, "alm")
     result = problem.solve()
+    hertz2d.write_vtu(result, vtu, Path(path).name if isinstance(path, str) else f"h{path:g}")
     e = hertz2d.hertz_errors(problem, result, sc, sb)
     x, w, _, _ = hertz2d.slave_pressures(problem, result)
     a, p0 = e["a"], e["p0"]
@@ -95,12 +96,13 @@ def main(argv=None) -> list[dict]:
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("--mesh", nargs="+", help="hertz2d .msh files")
     ap.add_argument("--levels", type=int, nargs="+", default=[1], help="built-in levels")
+    ap.add_argument("--vtu", metavar="DIR", help="write every ALM solution as VTU files to DIR")
     args = ap.parse_args(argv)
     sources = args.mesh or [hertz2d.LEVELS[k] for k in args.levels]
     print(f"{'mesh':>20} {'force floor':>12} {'dual floor':>11} {'discrete':>9} {'time':>6}")
     out = []
     for path in sources:
-        r = floors(path)
+        r = floors(path, args.vtu)
         out.append(r)
         name = Path(path).name if isinstance(path, str) else f"builtin h_c={path}"
         print(f"{name:>20} {100 * r['e_L2_force_floor']:>11.3f}% "

@@ -42,9 +42,11 @@ import mortar_contact as mc  # noqa: E402
 E, NU, R, A = 200000.0, 0.3, 10.0, 1.0
 
 
-def indent(h_c: float, kind: str, core: float = 2.0, growth: float = 1.5, mesh=None) -> dict:
+def indent(h_c: float, kind: str, core: float = 2.0, growth: float = 1.5, mesh=None,
+           vtu: str | None = None) -> dict:  # fmt: skip
     """Solve the displacement-driven indentation of the block (built-in, or ``mesh``
-    with the hertz3d boundary names); nodal reaction errors."""
+    with the hertz3d boundary names); nodal reaction errors. ``vtu``: a directory to write
+    the indented block to (with its nodal reaction pressure)."""
     import pyamg
 
     if mesh is None:
@@ -86,6 +88,12 @@ def indent(h_c: float, kind: str, core: float = 2.0, growth: float = 1.5, mesh=N
     w_of = dict(zip(top.tolist(), w.tolist(), strict=True))
     area = np.array([w_of[i] for i in loaded.tolist()])
     p_h = -f[nd[loaded, 2]] / area
+    if vtu:
+        pressure = np.zeros(solid.n_nodes)
+        pressure[loaded] = p_h
+        path = mc.io.write_solid(Path(vtu) / f"bulk_{kind}_h{h_c:g}.vtu", solid, u,
+                                 {"reaction_pressure": pressure})  # fmt: skip
+        print(f"wrote {path}")
     rl = np.hypot(X[loaded, 0], X[loaded, 1])
     p0 = 2.0 * E / (1.0 - NU**2) * A / (np.pi * R)
     err = (p_h - p0 * np.sqrt(1.0 - rl**2 / A**2)) / p0
@@ -113,6 +121,7 @@ def main(argv=None) -> list[dict]:
     ap.add_argument("--mesh", nargs="+",
                     help="hertz3d gmsh files (tetrahedra): their block instead")  # fmt: skip
     ap.add_argument("--json", help="write one record per mesh to this file")
+    ap.add_argument("--vtu", metavar="DIR", help="write every indented block as VTU to DIR")
     args = ap.parse_args(argv)
     cases = [(kind, h, None) for kind in args.kind for h in args.h]
     if args.mesh:
@@ -131,7 +140,7 @@ def main(argv=None) -> list[dict]:
 
             full = skfem.MeshTet.load(path)
             mesh = full.restrict(full.subdomains["block"])
-        rec = indent(h, kind, mesh=mesh)
+        rec = indent(h, kind, mesh=mesh, vtu=args.vtu)
         if path is not None:
             rec["mesh"] = str(path)
         records.append(rec)

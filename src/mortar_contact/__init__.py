@@ -31,7 +31,7 @@ _EXPORTS = {
     "ConvergenceError": "mortar_contact.errors",
     "ContactInputError": "mortar_contact.errors",
 }
-_SUBMODULES = {"meshing", "meshing3d", "segmentation", "conditions", "search", "solvers"}
+_SUBMODULES = {"meshing", "meshing3d", "segmentation", "conditions", "search", "solvers", "io"}
 
 __all__ = sorted(_EXPORTS) + sorted(_SUBMODULES)
 

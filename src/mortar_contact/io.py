@@ -48,15 +48,38 @@ def von_mises(sigma: np.ndarray) -> np.ndarray:
     return np.sqrt(1.5 * np.einsum("nij,nij->n", dev, dev))
 
 
-def solid_fields(result: StepResult, k: int) -> tuple[dict, dict]:
-    """``(point_data, cell_data)`` of solid ``k`` of a step, as meshio takes them."""
-    solid = result.solids[k]
-    n = solid.n_nodes
-    u = result.nodal_displacement(k)  # (dim, n)
-    disp = np.zeros((n, 3))
-    disp[:, : solid.dim] = u.T
+def bulk_fields(solid, u: np.ndarray) -> tuple[dict, dict]:
+    """``(point_data, cell_data)`` of a solid and its DOF vector ``u``: the displacement
+    (3 components) and the cell stress and von Mises stress."""
+    disp = np.zeros((solid.n_nodes, 3))
+    disp[:, : solid.dim] = u[solid.dofs.nodal_dofs].T
+    sigma = cell_stress(solid, u)
+    return {"displacement": disp}, {"stress": [sigma.reshape(-1, 9)],
+                                    "von_mises": [von_mises(sigma)]}  # fmt: skip
+
+
+def write_solid(path: str | Path, solid, u: np.ndarray, point_data: dict | None = None) -> Path:
+    """Write one solid with its DOF vector ``u`` (the solid's scikit-fem numbering) as a
+    ``.vtu`` file: displacement, cell stress, von Mises, and ``point_data`` (arrays per
+    mesh vertex) beside them. Returns the path."""
+    import meshio  # noqa: F401  (skfem's writer needs it; imported only here)
+    from skfem.io.meshio import to_meshio
+
+    point, cell = bulk_fields(solid, u)
+    point.update(point_data or {})
+    m = to_meshio(solid.mesh, point_data=point, cell_data=cell, encode_cell_data=False)
+    if solid.dim == 2:  # VTK points have three coordinates
+        m.points = np.hstack([m.points, np.zeros((m.points.shape[0], 1))])
+    path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    m.write(path)
+    return path
+
+
+def contact_fields(result: StepResult, k: int) -> dict:
+    """Point data of the contact pairs whose slave surface belongs to solid ``k``."""
+    n = result.solids[k].n_nodes
     point = {
-        "displacement": disp,
         "contact_pressure": np.zeros(n),
         "contact_multiplier": np.zeros(n),
         "gap": np.full(n, np.nan),
@@ -71,31 +94,24 @@ def solid_fields(result: StepResult, k: int) -> tuple[dict, dict]:
         point["gap"][c.nodes] = c.gap
         point["active"][c.nodes] = c.active
         point["slave"][c.nodes] = 1.0
-    sigma = cell_stress(solid, result.displacement(k))
-    cell = {"stress": [sigma.reshape(-1, 9)], "von_mises": [von_mises(sigma)]}
-    return point, cell
+    return point
 
 
 def write_vtu(result: StepResult, directory: str | Path, name: str = "step", step: int = 0):
     """Write one ``.vtu`` per solid of a converged step into ``directory`` (created when
     missing): ``{name}_{k}_{solid name}_{step:04d}.vtu`` for solid k. Returns the paths."""
-    import meshio  # noqa: F401  (skfem's writer needs it; imported only here)
-    from skfem.io.meshio import to_meshio
-
     if not result.solids:
         raise ValueError("write_vtu: the result carries no solids (a StepResult of solve())")
     out = Path(directory)
-    out.mkdir(parents=True, exist_ok=True)
-    paths = []
-    for k, solid in enumerate(result.solids):
-        point, cell = solid_fields(result, k)
-        m = to_meshio(solid.mesh, point_data=point, cell_data=cell, encode_cell_data=False)
-        if solid.dim == 2:  # VTK points have three coordinates
-            m.points = np.hstack([m.points, np.zeros((m.points.shape[0], 1))])
-        path = out / f"{name}_{k}_{_safe(solid.name)}_{step:04d}.vtu"
-        m.write(path)
-        paths.append(path)
-    return paths
+    return [
+        write_solid(
+            out / f"{name}_{k}_{_safe(solid.name)}_{step:04d}.vtu",
+            solid,
+            result.displacement(k),
+            contact_fields(result, k),
+        )  # fmt: skip
+        for k, solid in enumerate(result.solids)
+    ]
 
 
 def write_pvd(results: Sequence[StepResult], directory: str | Path, name: str = "step") -> Path:
