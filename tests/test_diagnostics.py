@@ -103,3 +103,11 @@ def test_bad_problem_inputs_name_the_field():
         mc.ContactProblem([lower, upper], pairs, [(lower, "bottom")])
     with pytest.raises(ContactInputError, match=r"solve: load_factor = '1.0': must be a finite"):
         pr.solve("1.0")
+
+
+def test_a_corner_wrapping_slave_is_not_warned_about(caplog):
+    """The side of a slave surface that wraps the corner is not covered by the master at
+    all: no facet is cut by the master's edge, so nothing is warned."""
+    r, msgs = warnings_of(caplog, readme_problem("top_right"))
+    assert r.contact[0].facet_coverage.min() == 0.0  # the side facets
+    assert not msgs

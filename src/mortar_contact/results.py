@@ -53,6 +53,10 @@ class ContactResult:
         ``1 - weight / tributary`` is the uncovered share of a node's support.
     force : (n, dim)
         Contact force on each slave node, global components.
+    facets, facet_coverage : (n_facets, k), (n_facets,)
+        The slave facets (into the node arrays) and the covered fraction of each (the part
+        the master overlaps in the segmentation; between 0 and 1 where the master's edge
+        crosses the facet).
     """
 
     slave: str
@@ -72,6 +76,8 @@ class ContactResult:
     weight_ref: np.ndarray
     tributary: np.ndarray
     force: np.ndarray
+    facets: np.ndarray
+    facet_coverage: np.ndarray
 
     @property
     def resultant(self) -> np.ndarray:

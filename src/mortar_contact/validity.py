@@ -8,9 +8,10 @@ Each check returns a message (or None); the problem logs them as warnings, once 
 * **strain**: the largest displacement gradient along a mesh edge,
   :math:`|u_b - u_a| / |X_b - X_a|`, exceeds ``STRAIN_WARNING`` (strains or rotations
   beyond the small-strain range of linear elasticity);
-* **coverage**: active slave nodes whose support the master covers only in part, by more
-  than ``UNCOVERED_WARNING`` of it (the deformed slave reaches beyond the master's edge:
-  the load crosses the covered part only, see "Kinematics" in ``docs/usage.md``).
+* **coverage**: active slave nodes on a slave facet that the master's edge crosses (covered
+  in part, by less than ``1 - UNCOVERED_WARNING``): the deformed slave reaches beyond the
+  master's edge and the load crosses the covered part only (see "Kinematics" in
+  ``docs/usage.md``).
 """
 
 from __future__ import annotations
@@ -67,9 +68,15 @@ def strain_message(solid, X: np.ndarray, u: np.ndarray) -> str | None:
 
 
 def coverage_message(k: int, contact) -> str | None:
-    """Active slave nodes of pair ``k`` whose support the master covers only in part."""
+    """Active slave nodes of pair ``k`` on a facet that the master's edge crosses (a
+    facet covered in part; facets that no master overlaps, such as the side of a block
+    whose slave surface wraps its corner, do not count)."""
+    c = contact.facet_coverage
+    cut = (c > 0.0) & (c < 1.0 - UNCOVERED_WARNING)
+    on_cut = np.zeros(contact.nodes.shape[0], dtype=bool)
+    on_cut[contact.facets[cut].ravel()] = True
     share = 1.0 - contact.weight / np.where(contact.tributary > 0, contact.tributary, 1.0)
-    lost = contact.active & (share > UNCOVERED_WARNING)
+    lost = contact.active & on_cut & (share > UNCOVERED_WARNING)
     if not lost.any():
         return None
     j = int(np.argmax(np.where(lost, share, -1.0)))

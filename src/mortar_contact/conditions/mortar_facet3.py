@@ -247,6 +247,7 @@ def assemble_mortar_facet3(
         mo.D_ref = reference_weights(vals[:, ks * ks : ks * ks + ks], ps, slave_facets,
                                      reference_sizes / area, xs.shape[0])  # fmt: skip
     mo.normals = normals
+    mo.facet_coverage = np.minimum(me[:, ks * ks :].sum(axis=1) / area, 1.0)
     return mo
 
 

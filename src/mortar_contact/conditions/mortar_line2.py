@@ -164,4 +164,5 @@ def assemble_mortar_line2(
         mo.D_ref = reference_weights(vals[:, 3:5], pair_slave, slave_facets,
                                      reference_sizes / length, xs.shape[0])  # fmt: skip
     mo.normals = normals
+    mo.facet_coverage = np.minimum((me[:, 3] + me[:, 4]) / length, 1.0)
     return mo

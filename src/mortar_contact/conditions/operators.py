@@ -78,6 +78,8 @@ class MortarOperators:
     D_ref: np.ndarray | None = None
     #: the nodal normals the operators were assembled with
     normals: np.ndarray | None = None
+    #: covered fraction of every slave facet (the covered part of its area over its area)
+    facet_coverage: np.ndarray | None = None
 
 
 def reference_weights(

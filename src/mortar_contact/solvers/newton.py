@@ -213,6 +213,8 @@ class _Contact:
     #: the operators of each pair, from which with_rows and with_multipliers build the
     #: tangent (None for the reference kinematics, whose G and C are fixed)
     parts: list | None = None
+    #: per pair: the covered fraction of every slave facet
+    facet_coverage: list | None = None
     #: ALM: the coverage penalty of the slave nodes covered on a sliver, inf where the
     #: constraint is exact (formulation.coverage_penalty); None for penalty
     eps_soft: np.ndarray | None = None
@@ -303,6 +305,7 @@ def _evaluate_current(problem, pdata, pairs, u, nv: bool = False) -> _Contact:
         w=np.concatenate([pd.w for pd in pdata]),
         eps=np.concatenate([pd.eps for pd in pdata]),
         parts=[m for m, _ in parts],
+        facet_coverage=[m.facet_coverage for m, _ in parts],
     )
     return _soft_nodes(problem, c)
 
@@ -325,7 +328,7 @@ def _evaluate_reference(problem, base, u) -> _Contact:
         D=c0.D, D_ref=c0.D_ref, gap=c0.gap + B @ u, normals=c0.normals, Bt=c0.Bt, G=B,
         dD=sp.csr_matrix((c0.D.shape[0], n)), C=sp.csr_matrix((n, n)),
         sdofs=c0.sdofs, h=c0.h, w=c0.w, eps=c0.eps, eps_soft=c0.eps_soft,
-        eps_soft_slope=c0.eps_soft_slope,
+        eps_soft_slope=c0.eps_soft_slope, facet_coverage=c0.facet_coverage,
     )  # fmt: skip
 
 
@@ -482,7 +485,7 @@ def _contact_results(problem, pdata, c: _Contact, lam, active, u) -> list:
     gap = np.where(covered, c.gap / np.where(covered, c.D, 1.0), np.nan)
     x_all = problem.coordinates(u)
     out, off = [], 0
-    for pd, pair in zip(pdata, problem.pairs, strict=True):
+    for k, (pd, pair) in enumerate(zip(pdata, problem.pairs, strict=True)):
         sl = slice(off, off + pd.s_nodes.shape[0])
         off = sl.stop
         xs = x_all[pd.s_nodes]
@@ -494,6 +497,7 @@ def _contact_results(problem, pdata, c: _Contact, lam, active, u) -> list:
             multiplier=lam[sl].copy(), weighted_gap=c.gap[sl], gap=gap[sl],
             active=active[sl].copy(), weight=c.D[sl], weight_ref=c.D_ref[sl],
             tributary=_tributary(pair.slave, xs), force=f[sl],
+            facets=pair.slave.facets, facet_coverage=c.facet_coverage[k],
         ))  # fmt: skip
     return out
 
