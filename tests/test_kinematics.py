@@ -359,8 +359,9 @@ def test_self_weight_on_a_foundation():
     """A Q1 block (nu = 0, height 1) under its weight rho g = 2.5 on a wider held
     foundation: the nominal pressure is rho g H at every slave node and the resultant the
     weight. With nu = 0 the block deforms along y only, which Q1 reproduces at the nodes.
-    (The interface back end stalls on this floating, Poisson-free slave at |du|/|u| 3e-6
-    with the residual at round-off, so the test takes the direct one.)"""
+    Its bottom stays at u = 0 on the held foundation: the interface back end, whose
+    unknowns are the interface DOFs, must not wait for a relative correction there
+    (it stalled at |du|/|u| 1e-6 with the residual at round-off)."""
     f = skfem.MeshQuad.init_tensor(np.linspace(-0.2, 1.2, 6), np.linspace(-1, 0, 4))
     f = f.with_boundaries({"top": lambda x: np.isclose(x[1], 0)})
     lower = mc.Solid(f, E=1000.0, nu=0.3, name="foundation")
@@ -373,9 +374,9 @@ def test_self_weight_on_a_foundation():
             mc.DirichletBC(upper, "left", (0,)),
         ],  # fmt: skip
         loads=[mc.BodyForce(upper, (0.0, -2.5))],
-        settings=mc.NewtonSettings(linear_solver="direct"),
     )
     r = pr.solve()
+    assert r.linear_solver == "interface" and r.newton_iterations <= 3
     np.testing.assert_allclose(r.pressure[0], 2.5, rtol=1e-10)
     np.testing.assert_allclose(r.contact[0].resultant, [0.0, 2.5], atol=1e-12)
 

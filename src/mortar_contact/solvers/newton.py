@@ -800,7 +800,13 @@ def _iterate(problem, pdata, st: _State, solver, load_factor, base, kinematics,
             tol = max(tol, getattr(solver, "predictor_tolerance", 0.0))
         res_ok = res <= max(tol, floor / st.ref) if st.ref is not None else norm_r == 0.0
         tol_gap = max(s.tol_gap, tol) if predictor else s.tol_gap
-        ok = res_ok and ng <= tol_gap and (linear or du_rel <= s.tol_displacement)
+        # a residual at its round-off floor needs no small correction as well: a correction
+        # from there only moves along a direction the system barely resists (a slave held
+        # at zero displacement by a rigid master has |u| = 0 on the interface, and the
+        # round-off of |du| against the displacement floor stalled such a step)
+        at_floor = norm_r <= floor
+        du_ok = du_rel <= s.tol_displacement or at_floor
+        ok = res_ok and ng <= tol_gap and (linear or du_ok)
         if s.mode == "full":
             if ok and changed == 0 and st.n_solves > 0:
                 return c, active
