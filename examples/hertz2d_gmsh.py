@@ -93,6 +93,7 @@ def main(argv=None) -> list[dict]:
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("--h", type=float, nargs="+", default=[0.1, 0.05, 0.04, 0.02])
     ap.add_argument("--out", default=".", help="directory of the .msh files")
+    ap.add_argument("--vtu", metavar="DIR", help="also write every mesh as VTU to DIR")
     args = ap.parse_args(argv)
     if any(not 0 < h <= HFAR for h in args.h):
         ap.error(f"--h {args.h}: every size must be in (0, {HFAR}]")
@@ -105,6 +106,10 @@ def main(argv=None) -> list[dict]:
         n = make_mesh(h, str(path))
         records.append(dict(h_c=h, path=str(path), n_nodes=n, time_s=time.perf_counter() - t0))
         print(f"{path}: {n} nodes, {records[-1]['time_s']:.1f} s")
+        if args.vtu:
+            from mortar_contact.io import mesh_to_vtu
+
+            print(f"wrote {mesh_to_vtu(path, args.vtu)}")
     return records
 
 

@@ -141,6 +141,7 @@ def main(argv=None) -> list[dict]:
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("--h", type=float, nargs="+", default=[0.125, 0.1, 0.07])
     ap.add_argument("--out", default=".", help="directory of the .msh files")
+    ap.add_argument("--vtu", metavar="DIR", help="also write every mesh as VTU to DIR")
     ap.add_argument("--zone", type=float, default=ZONE, help="radius of the h_c zone")
     ap.add_argument("--hfar", type=float, default=HFAR, help="far-field cell size")
     ap.add_argument("--rfar", type=float, default=RFAR, help="radius where hfar is reached")
@@ -167,6 +168,10 @@ def main(argv=None) -> list[dict]:
                       args.master_ratio)  # fmt: skip
         records.append(dict(h_c=h, path=str(path), n_nodes=n, time_s=time.perf_counter() - t0))
         print(f"{path}: {n} nodes, {records[-1]['time_s']:.1f} s")
+        if args.vtu:
+            from mortar_contact.io import mesh_to_vtu
+
+            print(f"wrote {mesh_to_vtu(path, args.vtu)}")
     return records
 
 

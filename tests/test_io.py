@@ -66,3 +66,20 @@ def test_a_3d_hex_step_is_written(tmp_path):
     vol = np.einsum("ij,ij->i", pts[:, 1] - pts[:, 0],
                     np.cross(pts[:, 3] - pts[:, 0], pts[:, 4] - pts[:, 0]))  # fmt: skip
     assert np.all(vol > 0)
+
+
+def test_a_gmsh_file_is_converted(tmp_path):
+    """The mesh writers' --vtu: a gmsh file as VTU with its physical groups."""
+    import skfem
+
+    from mortar_contact.io import mesh_to_vtu
+
+    m = skfem.MeshTri.init_tensor(np.linspace(0, 1, 3), np.linspace(0, 1, 3))
+    m = m.with_boundaries({"top": lambda x: np.isclose(x[1], 1.0)})
+    msh = tmp_path / "square.msh"
+    m.save(msh)
+    out = mesh_to_vtu(msh, tmp_path / "vtu")
+    back = meshio.read(out)
+    assert out.name == "square.vtu"
+    np.testing.assert_allclose(back.points[:, :2], m.p.T)
+    assert back.cells_dict["triangle"].shape == (m.t.shape[1], 3)

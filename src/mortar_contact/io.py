@@ -138,3 +138,14 @@ def write_pvd(results: Sequence[StepResult], directory: str | Path, name: str = 
 def _safe(name: str) -> str:
     """A solid's name as part of a file name."""
     return "".join(ch if ch.isalnum() or ch in "-_" else "_" for ch in name)
+
+
+def mesh_to_vtu(msh: str | Path, directory: str | Path) -> Path:
+    """A mesh file that meshio reads (a gmsh ``.msh``) as ``directory/<stem>.vtu``, its
+    element blocks with their cell data (gmsh: the physical group of every cell)."""
+    import meshio
+
+    out = Path(directory) / (Path(msh).stem + ".vtu")
+    out.parent.mkdir(parents=True, exist_ok=True)
+    meshio.read(msh).write(out)
+    return out
