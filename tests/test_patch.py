@@ -60,6 +60,7 @@ def test_patch_alm_exact(quad, nx):
     assert err < 1e-10
     lam = r.multipliers[0]
     np.testing.assert_allclose(lam, P / (1 + EXX), rtol=1e-10)
+    np.testing.assert_allclose(r.pressure[0], P, rtol=1e-10)  # nominal: the traction
     assert r.active[0].all()
 
 

@@ -77,6 +77,8 @@ def test_patch_alm_exact(lower, upper, n_lower, n_upper):
     np.testing.assert_allclose(lam, P / (1 + EXX) ** 2, rtol=1e-10)
     # the nodal contact forces D_jj lam_j carry the load P * (deformed area)
     np.testing.assert_allclose(np.sum(r.weights[0] * r.multipliers[0]), P, rtol=1e-10)
+    # the nominal pressure (per reference area) is the applied traction at every node
+    np.testing.assert_allclose(r.pressure[0], P, rtol=1e-10)
 
 
 @pytest.mark.parametrize("lower, upper, n_lower, n_upper", CASES[::2])
