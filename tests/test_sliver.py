@@ -114,3 +114,25 @@ def test_sliver_sweep_to_zero_is_continuous_3d(widths):
     force = np.array([r[2] for r in runs])
     assert force[-1] == 0.0
     check_continuous(runs, widths)
+
+
+def test_every_back_end_treats_sliver_nodes_alike():
+    """The coverage penalty in the standard-basis saddle system (2D) and in the AMG /
+    GMRES back end (3D) gives the default back end's solution, at a width where the
+    outer node is covered on a sliver."""
+    ref = problem2d(0.499).solve()
+    pr = problem2d(0.499)
+    pr.settings = mc.NewtonSettings(linear_solver="direct")
+    np.testing.assert_allclose(pr.solve().u, ref.u, rtol=0, atol=1e-12 * np.abs(ref.u).max())
+    pr = problem2d(0.499)
+    pr.formulation = mc.ALM(basis="standard")
+    r = pr.solve()
+    share = r.contact[0].weight_ref / r.contact[0].tributary
+    assert np.any((share > 0) & (share < COVERAGE_EXACT))  # a node covered on a sliver
+    assert r.newton_iterations <= 4
+    ref = problem3d(0.498).solve()
+    pr = problem3d(0.498)
+    pr.settings = mc.NewtonSettings(linear_solver="amg")
+    r = pr.solve()
+    assert r.linear_solver == "amg"
+    np.testing.assert_allclose(r.u, ref.u, rtol=0, atol=1e-9 * np.abs(ref.u).max())
