@@ -395,3 +395,42 @@ def test_point_loads_add_to_the_contact_force():
         mc.PointLoad(upper, corners, (1.0,))
     with pytest.raises(mc.ContactInputError, match=r"BodyForce .* 'density' = 'x'"):
         mc.BodyForce(upper, "x")
+
+
+LINEAR_MASTER = mc.NewtonSettings(geometry="reference", normals="master")
+
+
+@pytest.mark.parametrize("E_slave, E_master", [(1000.0, 10.0), (10.0, 1000.0)])
+def test_linear_contact_along_master_normals_is_patch_exact(E_slave, E_master):
+    """Geometrically linear contact with the master's normals projected onto the slave
+    nodes: the inclined patch with moduli 100 apart and lateral strain is exact."""
+    pr, exact = inclined_problem(E_slave, E_master, settings=LINEAR_MASTER)
+    r = pr.solve()
+    u = r.u[pr.node_dofs]
+    assert np.abs(u - exact).max() <= 1e-10 * np.abs(exact).max()
+    np.testing.assert_allclose(r.pressure[0], 1.0, rtol=1e-10)
+    np.testing.assert_allclose(r.contact[0].normals @ np.array([-np.sin(ANGLE), np.cos(ANGLE)]),
+                               -1.0, rtol=1e-13)  # the master's normal, flipped  # fmt: skip
+
+
+def test_master_normals_on_a_flat_master_press_straight_down():
+    """A curved slave (the Hertz cylinder, built-in level 1) on a flat master: every
+    slave normal is the master's, so the contact force has no tangential resultant (the
+    radial slave normals give it a few percent), and the corner-wrapping README slave
+    still gives the top's solution."""
+    cyl, block = mc.meshing.hertz2d_meshes(0.25)
+    from examples import hertz2d
+
+    pr, _, _ = hertz2d.build_problem(cyl, block, "alm", settings=LINEAR_MASTER)
+    r = pr.solve()
+    c = r.contact[0]
+    np.testing.assert_allclose(c.normals[c.weight > 0], [[0.0, -1.0]] * int((c.weight > 0).sum()),
+                               atol=1e-14)  # fmt: skip
+    assert abs(c.resultant[0]) <= 1e-12 * abs(c.resultant[1])
+    top = readme_problem("top", settings=LINEAR_MASTER).solve()
+    wrap = readme_problem("top_right", settings=LINEAR_MASTER).solve()
+    np.testing.assert_allclose(wrap.u, top.u, rtol=0, atol=1e-10 * np.abs(top.u).max())
+    with pytest.raises(mc.ContactInputError, match="'normals' = 'master' takes the reference"):
+        mc.NewtonSettings(normals="master", normal_variation=True)
+    with pytest.raises(mc.ContactInputError, match="'normals' = 'both': allowed 'slave'"):
+        mc.NewtonSettings(normals="both")

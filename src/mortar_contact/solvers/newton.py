@@ -287,6 +287,10 @@ def _evaluate_current(problem, pdata, pairs, u, nv: bool = False) -> _Contact:
         else:
             normals = pd.normals0
         mo = _operators(pd, xs, xm, normals, problem.n_dofs, problem.formulation.basis)
+        if not nv and pd.normals0 is None and problem.settings.normals == "master":
+            # the master's normals through the mortar projection of this configuration
+            n = _master_normals(pair.master, xm, mo)
+            mo = _operators(pd, xs, xm, n, problem.n_dofs, problem.formulation.basis)
         n = mo.normals
         if not nv and pd.normals0 is None:
             pd.normals0 = n
@@ -308,6 +312,26 @@ def _evaluate_current(problem, pdata, pairs, u, nv: bool = False) -> _Contact:
         facet_coverage=[m.facet_coverage for m, _ in parts],
     )
     return _soft_nodes(problem, c)
+
+
+def _master_normals(master, xm: np.ndarray, mo) -> np.ndarray:
+    r"""Slave nodal normals from the master surface: :math:`n_j = -v_j/|v_j|`,
+    :math:`v_j = \sum_l M_{jl}\,\hat n_l` with the master's geometric nodal normals
+    :math:`\hat n_l` (of each part of a union); the slave normal of ``mo`` where the row
+    of M is empty (no master covers the node)."""
+    from mortar_contact.conditions.normals import facet3_normals, line2_normals
+    from mortar_contact.surface import surface_parts
+
+    parts, off = [], 0
+    for part in surface_parts(master):
+        x = xm[off : off + part.n_nodes]
+        off += part.n_nodes
+        parts.append(facet3_normals(part.facets, x)[0] if xm.shape[1] == 3
+                     else line2_normals(part, x)[0])  # fmt: skip
+    v = -(mo.M @ np.concatenate(parts))
+    size = np.linalg.norm(v, axis=1)
+    ok = size > 0.0
+    return np.where(ok[:, None], v / np.where(ok, size, 1.0)[:, None], mo.normals)
 
 
 def _reference_base(problem, pdata, pairs):

@@ -30,6 +30,13 @@ class NewtonSettings:
         gap of the undeformed configuration, gap linear in u (geometrically linear
         contact; the slave surface keeps its reference coverage, but the material
         pairing along tilted slave normals costs O(d/R) on curved slaves).
+    normals : ``"slave"`` (default): the nodal normals of the slave surface;
+        ``"master"``: the master's normals projected onto each slave node through the
+        mortar operator, :math:`n_j \\propto -\\sum_l M_{jl}\\,\\hat n_l` (the slave normal
+        where no master covers the node). They apply to the reference normals (not to
+        ``normal_variation``). With ``geometry="reference"`` the contact force then acts
+        along the master's normal, as in the linear (Signorini) theory of a body on an
+        obstacle (see ``docs/usage.md``, "Kinematics").
     active_check_factor : in the first iteration of a step, slave nodes with a nodal gap
         below this fraction of their element size, or below half the step's largest
         prescribed displacement increment, are predicted active.
@@ -57,6 +64,7 @@ class NewtonSettings:
     linear_solver: str = "auto"
     geometry: str = "current"
     active_check_factor: float = 1e-3
+    normals: str = "slave"
 
     def __post_init__(self) -> None:
         if self.mode not in ("full", "nested"):
@@ -67,6 +75,15 @@ class NewtonSettings:
             raise ContactInputError(
                 f"NewtonSettings field 'geometry' = {self.geometry!r}: "
                 "allowed 'reference', 'current'"
+            )
+        if self.normals not in ("slave", "master"):
+            raise ContactInputError(
+                f"NewtonSettings field 'normals' = {self.normals!r}: allowed 'slave', 'master'"
+            )
+        if self.normals == "master" and self.normal_variation:
+            raise ContactInputError(
+                "NewtonSettings field 'normals' = 'master' takes the reference normals; it "
+                "does not combine with normal_variation=True"
             )
         if self.linear_solver not in ("auto", "direct", "interface", "amg"):
             raise ContactInputError(
