@@ -50,7 +50,8 @@ def build_problem(upper, lower, method: str, approach: float):
         mc.DirichletBC(su, "cyl_top", (1,), -approach),
     ]
     pair = mc.ContactPair(slave=(su, "cyl_contact"), master=(sl, "low_contact"))
-    return mc.ContactProblem([su, sl], [pair], bcs, method=method), su, sl
+    settings = mc.NewtonSettings(**hertz2d.KINEMATICS)
+    return mc.ContactProblem([su, sl], [pair], bcs, method=method, settings=settings), su, sl
 
 
 def run_level(h_c: float, R2: float, method: str, approach: float, repeat: int,
@@ -95,12 +96,15 @@ def main(argv=None) -> list[dict]:
     ap.add_argument("--repeat", type=int, default=1, help="median of N warm solves")
     ap.add_argument("--json", help="write one record per level to this file")
     ap.add_argument("--vtu", metavar="DIR", help="write each solved level as VTU files to DIR")
+    hertz2d.add_kinematics_arguments(ap)
     args = ap.parse_args(argv)
+    hertz2d.KINEMATICS.update(geometry=args.geometry, normals=args.normals)
     for name in ("R2", "approach"):
         v = getattr(args, name)
         if not v > 0:
             ap.error(f"--{name} {v}: must be > 0")
-    print(f"cylinders2d, R1={R1}, R2={args.R2}, method={args.method}, approach={args.approach}")
+    print(f"cylinders2d, R1={R1}, R2={args.R2}, method={args.method}, approach={args.approach}, "
+          f"geometry={args.geometry}, normals={args.normals}")  # fmt: skip
     print(f"{'h_c':>7} {'dofs':>7} {'its(p)':>6} {'t_first':>8} {'t_solve':>8} {'a/R*':>6} "
           f"{hertz2d.ERROR_HEADER} {'dP':>8}")  # fmt: skip
     records = []

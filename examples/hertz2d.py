@@ -64,6 +64,17 @@ E_STAR = 1.0 / (2.0 * (1.0 - NU**2) / E)
 LEVELS = {1: 0.25, 2: 0.125, 3: 0.0625}
 #: multiplier basis of the formulation built from a method name (``--basis``)
 BASIS = "dual"
+#: contact kinematics of the problems without explicit settings (``--geometry``,
+#: ``--normals``): the NewtonSettings fields ``geometry`` and ``normals``
+KINEMATICS = {"geometry": "current", "normals": "slave"}
+
+
+def add_kinematics_arguments(ap) -> None:
+    """``--geometry`` and ``--normals``: the contact kinematics (docs/usage.md)."""
+    ap.add_argument("--geometry", default="current", choices=["current", "reference"],
+                    help="configuration of the gap and the mortar integrals")  # fmt: skip
+    ap.add_argument("--normals", default="slave", choices=["slave", "master"],
+                    help="slave normals, or the master's projected onto the slave")  # fmt: skip
 
 
 def body_solids(first, second, names: tuple[str, str], E: float, nu: float):
@@ -89,6 +100,8 @@ def build_problem(cyl, block, method: str, settings=None):
     pair = mc.ContactPair(slave=(sc, "cyl_contact"), master=(sb, "block_contact"))
     if isinstance(method, str):
         method = {"alm": mc.ALM, "penalty": mc.Penalty}[method](basis=BASIS)
+    if settings is None and KINEMATICS != {"geometry": "current", "normals": "slave"}:
+        settings = mc.NewtonSettings(**KINEMATICS)
     return mc.ContactProblem(solids, [pair], bcs, method=method, settings=settings), sc, sb
 
 
@@ -321,7 +334,9 @@ def main(argv=None) -> list[dict]:
     ap.add_argument("--json", help="write one record per mesh to this file")
     ap.add_argument("--memory", action="store_true", help="also report peak memory")
     ap.add_argument("--vtu", metavar="DIR", help="write each solved mesh as VTU files to DIR")
+    add_kinematics_arguments(ap)
     args = ap.parse_args(argv)
+    KINEMATICS.update(geometry=args.geometry, normals=args.normals)
     cases = []
     if args.mesh:
         cases = [(path, path) for path in args.mesh]
@@ -343,6 +358,7 @@ def main(argv=None) -> list[dict]:
         ap.error(f"--approach {args.approach}: must be a finite number > 0")
     APPROACH = args.approach
     print(f"hertz2d, method={args.method}, basis={BASIS}, approach d={APPROACH}, "
+          f"geometry={args.geometry}, normals={args.normals}, "
           f"OPENBLAS_NUM_THREADS={BLAS_THREADS}")  # fmt: skip
     print("its(p): Newton iterations (predictor passes); times in s; ratio = t_solve / t_elast;")
     print("edge: share of e_L2^2 from the last slave node inside the Hertz contact zone")
@@ -352,6 +368,7 @@ def main(argv=None) -> list[dict]:
         rec = run_case(load, args.method, args.repeat, args.vtu, str(name))
         rec["mesh"] = str(name)
         rec["basis"] = BASIS
+        rec.update(KINEMATICS)
         rec["approach"] = APPROACH
         rec["time_elastic_s"] = elastic_solve_time(load, None, args.repeat)
         rec["time_elastic_mmd_s"] = elastic_solve_time(load, "MMD_AT_PLUS_A", args.repeat)

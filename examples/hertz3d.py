@@ -326,6 +326,7 @@ def main(argv=None) -> list[dict]:
     ap.add_argument("--repeat", type=int, default=1, help="median of N warm solves")
     ap.add_argument("--json", help="write one record per mesh to this file")
     ap.add_argument("--vtu", metavar="DIR", help="write each solved mesh as VTU files to DIR")
+    hertz2d.add_kinematics_arguments(ap)
     args = ap.parse_args(argv)
     if not (np.isfinite(args.approach) and args.approach > 0):
         ap.error(f"--approach {args.approach}: must be a finite number > 0")
@@ -343,7 +344,8 @@ def main(argv=None) -> list[dict]:
             args.core = CORE * a_d
         tag = "" if args.master_ratio == 1.0 else f" m={args.master_ratio:g}"
         cases = [(f"builtin {args.kind} h_c={h:g}{tag}", (h, args.kind)) for h in hs]
-    settings = mc.NewtonSettings(linear_solver=args.linear_solver)
+    settings = mc.NewtonSettings(linear_solver=args.linear_solver, geometry=args.geometry,
+                                 normals=args.normals)  # fmt: skip
     print(
         f"hertz3d, method={args.method}, approach d={APPROACH}, "
         f"OPENBLAS_NUM_THREADS={hertz2d.BLAS_THREADS}"

@@ -372,3 +372,18 @@ def test_hertz2d_writes_vtu(tmp_path):
     p = m.point_data["contact_pressure"]
     assert abs(p.max() - rec["pmax"]) <= 1e-9 * rec["pmax"]
     assert int(m.point_data["active"].sum()) > 0
+
+
+def test_hertz2d_takes_the_linear_kinematics_along_master_normals():
+    """--geometry reference --normals master: the exact LCP is the whole step (one
+    iteration), and the record names the kinematics."""
+    from examples import hertz2d
+
+    try:
+        (rec,) = hertz2d.main(["--levels", "1", "--geometry", "reference", "--normals", "master"])
+    finally:
+        hertz2d.KINEMATICS.update(geometry="current", normals="slave")
+    assert rec["geometry"] == "reference" and rec["normals"] == "master"
+    assert rec["newton_iterations"] == 1 and rec["dP_rel"] < 1e-8
+    # built-in L1: e_p0 0.32 % (default 1.40 %), e_L2 1.13 % (default 1.05 %)
+    assert rec["e_p0"] < 0.005 and rec["e_L2"] < 0.015
