@@ -105,6 +105,7 @@ class Solid:
         self.dofs = skfem.assembly.Dofs(mesh, element)
         self._basis: skfem.CellBasis | None = None
         self._K: sp.csr_matrix | None = None
+        self._vertex_pairs: np.ndarray | None = None
 
     @property
     def basis(self) -> skfem.CellBasis:
@@ -122,6 +123,20 @@ class Solid:
         out = np.empty((self.dim, self.n_dofs))
         out[:, d.nodal_dofs] = self.mesh.p[:, None, :]
         return out
+
+    def vertex_pairs(self) -> np.ndarray:
+        """(2, n_pairs) the distinct pairs of mesh vertices that share an element (its
+        edges, and on quadrilaterals and hexahedra its diagonals), built once."""
+        if self._vertex_pairs is None:
+            t = self.mesh.t
+            a, b = np.triu_indices(t.shape[0], 1)
+            lo = np.minimum(t[a], t[b]).ravel()
+            hi = np.maximum(t[a], t[b]).ravel()
+            # distinct keys by a sort (np.unique is ten times slower on such arrays here)
+            key = np.sort(lo * np.int64(self.n_nodes) + hi)
+            key = key[np.concatenate([[True], key[1:] != key[:-1]])]
+            self._vertex_pairs = np.stack([key // self.n_nodes, key % self.n_nodes])
+        return self._vertex_pairs
 
     @property
     def dim(self) -> int:

@@ -5,7 +5,7 @@ Each check returns a message (or None); the problem logs them as warnings, once 
 * **penetration**: the largest penetration :math:`-\\tilde g_j/D_{jj}` of an active slave
   node exceeds ``PENETRATION_WARNING`` of its element size (a penalty too soft for the
   load: the contact constraint is then far from held);
-* **strain**: the largest displacement gradient along a mesh edge,
+* **strain**: the largest displacement gradient between two vertices of one element,
   :math:`|u_b - u_a| / |X_b - X_a|`, exceeds ``STRAIN_WARNING`` (strains or rotations
   beyond the small-strain range of linear elasticity);
 * **coverage**: active slave nodes on a slave facet that the master's edge crosses (covered
@@ -20,7 +20,8 @@ import numpy as np
 
 #: Largest penetration of an active slave node, as a fraction of its element size.
 PENETRATION_WARNING = 0.1
-#: Largest displacement gradient along a mesh edge of the small-strain range.
+#: Largest displacement gradient between two vertices of an element of the small-strain
+#: range.
 STRAIN_WARNING = 0.1
 #: Uncovered share of an active slave node's support above which the step warns (the
 #: support's area in the auxiliary planes of warped quad4 facets is smaller than on the
@@ -48,19 +49,20 @@ def penetration_message(k: int, contact, h_elem: np.ndarray) -> str | None:
 
 
 def strain_message(solid, X: np.ndarray, u: np.ndarray) -> str | None:
-    """The largest displacement gradient along an edge of ``solid``'s mesh, from its
-    (dim, n_nodes) reference coordinates ``X`` and nodal displacement ``u``."""
-    mesh = solid.mesh
-    edges = mesh.facets if solid.dim == 2 else mesh.edges
-    dX = X[:, edges[1]] - X[:, edges[0]]
-    du = u[:, edges[1]] - u[:, edges[0]]
-    grad = np.linalg.norm(du, axis=0) / np.linalg.norm(dX, axis=0)
-    e = int(np.argmax(grad))
-    if grad[e] <= STRAIN_WARNING:
+    """The largest displacement gradient between two vertices of one element of
+    ``solid``'s mesh (its edges and diagonals), from the (dim, n_nodes) reference
+    coordinates ``X`` and nodal displacement ``u`` (the solid's vertex pairs, built once)."""
+    va, vb = solid.vertex_pairs()
+    U, P = np.ascontiguousarray(u.T), np.ascontiguousarray(X.T)  # rows: vertices
+    du, dX = U[vb] - U[va], P[vb] - P[va]
+    ratio = np.einsum("ij,ij->i", du, du) / np.einsum("ij,ij->i", dX, dX)
+    e = int(np.argmax(ratio))
+    grad = np.sqrt(ratio[e])
+    if grad <= STRAIN_WARNING:
         return None
     return (
-        f"solid '{solid.name}': the displacement changes by {grad[e]:.3g} times the length "
-        f"of the mesh edge {int(edges[0, e])}-{int(edges[1, e])} (largest |du|/|dX|, "
+        f"solid '{solid.name}': the displacement changes by {grad:.3g} times the distance "
+        f"of the mesh vertices {int(va[e])}-{int(vb[e])} of one element (largest |du|/|dX|, "
         f"warned above {STRAIN_WARNING}): strains or rotations beyond the small-strain range, "
         f"where linear elasticity no longer describes the body (largest |u| "
         f"{np.linalg.norm(u, axis=0).max():.4g})"
