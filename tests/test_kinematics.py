@@ -13,19 +13,16 @@ import pytest
 import skfem
 
 import mortar_contact as mc
+from tests import test_patch as patch2d
+from tests import test_patch3d as patch3d_blocks
 
 P = 7.0
 
 
 def block2d(y0, y1, n, quad=False):
-    M = skfem.MeshQuad if quad else skfem.MeshTri
-    m = M.init_tensor(np.linspace(0, 1, n + 1), np.linspace(y0, y1, n + 1))
-    return m.with_boundaries({
-        "bottom": lambda x: np.isclose(x[1], y0),
-        "top": lambda x: np.isclose(x[1], y1),
-        "left": lambda x: np.isclose(x[0], 0.0),
-        "top_right": lambda x: np.isclose(x[1], y1) | np.isclose(x[0], 1.0),
-    })  # fmt: skip
+    """The patch test's block with a slave boundary that wraps its top right corner."""
+    m = patch2d.block(y0, y1, n, n, quad)
+    return m.with_boundaries({"top_right": lambda x: np.isclose(x[1], y1) | np.isclose(x[0], 1.0)})
 
 
 def readme_problem(slave: str, E=1000.0, settings=None, quad=False):
@@ -63,16 +60,11 @@ def test_corner_wrapping_slave_gives_the_solution_of_the_top_alone_2d(geometry, 
 
 
 def block3d(z0, z1, n, kind):
-    M = {"tet": skfem.MeshTet, "hex": skfem.MeshHex}[kind]
-    g = np.linspace(0, 1, n + 1)
-    m = M.init_tensor(g, g, np.linspace(z0, z1, n + 1))
+    """The 3D patch test's block with a slave boundary over its top and two sides."""
+    m = patch3d_blocks.block(z0, z1, n, kind)
     return m.with_boundaries({
-        "bottom": lambda x: np.isclose(x[2], z0),
-        "top": lambda x: np.isclose(x[2], z1),
         "top_sides": lambda x: np.isclose(x[2], z1) | np.isclose(x[0], 1.0)
         | np.isclose(x[1], 1.0),
-        "x0": lambda x: np.isclose(x[0], 0.0),
-        "y0": lambda x: np.isclose(x[1], 0.0),
     })  # fmt: skip
 
 

@@ -42,20 +42,15 @@ COVERAGE_EXACT = 0.1
 COVERAGE_PENALTY_FACTOR = 100.0
 
 
-def coverage_penalty(D_ref: np.ndarray, w: np.ndarray, eps: np.ndarray) -> np.ndarray:
-    """Penalty :math:`100\\,\\varepsilon_j\\rho_j/(\\rho_0 - \\rho_j)` of the ALM nodes covered on
-    less than ``COVERAGE_EXACT`` of their support, :math:`\\rho_j = D^0_j / w_j` (``D_ref``
-    the covered part in reference sizes, ``w`` the reference tributary); inf where the
-    constraint is exact (:math:`\\rho_j \\ge \\rho_0`), 0 where nothing is covered."""
-    return coverage_penalty_and_slope(D_ref, w, eps)[0]
-
-
-def coverage_penalty_and_slope(
+def coverage_penalty(
     D_ref: np.ndarray, w: np.ndarray, eps: np.ndarray
 ) -> tuple[np.ndarray, np.ndarray]:
-    """:func:`coverage_penalty` and its derivative with respect to the covered share,
-    :math:`100\\,\\varepsilon_j\\rho_0/(\\rho_0 - \\rho_j)^2` (0 where the constraint is
-    exact)."""
+    """Penalty :math:`100\\,\\varepsilon_j\\rho_j/(\\rho_0 - \\rho_j)` of the ALM nodes covered on
+    less than ``COVERAGE_EXACT`` of their support, :math:`\\rho_j = D^0_j / w_j` (``D_ref``
+    the covered part in reference sizes, ``w`` the reference tributary), and its derivative
+    with respect to the covered share, :math:`100\\,\\varepsilon_j\\rho_0/(\\rho_0 -
+    \\rho_j)^2`: ``(eps, slope)`` with eps inf and slope 0 where the constraint is exact
+    (:math:`\\rho_j \\ge \\rho_0`), eps 0 where nothing is covered."""
     rho = D_ref / np.where(w > 0, w, 1.0)
     out = np.full(rho.shape, np.inf)
     slope = np.zeros(rho.shape)

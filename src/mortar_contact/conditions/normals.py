@@ -119,7 +119,7 @@ def line2_normals(
     derivative, a sparse (2 n_nodes, n_dofs) matrix (row 2 j + c)."""
     from mortar_contact.conditions.operators import vectorised
 
-    stencil, flags, nodes = surface.normal_stencil(x)
+    stencil, _, nodes = surface.normal_stencil(x)  # the weights follow the coverage
     length = surface.facet_lengths(x)
     c, fixed = covered_fractions(coverage, length)
     w_f, fallback = _node_weights(c, surface.facets, surface.n_nodes)

@@ -35,7 +35,7 @@ import scipy.sparse as sp
 
 from mortar_contact.conditions.operators import with_derivative_rows
 from mortar_contact.errors import ConvergenceError
-from mortar_contact.formulation import ALM, coverage_penalty_and_slope
+from mortar_contact.formulation import ALM, coverage_penalty
 from mortar_contact.search import find_pairs, penetrating_unpaired
 from mortar_contact.segmentation import segment_line2
 from mortar_contact.solvers.condensation import MIN_FREE_NORMAL
@@ -269,7 +269,7 @@ def _soft_nodes(problem, c: _Contact) -> _Contact:
     """``c`` with the coverage penalty of the ALM nodes covered on a sliver."""
     if not isinstance(problem.formulation, ALM):
         return c
-    eps, slope = coverage_penalty_and_slope(c.D_ref, c.w, c.eps)
+    eps, slope = coverage_penalty(c.D_ref, c.w, c.eps)
     return replace(c, eps_soft=eps, eps_soft_slope=slope)
 
 
