@@ -83,6 +83,7 @@ def run_level(h_c: float, R2: float, method: str, approach: float, repeat: int,
             problem, result, (sl, "low_bottom"), (su, "cyl_top"), R1, r_eff, e_star
         )
     )
+    rec.update(hertz2d.kinematics_record())
     hertz2d.write_vtu(result, vtu, f"cylinders2d_h{h_c:g}")
     return rec
 
@@ -104,7 +105,8 @@ def main(argv=None) -> list[dict]:
         if not v > 0:
             ap.error(f"--{name} {v}: must be > 0")
     print(f"cylinders2d, R1={R1}, R2={args.R2}, method={args.method}, approach={args.approach}, "
-          f"geometry={args.geometry}, normals={args.normals}")  # fmt: skip
+          f"geometry={hertz2d.kinematics_record()['geometry']}, "
+          f"normals={hertz2d.kinematics_record()['normals']}")  # fmt: skip
     print(f"{'h_c':>7} {'dofs':>7} {'its(p)':>6} {'t_first':>8} {'t_solve':>8} {'a/R*':>6} "
           f"{hertz2d.ERROR_HEADER} {'dP':>8}")  # fmt: skip
     records = []

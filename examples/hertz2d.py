@@ -65,16 +65,25 @@ LEVELS = {1: 0.25, 2: 0.125, 3: 0.0625}
 #: multiplier basis of the formulation built from a method name (``--basis``)
 BASIS = "dual"
 #: contact kinematics of the problems without explicit settings (``--geometry``,
-#: ``--normals``): the NewtonSettings fields ``geometry`` and ``normals``
-KINEMATICS = {"geometry": "current", "normals": "slave"}
+#: ``--normals``): the NewtonSettings fields ``geometry`` and ``normals`` (the package's
+#: defaults: geometrically linear contact along the master's normals)
+KINEMATICS = {"geometry": "reference", "normals": None}
 
 
 def add_kinematics_arguments(ap) -> None:
     """``--geometry`` and ``--normals``: the contact kinematics (docs/usage.md)."""
-    ap.add_argument("--geometry", default="current", choices=["current", "reference"],
-                    help="configuration of the gap and the mortar integrals")  # fmt: skip
-    ap.add_argument("--normals", default="slave", choices=["slave", "master"],
-                    help="slave normals, or the master's projected onto the slave")  # fmt: skip
+    ap.add_argument("--geometry", default="reference", choices=["reference", "current"],
+                    help="configuration of the gap and the mortar integrals (default: "
+                         "reference, the geometrically linear contact)")  # fmt: skip
+    ap.add_argument("--normals", default=None, choices=["master", "slave"],
+                    help="the master's normals projected onto the slave, or the slave's "
+                         "(default: master with the reference geometry, else slave)")  # fmt: skip
+
+
+def kinematics_record() -> dict:
+    """The kinematics of the run, resolved: ``geometry`` and ``normals``."""
+    s = mc.NewtonSettings(**KINEMATICS)
+    return {"geometry": s.geometry, "normals": s.normal_source}
 
 
 def body_solids(first, second, names: tuple[str, str], E: float, nu: float):
@@ -100,7 +109,7 @@ def build_problem(cyl, block, method: str, settings=None):
     pair = mc.ContactPair(slave=(sc, "cyl_contact"), master=(sb, "block_contact"))
     if isinstance(method, str):
         method = {"alm": mc.ALM, "penalty": mc.Penalty}[method](basis=BASIS)
-    if settings is None and KINEMATICS != {"geometry": "current", "normals": "slave"}:
+    if settings is None:
         settings = mc.NewtonSettings(**KINEMATICS)
     return mc.ContactProblem(solids, [pair], bcs, method=method, settings=settings), sc, sb
 
@@ -358,7 +367,8 @@ def main(argv=None) -> list[dict]:
         ap.error(f"--approach {args.approach}: must be a finite number > 0")
     APPROACH = args.approach
     print(f"hertz2d, method={args.method}, basis={BASIS}, approach d={APPROACH}, "
-          f"geometry={args.geometry}, normals={args.normals}, "
+          f"geometry={kinematics_record()['geometry']}, "
+          f"normals={kinematics_record()['normals']}, "
           f"OPENBLAS_NUM_THREADS={BLAS_THREADS}")  # fmt: skip
     print("its(p): Newton iterations (predictor passes); times in s; ratio = t_solve / t_elast;")
     print("edge: share of e_L2^2 from the last slave node inside the Hertz contact zone")
@@ -368,7 +378,7 @@ def main(argv=None) -> list[dict]:
         rec = run_case(load, args.method, args.repeat, args.vtu, str(name))
         rec["mesh"] = str(name)
         rec["basis"] = BASIS
-        rec.update(KINEMATICS)
+        rec.update(kinematics_record())
         rec["approach"] = APPROACH
         rec["time_elastic_s"] = elastic_solve_time(load, None, args.repeat)
         rec["time_elastic_mmd_s"] = elastic_solve_time(load, "MMD_AT_PLUS_A", args.repeat)

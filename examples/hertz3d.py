@@ -362,6 +362,7 @@ def main(argv=None) -> list[dict]:
         rec["mesh"] = str(name)
         rec["approach"] = APPROACH
         rec["master_ratio"] = args.master_ratio if not args.mesh else None
+        rec.update(geometry=settings.geometry, normals=settings.normal_source)
         records.append(rec)
         mortar = rec["time_search_s"] + rec["time_segmentation_s"] + rec["time_kernels_s"]
         print(f"{Path(name).name:>24} {rec['n_dofs']:>7d} {rec['a_over_h']:>5.1f} "

@@ -64,14 +64,15 @@ def test_strains_beyond_the_small_strain_range_are_warned_about(caplog):
 def test_a_slave_edge_beyond_the_master_is_warned_about(caplog):
     """The soft hex block on the stiff tet block of equal footprint: the slave's lateral
     strain moves its edge beyond the master's."""
-    r, msgs = warnings_of(caplog, soft_hex_on_stiff_tet(wide=False))
+    current = mc.NewtonSettings(geometry="current")
+    r, msgs = warnings_of(caplog, soft_hex_on_stiff_tet(wide=False, settings=current))
     (msg,) = [m for m in msgs if "beyond the master's edge" in m]
     c = r.contact[0]
     share = 1 - c.weight / c.tributary
     assert f"{int((c.active & (share > 1e-3)).sum())} active slave nodes" in msg
     assert f"up to {100 * share[c.active].max():.3g} %" in msg
     assert 0.1 < share.max() < 0.2  # the corner node: about 2 x 1.5 % of its 1/3 support
-    _, msgs = warnings_of(caplog, soft_hex_on_stiff_tet(wide=True))
+    _, msgs = warnings_of(caplog, soft_hex_on_stiff_tet(wide=True, settings=current))
     assert not [m for m in msgs if "beyond the master's edge" in m]
 
 

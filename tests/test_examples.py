@@ -19,11 +19,10 @@ def test_readme_usage_example():
     code = re.search(r"## Usage\n\n```python\n(.*?)```", text, re.S).group(1)
     ns: dict = {}
     exec(compile(code, "README.md", "exec"), ns)
-    # the nominal pressure of the patch test is the applied traction; the multipliers are
-    # the uniform Cauchy pressure p / (1 + eps_xx) on the stretched interface
+    # the nominal pressure of the patch test is the applied traction, and so are the
+    # multipliers of the geometrically linear default
     np.testing.assert_allclose(ns["pressure"], 7.0, rtol=1e-10)
-    exx = 0.3 * 7.0 * 1.3 / 1000.0
-    np.testing.assert_allclose(ns["result"].multipliers[0], 7.0 / (1 + exx), rtol=1e-10)
+    np.testing.assert_allclose(ns["result"].multipliers[0], 7.0, rtol=1e-10)
 
 
 def test_hertz2d_smallest_builtin_level():
@@ -291,10 +290,16 @@ def test_hertz3d_bulk_floor_hex_has_no_plane_bias():
 def test_hertz3d_first_active_set_is_the_hertz_zone():
     """Half the prescribed approach bounds the first active set (g0(a) = delta / 2 for a
     Hertz contact): on the h_c = 0.25 sphere the geometrically linear predictor needs no
-    active-set change, and the step takes one predictor and two current iterations."""
+    active-set change, and the step takes one predictor and two current iterations (with
+    the geometrically linear default, the predictor's exact LCP is the step)."""
     from examples import hertz3d
 
-    problem, ss, sb = hertz3d.build_problem(*mc.meshing3d.hertz3d_meshes(0.25, "tet"), "alm")
+    meshes = mc.meshing3d.hertz3d_meshes(0.25, "tet")
+    problem, ss, sb = hertz3d.build_problem(*meshes, "alm")
+    result = problem.solve()
+    assert result.converged and result.newton_iterations == 1
+    settings = mc.NewtonSettings(geometry="current")
+    problem, ss, sb = hertz3d.build_problem(*meshes, "alm", settings=settings)
     result = problem.solve()
     assert result.converged
     reference = [h for h in result.history if h["kinematics"] == "reference"]
@@ -374,15 +379,19 @@ def test_hertz2d_writes_vtu(tmp_path):
     assert int(m.point_data["active"].sum()) > 0
 
 
-def test_hertz2d_takes_the_linear_kinematics_along_master_normals():
-    """--geometry reference --normals master: the exact LCP is the whole step (one
-    iteration), and the record names the kinematics."""
+def test_hertz2d_names_its_kinematics():
+    """The default (geometrically linear contact along the master's normals): the exact
+    LCP is the whole step (one iteration); ``--geometry current`` takes the slave's
+    normals; the record names the kinematics."""
     from examples import hertz2d
 
     try:
-        (rec,) = hertz2d.main(["--levels", "1", "--geometry", "reference", "--normals", "master"])
+        (cur,) = hertz2d.main(["--levels", "1", "--geometry", "current"])
+        (rec,) = hertz2d.main(["--levels", "1"])
     finally:
-        hertz2d.KINEMATICS.update(geometry="current", normals="slave")
+        hertz2d.KINEMATICS.update(geometry="reference", normals=None)
+    assert cur["geometry"] == "current" and cur["normals"] == "slave"
+    assert cur["newton_iterations"] >= 2
     assert rec["geometry"] == "reference" and rec["normals"] == "master"
     assert rec["newton_iterations"] == 1 and rec["dP_rel"] < 1e-8
     # built-in L1: e_p0 0.32 % (default 1.40 %), e_L2 1.13 % (default 1.05 %)

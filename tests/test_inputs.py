@@ -98,7 +98,8 @@ def test_step_that_does_not_converge_keeps_the_previous_state():
     pr.solve(0.5)
     u_ok = pr.u.copy()
     lam_ok = pr.multipliers[0].copy()
-    pr.settings = mc.NewtonSettings(max_iterations=1)
+    # the current kinematics need more than the one iteration of the linear solve
+    pr.settings = mc.NewtonSettings(max_iterations=1, geometry="current")
     with pytest.raises(ConvergenceError) as info:
         pr.solve(1.0)
     assert len(info.value.history) >= 1 and "res" in info.value.history[0]

@@ -45,7 +45,8 @@ def test_quadratic_convergence_on_the_coarse_sphere():
 
     sphere, block = mc.meshing3d.hertz3d_meshes(0.5, "tet")
     pr, _, _ = build_problem(sphere, block, "alm",
-                             settings=mc.NewtonSettings(linear_solver="direct"))  # fmt: skip
+                             settings=mc.NewtonSettings(linear_solver="direct",
+                                                     geometry="current"))  # fmt: skip
     r = pr.solve()
     res = [h["res"] for h in r.history if h["kinematics"] == "current"]
     assert len(res) >= 3 and res[-1] < 1e-12

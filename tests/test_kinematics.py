@@ -96,14 +96,17 @@ def test_corner_wrapping_slave_gives_the_solution_of_the_top_alone_3d(kinds):
     np.testing.assert_allclose(rt.pressure[0], P, rtol=1e-10)
 
 
-def test_readme_problem_reports_the_applied_traction():
-    """The multiplier is the pressure per deformed length, P / (1 + eps_xx); the nominal
-    pressure is P."""
-    pr = readme_problem("top")
+@pytest.mark.parametrize("geometry", ["reference", "current"])
+def test_readme_problem_reports_the_applied_traction(geometry):
+    """The nominal pressure is P; the multiplier is P with the geometrically linear
+    kinematics (default) and the pressure per deformed length, P / (1 + eps_xx), with
+    the current ones."""
+    pr = readme_problem("top", settings=mc.NewtonSettings(geometry=geometry))
     r = pr.solve()
     exx = 0.3 * P * 1.3 / 1000.0
     np.testing.assert_allclose(r.pressure[0], P, rtol=1e-12)
-    np.testing.assert_allclose(r.multipliers[0], P / (1 + exx), rtol=1e-12)
+    lam = P if geometry == "reference" else P / (1 + exx)
+    np.testing.assert_allclose(r.multipliers[0], lam, rtol=1e-12)
 
 
 def sloped_meshes(n_lower, n_upper):
@@ -143,10 +146,12 @@ def sloped_problem(E, settings=None):
     )
 
 
+@pytest.mark.parametrize("geometry", ["reference", "current"])
 @pytest.mark.parametrize("steps", [1, 10])
-def test_sloped_patch_gives_the_same_pressure_in_one_step_and_in_ten(steps):
+def test_sloped_patch_gives_the_same_pressure_in_one_step_and_in_ten(steps, geometry):
+    """The default kinematics and the current geometry with reference normals."""
     E = 7.6e11  # a vertical strain of 10 % in the lower body
-    pr = sloped_problem(E)
+    pr = sloped_problem(E, mc.NewtonSettings(geometry=geometry))
     for k in range(1, steps + 1):
         r = pr.solve(k / steps)
     u = r.u[pr.node_dofs]
@@ -160,7 +165,7 @@ def test_sloped_patch_gives_the_same_pressure_in_one_step_and_in_ten(steps):
 def test_sloped_patch_with_normal_variation_follows_the_turned_normal():
     """With current normals (NewtonSettings(normal_variation=True)) the multiplier, per
     current length, is the load: the vertical force P_s on the turned interface."""
-    pr = sloped_problem(7.6e11, mc.NewtonSettings(normal_variation=True))
+    pr = sloped_problem(7.6e11, mc.NewtonSettings(geometry="current", normal_variation=True))
     r = pr.solve()
     np.testing.assert_allclose(r.multipliers[0], 1e11, rtol=1e-10)
 
@@ -253,19 +258,20 @@ def test_inclined_patch_with_different_lateral_stretch(E_slave, E_master):
     0.04 %: in the deformed configuration the softer surface reaches beyond the other, so
     with current kinematics the load crosses the deformed overlap only (uniform stress is
     not their solution: the pressure varies by several percent); the geometrically linear
-    contact (geometry="reference") pairs the reference surfaces and is exact."""
-    pr, exact = inclined_problem(E_slave, E_master)
+    contact (the default, geometry="reference") pairs the reference surfaces and is
+    exact."""
+    current = mc.NewtonSettings(geometry="current")
+    pr, exact = inclined_problem(E_slave, E_master, settings=current)
     r = pr.solve()
     assert np.ptp(r.pressure[0][r.active[0]]) > 0.02
-    linear = mc.NewtonSettings(geometry="reference")
-    pr, exact = inclined_problem(E_slave, E_master, settings=linear)
+    pr, exact = inclined_problem(E_slave, E_master)
     r = pr.solve()
     u = r.u[pr.node_dofs]
     assert np.abs(u - exact).max() <= 1e-10 * np.abs(exact).max()
     np.testing.assert_allclose(r.pressure[0], 1.0, rtol=1e-10)
 
 
-def soft_hex_on_stiff_tet(wide: bool):
+def soft_hex_on_stiff_tet(wide: bool, settings: mc.NewtonSettings | None = None):
     """A soft hex block (E = 20, slave) pressed by p = 1 onto a stiff tet block (E = 1e4,
     master) held at its bottom; ``wide``: the master reaches 0.2 beyond the slave on the
     sides that the slave's lateral strain (1.5 %) moves outwards, and all its nodes are
@@ -291,11 +297,15 @@ def soft_hex_on_stiff_tet(wide: bool):
         [mc.ContactPair(slave=(ss, "bottom"), master=(ms, "top"))],
         dirichlet=bcs,
         loads=[mc.TractionLoad(ss, "top", (0.0, 0.0, -1.0))],
+        settings=settings,
     )
 
 
-def test_soft_hex_on_a_stiff_tet_block_that_covers_it():
-    pr = soft_hex_on_stiff_tet(wide=True)
+@pytest.mark.parametrize("wide", [True, False])
+def test_soft_hex_on_a_stiff_tet_block(wide):
+    """With the default (geometrically linear) kinematics the slave keeps its reference
+    coverage: exact whether the master reaches beyond the slave or not."""
+    pr = soft_hex_on_stiff_tet(wide=wide)
     r = pr.solve()
     np.testing.assert_allclose(r.pressure[0], 1.0, rtol=1e-10)
     X = pr.X[pr.surface_nodes(pr.pairs[0].slave)]
@@ -389,6 +399,7 @@ def test_point_loads_add_to_the_contact_force():
         mc.BodyForce(upper, "x")
 
 
+#: the defaults, named: geometrically linear contact along the master's normals
 LINEAR_MASTER = mc.NewtonSettings(geometry="reference", normals="master")
 
 
@@ -422,7 +433,11 @@ def test_master_normals_on_a_flat_master_press_straight_down():
     top = readme_problem("top", settings=LINEAR_MASTER).solve()
     wrap = readme_problem("top_right", settings=LINEAR_MASTER).solve()
     np.testing.assert_allclose(wrap.u, top.u, rtol=0, atol=1e-10 * np.abs(top.u).max())
+    assert mc.NewtonSettings().normal_source == "master"
+    assert mc.NewtonSettings(geometry="current").normal_source == "slave"
     with pytest.raises(mc.ContactInputError, match="'normals' = 'master' takes the reference"):
-        mc.NewtonSettings(normals="master", normal_variation=True)
-    with pytest.raises(mc.ContactInputError, match="'normals' = 'both': allowed 'slave'"):
+        mc.NewtonSettings(geometry="current", normals="master", normal_variation=True)
+    with pytest.raises(mc.ContactInputError, match="'normal_variation' = True needs geometry"):
+        mc.NewtonSettings(normal_variation=True)
+    with pytest.raises(mc.ContactInputError, match="'normals' = 'both': allowed None, 'slave'"):
         mc.NewtonSettings(normals="both")

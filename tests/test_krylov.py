@@ -26,7 +26,8 @@ def test_patch_exact_with_amg_and_interface(lower, upper, solver):
     ue = np.stack([EXX * X[:, 0], EXX * X[:, 1], -P / E * (X[:, 2] + 1)], axis=1)
     # GMRES stops at a relative residual of 1e-10 of the condensed system
     assert np.abs(u - ue).max() / np.abs(ue).max() < 1e-8
-    np.testing.assert_allclose(r.multipliers[0], P / (1 + EXX) ** 2, rtol=1e-8)
+    # the default (geometrically linear) kinematics: the multiplier is the traction
+    np.testing.assert_allclose(r.multipliers[0], P, rtol=1e-8)
 
 
 @pytest.mark.parametrize("method", ["alm", "penalty"])
@@ -71,15 +72,28 @@ def test_amg_with_a_stiff_penalty_matches_direct():
 
 
 def test_a_growing_residual_stops_the_step_and_keeps_the_state():
-    """Penalty 1e8 E/h is beyond double precision: the residual grows from iteration to
+    """Penalty 1e8 E/h with the current kinematics: the geometric stiffness of the
+    penalised system is beyond double precision, the residual grows from iteration to
     iteration, the step stops after three growths with the penalty hint, and the
-    problem keeps its last converged (here initial) state."""
+    problem keeps its last converged (here initial) state. The geometrically linear
+    default solves the same problem in two iterations (measured: residual 1e-15, the
+    resultant 0.16 % above the one of penalty 1e2)."""
     from examples.hertz3d import build_problem
     from mortar_contact.errors import ConvergenceError
 
     sphere, block_ = mc.meshing3d.hertz3d_meshes(0.5, "tet")
-    pr, _, _ = build_problem(sphere, block_, mc.Penalty(penalty_factor=1e8),
+    stiff = mc.Penalty(penalty_factor=1e8)
+    pr, _, _ = build_problem(sphere, block_, stiff,
                              settings=mc.NewtonSettings(linear_solver="direct"))  # fmt: skip
+    soft, _, _ = build_problem(sphere, block_, mc.Penalty(penalty_factor=1e2),
+                               settings=mc.NewtonSettings(linear_solver="direct"))  # fmt: skip
+    r, r_soft = pr.solve(), soft.solve()
+    assert r.converged and r.newton_iterations <= 3
+    f, f_soft = r.contact[0].resultant[2], r_soft.contact[0].resultant[2]
+    assert 0 < f - f_soft < 0.01 * f  # less penetration: a little more force
+    pr, _, _ = build_problem(sphere, block_, stiff,
+                             settings=mc.NewtonSettings(linear_solver="direct",
+                                                        geometry="current"))  # fmt: skip
     with pytest.raises(ConvergenceError, match="grew in 3 successive.*penalty 1e\\+08") as exc:
         pr.solve()
     res = [h["res"] for h in exc.value.history]

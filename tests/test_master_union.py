@@ -89,10 +89,9 @@ def test_held_flat_master_split_any_way_gives_one_solution(slave_kind, master_ki
         assert r.converged
         np.testing.assert_allclose(r.u[:n], ref.u[:n], rtol=0, atol=1e-10 * scale)
         np.testing.assert_allclose(r.multipliers[0], ref.multipliers[0], rtol=1e-10)
-        # uniform stress: the pressure on the deformed slave face, P / (1 + eps_xx)^(dim-1)
-        # (plane strain in 2D: eps_xx = nu (1 + nu) P / E)
-        exx = NU * (1 + NU) * P / E if dim == 2 else NU * P / E
-        np.testing.assert_allclose(r.multipliers[0], P / (1 + exx) ** (dim - 1), rtol=1e-10)
+        # uniform stress: the default (geometrically linear) kinematics carry P per
+        # reference area
+        np.testing.assert_allclose(r.multipliers[0], P, rtol=1e-10)
 
 
 @pytest.mark.parametrize("kind, dim", [("tri", 2), ("hex", 3)])

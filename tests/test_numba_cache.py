@@ -76,7 +76,10 @@ def test_tri_only_3d_run_compiles_no_quad_kernel(tmp_path):
     out = subprocess.run([sys.executable, "-c", SCRIPT_3D], env=env, cwd=ROOT, check=True,
                          capture_output=True, text=True).stdout  # fmt: skip
     rec = json.loads(out.strip().splitlines()[-1])
-    assert "pair_moments_tri3_tri3" in rec["compiled"]
+    # the geometrically linear default needs the values of the pair moments, not their
+    # derivatives
+    assert "pair_values_tri3_tri3" in rec["compiled"]
+    assert "pair_moments_tri3_tri3" not in rec["compiled"]
     assert not [k for k in rec["compiled"] if "quad4" in k]
     assert not [k for k in rec["compiled"] if k.startswith("line2")]  # nor a 2D kernel
 

@@ -1,8 +1,10 @@
 """Mortar patch test: non-matching blocks under uniform pressure (plane strain).
 
 The exact solution is the uniform uniaxial stress state sigma_yy = -p, which the discrete
-spaces contain; with dual multipliers (ALM) it must be reproduced to round-off, and the
-multiplier must be the uniform Cauchy pressure p / (1 + eps_xx) on the deformed interface.
+spaces contain; with dual multipliers (ALM) it must be reproduced to round-off. The
+multiplier is the applied traction p with the default (geometrically linear) kinematics,
+and the uniform Cauchy pressure p / (1 + eps_xx) on the deformed interface with
+``geometry="current"``.
 """
 
 import numpy as np
@@ -14,6 +16,9 @@ import mortar_contact as mc
 E, NU, P = 1.0e3, 0.3, 7.0
 EYY = -P * (1 - NU**2) / E
 EXX = NU * P * (1 + NU) / E
+#: the multiplier of the patch test per kinematics: per reference and per deformed length
+MULTIPLIER = {"reference": P, "current": P / (1 + EXX)}
+GEOMETRIES = pytest.mark.parametrize("geometry", ["reference", "current"])
 
 
 def block(y0, y1, nx, ny, quad):
@@ -53,13 +58,14 @@ def solve(quad, method, nx=(5, 7), settings=None):
     return pr, r, np.abs(u - ue).max() / np.abs(ue).max()
 
 
+@GEOMETRIES
 @pytest.mark.parametrize("quad", [False, True], ids=["P1", "Q1"])
 @pytest.mark.parametrize("nx", [(5, 7), (7, 3)], ids=["fine-slave", "coarse-slave"])
-def test_patch_alm_exact(quad, nx):
-    pr, r, err = solve(quad, "alm", nx)
+def test_patch_alm_exact(quad, nx, geometry):
+    pr, r, err = solve(quad, "alm", nx, settings=mc.NewtonSettings(geometry=geometry))
     assert err < 1e-10
     lam = r.multipliers[0]
-    np.testing.assert_allclose(lam, P / (1 + EXX), rtol=1e-10)
+    np.testing.assert_allclose(lam, MULTIPLIER[geometry], rtol=1e-10)
     np.testing.assert_allclose(r.pressure[0], P, rtol=1e-10)  # nominal: the traction
     assert r.active[0].all()
 
@@ -67,25 +73,28 @@ def test_patch_alm_exact(quad, nx):
 @pytest.mark.parametrize("quad", [False, True], ids=["P1", "Q1"])
 @pytest.mark.parametrize("nx", [(5, 7), (7, 3)], ids=["fine-slave", "coarse-slave"])
 @pytest.mark.parametrize("solver", ["interface", "direct"])
-def test_patch_standard_multipliers_exact(quad, nx, solver):
-    settings = mc.NewtonSettings(linear_solver=solver)
+@GEOMETRIES
+def test_patch_standard_multipliers_exact(quad, nx, solver, geometry):
+    settings = mc.NewtonSettings(linear_solver=solver, geometry=geometry)
     pr, r, err = solve(quad, mc.ALM(basis="standard"), nx, settings=settings)
     assert err < 1e-10
-    np.testing.assert_allclose(r.multipliers[0], P / (1 + EXX), rtol=1e-10)
+    np.testing.assert_allclose(r.multipliers[0], MULTIPLIER[geometry], rtol=1e-10)
     assert r.active[0].all()
 
 
+@GEOMETRIES
 @pytest.mark.parametrize("quad", [False, True], ids=["P1", "Q1"])
-def test_patch_penalty_error_is_order_one_over_epsilon(quad):
+def test_patch_penalty_error_is_order_one_over_epsilon(quad, geometry):
     errs = []
     for k in (100.0, 1000.0):
-        pr, lo, _ = make_problem(quad, mc.Penalty(penalty_factor=k))
+        settings = mc.NewtonSettings(geometry=geometry)
+        pr, lo, _ = make_problem(quad, mc.Penalty(penalty_factor=k), settings=settings)
         r = pr.solve()
         # penetration = lam / eps, so the upper block sits lower by that amount
         h = 1.0 / 7
         eps = k * E / h
         lam = r.multipliers[0]
-        np.testing.assert_allclose(lam, P / (1 + EXX), rtol=1e-8)
+        np.testing.assert_allclose(lam, MULTIPLIER[geometry], rtol=1e-8)
         u = r.u[pr.node_dofs]
         X = pr.X
         ue = np.stack([EXX * X[:, 0], EYY * (X[:, 1] + 1)], axis=1)
@@ -96,12 +105,11 @@ def test_patch_penalty_error_is_order_one_over_epsilon(quad):
 
 
 @pytest.mark.parametrize("quad", [False, True], ids=["P1", "Q1"])
-def test_patch_reference_geometry_dissimilar_materials(quad):
-    """Geometrically linear kinematics: exact for different moduli (the blocks slide)."""
+def test_patch_dissimilar_materials(quad):
+    """The default (geometrically linear) kinematics: exact for different moduli (the
+    blocks slide)."""
     E1, E2 = 1.0e3, 3.0e3
-    pr, lo, _ = make_problem(
-        quad, moduli=(E1, E2), settings=mc.NewtonSettings(geometry="reference")
-    )
+    pr, lo, _ = make_problem(quad, moduli=(E1, E2))
     r = pr.solve()
     X = pr.X
     u = r.u[pr.node_dofs]
@@ -117,7 +125,8 @@ def test_patch_reference_geometry_dissimilar_materials(quad):
 
 
 def test_nested_mode_finishes_with_current_kinematics():
-    pr, r, err = solve(False, mc.ALM(), settings=mc.NewtonSettings(mode="nested"))
+    settings = mc.NewtonSettings(mode="nested", geometry="current")
+    pr, r, err = solve(False, mc.ALM(), settings=settings)
     assert err < 1e-10
     assert r.history[-1]["kinematics"] == "current"
 
@@ -159,6 +168,7 @@ def test_pairs_missed_by_the_search_are_added_and_the_step_repeated(monkeypatch,
                 mc.DirichletBC(up, "left", (0,), -0.04),
             ],  # fmt: skip
             loads=[mc.TractionLoad(up, "top", (0.0, -P))],
+            settings=mc.NewtonSettings(geometry="current"),  # the reference one pairs at X
         )
 
     reference = build().solve()

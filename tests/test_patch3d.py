@@ -3,8 +3,9 @@ uniform pressure.
 
 The exact solution is the uniform uniaxial stress sigma_zz = -p (u = (nu p x / E,
 nu p y / E, -p (z + 1) / E)), which every discrete space contains; with dual multipliers
-(ALM) it is reproduced to round-off, and the multiplier is the uniform Cauchy pressure
-p / (1 + eps_xx)^2 on the deformed interface.
+(ALM) it is reproduced to round-off. The multiplier is the applied traction p with the
+default (geometrically linear) kinematics and the uniform Cauchy pressure
+p / (1 + eps_xx)^2 on the deformed interface with ``geometry="current"``.
 """
 
 import numpy as np
@@ -15,6 +16,9 @@ import mortar_contact as mc
 
 E, NU, P = 1.0e3, 0.3, 7.0
 EXX = NU * P / E
+#: the multiplier of the patch test per kinematics: per reference and per deformed area
+MULTIPLIER = {"reference": P, "current": P / (1 + EXX) ** 2}
+GEOMETRIES = pytest.mark.parametrize("geometry", ["reference", "current"])
 
 
 def block(z0, z1, n, kind):
@@ -49,8 +53,9 @@ def patch_problem(lower, upper, n_lower, n_upper, method="alm", settings=None, s
     return pr
 
 
-def solve(lower, upper, n_lower, n_upper, method="alm"):
-    pr = patch_problem(lower, upper, n_lower, n_upper, method)
+def solve(lower, upper, n_lower, n_upper, method="alm", geometry="reference"):
+    settings = mc.NewtonSettings(geometry=geometry)
+    pr = patch_problem(lower, upper, n_lower, n_upper, method, settings)
     r = pr.solve()
     X = pr.X
     u = r.u[pr.node_dofs]
@@ -68,24 +73,26 @@ CASES = [
 ]
 
 
+@GEOMETRIES
 @pytest.mark.parametrize("lower, upper, n_lower, n_upper", CASES)
-def test_patch_alm_exact(lower, upper, n_lower, n_upper):
-    r, err = solve(lower, upper, n_lower, n_upper)
+def test_patch_alm_exact(lower, upper, n_lower, n_upper, geometry):
+    r, err = solve(lower, upper, n_lower, n_upper, geometry=geometry)
     assert err < 1e-10
     lam = r.multipliers[0][r.active[0]]
     assert r.active[0].all()
-    np.testing.assert_allclose(lam, P / (1 + EXX) ** 2, rtol=1e-10)
-    # the nodal contact forces D_jj lam_j carry the load P * (deformed area)
+    np.testing.assert_allclose(lam, MULTIPLIER[geometry], rtol=1e-10)
+    # the nodal contact forces D_jj lam_j carry the load P * (unit reference area)
     np.testing.assert_allclose(np.sum(r.weights[0] * r.multipliers[0]), P, rtol=1e-10)
     # the nominal pressure (per reference area) is the applied traction at every node
     np.testing.assert_allclose(r.pressure[0], P, rtol=1e-10)
 
 
+@GEOMETRIES
 @pytest.mark.parametrize("lower, upper, n_lower, n_upper", CASES[::2])
-def test_patch_penalty_within_its_error(lower, upper, n_lower, n_upper):
-    r, err = solve(lower, upper, n_lower, n_upper, method="penalty")
+def test_patch_penalty_within_its_error(lower, upper, n_lower, n_upper, geometry):
+    r, err = solve(lower, upper, n_lower, n_upper, method="penalty", geometry=geometry)
     lam = r.multipliers[0][r.active[0]]
-    np.testing.assert_allclose(lam, P / (1 + EXX) ** 2, rtol=1e-8)
+    np.testing.assert_allclose(lam, MULTIPLIER[geometry], rtol=1e-8)
     # the only error is the penetration lam / eps, eps = 100 E / h (h: mean facet edge
     # length at the node), against the displacement scale 2 p / E
     h = 1.0 / n_upper
@@ -103,26 +110,29 @@ def test_pairs_missed_by_the_search_are_added(lower, upper, monkeypatch, caplog)
     overlap; the step is repeated with them and gives the answer of the default search."""
     from mortar_contact.solvers import newton
 
-    reference = patch_problem(lower, upper, 3, 4, slide=-0.1).solve()
+    current = mc.NewtonSettings(geometry="current")  # the reference geometry pairs at X
+    reference = patch_problem(lower, upper, 3, 4, settings=current, slide=-0.1).solve()
     search = newton.search_radii
     monkeypatch.setattr(newton, "search_radii", lambda p, u0, ut: [
         (r, np.zeros_like(m)) for r, m in search(p, u0, ut)])  # fmt: skip
     with caplog.at_level("WARNING", logger="mortar_contact.solvers.newton"):
-        repeated = patch_problem(lower, upper, 3, 4, slide=-0.1).solve()
+        repeated = patch_problem(lower, upper, 3, 4, settings=current, slide=-0.1).solve()
     assert "not candidates; step repeated" in caplog.text
     scale = np.abs(reference.u).max()
     np.testing.assert_allclose(repeated.u, reference.u, rtol=0, atol=1e-10 * scale)
 
 
+@GEOMETRIES
 @pytest.mark.parametrize("linear_solver", ["direct", "interface"])
 @pytest.mark.parametrize("lower, upper, n_lower, n_upper", CASES)
-def test_patch_standard_multipliers_exact(lower, upper, n_lower, n_upper, linear_solver):
+def test_patch_standard_multipliers_exact(lower, upper, n_lower, n_upper, linear_solver,
+                                          geometry):  # fmt: skip
     """Standard (non-dual) multipliers pass the same patch test (measured 1e-15 to 7e-15)."""
     pr = patch_problem(lower, upper, n_lower, n_upper, mc.ALM(basis="standard"),
-                       mc.NewtonSettings(linear_solver=linear_solver))  # fmt: skip
+                       mc.NewtonSettings(linear_solver=linear_solver, geometry=geometry))  # fmt: skip
     r = pr.solve()
     X = pr.X
     u = r.u[pr.node_dofs]
     ue = np.stack([EXX * X[:, 0], EXX * X[:, 1], -P / E * (X[:, 2] + 1)], axis=1)
     assert np.abs(u - ue).max() / np.abs(ue).max() < 1e-10
-    np.testing.assert_allclose(r.multipliers[0], P / (1 + EXX) ** 2, rtol=1e-10)
+    np.testing.assert_allclose(r.multipliers[0], MULTIPLIER[geometry], rtol=1e-10)

@@ -15,7 +15,7 @@ def meshes():
     return mc.meshing.hertz2d_meshes(0.25)
 
 
-def _solve(meshes, method="alm", E_cyl=None, approach=None):
+def _solve(meshes, method="alm", E_cyl=None, approach=None, settings=None):
     from examples import hertz2d
 
     cyl, block = meshes
@@ -23,7 +23,7 @@ def _solve(meshes, method="alm", E_cyl=None, approach=None):
     try:
         if approach is not None:
             hertz2d.APPROACH = approach
-        pr, sc, sb = hertz2d.build_problem(cyl, block, method)
+        pr, sc, sb = hertz2d.build_problem(cyl, block, method, settings=settings)
         if E_cyl is not None:
             sc.material = mc.ElasticMaterial(E=E_cyl, nu=hertz2d.NU)
         r = pr.solve()
@@ -80,7 +80,7 @@ def test_too_stiff_penalty_fails_with_a_hint(meshes):
 
 
 def test_quadratic_convergence_once_the_active_set_is_fixed(meshes):
-    _, r, _ = _solve(meshes)
+    _, r, _ = _solve(meshes, settings=mc.NewtonSettings(geometry="current"))
     cur = [h for h in r.history if h["kinematics"] == "current"]
     assert all(h["n_changed"] == 0 for h in cur[1:])  # the active set is fixed
     res = [h["res"] for h in cur]
@@ -103,7 +103,7 @@ def test_tangent_is_built_only_for_states_that_are_solved_from(meshes, method, m
         return original(self, lam)
 
     monkeypatch.setattr(newton._Contact, "with_multipliers", counting)
-    _, r, rec = _solve(meshes, method)
+    _, r, rec = _solve(meshes, method, settings=mc.NewtonSettings(geometry="current"))
     current = [h for h in r.history if h["kinematics"] == "current"]
     assert len(current) >= 2
     # one tangent per current-kinematics solve: every current entry but the last
@@ -118,14 +118,19 @@ def test_3d_moduli_ratio_of_1e3(ratio):
     from examples import hertz3d
 
     E, nu, R, d = hertz3d.E, hertz3d.NU, hertz3d.R, hertz3d.APPROACH
-    pr, ss, sb = hertz3d.build_problem(*mc.meshing3d.hertz3d_meshes(0.5, "tet"), "alm")
+    # the residual is relative to the step's force scale |K u|, which the stiff sphere's
+    # prescribed approach makes ~1e3 times the contact force: tol_residual 1e-12 holds
+    # the reactions to 1e-9 of it (1e-10 left them at 4.6e-8)
+    settings = mc.NewtonSettings(tol_residual=1e-12)
+    pr, ss, sb = hertz3d.build_problem(*mc.meshing3d.hertz3d_meshes(0.5, "tet"), "alm",
+                                       settings=settings)  # fmt: skip
     ss.material = mc.ElasticMaterial(E=E * ratio, nu=nu)
     r = pr.solve()
     assert r.converged and r.newton_iterations <= 8
     f = pr.stiffness() @ r.u
     bottom = f[sb.boundary_dofs("block_bottom", (2,)) + pr.dof_offset[1]].sum()
     top = f[ss.boundary_dofs("sph_top", (2,))].sum()
-    assert abs(bottom + top) < 1e-8 * abs(bottom)  # measured 6e-10 (AMG-GMRES tolerance)
+    assert abs(bottom + top) < 1e-8 * abs(bottom)  # measured 6.6e-10 (AMG-GMRES tolerance)
     e_star = 1.0 / ((1 - nu**2) / (E * ratio) + (1 - nu**2) / E)
     a = (3 * 4 * bottom * R / (4 * e_star)) ** (1 / 3)
     # as for equal moduli (a = 1.04 on this coarse mesh; sqrt(R d) = 1): measured 1.03, 1.05
@@ -151,7 +156,8 @@ def test_unloading_releases_the_contact_and_reloading_repeats_the_step(dim):
     first = pr.solve(1.0)
     unloaded = pr.solve(0.0)
     scale = np.abs(first.u).max()
-    assert unloaded.converged and np.abs(unloaded.u).max() < 1e-12 * scale
+    # 3D: the AMG-GMRES tolerance bounds what is left of u (measured 1.3e-11 relative)
+    assert unloaded.converged and np.abs(unloaded.u).max() < 1e-10 * scale
     assert np.abs(unloaded.multipliers[0]).max() < 1e-10 * first.multipliers[0].max()
     again = pr.solve(1.0)
     if dim == 3:

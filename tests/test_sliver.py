@@ -16,7 +16,7 @@ import mortar_contact as mc
 from mortar_contact.formulation import COVERAGE_EXACT
 
 
-def problem2d(width: float) -> mc.ContactProblem:
+def problem2d(width: float, geometry: str = "current") -> mc.ContactProblem:
     lo = skfem.MeshTri.init_tensor(np.linspace(0, 1, 5), np.linspace(-1, 0, 5))
     up = skfem.MeshTri.init_tensor(np.linspace(0, width, 4), np.linspace(0, 1, 5))
     names = {
@@ -35,6 +35,7 @@ def problem2d(width: float) -> mc.ContactProblem:
             mc.DirichletBC(b, "left", (0,)),
         ],  # fmt: skip
         loads=[mc.TractionLoad(b, "top", (0.0, -7.0))],
+        settings=mc.NewtonSettings(geometry=geometry),
     )
 
 
@@ -75,6 +76,17 @@ def test_sliver_sweep_to_zero_is_continuous_2d():
     assert np.all(np.diff(force) <= 0) and force[0] < 1e-5 * 7.0 * 0.25
 
 
+def test_sliver_sweep_to_zero_is_continuous_with_the_reference_geometry():
+    """The linear kinematics pair the undeformed surfaces: the master's reference edge
+    sweeps from 0.503 to 0.5, where the element [0.5, 0.75] is no longer covered."""
+    widths = 0.5 + np.linspace(0.003, 0.0, 7)
+    runs = sweep(lambda w: problem2d(w, "reference"), widths, [0.75, 0.0])
+    check_continuous(runs, widths)
+    force, share = np.array([r[2] for r in runs]), np.array([r[3] for r in runs])
+    assert share[0] > 0 and share[-1] == 0.0 and force[-1] == 0.0
+    assert np.all(np.diff(force) <= 0) and force[0] < 1e-5 * 7.0 * 0.25
+
+
 def test_exact_share_crossing_is_continuous_2d():
     """The outer node's covered share crosses COVERAGE_EXACT (exact constraint above,
     coverage penalty below): no jump either."""
@@ -85,7 +97,7 @@ def test_exact_share_crossing_is_continuous_2d():
     check_continuous(runs, widths)
 
 
-def problem3d(width: float) -> mc.ContactProblem:
+def problem3d(width: float, geometry: str = "current") -> mc.ContactProblem:
     g = np.linspace(0, 1, 5)
     lo = skfem.MeshHex.init_tensor(g, g, np.linspace(-1, 0, 3))
     up = skfem.MeshHex.init_tensor(np.linspace(0, width, 4), np.linspace(0, 1, 4),
@@ -105,6 +117,7 @@ def problem3d(width: float) -> mc.ContactProblem:
         [mc.ContactPair(slave=(a, "top"), master=(b, "bottom"))],
         dirichlet=bcs,
         loads=[mc.TractionLoad(b, "top", (0.0, 0.0, -7.0))],
+        settings=mc.NewtonSettings(geometry=geometry),
     )
 
 
@@ -122,7 +135,7 @@ def test_every_back_end_treats_sliver_nodes_alike():
     outer node is covered on a sliver."""
     ref = problem2d(0.499).solve()
     pr = problem2d(0.499)
-    pr.settings = mc.NewtonSettings(linear_solver="direct")
+    pr.settings = mc.NewtonSettings(linear_solver="direct", geometry="current")
     np.testing.assert_allclose(pr.solve().u, ref.u, rtol=0, atol=1e-12 * np.abs(ref.u).max())
     pr = problem2d(0.499)
     pr.formulation = mc.ALM(basis="standard")
@@ -132,7 +145,7 @@ def test_every_back_end_treats_sliver_nodes_alike():
     assert r.newton_iterations <= 4
     ref = problem3d(0.498).solve()
     pr = problem3d(0.498)
-    pr.settings = mc.NewtonSettings(linear_solver="amg")
+    pr.settings = mc.NewtonSettings(linear_solver="amg", geometry="current")
     r = pr.solve()
     assert r.linear_solver == "amg"
     np.testing.assert_allclose(r.u, ref.u, rtol=0, atol=1e-9 * np.abs(ref.u).max())

@@ -5,8 +5,9 @@ Fields of every solid's file:
 
 * point data: ``displacement`` (3 components; z = 0 in 2D), and on the slave nodes of its
   contact pairs ``contact_pressure`` (nominal), ``contact_multiplier`` (per current area),
-  ``gap`` (nodal gap), ``active`` (1 in contact) and ``slave`` (1 on a slave surface); the
-  contact fields are 0 (``gap``: nan) on the other nodes;
+  ``gap`` (nodal gap), ``active`` (1 in contact), ``slave`` (1 on a slave surface) and
+  ``slip`` (tangential displacement relative to the master, 3 components); the contact
+  fields are 0 (``gap``: nan) on the other nodes;
 * cell data: ``stress`` (the cell average of the small-strain stress, 3 x 3; plane strain
   adds :math:`\\sigma_{zz} = \\lambda\\,(\\varepsilon_{xx} + \\varepsilon_{yy})`) and
   ``von_mises``.
@@ -85,6 +86,7 @@ def contact_fields(result: StepResult, k: int) -> dict:
         "gap": np.full(n, np.nan),
         "active": np.zeros(n),
         "slave": np.zeros(n),
+        "slip": np.zeros((n, 3)),
     }
     for c in result.contact:
         if c.solid_index != k:
@@ -94,6 +96,7 @@ def contact_fields(result: StepResult, k: int) -> dict:
         point["gap"][c.nodes] = c.gap
         point["active"][c.nodes] = c.active
         point["slave"][c.nodes] = 1.0
+        point["slip"][c.nodes, : c.slip.shape[1]] = c.slip
     return point
 
 

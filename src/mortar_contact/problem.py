@@ -389,13 +389,33 @@ class ContactProblem:
         messages = []
         for k, (pair, c) in enumerate(zip(self.pairs, result.contact, strict=True)):
             h = pair.slave.element_sizes(c.X)
-            messages += [validity.penetration_message(k, c, h), validity.coverage_message(k, c)]
+            linear = self.settings.geometry == "reference"
+            messages += [validity.penetration_message(k, c, h),
+                         validity.coverage_message(k, c, linear)]  # fmt: skip
+            if linear:
+                messages.append(validity.sliding_message(k, c, self._slave_curvature(pair, c)))
         for k, solid in enumerate(self.solids):
             u = result.u[self.dof_offset[k] : self.dof_offset[k + 1]][solid.dofs.nodal_dofs]
             messages.append(validity.strain_message(solid, solid.mesh.p, u))
         for m in messages:
             if m is not None:
                 log.warning("load factor %g: %s", result.load_factor, m)
+
+    def _slave_curvature(self, pair, c) -> np.ndarray:
+        """The master's curvature (validity.surface_curvature, reference geometry) at the
+        master node nearest to each slave node of ``c``, computed once per pair."""
+        cache = self.__dict__.setdefault("_curvature_cache", {})
+        key = id(pair)
+        if key not in cache:
+            from scipy.spatial import cKDTree
+
+            from mortar_contact import validity
+
+            Xm = self.X[self.surface_nodes(pair.master)]
+            kappa = validity.surface_curvature(pair.master, Xm)
+            cache[key] = (cKDTree(Xm), kappa)
+        tree, kappa = cache[key]
+        return kappa[tree.query(c.X)[1]]
 
     def _warn_slave_finer(self, ratios: Sequence[float]) -> None:
         """Warn once per pair when its active slave facets are finer than the master's."""

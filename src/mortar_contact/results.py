@@ -57,6 +57,11 @@ class ContactResult:
         The slave facets (into the node arrays) and the covered fraction of each (the part
         the master overlaps in the segmentation; between 0 and 1 where the master's edge
         crosses the facet).
+    slip : (n, dim)
+        Tangential displacement of each slave node relative to the master points the
+        mortar projection pairs it with, :math:`(I - n n^T)(u_j - \\sum_l M_{jl} u_l /
+        D_{jj})`: the relative sliding of the surfaces since the undeformed state (zero
+        where nothing is covered).
     """
 
     slave: str
@@ -78,6 +83,7 @@ class ContactResult:
     force: np.ndarray
     facets: np.ndarray
     facet_coverage: np.ndarray
+    slip: np.ndarray
 
     @property
     def resultant(self) -> np.ndarray:

@@ -12,6 +12,10 @@ Each check returns a message (or None); the problem logs them as warnings, once 
   in part, by less than ``1 - UNCOVERED_WARNING``): the deformed slave reaches beyond the
   master's edge and the load crosses the covered part only (see "Kinematics" in
   ``docs/usage.md``).
+* **sliding**: with the geometrically linear kinematics (``geometry="reference"``), the
+  master's normal turns by more than ``SLIDING_WARNING`` (rad) across the relative sliding
+  of an active slave node: the pairing of the undeformed surfaces no longer describes the
+  contact (on a plane master any sliding is exact).
 """
 
 from __future__ import annotations
@@ -27,6 +31,9 @@ STRAIN_WARNING = 0.1
 #: support's area in the auxiliary planes of warped quad4 facets is smaller than on the
 #: curved facet by the square of the warp: 1e-5 on the built-in Hertz sphere).
 UNCOVERED_WARNING = 1e-3
+#: Largest turn (rad) of the master's normal across the relative sliding of an active
+#: slave node under the geometrically linear kinematics.
+SLIDING_WARNING = 0.05
 
 
 def penetration_message(k: int, contact, h_elem: np.ndarray) -> str | None:
@@ -69,10 +76,11 @@ def strain_message(solid, X: np.ndarray, u: np.ndarray) -> str | None:
     )
 
 
-def coverage_message(k: int, contact) -> str | None:
+def coverage_message(k: int, contact, linear: bool = False) -> str | None:
     """Active slave nodes of pair ``k`` on a facet that the master's edge crosses (a
     facet covered in part; facets that no master overlaps, such as the side of a block
-    whose slave surface wraps its corner, do not count)."""
+    whose slave surface wraps its corner, do not count). ``linear``: the geometrically
+    linear kinematics, whose coverage is that of the undeformed surfaces."""
     c = contact.facet_coverage
     cut = (c > 0.0) & (c < 1.0 - UNCOVERED_WARNING)
     on_cut = np.zeros(contact.nodes.shape[0], dtype=bool)
@@ -85,9 +93,66 @@ def coverage_message(k: int, contact) -> str | None:
     return (
         f"contact pair {k} (slave {contact.slave!r}, master {contact.master!r}): "
         f"{int(lost.sum())} active slave nodes lie partly beyond the master's edge in the "
-        f"deformed configuration (up to {100 * share[j]:.3g} % of a node's support "
-        f"uncovered, node {int(contact.nodes[j])} at "
-        f"{np.array2string(contact.X[j], precision=4)}); the load crosses the covered part "
-        "only. Extend the master beyond the slave, or use NewtonSettings(geometry="
-        "'reference') to pair the undeformed surfaces (docs/usage.md, Kinematics)"
+        f"{'undeformed' if linear else 'deformed'} configuration (up to "
+        f"{100 * share[j]:.3g} % of a node's support uncovered, node "
+        f"{int(contact.nodes[j])} at {np.array2string(contact.X[j], precision=4)}); the "
+        "load crosses the covered part only. Extend the master beyond the slave"
+        + ("" if linear else ", or use NewtonSettings(geometry='reference') to pair the "
+           "undeformed surfaces (docs/usage.md, Kinematics)")
+    )
+
+
+def surface_curvature(surface, X: np.ndarray) -> np.ndarray:
+    """An estimate of the curvature of a faceted surface at each of its nodes: the largest
+    angle between the node's (facet-averaged) normal and an adjacent facet's normal, over
+    half that facet's size (1/R on a circle or sphere of radius R, 0 on a plane).
+    ``X``: the surface's node coordinates (of every part of a union, in order)."""
+    from mortar_contact.surface import surface_parts
+
+    out, off = [], 0
+    for part in surface_parts(surface):
+        x = X[off : off + part.n_nodes]
+        off += part.n_nodes
+        f = part.facets
+        if x.shape[1] == 2:
+            d = x[f[:, 1]] - x[f[:, 0]]
+            a = np.stack([d[:, 1], -d[:, 0]], axis=1)
+            size = np.linalg.norm(d, axis=1)
+        else:
+            a = np.cross(x[f[:, 2]] - x[f[:, 0]], x[f[:, -1]] - x[f[:, 1]])
+            size = np.sqrt(np.linalg.norm(a, axis=1) / (1.0 if f.shape[1] == 4 else 0.5))
+        n_f = a / np.linalg.norm(a, axis=1)[:, None]
+        n_node = np.zeros_like(x)
+        for i in range(f.shape[1]):
+            np.add.at(n_node, f[:, i], n_f)
+        n_node /= np.maximum(np.linalg.norm(n_node, axis=1), 1e-300)[:, None]
+        kappa = np.zeros(x.shape[0])
+        for i in range(f.shape[1]):
+            cos = np.clip(np.einsum("ij,ij->i", n_node[f[:, i]], n_f), -1.0, 1.0)
+            np.maximum.at(kappa, f[:, i], np.arccos(cos) / (0.5 * size))
+        out.append(kappa)
+    return np.concatenate(out)
+
+
+def sliding_message(k: int, contact, kappa: np.ndarray) -> str | None:
+    """The largest turn of the master's normal across the relative sliding of pair ``k``'s
+    active nodes, :math:`|s_j|\\,\\kappa_j` (``kappa``: the master's curvature near each
+    slave node, :func:`surface_curvature`), for the geometrically linear kinematics, which
+    pair the undeformed surfaces: on a plane master any sliding is exact, on a curved one
+    the pairing lags the sliding by that angle."""
+    if not contact.active.any():
+        return None
+    slide = np.where(contact.active, np.linalg.norm(contact.slip, axis=1), 0.0)
+    turn = slide * kappa
+    j = int(np.argmax(turn))
+    if turn[j] <= SLIDING_WARNING:
+        return None
+    return (
+        f"contact pair {k} (slave {contact.slave!r}, master {contact.master!r}): slave node "
+        f"{int(contact.nodes[j])} at {np.array2string(contact.X[j], precision=4)} slides "
+        f"{slide[j]:.4g} relative to the master, across which the master's normal turns by "
+        f"{turn[j]:.3g} rad (curvature {kappa[j]:.3g}; warned above {SLIDING_WARNING}): the "
+        "geometrically linear kinematics pair the undeformed surfaces; use "
+        "NewtonSettings(geometry='current') for sliding of this size (docs/usage.md, "
+        "Kinematics)"
     )

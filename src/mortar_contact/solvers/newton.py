@@ -213,6 +213,9 @@ class _Contact:
     #: the operators of each pair, from which with_rows and with_multipliers build the
     #: tangent (None for the reference kinematics, whose G and C are fixed)
     parts: list | None = None
+    #: the mortar operators of each pair at this state's pairing (the reference ones for
+    #: the reference kinematics), for the results
+    mortar: list | None = None
     #: per pair: the covered fraction of every slave facet
     facet_coverage: list | None = None
     #: ALM: the coverage penalty of the slave nodes covered on a sliver, inf where the
@@ -287,7 +290,7 @@ def _evaluate_current(problem, pdata, pairs, u, nv: bool = False) -> _Contact:
         else:
             normals = pd.normals0
         mo = _operators(pd, xs, xm, normals, problem.n_dofs, problem.formulation.basis)
-        if not nv and pd.normals0 is None and problem.settings.normals == "master":
+        if not nv and pd.normals0 is None and problem.settings.normal_source == "master":
             # the master's normals through the mortar projection of this configuration
             n = _master_normals(pair.master, xm, mo)
             mo = _operators(pd, xs, xm, n, problem.n_dofs, problem.formulation.basis)
@@ -309,6 +312,7 @@ def _evaluate_current(problem, pdata, pairs, u, nv: bool = False) -> _Contact:
         w=np.concatenate([pd.w for pd in pdata]),
         eps=np.concatenate([pd.eps for pd in pdata]),
         parts=[m for m, _ in parts],
+        mortar=[m for m, _ in parts],
         facet_coverage=[m.facet_coverage for m, _ in parts],
     )
     return _soft_nodes(problem, c)
@@ -352,7 +356,7 @@ def _evaluate_reference(problem, base, u) -> _Contact:
         D=c0.D, D_ref=c0.D_ref, gap=c0.gap + B @ u, normals=c0.normals, Bt=c0.Bt, G=B,
         dD=sp.csr_matrix((c0.D.shape[0], n)), C=sp.csr_matrix((n, n)),
         sdofs=c0.sdofs, h=c0.h, w=c0.w, eps=c0.eps, eps_soft=c0.eps_soft,
-        eps_soft_slope=c0.eps_soft_slope, facet_coverage=c0.facet_coverage,
+        eps_soft_slope=c0.eps_soft_slope, facet_coverage=c0.facet_coverage, mortar=c0.mortar,
     )  # fmt: skip
 
 
@@ -432,17 +436,21 @@ def solve_step(problem, load_factor: float) -> StepResult:
     target[problem.fixed] = load_factor * problem.u_dirichlet[problem.fixed]
     if not problem.pairs:
         return _elastic_step(problem, target, load_factor)
-    radii = search_radii(problem, u0, target)
+    linear = problem.settings.geometry == "reference"
+    # the reference kinematics pair the undeformed surfaces: search there, with the reach
+    # of the whole prescribed motion from X
+    u_search = np.zeros_like(u0) if linear else u0
+    radii = search_radii(problem, u_search, target)
     extra = [None] * len(problem.pairs)
     for attempt in range(MAX_RESEARCH + 1):
-        pdata = [_pair_data(problem, p, u0, r, e)
+        pdata = [_pair_data(problem, p, u_search, r, e)
                  for p, r, e in zip(problem.pairs, radii, extra, strict=True)]  # fmt: skip
         st, active, c = _newton(problem, pdata, target, load_factor)
         u, lam, history = st.u, st.lam, st.history
         x = problem.contact_coordinates(u)
         offs = np.cumsum([0] + [pd.s_nodes.shape[0] for pd in pdata])
         found = [
-            _missed_pairs(pd, x, r, active[offs[k] : offs[k + 1]])
+            None if linear else _missed_pairs(pd, x, r, active[offs[k] : offs[k + 1]])
             for k, (pd, r) in enumerate(zip(pdata, radii, strict=True))
         ]
         if any(f is not None for f in found):
@@ -503,6 +511,7 @@ def _contact_results(problem, pdata, c: _Contact, lam, active, u) -> list:
     from mortar_contact.results import ContactResult
 
     f = (c.Bt @ lam)[c.sdofs]  # (n_slave, dim) force on each slave node
+    u_nodes = u[problem.node_dofs]
     fn = -np.einsum("ij,ij->i", f, c.normals)
     covered = c.D > 0
     pressure = np.where(c.D_ref > 0, fn / np.where(c.D_ref > 0, c.D_ref, 1.0), 0.0)
@@ -522,8 +531,19 @@ def _contact_results(problem, pdata, c: _Contact, lam, active, u) -> list:
             active=active[sl].copy(), weight=c.D[sl], weight_ref=c.D_ref[sl],
             tributary=_tributary(pair.slave, xs), force=f[sl],
             facets=pair.slave.facets, facet_coverage=c.facet_coverage[k],
+            slip=_slip(c.mortar[k], u_nodes[pd.s_nodes], u_nodes[pd.m_nodes], c.normals[sl]),
         ))  # fmt: skip
     return out
+
+
+def _slip(mo, us: np.ndarray, um: np.ndarray, normals: np.ndarray) -> np.ndarray:
+    r"""Tangential displacement of each slave node relative to the master points that the
+    mortar projection pairs it with, :math:`s_j = (I - n_j n_j^T)\,(u_j - \sum_l M_{jl}
+    u_l / D_{jj})` (zero where nothing is covered)."""
+    covered = mo.D > 0
+    rel = us - (mo.M @ um) / np.where(covered, mo.D, 1.0)[:, None]
+    rel -= np.einsum("ij,ij->i", rel, normals)[:, None] * normals
+    return np.where(covered[:, None], rel, 0.0)
 
 
 def _size_ratio(problem, pair, pd: _PairData, x: np.ndarray, active: np.ndarray) -> float:

@@ -16,27 +16,29 @@ class NewtonSettings:
     tol_residual : force residual relative to the step's reference force.
     tol_gap : nodal gap residual of the active set relative to the slave element size.
     tol_displacement : last correction relative to the displacement.
+    geometry : ``"reference"`` (default): D, M and the gap of the undeformed
+        configuration, the gap linear in u (:math:`\\tilde g(u) = \\tilde g(X) + B\\,u`):
+        the geometrically linear contact of small-strain theory, consistent with the
+        linear bulk (patch tests exact for any moduli and lateral strain, a converged
+        step independent of how the load was split). ``"current"``: D, M and the gap in
+        the deformed configuration with their full consistent linearisation (the exact
+        non-penetration of the displaced surfaces and their relative sliding; with
+        ``normal_variation=True`` the finite-deformation kinematics). See
+        ``docs/usage.md``, "Kinematics".
     normal_variation : nodal normals of the current configuration, with their consistent
-        linearisation (finite-deformation kinematics: the multiplier is then the Cauchy
-        pressure on the turned interface). Otherwise (default) the normals are those of
-        the reference configuration, the small-strain approximation of the normal field:
-        they do not change within or between steps, so a converged step does not depend
-        on how the load was split (see ``docs/usage.md``, "Kinematics"). Either way each
-        node's normal weights its facets by their covered area
-        (:mod:`mortar_contact.conditions.normals`).
-    geometry : ``"current"`` (default): D, M and the gap in the deformed configuration
-        with their full consistent linearisation (the exact non-penetration of the
-        displaced surfaces and their relative sliding); ``"reference"``: D, M and the
-        gap of the undeformed configuration, gap linear in u (geometrically linear
-        contact; the slave surface keeps its reference coverage, but the material
-        pairing along tilted slave normals costs O(d/R) on curved slaves).
-    normals : ``"slave"`` (default): the nodal normals of the slave surface;
-        ``"master"``: the master's normals projected onto each slave node through the
-        mortar operator, :math:`n_j \\propto -\\sum_l M_{jl}\\,\\hat n_l` (the slave normal
-        where no master covers the node). They apply to the reference normals (not to
-        ``normal_variation``). With ``geometry="reference"`` the contact force then acts
-        along the master's normal, as in the linear (Signorini) theory of a body on an
-        obstacle (see ``docs/usage.md``, "Kinematics").
+        linearisation (finite-deformation kinematics, only with ``geometry="current"``:
+        the multiplier is then the Cauchy pressure on the turned interface). Otherwise
+        (default) the normals are those of the reference configuration, fixed within and
+        between steps. Either way a slave node's normal weights its facets by their
+        covered area (:mod:`mortar_contact.conditions.normals`).
+    normals : where the reference normals come from. ``"master"``: the master's normals
+        projected onto each slave node through the mortar operator,
+        :math:`n_j \\propto -\\sum_l M_{jl}\\,\\hat n_l` (the slave normal where no master
+        covers the node); with ``geometry="reference"`` the contact force acts along the
+        obstacle's normal, as in the linear (Signorini) theory. ``"slave"``: the slave
+        surface's own nodal normals. None (default): ``"master"`` with
+        ``geometry="reference"``, ``"slave"`` with ``geometry="current"``
+        (:attr:`normal_source` is the resolved value).
     active_check_factor : in the first iteration of a step, slave nodes with a nodal gap
         below this fraction of their element size, or below half the step's largest
         prescribed displacement increment, are predicted active.
@@ -62,9 +64,16 @@ class NewtonSettings:
     normal_variation: bool = False
     search_radius: float | None = None
     linear_solver: str = "auto"
-    geometry: str = "current"
+    geometry: str = "reference"
     active_check_factor: float = 1e-3
-    normals: str = "slave"
+    normals: str | None = None
+
+    @property
+    def normal_source(self) -> str:
+        """``normals`` resolved: ``"master"`` or ``"slave"``."""
+        if self.normals is not None:
+            return self.normals
+        return "master" if self.geometry == "reference" else "slave"
 
     def __post_init__(self) -> None:
         if self.mode not in ("full", "nested"):
@@ -76,9 +85,15 @@ class NewtonSettings:
                 f"NewtonSettings field 'geometry' = {self.geometry!r}: "
                 "allowed 'reference', 'current'"
             )
-        if self.normals not in ("slave", "master"):
+        if self.normals not in (None, "slave", "master"):
             raise ContactInputError(
-                f"NewtonSettings field 'normals' = {self.normals!r}: allowed 'slave', 'master'"
+                f"NewtonSettings field 'normals' = {self.normals!r}: "
+                "allowed None, 'slave', 'master'"
+            )
+        if self.normal_variation and self.geometry == "reference":
+            raise ContactInputError(
+                "NewtonSettings field 'normal_variation' = True needs geometry='current' "
+                "(the reference geometry keeps the normals of the undeformed configuration)"
             )
         if self.normals == "master" and self.normal_variation:
             raise ContactInputError(
