@@ -128,8 +128,8 @@ def test_pairs_missed_by_the_search_are_added(lower, upper, monkeypatch, caplog)
 def test_patch_standard_multipliers_exact(lower, upper, n_lower, n_upper, linear_solver,
                                           geometry):  # fmt: skip
     """Standard (non-dual) multipliers pass the same patch test (measured 1e-15 to 7e-15)."""
-    pr = patch_problem(lower, upper, n_lower, n_upper, mc.ALM(basis="standard"),
-                       mc.NewtonSettings(linear_solver=linear_solver, geometry=geometry))  # fmt: skip
+    settings = mc.NewtonSettings(linear_solver=linear_solver, geometry=geometry)
+    pr = patch_problem(lower, upper, n_lower, n_upper, mc.ALM(basis="standard"), settings)
     r = pr.solve()
     X = pr.X
     u = r.u[pr.node_dofs]

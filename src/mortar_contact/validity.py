@@ -97,8 +97,12 @@ def coverage_message(k: int, contact, linear: bool = False) -> str | None:
         f"{100 * share[j]:.3g} % of a node's support uncovered, node "
         f"{int(contact.nodes[j])} at {np.array2string(contact.X[j], precision=4)}); the "
         "load crosses the covered part only. Extend the master beyond the slave"
-        + ("" if linear else ", or use NewtonSettings(geometry='reference') to pair the "
-           "undeformed surfaces (docs/usage.md, Kinematics)")
+        + (
+            ""
+            if linear
+            else ", or use NewtonSettings(geometry='reference') to pair the "
+            "undeformed surfaces (docs/usage.md, Kinematics)"
+        )
     )
 
 
