@@ -5,7 +5,8 @@ Per slave node of a pair (in the order of the slave surface's ``nodes``):
 
 * the **nominal pressure** :math:`p^0_j = -n_j\\cdot f_j / D^0_j`, the normal contact
   force per reference area of the covered surface (the traction of small-strain theory);
-* the **multiplier** :math:`\\lambda_j`, the pressure per current area;
+* the **multiplier** :math:`\\lambda_j`: per reference area with the default
+  (geometrically linear) kinematics, per current area with ``geometry="current"``;
 * the **weighted gap** :math:`\\tilde g_j = n_j\\cdot(\\sum_l M_{jl} x_l - D_{jj} x_j)` and the
   **nodal gap** :math:`\\tilde g_j / D_{jj}` (a length, negative when penetrating);
 * the contact **force** :math:`f_j` on the slave node in global components; its sum over the
@@ -40,8 +41,9 @@ class ContactResult:
     pressure : (n,)
         Nominal pressure: normal contact force per reference area of the covered surface.
     multiplier : (n,)
-        Pressure per current area (the multipliers; penalty: :math:`\\varepsilon\\max(0,
-        -\\tilde g_j/D_{jj})`).
+        The multipliers (penalty: :math:`\\varepsilon\\max(0, -\\tilde g_j/D_{jj})`): per
+        reference area with the default kinematics, per current area with
+        ``geometry="current"``.
     weighted_gap, gap : (n,)
         :math:`\\tilde g_j` and the nodal gap :math:`\\tilde g_j / D_{jj}` (nan where no
         master covers the node).
@@ -128,7 +130,8 @@ class StepResult:
     #: (below 1 the slave is finer where the surfaces touch; nan with no active node)
     size_ratio: list[float] = field(default_factory=list)
     #: per pair: nominal contact pressure of every slave node, the normal contact force
-    #: per reference area of the covered surface (``multipliers`` are per current area)
+    #: per reference area of the covered surface (``multipliers`` are per current area
+    #: with ``geometry="current"``)
     pressure: list[np.ndarray] = field(default_factory=list)
     #: per pair: the contact state (:class:`ContactResult`)
     contact: list[ContactResult] = field(default_factory=list)
