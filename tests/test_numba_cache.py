@@ -58,7 +58,7 @@ def test_second_process_loads_kernels_from_cache(tmp_path):
 SCRIPT_3D = """
 import json, sys
 from tests.test_patch3d import solve
-solve("tet", "tet", 2, 3)
+solve("tet", "tet", 2, 3, geometry=sys.argv[1])
 modules = sorted(n for n in sys.modules if n.startswith("mortar_contact"))
 compiled = []
 for name, mod in list(sys.modules.items()):
@@ -71,17 +71,29 @@ print(json.dumps(dict(compiled=sorted(set(compiled)), modules=modules)))
 """
 
 
+def _run_3d(cache_dir, geometry: str) -> dict:
+    env = dict(os.environ, NUMBA_CACHE_DIR=str(cache_dir), PYTHONPATH=str(ROOT))
+    out = subprocess.run([sys.executable, "-c", SCRIPT_3D, geometry], env=env, cwd=ROOT,
+                         check=True, capture_output=True, text=True).stdout  # fmt: skip
+    return json.loads(out.strip().splitlines()[-1])
+
+
 def test_tri_only_3d_run_compiles_no_quad_kernel(tmp_path):
-    env = dict(os.environ, NUMBA_CACHE_DIR=str(tmp_path), PYTHONPATH=str(ROOT))
-    out = subprocess.run([sys.executable, "-c", SCRIPT_3D], env=env, cwd=ROOT, check=True,
-                         capture_output=True, text=True).stdout  # fmt: skip
-    rec = json.loads(out.strip().splitlines()[-1])
-    # the geometrically linear default needs the values of the pair moments, not their
-    # derivatives
-    assert "pair_values_tri3_tri3" in rec["compiled"]
-    assert "pair_moments_tri3_tri3" not in rec["compiled"]
-    assert not [k for k in rec["compiled"] if "quad4" in k]
-    assert not [k for k in rec["compiled"] if k.startswith("line2")]  # nor a 2D kernel
+    # the geometrically linear default needs the values of the mortar operators alone,
+    # which a small interface computes in NumPy: no pair kernel and no compiled assembly
+    linear = _run_3d(tmp_path, "reference")
+    assert not [k for k in linear["compiled"] if k.startswith(("pair_", "point_moments"))]
+    assert "_assemble" not in linear["compiled"]
+    assert "dual_coefficients" not in linear["compiled"]
+    assert "_segment" in linear["compiled"]
+    # the current kinematics take the derivatives from the compiled kernels (the same
+    # cache: the kernels of the first run load from it)
+    current = _run_3d(tmp_path, "current")
+    assert "pair_moments_tri3_tri3" in current["compiled"]
+    assert "_assemble" in current["compiled"]
+    for rec in (linear, current):
+        assert not [k for k in rec["compiled"] if "quad4" in k]
+        assert not [k for k in rec["compiled"] if k.startswith("line2")]  # nor a 2D kernel
 
 
 def test_compiled_2d_path_equals_the_numpy_one(monkeypatch):

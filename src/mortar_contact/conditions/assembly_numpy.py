@@ -94,14 +94,15 @@ def assemble_numpy(
         bm = _triplets(m_dofs[mn][:, None, :, :], sn[:, :, None, None],
                        Mp[:, :, :, None] * n_i[:, :, None, :])  # fmt: skip
         trip["Bt"] = tuple(np.concatenate([x, y]) for x, y in zip(bs, bm, strict=True))
-    cols_p = np.concatenate(
-        [s_dofs[sn].reshape(n_p, ks * dim), m_dofs[mn].reshape(n_p, km * dim)], axis=1
-    )  # (n_p, nc) DOF of each pair coordinate
-    jDe = jac[:, kk2:nmom]  # (n_p, ks, nc)
-    jQ = jac[:, qoff:].reshape(n_p, ks, km, nc)
-    jm = jac[:, :nmom]  # (n_p, nmom, nc)
-    da4 = da.reshape(da.shape[0], ks, ks, nmom)
     want = rows[sn]  # (n_p, ks) rows of G and dD
+    if want.any() or (with_c and np.any(lam)):  # the derivatives are read only here
+        cols_p = np.concatenate(
+            [s_dofs[sn].reshape(n_p, ks * dim), m_dofs[mn].reshape(n_p, km * dim)], axis=1
+        )  # (n_p, nc) DOF of each pair coordinate
+        jDe = jac[:, kk2:nmom]  # (n_p, ks, nc)
+        jQ = jac[:, qoff:].reshape(n_p, ks, km, nc)
+        jm = jac[:, :nmom]  # (n_p, nmom, nc)
+        da4 = da.reshape(da.shape[0], ks, ks, nmom)
     if want.any():
         trip["dD"] = _triplets(rows_i, cols_p[:, None, :], jDe, want[:, :, None])
         g = np.einsum("pil,pir,prlk->pik", nxm, A, jQ)

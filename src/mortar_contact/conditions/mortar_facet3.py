@@ -152,6 +152,7 @@ def assemble_mortar_facet3(
     basis: str = "dual",
     rows: np.ndarray | None = None,
     reference_sizes: np.ndarray | None = None,
+    derivatives: bool = True,
 ) -> MortarOperators:
     """Assemble D, M, the weighted gap and their linearisation of a 3D interface.
 
@@ -181,12 +182,21 @@ def assemble_mortar_facet3(
     reference_sizes : (n_sf,), optional
         Slave facet areas in the reference configuration: ``D_ref`` of the result then
         holds the covered parts :math:`\\int N_j` measured in the reference areas.
+    derivatives : bool
+        False: the values alone (D, M, the gap, B^T; no G, dD or C, now or later). Up to
+        :data:`~mortar_contact.conditions.operators.NUMPY_MAX_PAIRS` pairs they are then
+        computed in NumPy (:mod:`mortar_contact.conditions.facet3_numpy`), with no
+        compiled kernel.
     """
     standard = basis == "standard"
     sub = seg.take(np.argsort(seg.slave_facet, kind="stable"))
     ps = np.ascontiguousarray(sub.slave_facet)
     pm = np.ascontiguousarray(sub.master_facet)
     xs_pairs, xm_pairs = xs[slave_facets[ps]], xm[master_facets[pm]]
+    if not derivatives:
+        return _assemble_values(xs, xm, slave_facets, master_facets, sub, xs_pairs, xm_pairs,
+                                normals, s_dofs, m_dofs, n_dofs, standard,
+                                reference_sizes)  # fmt: skip
     # derivatives of the pairs of slave facets with a derivative row or a loaded node only
     hot = np.ones(xs.shape[0], dtype=bool) if rows is None else np.array(rows, dtype=bool)
     if lam is not None:
@@ -243,6 +253,74 @@ def assemble_mortar_facet3(
     if normal_derivative is not None:
         lam_arr = None if lam is None else np.asarray(lam, dtype=float)
         mo = add_normal_variation(mo, normal_derivative, xs, xm, lam_arr, s_dofs, m_dofs)
+    if reference_sizes is not None:
+        mo.D_ref = reference_weights(vals[:, ks * ks : ks * ks + ks], ps, slave_facets,
+                                     reference_sizes / area, xs.shape[0])  # fmt: skip
+    mo.normals = normals
+    mo.facet_coverage = np.minimum(me[:, ks * ks :].sum(axis=1) / area, 1.0)
+    return mo
+
+
+def _no_derivative():
+    raise ValueError("assemble_mortar_facet3(derivatives=False) has no coverage derivative")
+
+
+def _assemble_values(
+    xs,
+    xm,
+    slave_facets,
+    master_facets,
+    sub,
+    xs_pairs,
+    xm_pairs,
+    normals,
+    s_dofs,
+    m_dofs,
+    n_dofs,
+    standard,
+    reference_sizes,
+) -> MortarOperators:
+    """The values of :func:`assemble_mortar_facet3` (``derivatives=False``): the pair
+    moments, the dual coefficients :math:`A = D_e M_e^{-1}` and the operators, in NumPy up
+    to ``NUMPY_MAX_PAIRS`` pairs, else by the compiled kernels."""
+    from mortar_contact.conditions.operators import vectorised
+    from mortar_contact.surface3d import facet_area_vectors
+
+    n, ks = xs_pairs.shape[:2]
+    km = xm_pairs.shape[1]
+    ps, pm = np.ascontiguousarray(sub.slave_facet), np.ascontiguousarray(sub.master_facet)
+    numpy_path = vectorised(n, 3, values_only=True)
+    if numpy_path:
+        from mortar_contact.conditions.facet3_numpy import pair_values
+
+        gp, gw = _rule(2 if ks == km == 3 else 4)
+        vals = pair_values(xs_pairs.reshape(n, -1), xm_pairs.reshape(n, -1),
+                           sub.n_vertices, sub.kind, sub.a, sub.b, gp, gw)  # fmt: skip
+    else:
+        vals, _ = pair_moments(xs_pairs, xm_pairs, sub, np.zeros(n, dtype=bool),
+                               out=(np.empty((n, ks * ks + ks + ks * km)), None))  # fmt: skip
+    n_sf = slave_facets.shape[0]
+    nmom = ks * ks + ks
+    me = np.zeros((n_sf, nmom))
+    np.add.at(me, ps, vals[:, :nmom])
+    if callable(normals):
+        normals, _ = normals(FacetCoverage(covered=me[:, ks * ks :].sum(axis=1),
+                                           d_covered=_no_derivative))  # fmt: skip
+    area = np.linalg.norm(facet_area_vectors(xs, slave_facets), axis=1)
+    covered = me[:, ks * ks :].sum(axis=1) > SLIVER * area
+    a = np.zeros((n_sf, ks, ks))
+    if standard:
+        a[:] = np.eye(ks)
+    elif covered.any():
+        Me = me[covered, : ks * ks].reshape(-1, ks, ks)
+        a[covered] = me[covered, ks * ks :, None] * np.linalg.inv(Me)
+    no_jac = np.empty((n, 0, 0))
+    da = np.zeros((n_sf, ks * ks, nmom)) if not numpy_path else np.empty((n_sf, 0, 0))
+    mo = assemble_operators(
+        vals, no_jac, a, da, xs, xm, slave_facets, master_facets, ps, pm, normals,
+        s_dofs, m_dofs, n_dofs, None, standard, rows=np.zeros(xs.shape[0], dtype=bool),
+        values_only=True,
+    )  # fmt: skip
     if reference_sizes is not None:
         mo.D_ref = reference_weights(vals[:, ks * ks : ks * ks + ks], ps, slave_facets,
                                      reference_sizes / area, xs.shape[0])  # fmt: skip

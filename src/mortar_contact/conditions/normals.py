@@ -190,10 +190,15 @@ def facet3_normals(
     from mortar_contact.conditions._generated import mortar_facet3 as gen
 
     n_f, k = facets.shape
-    a = np.empty((n_f, 3))
-    da = np.empty((n_f, 3, 3 * k))
-    kernel = getattr(gen, "area_vector_tri3" if k == 3 else "area_vector_quad4")
-    kernel(np.ascontiguousarray(x[facets].reshape(n_f, -1)), a, da)
+    if s_dofs is None:  # no derivative: the area vectors need no compiled kernel
+        from mortar_contact.surface3d import facet_area_vectors
+
+        a = facet_area_vectors(x, facets)
+    else:
+        a = np.empty((n_f, 3))
+        da = np.empty((n_f, 3, 3 * k))
+        kernel = getattr(gen, "area_vector_tri3" if k == 3 else "area_vector_quad4")
+        kernel(np.ascontiguousarray(x[facets].reshape(n_f, -1)), a, da)
     area = np.linalg.norm(a, axis=1)
     c, fixed = covered_fractions(coverage, area)
     w, fallback = _node_weights(c, facets, x.shape[0])

@@ -34,18 +34,20 @@ import scipy.sparse as sp
 from mortar_contact.conditions.assembly_numpy import assemble_numpy
 from mortar_contact.sparse import csr_from_triplets
 
-#: 2D interfaces up to this many segmented pairs are assembled by the vectorised NumPy
-#: loop (:mod:`mortar_contact.conditions.assembly_numpy`), larger ones and 3D by the
-#: compiled element loop, whose compilation costs seconds
+#: 2D interfaces up to this many segmented pairs, and 3D ones whose derivatives are not
+#: needed (the geometrically linear kinematics), are assembled by the vectorised NumPy
+#: loop (:mod:`mortar_contact.conditions.assembly_numpy`), larger ones and the other 3D
+#: ones by the compiled element loop, whose compilation costs seconds
 NUMPY_MAX_PAIRS = 20000
 NUMPY_DIMS = (2,)
 
 
-def vectorised(n_pairs: int, dim: int = 2) -> bool:
+def vectorised(n_pairs: int, dim: int = 2, values_only: bool = False) -> bool:
     """Whether an interface of ``n_pairs`` segmented pairs in ``dim`` dimensions takes the
-    NumPy implementations (the assembly and, in 2D, the NumPy twins of the generated
-    kernels, equal to them to round-off) instead of the compiled ones."""
-    return dim in NUMPY_DIMS and n_pairs <= NUMPY_MAX_PAIRS
+    NumPy implementations (the assembly and the NumPy twins of the generated kernels,
+    equal to them to round-off) instead of the compiled ones: in 2D, and in 3D for the
+    values alone (``values_only``), up to ``NUMPY_MAX_PAIRS``."""
+    return (dim in NUMPY_DIMS or values_only) and n_pairs <= NUMPY_MAX_PAIRS
 
 
 @dataclass
@@ -474,6 +476,7 @@ def assemble_operators(
     standard: bool,
     rows: np.ndarray | None = None,
     fill_jac: Callable[[np.ndarray], None] | None = None,
+    values_only: bool = False,
 ) -> MortarOperators:
     """Sum the pair moments into D, M, the weighted gap and their linearisation.
 
@@ -485,7 +488,8 @@ def assemble_operators(
     ``dD`` to those slave nodes (the others are zero; :func:`with_derivative_rows` adds
     them later). ``jac`` then needs only the pairs of slave elements with such a node or
     a loaded one; ``fill_jac(mask)`` completes it in place for the elements of the slave
-    nodes in ``mask`` before later rows are built.
+    nodes in ``mask`` before later rows are built. ``values_only``: no derivatives will be
+    asked for (``jac`` and ``da`` are not read; see :func:`vectorised`).
     """
     dim = xs.shape[1]
     ks = slave_facets.shape[1]
@@ -520,7 +524,7 @@ def assemble_operators(
     )
     mark = np.full(n_dofs, -1, dtype=np.int64)
 
-    numpy_loop = vectorised(pair_slave.shape[0], dim)
+    numpy_loop = vectorised(pair_slave.shape[0], dim, values_only)
 
     def run(mask: np.ndarray, c: bool, ops: bool, lam_c: np.ndarray = lam_arr):
         if numpy_loop:

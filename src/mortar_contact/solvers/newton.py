@@ -114,13 +114,15 @@ def _normal_rule(surface, xs: np.ndarray, s_dofs: np.ndarray, n_dofs: int, deriv
 _TIMINGS: dict = defaultdict(float)
 
 
-def _operators(pd: _PairData, xs, xm, normals, n_dofs: int, basis: str):
+def _operators(pd: _PairData, xs, xm, normals, n_dofs: int, basis: str,
+               values_only: bool = False):  # fmt: skip
     """Segment the candidate pairs at the current coordinates and assemble the values of
     the mortar operators (2D line2 or 3D tri3 / quad4): no rows of G and dD and no C, which
     :meth:`_Contact.with_rows` and :meth:`_Contact.with_multipliers` add from the stored
     pair moments for a state that goes on to a solve. ``normals``: the nodal normals, or
     the rule that computes them (and their derivative) from the coverage of this
-    segmentation."""
+    segmentation. ``values_only``: a state whose derivatives are never asked for (the
+    reference operators), which a 3D interface may then assemble without compiling."""
     rows = np.zeros(pd.s_nodes.shape[0], dtype=bool)
     t0 = time.perf_counter()
     if xs.shape[1] == 3:
@@ -131,7 +133,7 @@ def _operators(pd: _PairData, xs, xm, normals, n_dofs: int, basis: str):
         t1 = time.perf_counter()
         out = assemble_mortar_facet3(
             xs, xm, pd.sf, pd.mf, seg, normals, pd.s_dofs, pd.m_dofs, n_dofs,
-            basis=basis, rows=rows, reference_sizes=pd.size0,
+            basis=basis, rows=rows, reference_sizes=pd.size0, derivatives=not values_only,
         )  # fmt: skip
     else:
         from mortar_contact.conditions.mortar_line2 import assemble_mortar_line2
@@ -276,9 +278,10 @@ def _soft_nodes(problem, c: _Contact) -> _Contact:
     return replace(c, eps_soft=eps, eps_soft_slope=slope)
 
 
-def _evaluate_current(problem, pdata, pairs, u, nv: bool = False) -> _Contact:
+def _evaluate_current(problem, pdata, pairs, u, nv: bool = False,
+                      values_only: bool = False) -> _Contact:  # fmt: skip
     """Values of the mortar quantities at the current coordinates (see :func:`_operators`;
-    C is None until :meth:`_Contact.with_multipliers`)."""
+    C is None until :meth:`_Contact.with_multipliers`; ``values_only``: never)."""
     x = problem.contact_coordinates(u)
     parts = []
     for pd, pair in zip(pdata, pairs, strict=True):
@@ -289,11 +292,12 @@ def _evaluate_current(problem, pdata, pairs, u, nv: bool = False) -> _Contact:
             normals = _normal_rule(pair.slave, xs, pd.s_dofs, problem.n_dofs, nv)
         else:
             normals = pd.normals0
-        mo = _operators(pd, xs, xm, normals, problem.n_dofs, problem.formulation.basis)
+        basis = problem.formulation.basis
+        mo = _operators(pd, xs, xm, normals, problem.n_dofs, basis, values_only)
         if not nv and pd.normals0 is None and problem.settings.normal_source == "master":
             # the master's normals through the mortar projection of this configuration
             n = _master_normals(pair.master, xm, mo)
-            mo = _operators(pd, xs, xm, n, problem.n_dofs, problem.formulation.basis)
+            mo = _operators(pd, xs, xm, n, problem.n_dofs, basis, values_only)
         n = mo.normals
         if not nv and pd.normals0 is None:
             pd.normals0 = n
@@ -342,7 +346,8 @@ def _reference_base(problem, pdata, pairs):
     """Mortar quantities at the undeformed configuration (computed once per step)."""
     for pd in pdata:
         pd.normals0 = None  # weighted by the coverage of this step's candidate pairs
-    c0 = _soft_nodes(problem, _evaluate_current(problem, pdata, pairs, np.zeros(problem.n_dofs)))
+    u0 = np.zeros(problem.n_dofs)
+    c0 = _soft_nodes(problem, _evaluate_current(problem, pdata, pairs, u0, values_only=True))
     return c0, c0.Bt.T.tocsr()
 
 
