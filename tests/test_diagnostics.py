@@ -76,6 +76,44 @@ def test_a_slave_edge_beyond_the_master_is_warned_about(caplog):
     assert not [m for m in msgs if "beyond the master's edge" in m]
 
 
+def cylinder_slid_on_block(curved_master: bool, slide: float, geometry="reference"):
+    """The Hertz half cylinder pressed by 0.3 into its block and moved along it by
+    ``slide``: the block's top (flat) or the cylinder (curved, radius 10) is the master."""
+    cyl, block = mc.meshing.hertz2d_meshes(0.25)
+    sc = mc.Solid(cyl, E=2e5, nu=0.3, name="cylinder")
+    sb = mc.Solid(block, E=2e5, nu=0.3, name="block")
+    if curved_master:
+        pair = mc.ContactPair(slave=(sb, "block_contact"), master=(sc, "cyl_contact"))
+    else:
+        pair = mc.ContactPair(slave=(sc, "cyl_contact"), master=(sb, "block_contact"))
+    bcs = [mc.DirichletBC(sb, "block_bottom"), mc.DirichletBC(sc, "cyl_top", (1,), -0.3),
+           mc.DirichletBC(sc, "cyl_top", (0,), slide)]  # fmt: skip
+    return mc.ContactProblem([sc, sb], [pair], bcs, settings=mc.NewtonSettings(geometry=geometry))
+
+
+def test_sliding_along_a_curved_master_is_warned_about_with_the_linear_kinematics(caplog):
+    """Moved by 1.0 along the curved master (curvature 0.1): the master's normal turns by
+    0.094 rad across the sliding; the same sliding along the flat master is exact with
+    these kinematics, and the current kinematics follow it: no warning."""
+    r, msgs = warnings_of(caplog, cylinder_slid_on_block(True, 1.0))
+    (msg,) = [m for m in msgs if "slides" in m]
+    c = r.contact[0]
+    slide = np.linalg.norm(c.slip, axis=1)[c.active].max()
+    assert 0.9 < slide < 1.0  # the block's surface follows a little
+    assert f"slides {slide:.4g} relative to the master" in msg
+    assert "(curvature 0.1; warned above 0.05)" in msg and "geometry='current'" in msg
+    _, msgs = warnings_of(caplog, cylinder_slid_on_block(True, 0.3))
+    assert not [m for m in msgs if "slides" in m]  # 0.028 rad
+    r, msgs = warnings_of(caplog, cylinder_slid_on_block(False, 1.0))
+    assert not [m for m in msgs if "slides" in m]
+    # on the flat master the contact force does not depend on the sliding
+    ref = cylinder_slid_on_block(False, 0.0).solve()
+    np.testing.assert_allclose(r.contact[0].resultant, ref.contact[0].resultant, rtol=1e-10)
+    np.testing.assert_allclose(r.contact[0].slip[:, 0][r.contact[0].active] -
+                               ref.contact[0].slip[:, 0][ref.contact[0].active], 1.0,
+                               rtol=1e-10)  # fmt: skip
+
+
 def test_surfaces_that_face_the_same_way_are_named():
     same_way = r"master 'top'\) has no candidate facet pair: the outward normals .* the same way"
     with pytest.raises(ConvergenceError, match=same_way) as exc:

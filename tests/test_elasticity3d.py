@@ -43,12 +43,15 @@ def test_assembly_with_any_dof_numbering(cls):
     assemble = elasticity.tet4_stiffness if cls is skfem.MeshTet else elasticity.hex8_stiffness
     Kp = assemble(s.mesh, perm[s.basis.element_dofs], s.n_dofs, lam, mu)
     assert abs(Kp[perm][:, perm] - K).max() <= 1e-15 * abs(K).max()
-    indptr, indices = elasticity.node_pattern(s.mesh.t.astype(np.int64), s.n_nodes)
     t = s.mesh.t
     pairs = {(int(a), int(b)) for e in range(t.shape[1]) for a in t[:, e] for b in t[:, e]}
-    found = {(i, int(j)) for i in range(s.n_nodes) for j in indices[indptr[i] : indptr[i + 1]]}
-    assert found == pairs
-    assert all(np.all(np.diff(indices[indptr[i] : indptr[i + 1]]) > 0) for i in range(s.n_nodes))
+    for pattern in (elasticity.node_pattern, elasticity.node_pattern_numpy):
+        indptr, indices = pattern(t.astype(np.int64), s.n_nodes)
+        found = {(i, int(j)) for i in range(s.n_nodes)
+                 for j in indices[indptr[i] : indptr[i + 1]]}  # fmt: skip
+        assert found == pairs
+        rows = [indices[indptr[i] : indptr[i + 1]] for i in range(s.n_nodes)]
+        assert all(np.all(np.diff(r) > 0) for r in rows)
 
 
 @pytest.mark.parametrize("mesh", ["tet", "hex"])

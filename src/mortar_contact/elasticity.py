@@ -14,6 +14,10 @@ one-point rule, written once per element instead of once per entry of the local 
 hexahedron uses the same form at the 2 x 2 x 2 Gauss points of scikit-fem's reference cube
 [0, 1]^3 with its node order. The DOF of node a, component i is ``element_dofs[3 a + i]``,
 scikit-fem's vector ordering.
+
+The node adjacency of meshes up to ``NUMPY_PATTERN_MAX_ELEMENTS`` elements is built by a
+NumPy sort instead of the compiled :func:`node_pattern` (0.06 s against 0.007 s at 42000
+tetrahedra, and no 1.5-2 s of first compilation).
 """
 
 from __future__ import annotations
@@ -23,6 +27,9 @@ import numpy as np
 import scipy.sparse as sp
 
 from mortar_contact.sparse import bucket
+
+#: Meshes up to this many elements take their node adjacency from a NumPy sort
+NUMPY_PATTERN_MAX_ELEMENTS = 60_000
 
 
 @numba.njit(cache=True)
@@ -164,6 +171,19 @@ def node_pattern(t, n_nodes):
     return indptr, indices
 
 
+def node_pattern_numpy(t: np.ndarray, n_nodes: int) -> tuple[np.ndarray, np.ndarray]:
+    """:func:`node_pattern` by one sort of the keys ``n_nodes * a + b`` of every node pair
+    (a, b) of every element: the same ``(indptr, indices)``."""
+    k = t.shape[0]
+    rows = np.repeat(t.T, k, axis=1).ravel()  # element e: pairs (t[a, e], t[b, e])
+    cols = np.tile(t.T, (1, k)).ravel()
+    keys = np.sort(rows * n_nodes + cols)
+    keys = keys[np.concatenate([[True], keys[1:] != keys[:-1]])]
+    indptr = np.zeros(n_nodes + 1, dtype=np.int64)
+    np.cumsum(np.bincount(keys // n_nodes, minlength=n_nodes), out=indptr[1:])
+    return indptr, keys % n_nodes
+
+
 @numba.njit(cache=True)
 def block_sum(t, Ke, indptr, indices, dim):
     """Sum the element matrices ``Ke`` (n, m, m), m = dim x nodes per element, local DOF
@@ -212,7 +232,8 @@ def _assembled(kernel, mesh, element_dofs, n_dofs, lam, mu, *extra):
         rows = np.broadcast_to(dofs[:, :, None], Ke.shape).ravel()
         cols = np.broadcast_to(dofs[:, None, :], Ke.shape).ravel()
         return sp.coo_matrix((Ke.ravel(), (rows, cols)), shape=(n_dofs, n_dofs)).tocsr()
-    indptr, indices = node_pattern(t, n_nodes)
+    pattern = node_pattern_numpy if n <= NUMPY_PATTERN_MAX_ELEMENTS else node_pattern
+    indptr, indices = pattern(t, n_nodes)
     K = sp.bsr_matrix((block_sum(t, Ke, indptr, indices, dim), indices, indptr),
                       shape=(n_dofs, n_dofs)).tocsr()  # fmt: skip
     K.has_sorted_indices = True
