@@ -21,6 +21,8 @@ _EXPORTS = {
     "TractionLoad": "mortar_contact.loads",
     "BodyForce": "mortar_contact.loads",
     "PointLoad": "mortar_contact.loads",
+    "Ramp": "mortar_contact.history",
+    "Table": "mortar_contact.history",
     "StepResult": "mortar_contact.results",
     "ContactResult": "mortar_contact.results",
     "write_vtu": "mortar_contact.io",

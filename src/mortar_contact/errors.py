@@ -18,6 +18,9 @@ class ConvergenceError(RuntimeError):
         One record per Newton iteration (residual norms, active-set size and changes).
     reason : str
         Why the iteration stopped.
+    results, time : list of StepResult, float
+        Set by ``ContactProblem.solve_history``: the steps that converged before, and the
+        pseudo-time of the step that failed (None otherwise).
 
     The problem's state is left at the last converged step.
     """
@@ -25,6 +28,8 @@ class ConvergenceError(RuntimeError):
     def __init__(self, reason: str, history: list[dict[str, Any]]):
         self.reason = reason
         self.history = list(history)
+        self.results: list | None = None
+        self.time: float | None = None
         lines = [f"load step did not converge: {reason}"]
         for h in self.history[-8:]:
             lines.append(

@@ -1,5 +1,6 @@
-"""External loads of a contact problem, each scaled by the load factor (dead loads: they
-act on the reference configuration, as small-strain theory has them).
+"""External loads of a contact problem, each scaled by its history of the pseudo-time
+(:mod:`mortar_contact.history`; by default the load factor itself). Dead loads: they act
+on the reference configuration, as small-strain theory has them.
 
 * :class:`TractionLoad`: a uniform traction on a named boundary, :math:`f = \\int_\\Gamma
   t\\cdot v\\,ds`;
@@ -10,13 +11,14 @@ act on the reference configuration, as small-strain theory has them).
 
 from __future__ import annotations
 
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 
 import numpy as np
 import skfem
 
 from mortar_contact.errors import ContactInputError
+from mortar_contact.history import check_history
 from mortar_contact.solid import Solid
 
 
@@ -45,14 +47,17 @@ def _linear_form(b: np.ndarray):
 @dataclass(frozen=True)
 class TractionLoad:
     """Uniform traction ``(t_x, t_y[, t_z])`` on a named boundary (force per length in
-    2D, per area in 3D, scaled by the load factor)."""
+    2D, per area in 3D), scaled by its history (by default the load factor)."""
 
     solid: Solid
     boundary: str
     traction: tuple[float, ...]
+    history: Callable[[float], float] | None = None
 
     def __post_init__(self) -> None:
-        _vector(f"TractionLoad on {self.boundary!r}", "traction", self.traction, self.solid.dim)
+        owner = f"TractionLoad on {self.boundary!r}"
+        _vector(owner, "traction", self.traction, self.solid.dim)
+        object.__setattr__(self, "history", check_history(owner, self.history))
 
     def force(self) -> np.ndarray:
         """The solid's nodal force vector at load factor 1."""
@@ -64,14 +69,17 @@ class TractionLoad:
 @dataclass(frozen=True)
 class BodyForce:
     """Uniform force per volume (per area in 2D) ``(b_x, b_y[, b_z])`` over the whole
-    solid, scaled by the load factor: self-weight is ``BodyForce(solid, (0, -rho * g))``."""
+    solid, scaled by its history (by default the load factor): self-weight is
+    ``BodyForce(solid, (0, -rho * g))``."""
 
     solid: Solid
     density: tuple[float, ...]
+    history: Callable[[float], float] | None = None
 
     def __post_init__(self) -> None:
-        _vector(f"BodyForce on solid '{self.solid.name}'", "density", self.density,
-                self.solid.dim)  # fmt: skip
+        owner = f"BodyForce on solid '{self.solid.name}'"
+        _vector(owner, "density", self.density, self.solid.dim)
+        object.__setattr__(self, "history", check_history(owner, self.history))
 
     def force(self) -> np.ndarray:
         """The solid's nodal force vector at load factor 1."""
@@ -81,16 +89,18 @@ class BodyForce:
 @dataclass(frozen=True, eq=False)
 class PointLoad:
     """Force ``(F_x, F_y[, F_z])`` on each mesh vertex of ``nodes`` (vertex ids or a
-    boolean mask over the vertices), scaled by the load factor."""
+    boolean mask over the vertices), scaled by its history (by default the load factor)."""
 
     solid: Solid
     nodes: np.ndarray | Sequence[int]
     force_vector: tuple[float, ...]
+    history: Callable[[float], float] | None = None
 
     def __post_init__(self) -> None:
-        _vector(f"PointLoad on solid '{self.solid.name}'", "force_vector", self.force_vector,
-                self.solid.dim)  # fmt: skip
+        owner = f"PointLoad on solid '{self.solid.name}'"
+        _vector(owner, "force_vector", self.force_vector, self.solid.dim)
         self.solid.node_set_dofs(self.nodes)  # checks the node set
+        object.__setattr__(self, "history", check_history(owner, self.history))
 
     def force(self) -> np.ndarray:
         """The solid's nodal force vector at load factor 1."""

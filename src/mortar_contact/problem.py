@@ -9,7 +9,7 @@ from __future__ import annotations
 
 import logging
 import time
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 
 import numpy as np
@@ -17,6 +17,7 @@ import scipy.sparse as sp
 
 from mortar_contact.errors import ContactInputError, ConvergenceError
 from mortar_contact.formulation import ALM, Penalty, formulation_from_method
+from mortar_contact.history import check_history, check_times
 from mortar_contact.loads import LOADS, BodyForce, PointLoad, TractionLoad
 from mortar_contact.results import StepResult
 from mortar_contact.solid import Solid, _check_finite
@@ -28,22 +29,26 @@ log = logging.getLogger(__name__)
 
 @dataclass(frozen=True, eq=False)
 class DirichletBC:
-    """Prescribed displacement ``value`` (scaled by the load factor) on a named boundary
-    or on a set of mesh vertices.
+    """Prescribed displacement ``value * history(t)`` at the pseudo-time t on a named
+    boundary or on a set of mesh vertices.
 
     ``boundary``: the name of a boundary of the solid's mesh, or the vertex ids (or a
     boolean mask over the vertices) of a node set, such as
     ``np.flatnonzero(np.isclose(mesh.p[0], 0.0))`` or a single corner ``[k]``.
     ``components``: None (all), or a tuple of 0 (x) / 1 (y) / 2 (z).
+    ``history``: a callable of the pseudo-time (:mod:`mortar_contact.history`: ``Ramp``,
+    ``Table``); None scales the value by t itself (the load factor).
     """
 
     solid: Solid
     boundary: str | np.ndarray | Sequence[int]
     components: tuple[int, ...] | None = None
     value: float = 0.0
+    history: Callable[[float], float] | None = None
 
     def __post_init__(self) -> None:
         where = self.where
+        object.__setattr__(self, "history", check_history(f"DirichletBC on {where}", self.history))
         if not isinstance(self.value, int | float | np.number) or isinstance(self.value, bool):
             raise ContactInputError(
                 f"DirichletBC on {where} field 'value' = {self.value!r}: must be a number"
@@ -279,39 +284,68 @@ class ContactProblem:
     def external_force(self) -> np.ndarray:
         """External force vector at load factor 1."""
         if self._f is None:
-            f = np.zeros(self.n_dofs)
+            parts = []
             for ld in self.loads:
                 k = self._index.get(id(ld.solid))
                 if k is None:
                     raise ContactInputError(
                         f"{type(ld).__name__} on solid '{ld.solid.name}': solid not in 'solids'"
                     )
-                f[self.dof_offset[k] : self.dof_offset[k + 1]] += ld.force()
-            _check_finite("external force", f)
-            self._f = f
+                f = np.zeros(self.n_dofs)
+                f[self.dof_offset[k] : self.dof_offset[k + 1]] = ld.force()
+                _check_finite("external force", f)
+                parts.append(f)
+            self._f_loads = parts
+            self._f = sum(parts, np.zeros(self.n_dofs))
         return self._f
 
     def _dirichlet_dofs(self) -> tuple[np.ndarray, np.ndarray]:
         values = np.zeros(self.n_dofs)
-        seen = np.zeros(self.n_dofs, dtype=bool)
-        for bc in self.dirichlet:
+        owner = np.full(self.n_dofs, -1)  # the condition that prescribes each DOF
+        for i, bc in enumerate(self.dirichlet):
             k = self._index.get(id(bc.solid))
             if k is None:
                 raise ContactInputError(f"DirichletBC on {bc.where}: solid not in 'solids'")
             dofs = bc.dofs() + self.dof_offset[k]
-            clash = seen[dofs] & (values[dofs] != bc.value)
-            if clash.any():
+            earlier = np.unique(owner[dofs][owner[dofs] >= 0])
+            clash = [j for j in earlier
+                     if (self.dirichlet[j].value, self.dirichlet[j].history)
+                     != (bc.value, bc.history)]  # fmt: skip
+            if clash:
+                n = int(np.isin(owner[dofs], clash).sum())
                 raise ContactInputError(
-                    f"DirichletBC on {bc.where}: value {bc.value} conflicts with an earlier "
-                    f"condition on {int(clash.sum())} DOFs"
+                    f"DirichletBC on {bc.where}: value {bc.value} (history {bc.history!r}) "
+                    f"conflicts with an earlier condition on {n} DOFs"
                 )
             values[dofs] = bc.value
-            seen[dofs] = True
-        return np.flatnonzero(seen), values
+            owner[dofs] = i
+        self._dirichlet_owner = owner
+        return np.flatnonzero(owner >= 0), values
+
+    def prescribed(self, t: float) -> np.ndarray:
+        """(n_dofs,) prescribed displacements at the pseudo-time ``t``: each condition's
+        ``value * history(t)`` on its DOFs, zero on the free ones."""
+        out = np.zeros(self.n_dofs)
+        owner = self._dirichlet_owner
+        for i, bc in enumerate(self.dirichlet):
+            mask = owner == i
+            out[mask] = self.u_dirichlet[mask] * bc.history(t)
+        return out
+
+    def force_at(self, t: float) -> np.ndarray:
+        """(n_dofs,) external force at the pseudo-time ``t``: each load's force vector
+        times its ``history(t)``."""
+        self.external_force()
+        f = np.zeros(self.n_dofs)
+        for fl, ld in zip(self._f_loads, self.loads, strict=True):
+            f += ld.history(t) * fl
+        return f
 
     # --- solve -----------------------------------------------------------------------
     def solve(self, load_factor: float = 1.0) -> StepResult:
-        """Solve one load step to ``load_factor``; on failure the state is unchanged."""
+        """Solve one load step to the pseudo-time ``load_factor`` (each condition and load
+        at ``value * history(t)``; with the default histories the load factor), from the
+        state of the last converged step; on failure that state is unchanged."""
         if (
             not isinstance(load_factor, int | float | np.number)
             or isinstance(load_factor, bool)
@@ -349,6 +383,23 @@ class ContactProblem:
                           "total": total}  # fmt: skip
         return result
 
+    def solve_history(self, times: Sequence[float]) -> list[StepResult]:
+        """Solve the steps to the pseudo-times ``times`` in order, each from the converged
+        state of the one before; one :class:`StepResult` per step.
+
+        When a step does not converge, the problem keeps the state of the last converged
+        step and the :class:`ConvergenceError` carries ``results`` (the steps done) and
+        ``time`` (the pseudo-time of the step that failed)."""
+        results: list[StepResult] = []
+        for t in check_times(times):
+            try:
+                results.append(self.solve(t))
+            except ConvergenceError as exc:
+                exc.results = results
+                exc.time = t
+                raise
+        return results
+
     def _check_rigid_motions(self) -> None:
         """Refuse a problem in which a body can move rigidly with nothing resisting it."""
         from mortar_contact.rigid_modes import describe, unrestrained_motions
@@ -374,7 +425,7 @@ class ContactProblem:
         from mortar_contact.solvers.newton import search_radii
 
         target = self.u.copy()
-        target[self.fixed] = load_factor * self.u_dirichlet[self.fixed]
+        target[self.fixed] = self.prescribed(load_factor)[self.fixed]
         why = explain_singular(self, self.u, search_radii(self, self.u, target))
         if why is None:
             return exc

@@ -438,7 +438,7 @@ def solve_step(problem, load_factor: float) -> StepResult:
     _TIMINGS.clear()
     u0 = problem.u.copy()
     target = u0.copy()
-    target[problem.fixed] = load_factor * problem.u_dirichlet[problem.fixed]
+    target[problem.fixed] = problem.prescribed(load_factor)[problem.fixed]
     if not problem.pairs:
         return _elastic_step(problem, target, load_factor)
     linear = problem.settings.geometry == "reference"
@@ -637,7 +637,7 @@ def _newton(problem, pdata, u_start, load_factor):
     _TIMINGS["factorisation"] += time.perf_counter() - t0
     st.linear_solver = solver.name
     t0 = time.perf_counter()
-    solver.start(st.u, load_factor * problem.external_force())
+    solver.start(st.u, problem.force_at(load_factor))
     _TIMINGS["linear_solve"] += time.perf_counter() - t0
     phases = ("reference", "current") if s.geometry == "current" else ("reference",)
     for kinematics in phases:
@@ -661,7 +661,7 @@ def _elastic_step(problem, u: np.ndarray, load_factor: float) -> StepResult:
 
     K = problem.stiffness()
     free = problem.free
-    f = load_factor * problem.external_force()
+    f = problem.force_at(load_factor)
     ud = u.copy()
     ud[free] = 0.0
     rhs = (f - K @ ud)[free]
@@ -764,7 +764,7 @@ def _iterate(problem, pdata, st: _State, solver, load_factor, base, kinematics,
     form = problem.formulation
     is_alm = isinstance(form, ALM)
     linear = base is not None
-    f = load_factor * problem.external_force()
+    f = problem.force_at(load_factor)
     unknowns = solver.dofs
     h_min = min(float(pd.h.min()) for pd in pdata) if pdata else 1.0
     if hasattr(solver, "predicting"):
