@@ -22,6 +22,8 @@ _EXPORTS = {
     "BodyForce": "mortar_contact.loads",
     "PointLoad": "mortar_contact.loads",
     "Ramp": "mortar_contact.history",
+    "Coulomb": "mortar_contact.friction",
+    "Tresca": "mortar_contact.friction",
     "Table": "mortar_contact.history",
     "StepResult": "mortar_contact.results",
     "ContactResult": "mortar_contact.results",

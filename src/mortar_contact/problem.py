@@ -17,6 +17,7 @@ import scipy.sparse as sp
 
 from mortar_contact.errors import ContactInputError, ConvergenceError
 from mortar_contact.formulation import ALM, Penalty, formulation_from_method
+from mortar_contact.friction import LAWS, Coulomb, Tresca
 from mortar_contact.history import check_history, check_times
 from mortar_contact.loads import LOADS, BodyForce, PointLoad, TractionLoad
 from mortar_contact.results import StepResult
@@ -80,13 +81,21 @@ class ContactPair:
     ``master`` may also be a list of such surfaces (``[(left, "top"), (right, "top")]``),
     taken together as one master (:class:`~mortar_contact.surface.SurfaceUnion`): a slave
     node carries one multiplier, so a slave surface that touches several bodies belongs to
-    one pair with all of them as its master.
+    one pair with all of them as its master. ``friction``: a law of
+    :mod:`mortar_contact.friction` (``mc.Coulomb(mu)``, ``mc.Tresca(g)``), or None for
+    frictionless contact.
     """
 
     slave: Surface | tuple[Solid, str]
     master: Surface | SurfaceUnion | tuple[Solid, str] | list
+    friction: Coulomb | Tresca | None = None
 
     def __post_init__(self) -> None:
+        if self.friction is not None and not isinstance(self.friction, LAWS):
+            raise ContactInputError(
+                f"ContactPair field 'friction' = {self.friction!r}: must be mc.Coulomb(mu), "
+                "mc.Tresca(slip_traction) or None"
+            )
         if isinstance(self.slave, tuple):
             self.slave = Surface(*self.slave)
         if isinstance(self.master, list):
@@ -355,7 +364,10 @@ class ContactProblem:
                 f"solve: load_factor = {load_factor!r}: must be a finite number"
             )
         t0 = time.perf_counter()
-        from mortar_contact.solvers.newton import solve_step
+        if any(p.friction is not None for p in self.pairs):
+            from mortar_contact.solvers.friction import solve_frictional_step as solve_step
+        else:
+            from mortar_contact.solvers.newton import solve_step
 
         # bulk stiffness and loads (assembled once), the rigid-motion check (first step)
         self.stiffness()

@@ -86,6 +86,12 @@ class ContactResult:
     facets: np.ndarray
     facet_coverage: np.ndarray
     slip: np.ndarray
+    #: frictional pairs: the tangential multipliers (n, dim - 1) in the node's tangent
+    #: frame ``tangents`` (n, dim - 1, dim), and the nodes that stick (None when
+    #: frictionless)
+    tangential: np.ndarray | None = None
+    tangents: np.ndarray | None = None
+    stick: np.ndarray | None = None
 
     @property
     def resultant(self) -> np.ndarray:

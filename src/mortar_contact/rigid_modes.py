@@ -2,7 +2,9 @@
 
 Frictionless contact acts only along the normals, so a body held by contact alone can
 still slide along a flat interface (or spin in a round hole): its stiffness matrix is then
-singular on the free DOFs and no solver can give a unique answer. This check finds such
+singular on the free DOFs and no solver can give a unique answer. A frictional pair
+restrains its contact nodes in every direction (a block held sideways only by stick is
+legitimate). This check finds such
 motions before the first solve, per connected part of every solid, from the reference
 geometry:
 
@@ -86,8 +88,14 @@ def unrestrained_motions(
     for pair in problem.pairs if with_contact else ():
         for side in (pair.slave, pair.master):
             nodes = problem.surface_nodes(side)
+            normals = _surface_normals(side, problem.X[nodes])
             contact_nodes.append(nodes)
-            contact_normals.append(_surface_normals(side, problem.X[nodes]))
+            contact_normals.append(normals)
+            if pair.friction is not None:
+                # friction restrains the tangential directions too: one row per axis
+                for axis in np.eye(problem.dim):
+                    contact_nodes.append(nodes)
+                    contact_normals.append(np.broadcast_to(axis, normals.shape))
     c_nodes = np.concatenate(contact_nodes) if contact_nodes else np.zeros(0, np.int64)
     c_normals = (np.concatenate(contact_normals) if contact_normals
                  else np.zeros((0, problem.dim)))  # fmt: skip

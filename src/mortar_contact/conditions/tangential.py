@@ -1,0 +1,56 @@
+"""Tangential mortar quantities of frictional contact: nodal tangent frames and the
+weighted relative tangential displacement.
+
+Each slave node j carries the frame :math:`(n_j, \\tau_{j,1}[, \\tau_{j,2}])` of its
+nodal normal (2D: :math:`\\tau = (n_y, -n_x)`; 3D: :math:`\\tau_1 = n \\times e / |n \\times
+e|` with e the axis least aligned with n, :math:`\\tau_2 = n \\times \\tau_1`). With the
+mortar operators D and M the weighted tangential displacement of the master relative to
+the slave is
+
+.. math:: v_{j,a} = \\tau_{j,a} \\cdot \\Big(\\sum_l M_{jl}\\, u_l - \\sum_k D_{jk}\\, u_k\\Big)
+          = (G_t u)_{j,a},
+
+the tangential counterpart of the weighted gap's :math:`B = n\\,(M - D)`. The weighted
+slip of the slave against the master over a step is
+:math:`s_j = -G_t\\,(u - u_{\\text{prev}})`, and the tangential multipliers
+:math:`\\lambda_t` act on the bodies as the force :math:`G_t^T \\lambda_t`, which on the
+slave is :math:`-D_{jj}\\,\\tau_j\\lambda_{t,j}` (against the slip when
+:math:`\\lambda_t` points along it).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import scipy.sparse as sp
+
+
+def tangent_frames(normals: np.ndarray) -> np.ndarray:
+    """(n, dim - 1, dim) unit tangents of the unit nodal normals (n, dim)."""
+    n = np.asarray(normals, dtype=float)
+    if n.shape[1] == 2:
+        return np.stack([n[:, 1], -n[:, 0]], axis=1)[:, None, :]
+    e = np.eye(3)[np.argmin(np.abs(n), axis=1)]
+    t1 = np.cross(n, e)
+    t1 /= np.linalg.norm(t1, axis=1)[:, None]
+    t2 = np.cross(n, t1)
+    return np.stack([t1, t2], axis=1)
+
+
+def tangential_operator(
+    mo, frames: np.ndarray, s_dofs: np.ndarray, m_dofs: np.ndarray, n_dofs: int
+) -> sp.csr_matrix:
+    """:math:`G_t` (n_slave (dim - 1), n_dofs), row :math:`(dim - 1) j + a`, from the
+    mortar operators ``mo`` (``M`` (n_s, n_m), the slave block ``Ds`` (n_s, n_s)) and the
+    tangent ``frames`` (n_s, dim - 1, dim)."""
+    n_s, nt, dim = frames.shape
+    parts = []
+    for block, dofs, sign in ((mo.M, m_dofs, 1.0), (mo.Ds, s_dofs, -1.0)):
+        b = sp.coo_matrix(block)
+        # entry (j, l) times tau_{j,a,c} at row nt j + a, column dofs[l, c]
+        rows = nt * b.row[:, None, None] + np.arange(nt)[None, :, None]
+        rows = np.broadcast_to(rows, (b.nnz, nt, dim))
+        cols = np.broadcast_to(dofs[b.col][:, None, :], (b.nnz, nt, dim))
+        vals = sign * b.data[:, None, None] * frames[b.row]
+        parts.append((vals.ravel(), rows.ravel(), cols.ravel()))
+    vals, rows, cols = (np.concatenate(x) for x in zip(*parts, strict=True))
+    return sp.csr_matrix((vals, (rows, cols)), shape=(n_s * nt, n_dofs))

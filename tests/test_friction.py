@@ -1,0 +1,239 @@
+"""Frictional contact (Coulomb, Tresca) with the geometrically linear kinematics: patch
+tests in stick and in slip on non-matching meshes (2D and 3D, all facet pairings), the
+frictionless limit, the slip reaction of a pressed block, and the errors of unsupported
+set-ups."""
+
+import numpy as np
+import pytest
+import skfem
+
+import mortar_contact as mc
+from mortar_contact.errors import ContactInputError
+
+E, P = 1000.0, 7.0
+G = E / 2  # nu = 0: uniform compression and simple shear need no lateral restraint
+
+
+def block2d(y0, y1, nx, ny, quad):
+    M = skfem.MeshQuad if quad else skfem.MeshTri
+    m = M.init_tensor(np.linspace(0, 1, nx + 1), np.linspace(y0, y1, ny + 1))
+    return m.with_boundaries({
+        "bottom": lambda x: np.isclose(x[1], y0), "top": lambda x: np.isclose(x[1], y1),
+        "x0": lambda x: np.isclose(x[0], 0.0), "x1": lambda x: np.isclose(x[0], 1.0),
+    })  # fmt: skip
+
+
+def block3d(z0, z1, n, kind):
+    M = {"tet": skfem.MeshTet, "hex": skfem.MeshHex}[kind]
+    g = np.linspace(0, 1, n + 1)
+    m = M.init_tensor(g, g, np.linspace(z0, z1, n + 1))
+    return m.with_boundaries({
+        "bottom": lambda x: np.isclose(x[2], z0), "top": lambda x: np.isclose(x[2], z1),
+        "x0": lambda x: np.isclose(x[0], 0.0), "x1": lambda x: np.isclose(x[0], 1.0),
+    })  # fmt: skip
+
+
+def patch(lower, upper, law, shear=None, delta=None, nu=0.0):
+    """Two non-matching blocks, the lower clamped at its bottom, the pressure P on the
+    upper top. ``shear``: a tangential traction on the upper top with the side tractions
+    of the uniform shear stress (held by stick alone); ``delta``: the upper top moved by
+    delta along x, with the side tractions of the shear stress mu P of full slip."""
+    lo, up = (mc.Solid(m, E=E, nu=nu, name=n) for m, n in ((lower, "lower"), (upper, "upper")))
+    dim = lo.dim
+    tau = shear if shear is not None else law.mu * P
+
+    def vec(x, z):
+        return (x, z) if dim == 2 else (x, 0.0, z)
+
+    loads = [mc.TractionLoad(up, "top", vec(shear or 0.0, -P))]
+    for s in (lo, up):
+        loads += [mc.TractionLoad(s, "x1", vec(0.0, tau)), mc.TractionLoad(s, "x0", vec(0.0, -tau))]
+    bcs = [mc.DirichletBC(lo, "bottom")]
+    if delta is not None:
+        bcs.append(mc.DirichletBC(up, "top", (0,), delta))
+        if dim == 3:
+            bcs.append(mc.DirichletBC(up, "top", (1,), 0.0))
+    pair = mc.ContactPair(slave=(up, "bottom"), master=(lo, "top"), friction=law)
+    return mc.ContactProblem([lo, up], [pair], dirichlet=bcs, loads=loads)
+
+
+def exact(pr, tau, delta=None):
+    """u_x = tau / G (z + 1) below (and above in stick); in slip the upper block is moved
+    by delta at its top; u_z = -P / E (z + 1)."""
+    X = pr.X
+    z = X[:, -1]
+    u = np.zeros_like(X)
+    u[:, 0] = tau / G * (z + 1)
+    u[:, -1] = -P / E * (z + 1)
+    if delta is not None:
+        up = np.arange(pr.solids[0].n_nodes, X.shape[0])
+        u[up, 0] = delta + tau / G * (z[up] - 1)
+    return u
+
+
+def traction_vectors(c):
+    return np.einsum("na,nac->nc", c.tangential, c.tangents)
+
+
+CASES_2D = [(q, nx) for q in (False, True) for nx in ((5, 7), (7, 3))]
+
+
+@pytest.mark.parametrize("quad, nx", CASES_2D, ids=["P1-fine", "P1-coarse", "Q1-fine", "Q1-coarse"])
+def test_patch_2d_stick_and_slip_are_exact(quad, nx):
+    law = mc.Coulomb(0.5)
+    lo, up = block2d(-1, 0, nx[0], 4, quad), block2d(0, 1, nx[1], 6, quad)
+    # stick: shear 2 < mu P = 3.5, the upper block held sideways by friction alone
+    pr = patch(lo, up, law, shear=2.0)
+    r = pr.solve()
+    c = r.contact[0]
+    u = r.u[pr.node_dofs]
+    ue = exact(pr, 2.0)
+    assert np.abs(u - ue).max() <= 1e-10 * np.abs(ue).max()
+    assert c.stick.all() and c.active.all()
+    np.testing.assert_allclose(c.multiplier, P, rtol=1e-10)
+    np.testing.assert_allclose(traction_vectors(c), [[2.0, 0.0]] * len(c.nodes), atol=1e-10)
+    np.testing.assert_allclose(c.resultant, [-2.0, P], rtol=1e-10)  # on the slave
+    # slip: the top moved by 0.05; the friction traction is mu P, against the slip
+    pr = patch(lo, up, law, delta=0.05)
+    r = pr.solve()
+    c = r.contact[0]
+    u = r.u[pr.node_dofs]
+    ue = exact(pr, 3.5, delta=0.05)
+    assert np.abs(u - ue).max() <= 1e-10 * np.abs(ue).max()
+    assert c.active.all() and not c.stick.any()
+    np.testing.assert_allclose(c.multiplier, P, rtol=1e-10)
+    np.testing.assert_allclose(traction_vectors(c), [[3.5, 0.0]] * len(c.nodes), atol=1e-10)
+    assert r.newton_iterations <= 6
+
+
+KINDS_3D = [("tet", "tet"), ("hex", "hex"), ("tet", "hex"), ("hex", "tet")]
+
+
+@pytest.mark.parametrize("kinds", KINDS_3D, ids=["tri-tri", "quad-quad", "quad-tri", "tri-quad"])
+def test_patch_3d_stick_and_slip_are_exact(kinds):
+    law = mc.Coulomb(0.5)
+    lo, up = block3d(-1, 0, 3, kinds[0]), block3d(0, 1, 4, kinds[1])
+    pr = patch(lo, up, law, shear=2.0)
+    r = pr.solve()
+    c = r.contact[0]
+    ue = exact(pr, 2.0)
+    assert np.abs(r.u[pr.node_dofs] - ue).max() <= 1e-10 * np.abs(ue).max()
+    assert c.stick.all()
+    np.testing.assert_allclose(c.multiplier, P, rtol=1e-10)
+    np.testing.assert_allclose(traction_vectors(c), [[2.0, 0.0, 0.0]] * len(c.nodes), atol=1e-10)
+    pr = patch(lo, up, law, delta=0.05)
+    r = pr.solve()
+    c = r.contact[0]
+    ue = exact(pr, 3.5, delta=0.05)
+    assert np.abs(r.u[pr.node_dofs] - ue).max() <= 1e-10 * np.abs(ue).max()
+    assert not c.stick.any()
+    np.testing.assert_allclose(c.multiplier, P, rtol=1e-10)
+    np.testing.assert_allclose(traction_vectors(c), [[3.5, 0.0, 0.0]] * len(c.nodes), atol=1e-10)
+    assert r.newton_iterations <= 10
+
+
+def test_tresca_slips_at_its_traction():
+    lo, up = block2d(-1, 0, 5, 4, False), block2d(0, 1, 7, 6, False)
+    ref = patch(lo, up, mc.Coulomb(1.5 / P), delta=0.05).solve()  # the same slip traction
+    pr = patch(lo, up, mc.Coulomb(1.5 / P), delta=0.05)
+    pr.pairs[0].friction = mc.Tresca(1.5)
+    r = pr.solve()
+    c = r.contact[0]
+    np.testing.assert_allclose(traction_vectors(c), [[1.5, 0.0]] * len(c.nodes), atol=1e-10)
+    np.testing.assert_allclose(r.u, ref.u, rtol=0, atol=1e-12 * np.abs(ref.u).max())
+
+
+def test_zero_friction_is_the_frictionless_solution():
+    from examples import hertz2d
+
+    cyl, block = mc.meshing.hertz2d_meshes(0.25)
+    ref, sc, sb = hertz2d.build_problem(cyl, block, "alm")
+    r0 = ref.solve()
+    pr, _, _ = hertz2d.build_problem(cyl, block, "alm")
+    pr.pairs[0].friction = mc.Coulomb(0.0)
+    r = pr.solve()
+    scale = np.abs(r0.u).max()
+    np.testing.assert_allclose(r.u, r0.u, rtol=0, atol=1e-12 * scale)
+    lam = r0.multipliers[0]
+    np.testing.assert_allclose(r.multipliers[0], lam, rtol=0, atol=1e-12 * lam.max())
+    assert not np.any(r.contact[0].tangential)
+    assert r0.contact[0].tangential is None  # the frictionless route has no tangential part
+
+
+def pressed_block(dim: int, mu: float, slide_history=None, nu: float = 0.3):
+    """A flat elastic block (1 x 0.2, free sides) pressed by P onto a stiff held base
+    (E x 100) and moved along x by 0.05 at its top (held in y in 3D)."""
+    if dim == 2:
+        base = block2d(-1, 0, 5, 3, False)
+        top = skfem.MeshQuad.init_tensor(np.linspace(0, 1, 5), np.linspace(0, 0.2, 3))
+    else:
+        base = block3d(-1, 0, 3, "hex")
+        g = np.linspace(0, 1, 3)
+        top = skfem.MeshHex.init_tensor(g, g, np.linspace(0, 0.2, 2))
+    top = top.with_boundaries({
+        "bottom": lambda x: np.isclose(x[-1], 0.0), "top": lambda x: np.isclose(x[-1], 0.2),
+    })  # fmt: skip
+    lo = mc.Solid(base, E=100 * E, nu=nu, name="base")
+    up = mc.Solid(top, E=E, nu=nu, name="block")
+    vec = (lambda x, z: (x, z)) if dim == 2 else (lambda x, z: (x, 0.0, z))
+    bcs = [mc.DirichletBC(lo, "bottom"),
+           mc.DirichletBC(up, "top", (0,), 0.05, history=slide_history)]  # fmt: skip
+    if dim == 3:
+        bcs.append(mc.DirichletBC(up, "top", (1,), 0.0))
+    push = None if slide_history is None else mc.Ramp(0.0, 1.0)
+    return mc.ContactProblem(
+        [lo, up],
+        [mc.ContactPair(slave=(up, "bottom"), master=(lo, "top"), friction=mc.Coulomb(mu))],
+        dirichlet=bcs, loads=[mc.TractionLoad(up, "top", vec(0.0, -P), history=push)],
+    )  # fmt: skip
+
+
+@pytest.mark.parametrize("dim", [2, 3])
+@pytest.mark.parametrize("mu", [0.1, 0.5, 1.0, 2.0])
+def test_a_pressed_block_slides_at_mu_times_the_normal_force(dim, mu):
+    """In gross slip every active node slips with |lam_t| = mu lam_n, and the tangential
+    reaction is mu times the normal one (3D with nu = 0: with lateral strain the block's
+    edges slip slightly sideways, and the x reaction is 3e-5 to 1e-4 below mu N)."""
+    for nu in (0.3, 0.0) if dim == 3 else (0.3,):
+        r = pressed_block(dim, mu, nu=nu).solve()
+        c = r.contact[0]
+        assert c.active.sum() >= 3 and not c.stick[c.active].any()  # gross slip
+        size = np.linalg.norm(c.tangential, axis=1)
+        np.testing.assert_allclose(size[c.active], mu * c.multiplier[c.active], rtol=1e-10)
+        assert r.newton_iterations <= 10
+    T, N = -c.resultant[0], c.resultant[-1]
+    np.testing.assert_allclose(N, P, rtol=1e-10)
+    np.testing.assert_allclose(T, mu * N, rtol=1e-8)
+
+
+def test_push_then_slide_goes_from_stick_to_slip():
+    """The load history of a Cattaneo test on the pressed block: pushed in [0, 1], its top
+    then moved along x in [1, 2]: the first sliding step sticks, the last slips at mu P."""
+    pr = pressed_block(2, 0.5, slide_history=mc.Ramp(1.0, 2.0))
+    results = pr.solve_history([1.0, 1.002, 1.1, 2.0])
+    shear = [-r.contact[0].resultant[0] for r in results]
+    # pressed only: the block's lateral expansion against stick leaves a net shear of
+    # 0.1 % of P on the (not mirror-symmetric) triangulated base
+    assert abs(shear[0]) < 2e-3 * P
+    first = results[1].contact[0]
+    assert first.stick.sum() >= 3  # the middle sticks, the edges may slip
+    assert 0.0 < shear[1] < shear[2] <= 3.5 + 1e-10
+    np.testing.assert_allclose(shear[3], 3.5, rtol=1e-10)  # gross slip: mu P
+    assert not results[3].contact[0].stick.any()
+
+
+def test_unsupported_frictional_set_ups_are_named():
+    lo, up = block2d(-1, 0, 2, 2, False), block2d(0, 1, 2, 2, False)
+    with pytest.raises(ContactInputError, match="'friction' = 0.3: must be mc.Coulomb"):
+        mc.ContactPair(slave=(mc.Solid(up, E=1.0, nu=0.0), "bottom"),
+                       master=(mc.Solid(lo, E=1.0, nu=0.0), "top"), friction=0.3)  # fmt: skip
+    with pytest.raises(ContactInputError, match="Coulomb field 'mu' = -0.1: must be"):
+        mc.Coulomb(-0.1)
+    pr = patch(lo, up, mc.Coulomb(0.5), delta=0.01)
+    pr.formulation = mc.Penalty()
+    with pytest.raises(ContactInputError, match="need method='alm'"):
+        pr.solve()
+    pr = patch(lo, up, mc.Coulomb(0.5), delta=0.01)
+    pr.settings = mc.NewtonSettings(geometry="current")
+    with pytest.raises(ContactInputError, match="need NewtonSettings\\(geometry='reference'\\)"):
+        pr.solve()
