@@ -396,3 +396,21 @@ def test_hertz2d_names_its_kinematics():
     assert rec["newton_iterations"] == 1 and rec["dP_rel"] < 1e-8
     # built-in L1: e_p0 0.32 % (default 1.40 %), e_L2 1.13 % (default 1.05 %)
     assert rec["e_p0"] < 0.005 and rec["e_L2"] < 0.015
+
+
+def test_friction_block_slides_at_mu_n(tmp_path):
+    """examples/friction_block.py: the pressed block dragged through its history reaches
+    gross slip with T = mu N (measured: 2D 0 to 1.6e-16, 3D 0 to 3e-12)."""
+    import json
+
+    from examples import friction_block
+
+    out = tmp_path / "fb.json"
+    for dim in (2, 3):
+        recs = friction_block.main(["--dim", str(dim), "--mu", "0.5", "2", "--repeat", "0",
+                                    "--json", str(out)])  # fmt: skip
+        assert [r["mu"] for r in json.loads(out.read_text())] == [0.5, 2.0]
+        for rec in recs:
+            assert rec["gross_slip"] and abs(rec["e_slip"]) < 1e-8
+            assert max(rec["newton_iterations"]) <= 10 and len(rec["newton_iterations"]) == 11
+            np.testing.assert_allclose(rec["N"], friction_block.PRESSURE, rtol=1e-10)

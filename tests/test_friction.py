@@ -160,32 +160,12 @@ def test_zero_friction_is_the_frictionless_solution():
     assert r0.contact[0].tangential is None  # the frictionless route has no tangential part
 
 
-def pressed_block(dim: int, mu: float, slide_history=None, nu: float = 0.3):
-    """A flat elastic block (1 x 0.2, free sides) pressed by P onto a stiff held base
-    (E x 100) and moved along x by 0.05 at its top (held in y in 3D)."""
-    if dim == 2:
-        base = block2d(-1, 0, 5, 3, False)
-        top = skfem.MeshQuad.init_tensor(np.linspace(0, 1, 5), np.linspace(0, 0.2, 3))
-    else:
-        base = block3d(-1, 0, 3, "hex")
-        g = np.linspace(0, 1, 3)
-        top = skfem.MeshHex.init_tensor(g, g, np.linspace(0, 0.2, 2))
-    top = top.with_boundaries({
-        "bottom": lambda x: np.isclose(x[-1], 0.0), "top": lambda x: np.isclose(x[-1], 0.2),
-    })  # fmt: skip
-    lo = mc.Solid(base, E=100 * E, nu=nu, name="base")
-    up = mc.Solid(top, E=E, nu=nu, name="block")
-    vec = (lambda x, z: (x, z)) if dim == 2 else (lambda x, z: (x, 0.0, z))
-    bcs = [mc.DirichletBC(lo, "bottom"),
-           mc.DirichletBC(up, "top", (0,), 0.05, history=slide_history)]  # fmt: skip
-    if dim == 3:
-        bcs.append(mc.DirichletBC(up, "top", (1,), 0.0))
-    push = None if slide_history is None else mc.Ramp(0.0, 1.0)
-    return mc.ContactProblem(
-        [lo, up],
-        [mc.ContactPair(slave=(up, "bottom"), master=(lo, "top"), friction=mc.Coulomb(mu))],
-        dirichlet=bcs, loads=[mc.TractionLoad(up, "top", vec(0.0, -P), history=push)],
-    )  # fmt: skip
+def pressed_block(dim: int, mu: float, nu: float = 0.3, pushed_first: bool = False):
+    """The flat block of ``examples/friction_block.py`` (1 x 0.2, free sides) pressed by
+    P onto a stiff held base and moved along x by 0.05 at its top (held in y in 3D)."""
+    from examples.friction_block import build_problem
+
+    return build_problem(dim, mu, slide=0.05, nu=nu, pushed_first=pushed_first)
 
 
 @pytest.mark.parametrize("dim", [2, 3])
@@ -209,7 +189,7 @@ def test_a_pressed_block_slides_at_mu_times_the_normal_force(dim, mu):
 def test_push_then_slide_goes_from_stick_to_slip():
     """The load history of a Cattaneo test on the pressed block: pushed in [0, 1], its top
     then moved along x in [1, 2]: the first sliding step sticks, the last slips at mu P."""
-    pr = pressed_block(2, 0.5, slide_history=mc.Ramp(1.0, 2.0))
+    pr = pressed_block(2, 0.5, pushed_first=True)
     results = pr.solve_history([1.0, 1.002, 1.1, 2.0])
     shear = [-r.contact[0].resultant[0] for r in results]
     # pressed only: the block's lateral expansion against stick leaves a net shear of
