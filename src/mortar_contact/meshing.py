@@ -126,3 +126,44 @@ def cylinder_pair_meshes(h_c: float, R1: float = 10.0, R2: float = 20.0, quad: b
     upper = _quarter_disc_mesh(R1, h_c, quad, False, ("cyl_top", "cyl_sym", "cyl_contact"))
     lower = _quarter_disc_mesh(R2, h_c, quad, True, ("low_bottom", "low_sym", "low_contact"))
     return upper, lower
+
+
+def mirrored(mesh, drop: tuple[str, ...] = ()):
+    """The 2D ``mesh`` and its mirror image about x = 0 as one mesh (a half model made
+    full): the nodes on x = 0 are shared, the mirrored elements keep a positive
+    orientation, and every named boundary and subdomain holds its facets or elements on
+    both sides, except the boundaries in ``drop`` (the symmetry line, now interior)."""
+    p, t = mesh.p, mesh.t
+    scale = float(np.abs(p).max())
+    on = np.abs(p[0]) <= 1e-12 * scale
+    n = p.shape[1]
+    image = np.arange(n)
+    image[~on] = n + np.arange(int((~on).sum()))
+    q = p[:, ~on].copy()
+    q[0] *= -1.0
+    # a reflection reverses the orientation: reverse the vertex order (tri: 0 2 1, quad:
+    # 0 3 2 1)
+    order = [0] + list(range(t.shape[0] - 1, 0, -1))
+    full = type(mesh)(np.hstack([p, q]), np.hstack([t, image[t][order]]))
+    n_f = full.facets.shape[1]
+    key = np.sort(full.facets, axis=0)
+    keys = key[0] * full.p.shape[1] + key[1]
+    sorted_ids = np.argsort(keys)
+
+    def facet_ids(nodes: np.ndarray) -> np.ndarray:
+        nodes = np.sort(nodes, axis=0)
+        k = nodes[0] * full.p.shape[1] + nodes[1]
+        pos = np.searchsorted(keys[sorted_ids], k)
+        return sorted_ids[np.minimum(pos, n_f - 1)]
+
+    boundaries = {}
+    for name, facets in (mesh.boundaries or {}).items():
+        if name in drop:
+            continue
+        nodes = mesh.facets[:, facets]
+        boundaries[name] = np.unique(np.concatenate([facet_ids(nodes), facet_ids(image[nodes])]))
+    if mesh.subdomains:
+        full = full.with_subdomains({
+            name: np.concatenate([e, e + t.shape[1]]) for name, e in mesh.subdomains.items()
+        })  # fmt: skip
+    return full.with_boundaries(boundaries)

@@ -1,0 +1,205 @@
+"""Cattaneo–Mindlin: the Hertz cylinder pressed onto its block, then pulled sideways.
+
+What it shows: Coulomb friction with dual multipliers through a load history (push, then
+five sliding steps at fixed depth), with the errors of the pressure, the tangential
+traction and the stick/slip boundary against the Cattaneo–Mindlin solution, and the wall
+time.
+
+The geometry, materials and meshes are those of hertz2d (R = 10, E = 200000, nu = 0.3 for
+both bodies); the half models are mirrored about x = 0 into the full model (the symmetry
+lines become interior). The cylinder's top is pushed down by d = 0.3 in [0, 1], then moved
+along x by ``delta`` in five steps in [1, 2] (the push in ten steps in [0, 1]). ``delta``
+defaults to the value that gives a tangential reaction Q near ``--q`` mu P (0.048 for
+mu = 0.2, q = 0.5, scaled with both).
+Reference (equal materials, so no normal-tangential coupling): P and a as in Hertz,
+c = a sqrt(1 - Q/(mu P)), q(x) = mu p0 sqrt(1 - x^2/a^2) - (c/a) mu p0 sqrt(1 - x^2/c^2)
+for |x| < c and mu p0 sqrt(1 - x^2/a^2) in the slip zone, with the computed P and Q.
+
+Errors: ``e_c`` = |c_h - c| / a with c_h halfway between the outermost sticking slave node
+and the next slipping one (mean of both sides); ``e_q_L2`` the tributary-weighted L2
+error of the nodal tangential multiplier against q(x) over |x| <= 1.5 a, normalised by
+the norm of mu p(x); ``e_L2``, ``e_p0`` those of the pressure as in hertz2d.
+
+Usage::
+
+    python examples/cattaneo2d.py                                  # built-in levels 1-3
+    python examples/cattaneo2d.py --mesh hertz2d_L3.msh hertz2d_L4.msh --json out.json
+"""
+
+from __future__ import annotations
+
+import argparse
+import contextlib
+import io
+import statistics
+import sys
+import time
+from pathlib import Path
+
+import numpy as np
+
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+
+import hertz2d  # noqa: E402  (geometry, materials, writers)
+
+import mortar_contact as mc  # noqa: E402
+
+R, E, NU, APPROACH = hertz2d.R, hertz2d.E, hertz2d.NU, hertz2d.APPROACH
+E_STAR = hertz2d.E_STAR
+SYMMETRY = ("cyl_sym", "block_sym")
+#: sliding steps in [1, 2]
+STEPS = 5
+#: indentation steps in [0, 1]: each node's slip counts from the step in which it
+#: touches, so the surface that comes into contact during a step brings that step's
+#: relative tangential motion with it (one step: q reaches 0.10 mu p0 at the edge of the
+#: zone before any pull; ten: 0.025)
+PUSH_STEPS = 10
+
+
+def full_meshes(source):
+    """(cylinder mesh, block mesh or None) of a .msh file or a built-in h_c, mirrored
+    about x = 0."""
+    if isinstance(source, float):
+        cyl, block = mc.meshing.hertz2d_meshes(source)
+        return mc.meshing.mirrored(cyl, SYMMETRY), mc.meshing.mirrored(block, SYMMETRY)
+    import skfem
+
+    with contextlib.redirect_stdout(io.StringIO()):  # meshio prints a blank line
+        mesh = skfem.MeshTri.load(source)
+    return mc.meshing.mirrored(mesh, SYMMETRY), None
+
+
+def build_problem(cyl, block, mu: float, delta: float):
+    solids, sc, sb = hertz2d.body_solids(cyl, block, ("cylinder", "block"), E, NU)
+    bcs = [
+        mc.DirichletBC(sb, "block_bottom"),
+        mc.DirichletBC(sc, "cyl_top", (1,), -APPROACH, history=mc.Ramp(0.0, 1.0)),
+        mc.DirichletBC(sc, "cyl_top", (0,), delta, history=mc.Ramp(1.0, 2.0)),
+    ]
+    pair = mc.ContactPair(slave=(sc, "cyl_contact"), master=(sb, "block_contact"),
+                          friction=mc.Coulomb(mu))  # fmt: skip
+    return mc.ContactProblem(solids, [pair], bcs), sc, sb
+
+
+def cattaneo_errors(result, mu: float) -> dict:
+    """P, Q, a, c and the error measures of the last step (module docstring)."""
+    c = result.contact[0]
+    P, Q = float(c.resultant[1]), float(c.resultant[0])
+    a = float(np.sqrt(4 * P * R / (np.pi * E_STAR)))
+    p0 = 2 * P / (np.pi * a)
+    ratio = abs(Q) / (mu * P)
+    cs = a * np.sqrt(max(1.0 - ratio, 0.0))
+    x, w = c.X[:, 0], c.tributary
+    p_ex = p0 * np.sqrt(np.clip(1.0 - x**2 / a**2, 0.0, None))
+    q_ex = mu * p_ex - (cs / a) * mu * p0 * np.sqrt(np.clip(1.0 - x**2 / cs**2, 0.0, None))
+    # the friction traction on the slave along x, positive against the pull
+    q_h = -np.sign(Q) * np.einsum("na,na->n", c.tangential, c.tangents[:, :, 0])
+    sel = np.abs(x) <= 1.5 * a
+    e_q = float(np.sqrt(np.sum(w[sel] * (q_h - q_ex)[sel] ** 2)
+                        / np.sum(w[sel] * (mu * p_ex[sel]) ** 2)))  # fmt: skip
+    e_l2 = float(np.sqrt(np.sum(w[sel] * (c.pressure - p_ex)[sel] ** 2)
+                         / np.sum(w[sel] * p_ex[sel] ** 2)))  # fmt: skip
+    stick = c.stick & c.active
+    edges = []
+    for side in (1.0, -1.0):
+        xs = side * x
+        inner = xs[stick & (xs >= 0)]
+        outer = xs[c.active & ~c.stick & (xs > (inner.max() if inner.size else 0.0))]
+        if inner.size and outer.size:
+            edges.append(0.5 * (inner.max() + outer.min()))
+        elif inner.size:
+            edges.append(float(inner.max()))
+        else:
+            edges.append(0.0)
+    c_h = float(np.mean(edges))
+    h = c.tributary[sel & c.active]
+    return dict(
+        P=P, Q=Q, Q_over_muP=ratio, a=a, p0=p0, c=cs, c_h=c_h, e_c=abs(c_h - cs) / a,
+        h_slave=float(np.median(h)) if h.size else float("nan"), e_q_L2=e_q, e_L2=e_l2,
+        e_p0=abs(float(c.pressure.max()) - p0) / p0,
+    )  # fmt: skip
+
+
+def run_case(source, mu: float, delta: float, repeat: int, vtu: str | None, name: str) -> dict:
+    cyl, block = full_meshes(source)
+    times = list(np.arange(1, PUSH_STEPS + 1) / PUSH_STEPS)
+    times += list(1.0 + np.arange(1, STEPS + 1) / STEPS)
+    t0 = time.perf_counter()
+    pr, _, _ = build_problem(cyl, block, mu, delta)
+    results = pr.solve_history(times)
+    t_first = time.perf_counter() - t0
+    warm = []
+    for _ in range(repeat):
+        t0 = time.perf_counter()
+        build_problem(cyl, block, mu, delta)[0].solve_history(times)
+        warm.append(time.perf_counter() - t0)
+    rec = dict(mesh=name, mu=mu, delta=delta, n_dofs=int(pr.n_dofs),
+               newton_iterations=[int(r.newton_iterations) for r in results], converged=True,
+               time_first_s=t_first,
+               time_solve_s=statistics.median(warm) if warm else t_first)  # fmt: skip
+    rec.update(cattaneo_errors(results[-1], mu))
+    rec["time_frictionless_s"] = _frictionless_time(cyl, block, repeat)
+    hertz2d.write_vtu(results[-1], vtu, f"cattaneo2d_{Path(str(name)).stem}")
+    return rec
+
+
+def _frictionless_time(cyl, block, repeat: int) -> float:
+    """Median warm time of the frictionless push (hertz2d's solve) on the same mesh."""
+    ts = []
+    for _ in range(max(repeat, 1)):
+        t0 = time.perf_counter()
+        pr, _, _ = build_problem(cyl, block, 0.2, 0.0)
+        pr.pairs[0].friction = None
+        pr.solve()
+        ts.append(time.perf_counter() - t0)
+    return statistics.median(ts)
+
+
+def main(argv=None) -> list[dict]:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--mesh", nargs="+", help="hertz2d gmsh files (half models, mirrored)")
+    ap.add_argument("--levels", type=int, nargs="+", default=[1, 2, 3], help="built-in levels")
+    ap.add_argument("--mu", type=float, default=0.2)
+    ap.add_argument("--q", type=float, default=0.5, help="target Q / (mu P) of the default delta")
+    ap.add_argument("--delta", type=float, help="sideways motion of the cylinder's top")
+    ap.add_argument("--repeat", type=int, default=1, help="median of N warm histories")
+    ap.add_argument("--json", help="write one record per mesh to this file")
+    ap.add_argument("--vtu", metavar="DIR", help="write the last step as VTU files to DIR")
+    args = ap.parse_args(argv)
+    if not (np.isfinite(args.mu) and args.mu > 0):
+        ap.error(f"--mu {args.mu}: must be a finite number > 0")
+    if not (0 < args.q < 1):
+        ap.error(f"--q {args.q}: must lie in (0, 1)")
+    delta = args.delta if args.delta is not None else 0.048 * (args.mu / 0.2) * (args.q / 0.5)
+    if args.mesh:
+        cases = [(p, p) for p in args.mesh]
+    else:
+        cases = [(hertz2d.LEVELS[k], f"builtin-L{k} (h_c={hertz2d.LEVELS[k]})")
+                 for k in args.levels]  # fmt: skip
+    print(f"cattaneo2d, mu={args.mu}, d={APPROACH}, delta={delta:.4g} in {STEPS} steps")
+    print(f"{'mesh':>26} {'dofs':>7} {'Q/muP':>6} {'its per step':>14} {'t_solve':>8} "
+          f"{'t/step/t_nofric':>15} {'e_c':>6} {'c_h/h':>6} {'e_q_L2':>7} {'e_L2':>7} "
+          f"{'e_p0':>7}")  # fmt: skip
+    records = []
+    for source, name in cases:
+        rec = run_case(source, args.mu, delta, args.repeat, args.vtu, str(name))
+        records.append(rec)
+        its = ",".join(str(k) for k in rec["newton_iterations"])
+        per_step = rec["time_solve_s"] / (STEPS + PUSH_STEPS) / rec["time_frictionless_s"]
+        print(f"{Path(str(name)).name:>26} {rec['n_dofs']:>7d} {rec['Q_over_muP']:>6.3f} "
+              f"{its:>14} {rec['time_solve_s']:>8.3f} {per_step:>15.2f} {rec['e_c']:>6.3f} "
+              f"{abs(rec['c_h'] - rec['c']) / rec['h_slave']:>6.2f} "
+              f"{100 * rec['e_q_L2']:>6.2f}% {100 * rec['e_L2']:>6.2f}% "
+              f"{100 * rec['e_p0']:>6.2f}%")  # fmt: skip
+    print(
+        "e_c = |c_h - c|/a (c_h/h: the same in slave element sizes); e_q_L2: tangential "
+        "traction against Cattaneo-Mindlin, normalised by mu p; its: active-set "
+        "iterations of the push and of each sliding step; t_solve: the whole history (s); "
+        "t/step/t_nofric: time per step over the frictionless solve of the same mesh"
+    )
+    hertz2d.write_records(args.json, records)
+    return records
+
+
+if __name__ == "__main__":
+    main()
