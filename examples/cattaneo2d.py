@@ -69,11 +69,11 @@ def full_meshes(source):
     return mc.meshing.mirrored(mesh, SYMMETRY), None
 
 
-def build_problem(cyl, block, mu: float, delta: float):
+def build_problem(cyl, block, mu: float, delta: float, approach: float = APPROACH):
     solids, sc, sb = hertz2d.body_solids(cyl, block, ("cylinder", "block"), E, NU)
     bcs = [
         mc.DirichletBC(sb, "block_bottom"),
-        mc.DirichletBC(sc, "cyl_top", (1,), -APPROACH, history=mc.Ramp(0.0, 1.0)),
+        mc.DirichletBC(sc, "cyl_top", (1,), -approach, history=mc.Ramp(0.0, 1.0)),
         mc.DirichletBC(sc, "cyl_top", (0,), delta, history=mc.Ramp(1.0, 2.0)),
     ]
     pair = mc.ContactPair(slave=(sc, "cyl_contact"), master=(sb, "block_contact"),
@@ -120,20 +120,21 @@ def cattaneo_errors(result, mu: float) -> dict:
     )  # fmt: skip
 
 
-def run_case(source, mu: float, delta: float, repeat: int, vtu: str | None, name: str) -> dict:
+def run_case(source, mu: float, delta: float, repeat: int, vtu: str | None, name: str,
+             approach: float = APPROACH) -> dict:  # fmt: skip
     cyl, block = full_meshes(source)
     times = list(np.arange(1, PUSH_STEPS + 1) / PUSH_STEPS)
     times += list(1.0 + np.arange(1, STEPS + 1) / STEPS)
     t0 = time.perf_counter()
-    pr, _, _ = build_problem(cyl, block, mu, delta)
+    pr, _, _ = build_problem(cyl, block, mu, delta, approach)
     results = pr.solve_history(times)
     t_first = time.perf_counter() - t0
     warm = []
     for _ in range(repeat):
         t0 = time.perf_counter()
-        build_problem(cyl, block, mu, delta)[0].solve_history(times)
+        build_problem(cyl, block, mu, delta, approach)[0].solve_history(times)
         warm.append(time.perf_counter() - t0)
-    rec = dict(mesh=name, mu=mu, delta=delta, n_dofs=int(pr.n_dofs),
+    rec = dict(mesh=name, mu=mu, delta=delta, approach=approach, n_dofs=int(pr.n_dofs),
                newton_iterations=[int(r.newton_iterations) for r in results], converged=True,
                time_first_s=t_first,
                time_solve_s=statistics.median(warm) if warm else t_first)  # fmt: skip
@@ -162,6 +163,8 @@ def main(argv=None) -> list[dict]:
     ap.add_argument("--mu", type=float, default=0.2)
     ap.add_argument("--q", type=float, default=0.5, help="target Q / (mu P) of the default delta")
     ap.add_argument("--delta", type=float, help="sideways motion of the cylinder's top")
+    ap.add_argument("--approach", type=float, default=APPROACH,
+                    help="indentation d of the cylinder's top (0.3 in the benchmark)")  # fmt: skip
     ap.add_argument("--repeat", type=int, default=1, help="median of N warm histories")
     ap.add_argument("--json", help="write one record per mesh to this file")
     ap.add_argument("--vtu", metavar="DIR", help="write the last step as VTU files to DIR")
@@ -170,19 +173,23 @@ def main(argv=None) -> list[dict]:
         ap.error(f"--mu {args.mu}: must be a finite number > 0")
     if not (0 < args.q < 1):
         ap.error(f"--q {args.q}: must lie in (0, 1)")
-    delta = args.delta if args.delta is not None else 0.048 * (args.mu / 0.2) * (args.q / 0.5)
+    if not (np.isfinite(args.approach) and args.approach > 0):
+        ap.error(f"--approach {args.approach}: must be a finite number > 0")
+    # Q grows with the normal load: delta scales with mu, q and (roughly) the approach
+    scale = (args.mu / 0.2) * (args.q / 0.5) * (args.approach / APPROACH)
+    delta = args.delta if args.delta is not None else 0.048 * scale
     if args.mesh:
         cases = [(p, p) for p in args.mesh]
     else:
         cases = [(hertz2d.LEVELS[k], f"builtin-L{k} (h_c={hertz2d.LEVELS[k]})")
                  for k in args.levels]  # fmt: skip
-    print(f"cattaneo2d, mu={args.mu}, d={APPROACH}, delta={delta:.4g} in {STEPS} steps")
+    print(f"cattaneo2d, mu={args.mu}, d={args.approach}, delta={delta:.4g} in {STEPS} steps")
     print(f"{'mesh':>26} {'dofs':>7} {'Q/muP':>6} {'its per step':>14} {'t_solve':>8} "
           f"{'t/step/t_nofric':>15} {'e_c':>6} {'c_h/h':>6} {'e_q_L2':>7} {'e_L2':>7} "
           f"{'e_p0':>7}")  # fmt: skip
     records = []
     for source, name in cases:
-        rec = run_case(source, args.mu, delta, args.repeat, args.vtu, str(name))
+        rec = run_case(source, args.mu, delta, args.repeat, args.vtu, str(name), args.approach)
         records.append(rec)
         its = ",".join(str(k) for k in rec["newton_iterations"])
         per_step = rec["time_solve_s"] / (STEPS + PUSH_STEPS) / rec["time_frictionless_s"]
