@@ -128,11 +128,20 @@ def cylinder_pair_meshes(h_c: float, R1: float = 10.0, R2: float = 20.0, quad: b
     return upper, lower
 
 
+#: vertex order of a mirrored element that keeps its orientation: triangles and
+#: tetrahedra swap two vertices, quadrilaterals reverse their cycle, scikit-fem's
+#: hexahedra exchange the corners (0, b, c) and (1, b, c) of their reference cube
+_MIRROR_ORDER = {
+    ("tri", 3): [0, 2, 1], ("quad", 4): [0, 3, 2, 1], ("tet", 4): [0, 2, 1, 3],
+    ("hex", 8): [3, 5, 6, 0, 7, 1, 2, 4],
+}  # fmt: skip
+
+
 def mirrored(mesh, drop: tuple[str, ...] = ()):
-    """The 2D ``mesh`` and its mirror image about x = 0 as one mesh (a half model made
-    full): the nodes on x = 0 are shared, the mirrored elements keep a positive
+    """The ``mesh`` (2D or 3D) and its mirror image about x = 0 as one mesh (a half
+    model made full): the nodes on x = 0 are shared, the mirrored elements keep their
     orientation, and every named boundary and subdomain holds its facets or elements on
-    both sides, except the boundaries in ``drop`` (the symmetry line, now interior)."""
+    both sides, except the boundaries in ``drop`` (the symmetry plane, now interior)."""
     p, t = mesh.p, mesh.t
     scale = float(np.abs(p).max())
     on = np.abs(p[0]) <= 1e-12 * scale
@@ -141,20 +150,15 @@ def mirrored(mesh, drop: tuple[str, ...] = ()):
     image[~on] = n + np.arange(int((~on).sum()))
     q = p[:, ~on].copy()
     q[0] *= -1.0
-    # a reflection reverses the orientation: reverse the vertex order (tri: 0 2 1, quad:
-    # 0 3 2 1)
-    order = [0] + list(range(t.shape[0] - 1, 0, -1))
+    kind = "hex" if t.shape[0] == 8 else ("quad" if p.shape[0] == 2 and t.shape[0] == 4
+                                          else ("tet" if p.shape[0] == 3 else "tri"))  # fmt: skip
+    order = _MIRROR_ORDER[(kind, t.shape[0])]
     full = type(mesh)(np.hstack([p, q]), np.hstack([t, image[t][order]]))
-    n_f = full.facets.shape[1]
-    key = np.sort(full.facets, axis=0)
-    keys = key[0] * full.p.shape[1] + key[1]
-    sorted_ids = np.argsort(keys)
+    index = {tuple(f): i for i, f in enumerate(np.sort(full.facets, axis=0).T.tolist())}
 
     def facet_ids(nodes: np.ndarray) -> np.ndarray:
-        nodes = np.sort(nodes, axis=0)
-        k = nodes[0] * full.p.shape[1] + nodes[1]
-        pos = np.searchsorted(keys[sorted_ids], k)
-        return sorted_ids[np.minimum(pos, n_f - 1)]
+        return np.array([index[tuple(f)] for f in np.sort(nodes, axis=0).T.tolist()],
+                        dtype=np.int64)  # fmt: skip
 
     boundaries = {}
     for name, facets in (mesh.boundaries or {}).items():

@@ -173,54 +173,68 @@ def solve_frictional_step(problem, load_factor: float):
     history = []
     S = solver.S
     fhat = solver._fhat
-    n_x = n_I + n_c + n_c * nt
+    n_l = n_c + n_c * nt  # multiplier unknowns: lam_n, then lam_t (node-major)
+    A12 = -np.vstack([BnI, GtI]).T  # equilibrium: S u_I + A12 lam = fhat
+    # with S regular (every body held by Dirichlet conditions) the iterations solve for
+    # the multipliers alone: u_I = S^-1 (fhat - A12 lam)
+    chol = solver.flexibility()
+    if chol is not None:
+        from scipy.linalg import cho_solve
+
+        t0 = time.perf_counter()
+        SiA12 = cho_solve(chol, A12)
+        Sif = cho_solve(chol, fhat)
+        T["linear_solve"] += time.perf_counter() - t0
     lam_n = np.zeros(n_c)
     lam_t = np.zeros((n_c, nt))
     u_I = target[I].copy()
     converged = False
+    # scale of the constraint rows: the stiffness seen by the interface DOFs
+    k = float(np.abs(np.diag(S)).mean())
+    rn = np.arange(n_c)
+    rt = n_c + nt * np.arange(n_c)[:, None] + np.arange(nt)[None, :]  # (n_c, nt)
     for it in range(problem.settings.max_iterations):
-        A = np.zeros((n_x, n_x))
-        rhs = np.zeros(n_x)
-        A[:n_I, :n_I] = S
-        A[:n_I, n_I : n_I + n_c] = -BnI.T
-        A[:n_I, n_I + n_c :] = -GtI.T
-        rhs[:n_I] = fhat
-        # scale of the constraint rows: the stiffness seen by the interface DOFs
-        k = float(np.abs(np.diag(S)).mean())
-        rn = n_I + np.arange(n_c)
-        A[rn[active], :n_I] = k * BnI[active]
-        rhs[rn[active]] = -k * g_fix[active]
-        A[rn[~active], rn[~active]] = 1.0
-        rt = n_I + n_c + nt * np.arange(n_c)[:, None] + np.arange(nt)[None, :]  # (n_c, nt)
+        # the constraint rows C u_I + L lam = r of the current sets
+        C = np.zeros((n_l, n_I))
+        L = np.zeros((n_l, n_l))
+        r = np.zeros(n_l)
+        C[rn[active]] = k * BnI[active]
+        r[rn[active]] = -k * g_fix[active]
+        L[rn[~active], rn[~active]] = 1.0
         st_ = active & stick
         # a tangent along which the node and its master points are held by Dirichlet
         # conditions carries no multiplier (its force is a reaction)
         held = ~t_free & active[:, None]
         keep = t_free & st_[:, None]
-        A[rt[keep], :n_I] = k * GtI3[keep]
-        rhs[rt[keep]] = k * s_fix3[keep]
+        C[rt[keep]] = k * GtI3[keep]
+        r[rt[keep]] = k * s_fix3[keep]
         free = ~active
-        A[rt[free].ravel(), rt[free].ravel()] = 1.0
+        L[rt[free].ravel(), rt[free].ravel()] = 1.0
         sl = np.flatnonzero(active & ~stick)
         if sl.size:
             # slip: lam_t - (b/|sigma|) P sigma - a xi lam_n = c xi, the Newton step of
             # lam_t = b(lam_n) xi(sigma) (P = I - xi xi^T; zero in 2D)
             Pm = np.eye(nt)[None] - xi[sl, :, None] * xi[sl, None, :]
             coef = (b_prev[sl] / np.where(sig_prev[sl] > 0, sig_prev[sl], 1.0))[:, None, None]
-            blk = np.eye(nt)[None] - coef * Pm
-            r_sl, c_sl = rt[sl], rt[sl]
-            A[r_sl[:, :, None], c_sl[:, None, :]] = blk
+            r_sl = rt[sl]
+            L[r_sl[:, :, None], r_sl[:, None, :]] = np.eye(nt)[None] - coef * Pm
             w = coef * (eps[sl] / D[sl])[:, None, None] * Pm
-            A[r_sl.ravel(), :n_I] = np.einsum("jab,jbi->jai", w, GtI3[sl]).reshape(-1, n_I)
-            A[r_sl, rn[sl][:, None]] = -a_c[sl][:, None] * xi[sl]
-            rhs[r_sl] = c_c[sl][:, None] * xi[sl] + np.einsum("jab,jb->ja", w, s_fix3[sl])
+            C[r_sl.ravel()] = np.einsum("jab,jbi->jai", w, GtI3[sl]).reshape(-1, n_I)
+            L[r_sl, rn[sl][:, None]] = -a_c[sl][:, None] * xi[sl]
+            r[r_sl] = c_c[sl][:, None] * xi[sl] + np.einsum("jab,jb->ja", w, s_fix3[sl])
         if held.any():
-            A[rt[held], :] = 0.0
-            A[rt[held], rt[held]] = 1.0
-            rhs[rt[held]] = 0.0
+            C[rt[held]] = 0.0
+            L[rt[held], :] = 0.0
+            L[rt[held], rt[held]] = 1.0
+            r[rt[held]] = 0.0
         t0 = time.perf_counter()
         try:
-            x = np.linalg.solve(A, rhs)
+            if chol is not None:
+                lam = np.linalg.solve(L - C @ SiA12, r - C @ Sif)
+                x = np.concatenate([Sif - SiA12 @ lam, lam])
+            else:
+                A = np.block([[S, A12], [C, L]])
+                x = np.linalg.solve(A, np.concatenate([fhat, r]))
         except np.linalg.LinAlgError as exc:
             raise ConvergenceError(
                 "singular frictional interface system: a body is held by neither Dirichlet "

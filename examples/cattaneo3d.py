@@ -1,0 +1,169 @@
+"""Cattaneo–Mindlin in 3D: the Hertz sphere pressed onto its block, then pulled sideways.
+
+What it shows: Coulomb friction with dual multipliers in 3D through a load history, with
+the errors of the stick radius and the tangential traction against Cattaneo–Mindlin, and
+the wall time.
+
+The geometry, materials and built-in meshes are those of hertz3d (R = 10, E = 200000,
+nu = 0.3; the sphere's top pushed down by d = 0.1). The quarter model is mirrored about
+x = 0 into the half model y >= 0 (symmetric about the plane y = 0, which contains the
+pull direction x). Pushed in ten steps in [0, 1], the top is then moved along x by
+``delta`` in five steps in [1, 2]; ``delta`` defaults to the Mindlin law
+delta ~ mu (1 - (1 - q)^(2/3)) for Q = ``--q`` mu P, scaled to the measured
+delta = 0.0104 of q = 0.5, mu = 0.2 on the built-in meshes (the half-space estimate,
+0.018, gives Q = 0.79 mu P: the finite bodies are stiffer).
+
+Reference (equal materials): P and a as in Hertz (a^3 = 3 P R / (4 E*)),
+c = a (1 - Q/(mu P))^(1/3), q(r) = mu p0 sqrt(1 - r^2/a^2) - (c/a) mu p0 sqrt(1 - r^2/c^2)
+for r < c and mu p0 sqrt(1 - r^2/a^2) in the slip annulus, with the computed P and Q
+(twice the half model's). ``c_h`` is the radius of the half disc whose area is that of the
+sticking slave nodes' tributary areas; ``e_c = |c_h - c| / a``; ``e_q_L2`` as in
+cattaneo2d, over r <= 1.5 a with the tributary areas.
+
+Usage::
+
+    python examples/cattaneo3d.py                      # built-in tets, levels 1 and 2
+    python examples/cattaneo3d.py --levels 1 --kind hex --json out.json
+"""
+
+from __future__ import annotations
+
+import argparse
+import statistics
+import sys
+import time
+from pathlib import Path
+
+import numpy as np
+
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+
+import hertz2d  # noqa: E402  (the writers)
+import hertz3d  # noqa: E402  (geometry, materials, meshes)
+
+import mortar_contact as mc  # noqa: E402
+
+R, E, NU, APPROACH, E_STAR = hertz3d.R, hertz3d.E, hertz3d.NU, hertz3d.APPROACH, hertz3d.E_STAR
+STEPS, PUSH_STEPS = 5, 10
+
+
+def half_meshes(h_c: float, kind: str):
+    """The hertz3d quarter meshes mirrored about x = 0 (the plane x = 0 interior)."""
+    sphere, block = hertz3d._loader((h_c, kind), hertz3d.MASTER_RATIO[kind])()
+    return (mc.meshing.mirrored(sphere, ("sph_symx",)),
+            mc.meshing.mirrored(block, ("block_symx",)))  # fmt: skip
+
+
+def build_problem(sphere, block, mu: float, delta: float):
+    solids, ss, sb = hertz2d.body_solids(sphere, block, ("sphere", "block"), E, NU)
+    bcs = [
+        mc.DirichletBC(sb, "block_bottom"),
+        mc.DirichletBC(ss, "sph_symy", (1,)),
+        mc.DirichletBC(sb, "block_symy", (1,)),
+        mc.DirichletBC(ss, "sph_top", (2,), -APPROACH, history=mc.Ramp(0.0, 1.0)),
+        mc.DirichletBC(ss, "sph_top", (0,), delta, history=mc.Ramp(1.0, 2.0)),
+    ]
+    pair = mc.ContactPair(slave=(ss, "sph_contact"), master=(sb, "block_contact"),
+                          friction=mc.Coulomb(mu))  # fmt: skip
+    return mc.ContactProblem(solids, [pair], bcs), ss, sb
+
+
+#: sideways motion that gives Q = 0.5 mu P at mu = 0.2 (measured on the built-in level 1;
+#: Mindlin's half-space value is 0.018)
+DELTA_HALF = 0.0104
+
+
+def mindlin_delta(mu: float, q: float) -> float:
+    """Sideways motion of the top for Q = q mu P: Mindlin's law
+    delta ~ mu (1 - (1 - q)^(2/3)), scaled to ``DELTA_HALF``."""
+    return float(DELTA_HALF * (mu / 0.2) * (1 - (1 - q) ** (2 / 3)) / (1 - 0.5 ** (2 / 3)))
+
+
+def cattaneo_errors(result, mu: float) -> dict:
+    c = result.contact[0]
+    P, Q = 2.0 * float(c.resultant[2]), 2.0 * float(c.resultant[0])
+    a = float((3 * P * R / (4 * E_STAR)) ** (1 / 3))
+    p0 = 3 * P / (2 * np.pi * a**2)
+    ratio = abs(Q) / (mu * P)
+    cs = a * max(1.0 - ratio, 0.0) ** (1 / 3)
+    r, w = np.linalg.norm(c.X[:, :2], axis=1), c.tributary
+    p_ex = p0 * np.sqrt(np.clip(1.0 - r**2 / a**2, 0.0, None))
+    q_ex = mu * p_ex - (cs / a) * mu * p0 * np.sqrt(np.clip(1.0 - r**2 / cs**2, 0.0, None))
+    q_h = -np.sign(Q) * np.einsum("na,na->n", c.tangential, c.tangents[:, :, 0])
+    sel = r <= 1.5 * a
+    e_q = float(np.sqrt(np.sum(w[sel] * (q_h - q_ex)[sel] ** 2)
+                        / np.sum(w[sel] * (mu * p_ex[sel]) ** 2)))  # fmt: skip
+    e_l2 = float(np.sqrt(np.sum(w[sel] * (c.pressure - p_ex)[sel] ** 2)
+                         / np.sum(w[sel] * p_ex[sel] ** 2)))  # fmt: skip
+    stick = c.stick & c.active
+    c_h = float(np.sqrt(2.0 * np.sum(w[stick]) / np.pi))
+    h = np.sqrt(w[sel & c.active])
+    return dict(
+        P=P, Q=Q, Q_over_muP=ratio, a=a, p0=p0, c=cs, c_h=c_h, e_c=abs(c_h - cs) / a,
+        h_slave=float(np.median(h)) if h.size else float("nan"), e_q_L2=e_q, e_L2=e_l2,
+        e_p0=abs(float(c.pressure.max()) - p0) / p0,
+    )  # fmt: skip
+
+
+def run_case(h_c: float, kind: str, mu: float, delta: float, repeat: int, vtu) -> dict:
+    sphere, block = half_meshes(h_c, kind)
+    times = list(np.arange(1, PUSH_STEPS + 1) / PUSH_STEPS)
+    times += list(1.0 + np.arange(1, STEPS + 1) / STEPS)
+    t0 = time.perf_counter()
+    pr, _, _ = build_problem(sphere, block, mu, delta)
+    results = pr.solve_history(times)
+    t_first = time.perf_counter() - t0
+    warm = []
+    for _ in range(repeat):
+        t0 = time.perf_counter()
+        build_problem(sphere, block, mu, delta)[0].solve_history(times)
+        warm.append(time.perf_counter() - t0)
+    rec = dict(mesh=f"builtin {kind} h_c={h_c:g}", mu=mu, delta=delta, n_dofs=int(pr.n_dofs),
+               newton_iterations=[int(r.newton_iterations) for r in results], converged=True,
+               time_first_s=t_first,
+               time_solve_s=statistics.median(warm) if warm else t_first)  # fmt: skip
+    rec.update(cattaneo_errors(results[-1], mu))
+    hertz2d.write_vtu(results[-1], vtu, f"cattaneo3d_{kind}_h{h_c:g}")
+    return rec
+
+
+def main(argv=None) -> list[dict]:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--levels", type=int, nargs="+", default=[1, 2], help="built-in levels")
+    ap.add_argument("--kind", default="tet", choices=["tet", "hex"])
+    ap.add_argument("--mu", type=float, default=0.2)
+    ap.add_argument("--q", type=float, default=0.5, help="target Q / (mu P) of the default delta")
+    ap.add_argument("--delta", type=float, help="sideways motion of the sphere's top")
+    ap.add_argument("--repeat", type=int, default=0, help="median of N warm histories")
+    ap.add_argument("--json", help="write one record per level to this file")
+    ap.add_argument("--vtu", metavar="DIR", help="write the last step as VTU files to DIR")
+    args = ap.parse_args(argv)
+    if not (np.isfinite(args.mu) and args.mu > 0):
+        ap.error(f"--mu {args.mu}: must be a finite number > 0")
+    if not (0 < args.q < 1):
+        ap.error(f"--q {args.q}: must lie in (0, 1)")
+    delta = args.delta if args.delta is not None else mindlin_delta(args.mu, args.q)
+    print(f"cattaneo3d, mu={args.mu}, d={APPROACH}, delta={delta:.4g} in {STEPS} steps "
+          f"(pushed in {PUSH_STEPS})")  # fmt: skip
+    print(f"{'mesh':>24} {'dofs':>7} {'Q/muP':>6} {'max its':>7} {'t_first':>8} {'e_c':>6} "
+          f"{'c_h/h':>6} {'e_q_L2':>7} {'e_L2':>7} {'e_p0':>7}")  # fmt: skip
+    records = []
+    for lvl in args.levels:
+        rec = run_case(hertz3d.LEVELS[lvl], args.kind, args.mu, delta, args.repeat, args.vtu)
+        records.append(rec)
+        print(f"{rec['mesh']:>24} {rec['n_dofs']:>7d} {rec['Q_over_muP']:>6.3f} "
+              f"{max(rec['newton_iterations']):>7d} {rec['time_first_s']:>8.2f} "
+              f"{rec['e_c']:>6.3f} {abs(rec['c_h'] - rec['c']) / rec['h_slave']:>6.2f} "
+              f"{100 * rec['e_q_L2']:>6.2f}% {100 * rec['e_L2']:>6.2f}% "
+              f"{100 * rec['e_p0']:>6.2f}%")  # fmt: skip
+    print(
+        "e_c = |c_h - c|/a (c_h/h in slave element sizes); e_q_L2: tangential traction "
+        "against Cattaneo-Mindlin, normalised by mu p; max its: the largest active-set "
+        "iteration count of the 15 steps; t_first: the whole history (s), first run"
+    )
+    hertz2d.write_records(args.json, records)
+    return records
+
+
+if __name__ == "__main__":
+    main()
