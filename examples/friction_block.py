@@ -63,7 +63,7 @@ def meshes(dim: int):
 
 
 def build_problem(dim: int, mu: float, slide: float = 0.05, nu: float = NU,
-                  pushed_first: bool = True) -> mc.ContactProblem:  # fmt: skip
+                  pushed_first: bool = True, method: str = "alm") -> mc.ContactProblem:  # fmt: skip
     """The pressed block (``pushed_first``: pushed in [0, 1], slid in [1, 2]; else both at
     once, in proportion to the pseudo-time)."""
     base, block = meshes(dim)
@@ -80,18 +80,20 @@ def build_problem(dim: int, mu: float, slide: float = 0.05, nu: float = NU,
         [mc.ContactPair(slave=(up, "bottom"), master=(lo, "top"), friction=mc.Coulomb(mu))],
         dirichlet=bcs,
         loads=[mc.TractionLoad(up, "top", p, history=push)],
+        method=method,
     )
 
 
-def run(dim: int, mu: float, steps: int, slide: float, repeat: int, vtu: str | None) -> dict:
+def run(dim: int, mu: float, steps: int, slide: float, repeat: int, vtu: str | None,
+        method: str = "alm") -> dict:  # fmt: skip
     times = [1.0] + list(1.0 + np.arange(1, steps + 1) / steps)
     t0 = time.perf_counter()
-    results = build_problem(dim, mu, slide).solve_history(times)
+    results = build_problem(dim, mu, slide, method=method).solve_history(times)
     t_first = time.perf_counter() - t0
     warm = []
     for _ in range(repeat):
         t0 = time.perf_counter()
-        build_problem(dim, mu, slide).solve_history(times)
+        build_problem(dim, mu, slide, method=method).solve_history(times)
         warm.append(time.perf_counter() - t0)
     reactions = [r.contact[0].resultant for r in results]
     T = [float(-f[0]) for f in reactions]
@@ -99,7 +101,7 @@ def run(dim: int, mu: float, steps: int, slide: float, repeat: int, vtu: str | N
     last = results[-1].contact[0]
     hertz2d.write_vtu(results[-1], vtu, f"friction_block_{dim}d_mu{mu:g}")
     return dict(
-        dim=dim, mu=mu, N=N[-1], T=T[-1], e_slip=(T[-1] - mu * N[-1]) / (mu * N[-1]),
+        dim=dim, mu=mu, method=method, N=N[-1], T=T[-1], e_slip=(T[-1] - mu * N[-1]) / (mu * N[-1]),
         T_steps=T, N_steps=N, times=times,
         stick_steps=[int(r.contact[0].stick.sum()) for r in results],
         gross_slip=bool(last.active.any() and not last.stick[last.active].any()),
@@ -113,6 +115,8 @@ def main(argv=None) -> list[dict]:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--dim", type=int, default=2, choices=[2, 3])
     ap.add_argument("--mu", type=float, nargs="+", default=[0.1, 0.5, 1.0, 2.0])
+    ap.add_argument("--method", default="alm", choices=["alm", "penalty"],
+                    help="ALM (exact stick) or penalty (regularised stick)")  # fmt: skip
     ap.add_argument("--steps", type=int, default=10, help="sliding steps in [1, 2]")
     ap.add_argument("--slide", type=float, default=0.5, help="motion of the top along x")
     ap.add_argument("--repeat", type=int, default=3, help="median of N warm histories")
@@ -124,13 +128,14 @@ def main(argv=None) -> list[dict]:
             ap.error(f"--{name} {getattr(args, name)}: must be >= 1")
     if not all(np.isfinite(m) and m >= 0 for m in args.mu):
         ap.error(f"--mu {args.mu}: must be finite numbers >= 0")
-    print(f"friction_block, dim={args.dim}, pressure={PRESSURE}, slide={args.slide} in "
+    print(f"friction_block, dim={args.dim}, method={args.method}, pressure={PRESSURE}, "
+          f"slide={args.slide} in "
           f"{args.steps} steps (pushed in [0, 1], slid in [1, 2])")  # fmt: skip
     print(f"{'mu':>5} {'dofs':>6} {'N':>9} {'T':>9} {'e_slip':>9} {'slip':>5} "
           f"{'its per step':>24} {'t_first':>8} {'t_solve':>8}")  # fmt: skip
     records = []
     for mu in args.mu:
-        rec = run(args.dim, mu, args.steps, args.slide, args.repeat, args.vtu)
+        rec = run(args.dim, mu, args.steps, args.slide, args.repeat, args.vtu, args.method)
         records.append(rec)
         its = ",".join(str(k) for k in rec["newton_iterations"])
         print(f"{mu:>5g} {rec['n_dofs']:>6d} {rec['N']:>9.5g} {rec['T']:>9.5g} "

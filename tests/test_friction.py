@@ -210,10 +210,49 @@ def test_unsupported_frictional_set_ups_are_named():
     with pytest.raises(ContactInputError, match="Coulomb field 'mu' = -0.1: must be"):
         mc.Coulomb(-0.1)
     pr = patch(lo, up, mc.Coulomb(0.5), delta=0.01)
-    pr.formulation = mc.Penalty()
-    with pytest.raises(ContactInputError, match="need method='alm'"):
-        pr.solve()
-    pr = patch(lo, up, mc.Coulomb(0.5), delta=0.01)
     pr.settings = mc.NewtonSettings(geometry="current")
     with pytest.raises(ContactInputError, match="need NewtonSettings\\(geometry='reference'\\)"):
         pr.solve()
+
+
+@pytest.mark.parametrize("dim", [2, 3])
+def test_penalty_friction_regularises_stick_and_slips_exactly(dim):
+    """Penalty: lam_n = eps max(0, -g) and a stick spring lam_t = lam_t(prev) + eps s;
+    in the patch the tractions are those of equilibrium (stick 2, slip mu P = 3.5, normal
+    P), the penetration and the elastic stick slip O(1 / eps)."""
+    if dim == 2:
+        lo, up = block2d(-1, 0, 5, 4, False), block2d(0, 1, 7, 6, True)
+        t_stick, t_slip = [[2.0, 0.0]], [[3.5, 0.0]]
+    else:
+        lo, up = block3d(-1, 0, 3, "tet"), block3d(0, 1, 4, "hex")
+        t_stick, t_slip = [[2.0, 0.0, 0.0]], [[3.5, 0.0, 0.0]]
+    for k in (100.0, 1000.0):
+        pr = patch(lo, up, mc.Coulomb(0.5), shear=2.0)
+        pr.formulation = mc.Penalty(penalty_factor=k)
+        c = pr.solve().contact[0]
+        assert c.stick.all()
+        np.testing.assert_allclose(c.multiplier, P, rtol=1e-10)
+        np.testing.assert_allclose(traction_vectors(c), t_stick * len(c.nodes), atol=1e-9)
+        pr = patch(lo, up, mc.Coulomb(0.5), delta=0.05)
+        pr.formulation = mc.Penalty(penalty_factor=k)
+        r = pr.solve()
+        c = r.contact[0]
+        assert not c.stick.any()
+        np.testing.assert_allclose(c.multiplier, P, rtol=1e-10)
+        np.testing.assert_allclose(traction_vectors(c), t_slip * len(c.nodes), atol=1e-9)
+        # the upper block sits lower by the penetration P / eps (eps = k E / h, h the
+        # facet size at the node); every other error is round-off
+        gap = c.gap[c.active]
+        assert np.all(gap < 0) and np.abs(gap).max() < 10 * P / (k * E)
+
+
+def test_penalty_friction_keeps_its_stick_spring_between_steps():
+    """Two steps of a growing shear below mu P: the penalty stick traction of the second
+    step starts from the first's, so it reaches the applied shear, not only its
+    increment."""
+    lo, up = block2d(-1, 0, 5, 4, False), block2d(0, 1, 7, 6, True)
+    pr = patch(lo, up, mc.Coulomb(0.5), shear=2.0)
+    pr.formulation = mc.Penalty()
+    r1, r2 = pr.solve_history([0.5, 1.0])
+    np.testing.assert_allclose(traction_vectors(r1.contact[0])[:, 0], 1.0, rtol=1e-9)
+    np.testing.assert_allclose(traction_vectors(r2.contact[0])[:, 0], 2.0, rtol=1e-9)

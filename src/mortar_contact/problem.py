@@ -226,6 +226,8 @@ class ContactProblem:
         self._linear_solvers: dict = {}
         self.u = np.zeros(self.n_dofs)
         self.multipliers = [np.zeros(p.slave.n_nodes) for p in self.pairs]
+        #: frictional pairs: the tangential multipliers of the last converged step
+        self.tangential_multipliers: list | None = None
         self.load_factor = 0.0
         self._rigid_checked = False
         self._X_centred: np.ndarray | None = None
@@ -385,6 +387,8 @@ class ContactProblem:
         self._warn_validity(result)
         self.u = result.u
         self.multipliers = result.multipliers
+        if result.contact and result.contact[0].tangential is not None:
+            self.tangential_multipliers = [c.tangential for c in result.contact]
         self.load_factor = float(load_factor)
         result.offsets = self.dof_offset
         result.solids = tuple(self.solids)

@@ -84,11 +84,7 @@ def solve_frictional_step(problem, load_factor: float):
     from mortar_contact.conditions.tangential import tangent_frames, tangential_operator
     from mortar_contact.solvers import newton
 
-    if not isinstance(problem.formulation, ALM):
-        raise ContactInputError(
-            "frictional contact pairs need method='alm' (a frictional penalty is not "
-            f"available); got {type(problem.formulation).__name__}"
-        )
+    penalty = not isinstance(problem.formulation, ALM)
     if problem.settings.geometry != "reference":
         raise ContactInputError(
             "frictional contact pairs need NewtonSettings(geometry='reference') (the "
@@ -150,6 +146,15 @@ def solve_frictional_step(problem, load_factor: float):
     s_fix = (-(Gt @ (outside - before)))[rows_t] + GtI @ u0[I]  # slip = -GtI u_I + s_fix
     D, eps = c0.D[cov], c0.eps[cov]
     a_c, c_c = a_slip[cov], c_slip[cov]
+    # the tangential multipliers of the last converged step (the penalty's stick spring
+    # starts from them)
+    lt_prev_all = np.concatenate([
+        t if t is not None and t.shape == (pd.s_nodes.shape[0], nt)
+        else np.zeros((pd.s_nodes.shape[0], nt))
+        for t, pd in zip(getattr(problem, "tangential_multipliers", None)
+                         or [None] * len(pdata), pdata, strict=True)
+    ])  # fmt: skip
+    lt_prev = lt_prev_all[cov]
     GtI3 = GtI.reshape(n_c, nt, n_I)
     s_fix3 = s_fix.reshape(n_c, nt)
     # tangents with a free DOF of the node or of its master points
@@ -198,16 +203,30 @@ def solve_frictional_step(problem, load_factor: float):
         C = np.zeros((n_l, n_I))
         L = np.zeros((n_l, n_l))
         r = np.zeros(n_l)
-        C[rn[active]] = k * BnI[active]
-        r[rn[active]] = -k * g_fix[active]
+        if penalty:
+            # lam_n = -eps g / D on the penetrating nodes
+            act = rn[active]
+            C[act] = (eps / D)[active, None] * BnI[active]
+            L[act, act] = 1.0
+            r[act] = -(eps / D)[active] * g_fix[active]
+        else:
+            C[rn[active]] = k * BnI[active]
+            r[rn[active]] = -k * g_fix[active]
         L[rn[~active], rn[~active]] = 1.0
         st_ = active & stick
         # a tangent along which the node and its master points are held by Dirichlet
         # conditions carries no multiplier (its force is a reaction)
         held = ~t_free & active[:, None]
         keep = t_free & st_[:, None]
-        C[rt[keep]] = k * GtI3[keep]
-        r[rt[keep]] = k * s_fix3[keep]
+        if penalty:
+            # regularised stick: lam_t = lam_t(prev step) + eps_t s / D
+            et = np.broadcast_to((eps / D)[:, None], keep.shape)
+            C[rt[keep]] = et[keep][:, None] * GtI3[keep]
+            L[rt[keep], rt[keep]] = 1.0
+            r[rt[keep]] = lt_prev[keep] + et[keep] * s_fix3[keep]
+        else:
+            C[rt[keep]] = k * GtI3[keep]
+            r[rt[keep]] = k * s_fix3[keep]
         free = ~active
         L[rt[free].ravel(), rt[free].ravel()] = 1.0
         sl = np.flatnonzero(active & ~stick)
@@ -217,11 +236,15 @@ def solve_frictional_step(problem, load_factor: float):
             Pm = np.eye(nt)[None] - xi[sl, :, None] * xi[sl, None, :]
             coef = (b_prev[sl] / np.where(sig_prev[sl] > 0, sig_prev[sl], 1.0))[:, None, None]
             r_sl = rt[sl]
-            L[r_sl[:, :, None], r_sl[:, None, :]] = np.eye(nt)[None] - coef * Pm
+            # penalty: sigma = lam_t(prev step) + eps_t s / D holds no unknown lam_t
+            own = 0.0 if penalty else 1.0
+            L[r_sl[:, :, None], r_sl[:, None, :]] = np.eye(nt)[None] - own * coef * Pm
             w = coef * (eps[sl] / D[sl])[:, None, None] * Pm
             C[r_sl.ravel()] = np.einsum("jab,jbi->jai", w, GtI3[sl]).reshape(-1, n_I)
             L[r_sl, rn[sl][:, None]] = -a_c[sl][:, None] * xi[sl]
             r[r_sl] = c_c[sl][:, None] * xi[sl] + np.einsum("jab,jb->ja", w, s_fix3[sl])
+            if penalty:
+                r[r_sl] += np.einsum("jab,jb->ja", coef * Pm, lt_prev[sl])
         if held.any():
             C[rt[held]] = 0.0
             L[rt[held], :] = 0.0
@@ -246,8 +269,12 @@ def solve_frictional_step(problem, load_factor: float):
         lam_t = x[n_I + n_c :].reshape(n_c, nt)
         gap = BnI @ u_I + g_fix
         slip = (-(GtI @ u_I) + s_fix).reshape(n_c, nt)
-        lam_hat = lam_n - eps * gap / D
-        sigma = lam_t + (eps / D)[:, None] * slip
+        if penalty:
+            lam_hat = -eps * gap / D
+            sigma = lt_prev + (eps / D)[:, None] * slip
+        else:
+            lam_hat = lam_n - eps * gap / D
+            sigma = lam_t + (eps / D)[:, None] * slip
         size = np.linalg.norm(sigma, axis=1)
         bound = np.array(
             [law.bound(np.array([lh]))[0] for law, lh in zip(bound_of, lam_hat, strict=True)]
