@@ -256,3 +256,35 @@ def test_penalty_friction_keeps_its_stick_spring_between_steps():
     r1, r2 = pr.solve_history([0.5, 1.0])
     np.testing.assert_allclose(traction_vectors(r1.contact[0])[:, 0], 1.0, rtol=1e-9)
     np.testing.assert_allclose(traction_vectors(r2.contact[0])[:, 0], 2.0, rtol=1e-9)
+
+
+@pytest.mark.parametrize("nt", [1, 2])
+def test_slip_condition_derivatives_match_finite_differences(nt):
+    """The derivatives of F = lam_t - b sigma / |sigma| that the slip rows use, against
+    central differences (2D: one tangent, dF/dsigma = 0; 3D: two)."""
+    from mortar_contact.solvers.friction import slip_condition
+
+    rng = np.random.default_rng(3)
+    n = 6
+    lam_t, sigma = rng.normal(size=(n, nt)), rng.normal(size=(n, nt)) * 3.0
+    b = rng.uniform(0.5, 2.0, n)
+    F, dF_db, dF_ds = slip_condition(lam_t, b, sigma)
+    h = 1e-6
+
+    def f(lt, bb, sg):
+        return slip_condition(lt, bb, sg)[0]
+
+    fd_b = (f(lam_t, b + h, sigma) - f(lam_t, b - h, sigma)) / (2 * h)
+    np.testing.assert_allclose(dF_db, fd_b, rtol=1e-6, atol=1e-9)
+    for k in range(nt):
+        e = np.zeros(nt)
+        e[k] = h
+        fd = (f(lam_t, b, sigma + e) - f(lam_t, b, sigma - e)) / (2 * h)
+        np.testing.assert_allclose(dF_ds[:, :, k], fd, rtol=1e-6, atol=1e-9)
+    # dF/dlam_t is the identity
+    fd = (f(lam_t + h, b, sigma) - f(lam_t - h, b, sigma)) / (2 * h)
+    np.testing.assert_allclose(fd, 1.0, rtol=1e-9)
+    # the Newton row at the iterate: dF/dsigma annihilates sigma (P sigma = 0)
+    assert np.abs(np.einsum("nab,nb->na", dF_ds, sigma)).max() < 1e-12
+    if nt == 1:
+        assert not np.any(dF_ds)

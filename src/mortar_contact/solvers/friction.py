@@ -53,6 +53,20 @@ class FrictionState:
     stick: list[np.ndarray]
 
 
+def slip_condition(lam_t: np.ndarray, bound: np.ndarray, sigma: np.ndarray):
+    """The slip condition of each node, :math:`F = \\lambda_t - b\\,\\xi(\\sigma)` with
+    :math:`\\xi = \\sigma/|\\sigma|`, and its derivatives: ``(F (n, nt), dF/db (n, nt),
+    dF/dsigma (n, nt, nt))``, :math:`\\partial F/\\partial b = -\\xi`,
+    :math:`\\partial F/\\partial\\sigma = -(b/|\\sigma|)(I - \\xi\\xi^T)`
+    (:math:`\\partial F/\\partial\\lambda_t = I`)."""
+    size = np.linalg.norm(sigma, axis=1)
+    xi = sigma / np.where(size > 0, size, 1.0)[:, None]
+    nt = sigma.shape[1]
+    P = np.eye(nt)[None] - xi[:, :, None] * xi[:, None, :]
+    dF_dsigma = -(bound / np.where(size > 0, size, 1.0))[:, None, None] * P
+    return lam_t - bound[:, None] * xi, -xi, dF_dsigma
+
+
 def _violated(active, stick, lam_n, lam_hat, sigma, bound, slip, t_free, tol=1e-9) -> int:
     """Slave nodes of a settled iterate that violate a condition (the guards against
     chattering choose states by rule, not by the test): a tensile active node, an
@@ -170,7 +184,7 @@ def solve_frictional_step(problem, load_factor: float):
     stick = active.copy()
     xi = np.zeros((n_c, nt))
     # |sigma| and the slip bound of the last iterate (the Newton step of the slip rows)
-    sig_prev = np.zeros(n_c)
+    sig_vec = np.zeros((n_c, nt))
     b_prev = np.zeros(n_c)
     flips = np.zeros(n_c, dtype=np.int64)
     contact_flips = np.zeros(n_c, dtype=np.int64)
@@ -231,20 +245,21 @@ def solve_frictional_step(problem, load_factor: float):
         L[rt[free].ravel(), rt[free].ravel()] = 1.0
         sl = np.flatnonzero(active & ~stick)
         if sl.size:
-            # slip: lam_t - (b/|sigma|) P sigma - a xi lam_n = c xi, the Newton step of
-            # lam_t = b(lam_n) xi(sigma) (P = I - xi xi^T; zero in 2D)
-            Pm = np.eye(nt)[None] - xi[sl, :, None] * xi[sl, None, :]
-            coef = (b_prev[sl] / np.where(sig_prev[sl] > 0, sig_prev[sl], 1.0))[:, None, None]
+            # slip: the Newton step of F = lam_t - b(lam_n) xi(sigma) = 0 at the last
+            # iterate (slip_condition), b = a lam_n + c and sigma = lam_t + eps s / D
+            # (penalty: lam_t of the last step + eps s / D): with P sigma_old = 0 it reads
+            # lam_t - a xi lam_n + dF/dsigma sigma = c xi (dF/dsigma = 0 in 2D)
+            _, dF_db, dF_ds = slip_condition(lam_t[sl], b_prev[sl], sig_vec[sl])
+            xi_s = -dF_db
             r_sl = rt[sl]
-            # penalty: sigma = lam_t(prev step) + eps_t s / D holds no unknown lam_t
-            own = 0.0 if penalty else 1.0
-            L[r_sl[:, :, None], r_sl[:, None, :]] = np.eye(nt)[None] - own * coef * Pm
-            w = coef * (eps[sl] / D[sl])[:, None, None] * Pm
+            own = 0.0 if penalty else 1.0  # does sigma hold this step's lam_t
+            L[r_sl[:, :, None], r_sl[:, None, :]] = np.eye(nt)[None] + own * dF_ds
+            w = -dF_ds * (eps[sl] / D[sl])[:, None, None]  # sigma's u part: -(eps/D) G_t u
             C[r_sl.ravel()] = np.einsum("jab,jbi->jai", w, GtI3[sl]).reshape(-1, n_I)
-            L[r_sl, rn[sl][:, None]] = -a_c[sl][:, None] * xi[sl]
-            r[r_sl] = c_c[sl][:, None] * xi[sl] + np.einsum("jab,jb->ja", w, s_fix3[sl])
+            L[r_sl, rn[sl][:, None]] = -a_c[sl][:, None] * xi_s
+            r[r_sl] = c_c[sl][:, None] * xi_s + np.einsum("jab,jb->ja", w, s_fix3[sl])
             if penalty:
-                r[r_sl] += np.einsum("jab,jb->ja", coef * Pm, lt_prev[sl])
+                r[r_sl] -= np.einsum("jab,jb->ja", dF_ds, lt_prev[sl])
         if held.any():
             C[rt[held]] = 0.0
             L[rt[held], :] = 0.0
@@ -304,7 +319,7 @@ def solve_frictional_step(problem, load_factor: float):
             break
         active, stick = new_active, new_stick
         xi = np.where(slipping[:, None], new_xi, xi)
-        sig_prev, b_prev = size, np.maximum(bound, 0.0)
+        sig_vec, b_prev = sigma, np.maximum(bound, 0.0)
     if not converged:
         raise ConvergenceError(
             f"frictional active sets not settled in {problem.settings.max_iterations} "
