@@ -132,14 +132,20 @@ def test_patch_3d_stick_and_slip_are_exact(kinds):
     assert r.newton_iterations <= 10
 
 
-def test_tresca_slips_at_its_traction():
-    lo, up = block2d(-1, 0, 5, 4, False), block2d(0, 1, 7, 6, False)
+@pytest.mark.parametrize("dim", [2, 3])
+def test_tresca_slips_at_its_traction(dim):
+    if dim == 2:
+        lo, up = block2d(-1, 0, 5, 4, False), block2d(0, 1, 7, 6, False)
+        along = [[1.5, 0.0]]
+    else:
+        lo, up = block3d(-1, 0, 3, "hex"), block3d(0, 1, 4, "tet")
+        along = [[1.5, 0.0, 0.0]]
     ref = patch(lo, up, mc.Coulomb(1.5 / P), delta=0.05).solve()  # the same slip traction
     pr = patch(lo, up, mc.Coulomb(1.5 / P), delta=0.05)
     pr.pairs[0].friction = mc.Tresca(1.5)
     r = pr.solve()
     c = r.contact[0]
-    np.testing.assert_allclose(traction_vectors(c), [[1.5, 0.0]] * len(c.nodes), atol=1e-10)
+    np.testing.assert_allclose(traction_vectors(c), along * len(c.nodes), atol=1e-10)
     np.testing.assert_allclose(r.u, ref.u, rtol=0, atol=1e-12 * np.abs(ref.u).max())
 
 
@@ -288,3 +294,15 @@ def test_slip_condition_derivatives_match_finite_differences(nt):
     assert np.abs(np.einsum("nab,nb->na", dF_ds, sigma)).max() < 1e-12
     if nt == 1:
         assert not np.any(dF_ds)
+
+
+def test_a_block_held_sideways_by_stick_alone_is_legitimate():
+    """The stick patch's upper block has no Dirichlet condition along x: frictionless, the
+    rigid-motion check refuses it (it would slide); with friction it is held."""
+    lo, up = block2d(-1, 0, 5, 4, False), block2d(0, 1, 7, 6, False)
+    pr = patch(lo, up, mc.Coulomb(0.5), shear=2.0)
+    pr.pairs[0].friction = None
+    with pytest.raises(ContactInputError, match="can move rigidly"):
+        pr.solve()
+    pr = patch(lo, up, mc.Coulomb(0.5), shear=2.0)
+    assert pr.solve().contact[0].stick.all()
