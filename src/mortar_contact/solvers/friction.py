@@ -83,11 +83,19 @@ def _violated(active, stick, lam_n, lam_hat, sigma, bound, slip, t_free, tol=1e-
 
 
 def _interface_solver(problem):
-    from mortar_contact.solvers.interface import InterfaceSchur
+    """The bulk factorised once with the interface last (shared with the frictionless
+    route's ``"interface"`` back end); the frictional route has no other back end."""
+    from mortar_contact.solvers.interface import InterfaceSchur, ReorderedError
 
     cache = problem._linear_solvers
     if "interface" not in cache:
-        cache["interface"] = InterfaceSchur(problem)
+        try:
+            cache["interface"] = InterfaceSchur(problem)
+        except ReorderedError as exc:
+            raise ConvergenceError(
+                f"frictional contact needs the interface back end, whose factorisation "
+                f"failed: {exc}", [],
+            ) from exc  # fmt: skip
     return cache["interface"]
 
 
