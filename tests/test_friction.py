@@ -219,6 +219,9 @@ def test_unsupported_frictional_set_ups_are_named():
     pr.settings = mc.NewtonSettings(geometry="current")
     with pytest.raises(ContactInputError, match="need NewtonSettings\\(geometry='reference'\\)"):
         pr.solve()
+    pr.settings = mc.NewtonSettings(linear_solver="amg")
+    with pytest.raises(ContactInputError, match="'linear_solver' = 'amg': allowed 'auto'"):
+        pr.solve()
 
 
 @pytest.mark.parametrize("dim", [2, 3])

@@ -112,6 +112,12 @@ def solve_frictional_step(problem, load_factor: float):
             "frictional contact pairs need NewtonSettings(geometry='reference') (the "
             f"geometrically linear kinematics); got geometry={problem.settings.geometry!r}"
         )
+    if problem.settings.linear_solver not in ("auto", "interface"):
+        raise ContactInputError(
+            "frictional contact pairs are solved on the interface system: NewtonSettings "
+            f"field 'linear_solver' = {problem.settings.linear_solver!r}: allowed 'auto', "
+            "'interface'"
+        )
     T = newton._TIMINGS
     T.clear()
     u0 = problem.u.copy()
