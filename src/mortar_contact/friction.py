@@ -6,11 +6,11 @@ trial tangential traction :math:`\\sigma_j = \\lambda_{t,j} + \\varepsilon_j s_j
 (:math:`s_j` the weighted slip increment of the step), the node sticks when
 :math:`|\\sigma_j| \\le b_j` and slips otherwise, with :math:`\\lambda_{t,j} = b_j\\,
 \\sigma_j / |\\sigma_j|` (the complementarity function of Hüeber, Stadler and Wohlmuth,
-2008, in its primal-dual active-set form). The law gives the bound :math:`b_j`:
+2008, in its primal-dual active-set form). A law gives the slip bound as
+:math:`b_j = a \\max(0, \\hat\\lambda_{n,j}) + c` through its ``coefficients`` (a, c):
 
-* :class:`Coulomb`: :math:`b_j = \\mu \\max(0, \\hat\\lambda_{n,j})`, and in the slip
-  equations :math:`\\lambda_{t,j} = \\mu \\lambda_{n,j} \\xi_j`;
-* :class:`Tresca`: :math:`b_j = g` (a given slip traction), :math:`\\lambda_{t,j} = g \\xi_j`.
+* :class:`Coulomb`: :math:`(a, c) = (\\mu, 0)`;
+* :class:`Tresca`: :math:`(a, c) = (0, g)`, g a given slip traction.
 
 A pair without a law (``friction=None``) is frictionless and takes none of this.
 """
@@ -47,14 +47,10 @@ class Coulomb:
     def __post_init__(self) -> None:
         _finite_nonnegative("Coulomb", "mu", self.mu)
 
-    def bound(self, lam_n_hat: np.ndarray) -> np.ndarray:
-        """Slip bound :math:`b_j = \\mu \\max(0, \\hat\\lambda_{n,j})`."""
-        return self.mu * np.maximum(lam_n_hat, 0.0)
-
-    def slip_coefficients(self, n: int) -> tuple[np.ndarray, np.ndarray]:
-        """The slip equation :math:`\\lambda_{t,j} = a_j \\lambda_{n,j} \\xi_j + c_j \\xi_j`
-        as ``(a, c)``: here :math:`a = \\mu`, :math:`c = 0`."""
-        return np.full(n, self.mu), np.zeros(n)
+    def coefficients(self) -> tuple[float, float]:
+        """The slip bound :math:`b = a \\max(0, \\hat\\lambda_n) + c` as ``(a, c)``:
+        :math:`(\\mu, 0)`."""
+        return float(self.mu), 0.0
 
 
 @dataclass(frozen=True)
@@ -67,13 +63,9 @@ class Tresca:
     def __post_init__(self) -> None:
         _finite_nonnegative("Tresca", "slip_traction", self.slip_traction)
 
-    def bound(self, lam_n_hat: np.ndarray) -> np.ndarray:
-        """Slip bound :math:`b_j = g`."""
-        return np.full(np.shape(lam_n_hat), self.slip_traction)
-
-    def slip_coefficients(self, n: int) -> tuple[np.ndarray, np.ndarray]:
-        """:math:`\\lambda_{t,j} = g\\,\\xi_j`: ``(a, c) = (0, g)``."""
-        return np.zeros(n), np.full(n, self.slip_traction)
+    def coefficients(self) -> tuple[float, float]:
+        """The slip bound :math:`b = g` as ``(a, c) = (0, g)``."""
+        return 0.0, float(self.slip_traction)
 
 
 #: the friction laws a ContactPair takes

@@ -29,9 +29,10 @@ once more at the end).
 from __future__ import annotations
 
 import time
-from dataclasses import dataclass, replace
+from dataclasses import replace
 
 import numpy as np
+import scipy.sparse as sp
 
 from mortar_contact.errors import ContactInputError, ConvergenceError
 from mortar_contact.formulation import ALM
@@ -42,15 +43,6 @@ FREEZE_AFTER_FLIPS = 4
 #: slip directions (3D) agreeing to this are the same (the Newton step converges them
 #: quadratically)
 DIRECTION_TOL = 1e-10
-
-
-@dataclass
-class FrictionState:
-    """The frictional state a step leaves for the next: per pair the tangential
-    multipliers (n_slave, dim - 1) and the stick flags."""
-
-    tangential: list[np.ndarray]
-    stick: list[np.ndarray]
 
 
 def slip_condition(lam_t: np.ndarray, bound: np.ndarray, sigma: np.ndarray):
@@ -139,19 +131,14 @@ def solve_frictional_step(problem, load_factor: float):
         Gts.append(tangential_operator(mo, frames[off : off + n], pd.s_dofs, pd.m_dofs,
                                        problem.n_dofs))  # fmt: skip
         off += n
-    import scipy.sparse as sp
-
     Gt = sp.vstack(Gts).tocsr()
     n_s = c0.D.shape[0]
-    # the law of every slave node (a frictionless pair: Coulomb with mu = 0)
-    laws = []
-    for pd, pair in zip(pdata, problem.pairs, strict=True):
-        laws += [pair.friction or Coulomb(0.0)] * pd.s_nodes.shape[0]
-    law_of = np.array([id(x) for x in laws])
-    a_slip, c_slip = np.zeros(n_s), np.zeros(n_s)
-    for law in {id(x): x for x in laws}.values():
-        m = law_of == id(law)
-        a_slip[m], c_slip[m] = (v[m] for v in law.slip_coefficients(n_s))
+    # the slip-bound coefficients of every slave node (b = a max(0, lam_hat) + c; a
+    # frictionless pair of a frictional problem: Coulomb with mu = 0)
+    coeffs = [(pair.friction or Coulomb(0.0)).coefficients() for pair in problem.pairs]
+    counts = [pd.s_nodes.shape[0] for pd in pdata]
+    a_slip = np.repeat([a for a, _ in coeffs], counts)
+    c_slip = np.repeat([c for _, c in coeffs], counts)
 
     t0 = time.perf_counter()
     solver = _interface_solver(problem)
@@ -187,7 +174,6 @@ def solve_frictional_step(problem, load_factor: float):
     s_fix3 = s_fix.reshape(n_c, nt)
     # tangents with a free DOF of the node or of its master points
     t_free = np.abs(GtI3).max(axis=2) > 1e-12 * max(float(np.abs(GtI).max(initial=0.0)), 1e-300)
-    bound_of = [laws[j] for j in cov]
 
     # first sets: the active-set guess of the frictionless iteration, every node sticking
     c_start = newton._evaluate_reference(problem, base, target)
@@ -305,9 +291,7 @@ def solve_frictional_step(problem, load_factor: float):
             lam_hat = lam_n - eps * gap / D
             sigma = lam_t + (eps / D)[:, None] * slip
         size = np.linalg.norm(sigma, axis=1)
-        bound = np.array(
-            [law.bound(np.array([lh]))[0] for law, lh in zip(bound_of, lam_hat, strict=True)]
-        )
+        bound = a_c * np.maximum(lam_hat, 0.0) + c_c
         new_active = lam_hat > 0
         new_stick = new_active & (size <= bound)
         # a node that has lifted and touched again enters contact slipping: a node that
