@@ -81,6 +81,60 @@ def build_problem(cyl, block, mu: float, delta: float, approach: float = APPROAC
     return mc.ContactProblem(solids, [pair], bcs), sc, sb
 
 
+def history_times() -> list[float]:
+    """The pseudo-times of the history: PUSH_STEPS in [0, 1], then STEPS in [1, 2]."""
+    times = list(np.arange(1, PUSH_STEPS + 1) / PUSH_STEPS)
+    return times + list(1.0 + np.arange(1, STEPS + 1) / STEPS)
+
+
+def solve_timed(build, times, repeat: int):
+    """``(problem, results, first time, median warm time)`` of the history ``times`` of
+    the problem that ``build()`` makes (``repeat`` warm runs on new problems)."""
+    t0 = time.perf_counter()
+    pr = build()
+    results = pr.solve_history(times)
+    t_first = time.perf_counter() - t0
+    warm = []
+    for _ in range(repeat):
+        t0 = time.perf_counter()
+        build().solve_history(times)
+        warm.append(time.perf_counter() - t0)
+    return pr, results, t_first, statistics.median(warm) if warm else t_first
+
+
+def traction_errors(c, rho, a: float, p0: float, cs: float, mu: float, Q: float) -> dict:
+    """e_q_L2 and e_L2 of the contact state ``c`` against Cattaneo–Mindlin at the
+    distances ``rho`` of its slave nodes from the centre (|x| in 2D, r in 3D), weighted by
+    their tributary sizes, over rho <= 1.5 a; the friction traction along x is taken
+    positive against the pull Q."""
+    w = c.tributary
+    p_ex = p0 * np.sqrt(np.clip(1.0 - rho**2 / a**2, 0.0, None))
+    q_ex = mu * p_ex - (cs / a) * mu * p0 * np.sqrt(np.clip(1.0 - rho**2 / cs**2, 0.0, None))
+    q_h = -np.sign(Q) * np.einsum("na,na->n", c.tangential, c.tangents[:, :, 0])
+    sel = rho <= 1.5 * a
+    e_q = float(np.sqrt(np.sum(w[sel] * (q_h - q_ex)[sel] ** 2)
+                        / np.sum(w[sel] * (mu * p_ex[sel]) ** 2)))  # fmt: skip
+    e_l2 = float(np.sqrt(np.sum(w[sel] * (c.pressure - p_ex)[sel] ** 2)
+                         / np.sum(w[sel] * p_ex[sel] ** 2)))  # fmt: skip
+    return dict(e_q_L2=e_q, e_L2=e_l2, e_p0=abs(float(c.pressure.max()) - p0) / p0)
+
+
+def add_friction_arguments(ap, body: str) -> None:
+    """``--mu``, ``--q``, ``--delta``, ``--json``, ``--vtu`` of the Cattaneo examples."""
+    ap.add_argument("--mu", type=float, default=0.2)
+    ap.add_argument("--q", type=float, default=0.5, help="target Q / (mu P) of the default delta")
+    ap.add_argument("--delta", type=float, help=f"sideways motion of the {body}'s top")
+    ap.add_argument("--json", help="write one record per mesh to this file")
+    ap.add_argument("--vtu", metavar="DIR", help="write the last step as VTU files to DIR")
+
+
+def check_friction_arguments(ap, args) -> None:
+    if not (np.isfinite(args.mu) and args.mu > 0):
+        ap.error(f"--mu {args.mu}: must be a finite number > 0")
+    if not (0 < args.q < 1):
+        ap.error(f"--q {args.q}: must lie in (0, 1)")
+
+
 def cattaneo_errors(result, mu: float) -> dict:
     """P, Q, a, c and the error measures of the last step (module docstring)."""
     c = result.contact[0]
@@ -89,16 +143,8 @@ def cattaneo_errors(result, mu: float) -> dict:
     p0 = 2 * P / (np.pi * a)
     ratio = abs(Q) / (mu * P)
     cs = a * np.sqrt(max(1.0 - ratio, 0.0))
-    x, w = c.X[:, 0], c.tributary
-    p_ex = p0 * np.sqrt(np.clip(1.0 - x**2 / a**2, 0.0, None))
-    q_ex = mu * p_ex - (cs / a) * mu * p0 * np.sqrt(np.clip(1.0 - x**2 / cs**2, 0.0, None))
-    # the friction traction on the slave along x, positive against the pull
-    q_h = -np.sign(Q) * np.einsum("na,na->n", c.tangential, c.tangents[:, :, 0])
+    x = c.X[:, 0]
     sel = np.abs(x) <= 1.5 * a
-    e_q = float(np.sqrt(np.sum(w[sel] * (q_h - q_ex)[sel] ** 2)
-                        / np.sum(w[sel] * (mu * p_ex[sel]) ** 2)))  # fmt: skip
-    e_l2 = float(np.sqrt(np.sum(w[sel] * (c.pressure - p_ex)[sel] ** 2)
-                         / np.sum(w[sel] * p_ex[sel] ** 2)))  # fmt: skip
     stick = c.stick & c.active
     edges = []
     for side in (1.0, -1.0):
@@ -115,29 +161,20 @@ def cattaneo_errors(result, mu: float) -> dict:
     h = c.tributary[sel & c.active]
     return dict(
         P=P, Q=Q, Q_over_muP=ratio, a=a, p0=p0, c=cs, c_h=c_h, e_c=abs(c_h - cs) / a,
-        h_slave=float(np.median(h)) if h.size else float("nan"), e_q_L2=e_q, e_L2=e_l2,
-        e_p0=abs(float(c.pressure.max()) - p0) / p0,
+        h_slave=float(np.median(h)) if h.size else float("nan"),
+        **traction_errors(c, np.abs(x), a, p0, cs, mu, Q),
     )  # fmt: skip
 
 
 def run_case(source, mu: float, delta: float, repeat: int, vtu: str | None, name: str,
              approach: float = APPROACH) -> dict:  # fmt: skip
     cyl, block = full_meshes(source)
-    times = list(np.arange(1, PUSH_STEPS + 1) / PUSH_STEPS)
-    times += list(1.0 + np.arange(1, STEPS + 1) / STEPS)
-    t0 = time.perf_counter()
-    pr, _, _ = build_problem(cyl, block, mu, delta, approach)
-    results = pr.solve_history(times)
-    t_first = time.perf_counter() - t0
-    warm = []
-    for _ in range(repeat):
-        t0 = time.perf_counter()
-        build_problem(cyl, block, mu, delta, approach)[0].solve_history(times)
-        warm.append(time.perf_counter() - t0)
+    pr, results, t_first, t_warm = solve_timed(
+        lambda: build_problem(cyl, block, mu, delta, approach)[0], history_times(), repeat
+    )
     rec = dict(mesh=name, mu=mu, delta=delta, approach=approach, n_dofs=int(pr.n_dofs),
                newton_iterations=[int(r.newton_iterations) for r in results], converged=True,
-               time_first_s=t_first,
-               time_solve_s=statistics.median(warm) if warm else t_first)  # fmt: skip
+               time_first_s=t_first, time_solve_s=t_warm)  # fmt: skip
     rec.update(cattaneo_errors(results[-1], mu))
     rec["time_frictionless_s"] = _frictionless_time(cyl, block, repeat)
     hertz2d.write_vtu(results[-1], vtu, f"cattaneo2d_{Path(str(name)).stem}")
@@ -160,19 +197,12 @@ def main(argv=None) -> list[dict]:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--mesh", nargs="+", help="hertz2d gmsh files (half models, mirrored)")
     ap.add_argument("--levels", type=int, nargs="+", default=[1, 2, 3], help="built-in levels")
-    ap.add_argument("--mu", type=float, default=0.2)
-    ap.add_argument("--q", type=float, default=0.5, help="target Q / (mu P) of the default delta")
-    ap.add_argument("--delta", type=float, help="sideways motion of the cylinder's top")
+    add_friction_arguments(ap, "cylinder")
     ap.add_argument("--approach", type=float, default=APPROACH,
                     help="indentation d of the cylinder's top (0.3 in the benchmark)")  # fmt: skip
     ap.add_argument("--repeat", type=int, default=1, help="median of N warm histories")
-    ap.add_argument("--json", help="write one record per mesh to this file")
-    ap.add_argument("--vtu", metavar="DIR", help="write the last step as VTU files to DIR")
     args = ap.parse_args(argv)
-    if not (np.isfinite(args.mu) and args.mu > 0):
-        ap.error(f"--mu {args.mu}: must be a finite number > 0")
-    if not (0 < args.q < 1):
-        ap.error(f"--q {args.q}: must lie in (0, 1)")
+    check_friction_arguments(ap, args)
     if not (np.isfinite(args.approach) and args.approach > 0):
         ap.error(f"--approach {args.approach}: must be a finite number > 0")
     # Q grows with the normal load: delta scales with mu, q and (roughly) the approach

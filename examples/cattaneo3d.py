@@ -29,22 +29,21 @@ Usage::
 from __future__ import annotations
 
 import argparse
-import statistics
 import sys
-import time
 from pathlib import Path
 
 import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 
+import cattaneo2d  # noqa: E402  (the history, its timing and the traction errors)
 import hertz2d  # noqa: E402  (the writers)
 import hertz3d  # noqa: E402  (geometry, materials, meshes)
 
 import mortar_contact as mc  # noqa: E402
 
 R, E, NU, APPROACH, E_STAR = hertz3d.R, hertz3d.E, hertz3d.NU, hertz3d.APPROACH, hertz3d.E_STAR
-STEPS, PUSH_STEPS = 5, 10
+STEPS, PUSH_STEPS = cattaneo2d.STEPS, cattaneo2d.PUSH_STEPS
 
 
 def half_meshes(h_c: float, kind: str):
@@ -87,41 +86,25 @@ def cattaneo_errors(result, mu: float) -> dict:
     ratio = abs(Q) / (mu * P)
     cs = a * max(1.0 - ratio, 0.0) ** (1 / 3)
     r, w = np.linalg.norm(c.X[:, :2], axis=1), c.tributary
-    p_ex = p0 * np.sqrt(np.clip(1.0 - r**2 / a**2, 0.0, None))
-    q_ex = mu * p_ex - (cs / a) * mu * p0 * np.sqrt(np.clip(1.0 - r**2 / cs**2, 0.0, None))
-    q_h = -np.sign(Q) * np.einsum("na,na->n", c.tangential, c.tangents[:, :, 0])
     sel = r <= 1.5 * a
-    e_q = float(np.sqrt(np.sum(w[sel] * (q_h - q_ex)[sel] ** 2)
-                        / np.sum(w[sel] * (mu * p_ex[sel]) ** 2)))  # fmt: skip
-    e_l2 = float(np.sqrt(np.sum(w[sel] * (c.pressure - p_ex)[sel] ** 2)
-                         / np.sum(w[sel] * p_ex[sel] ** 2)))  # fmt: skip
     stick = c.stick & c.active
     c_h = float(np.sqrt(2.0 * np.sum(w[stick]) / np.pi))
     h = np.sqrt(w[sel & c.active])
     return dict(
         P=P, Q=Q, Q_over_muP=ratio, a=a, p0=p0, c=cs, c_h=c_h, e_c=abs(c_h - cs) / a,
-        h_slave=float(np.median(h)) if h.size else float("nan"), e_q_L2=e_q, e_L2=e_l2,
-        e_p0=abs(float(c.pressure.max()) - p0) / p0,
+        h_slave=float(np.median(h)) if h.size else float("nan"),
+        **cattaneo2d.traction_errors(c, r, a, p0, cs, mu, Q),
     )  # fmt: skip
 
 
 def run_case(h_c: float, kind: str, mu: float, delta: float, repeat: int, vtu) -> dict:
     sphere, block = half_meshes(h_c, kind)
-    times = list(np.arange(1, PUSH_STEPS + 1) / PUSH_STEPS)
-    times += list(1.0 + np.arange(1, STEPS + 1) / STEPS)
-    t0 = time.perf_counter()
-    pr, _, _ = build_problem(sphere, block, mu, delta)
-    results = pr.solve_history(times)
-    t_first = time.perf_counter() - t0
-    warm = []
-    for _ in range(repeat):
-        t0 = time.perf_counter()
-        build_problem(sphere, block, mu, delta)[0].solve_history(times)
-        warm.append(time.perf_counter() - t0)
+    pr, results, t_first, t_warm = cattaneo2d.solve_timed(
+        lambda: build_problem(sphere, block, mu, delta)[0], cattaneo2d.history_times(), repeat
+    )
     rec = dict(mesh=f"builtin {kind} h_c={h_c:g}", mu=mu, delta=delta, n_dofs=int(pr.n_dofs),
                newton_iterations=[int(r.newton_iterations) for r in results], converged=True,
-               time_first_s=t_first,
-               time_solve_s=statistics.median(warm) if warm else t_first)  # fmt: skip
+               time_first_s=t_first, time_solve_s=t_warm)  # fmt: skip
     rec.update(cattaneo_errors(results[-1], mu))
     hertz2d.write_vtu(results[-1], vtu, f"cattaneo3d_{kind}_h{h_c:g}")
     return rec
@@ -131,17 +114,10 @@ def main(argv=None) -> list[dict]:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--levels", type=int, nargs="+", default=[1, 2], help="built-in levels")
     ap.add_argument("--kind", default="tet", choices=["tet", "hex"])
-    ap.add_argument("--mu", type=float, default=0.2)
-    ap.add_argument("--q", type=float, default=0.5, help="target Q / (mu P) of the default delta")
-    ap.add_argument("--delta", type=float, help="sideways motion of the sphere's top")
+    cattaneo2d.add_friction_arguments(ap, "sphere")
     ap.add_argument("--repeat", type=int, default=0, help="median of N warm histories")
-    ap.add_argument("--json", help="write one record per level to this file")
-    ap.add_argument("--vtu", metavar="DIR", help="write the last step as VTU files to DIR")
     args = ap.parse_args(argv)
-    if not (np.isfinite(args.mu) and args.mu > 0):
-        ap.error(f"--mu {args.mu}: must be a finite number > 0")
-    if not (0 < args.q < 1):
-        ap.error(f"--q {args.q}: must lie in (0, 1)")
+    cattaneo2d.check_friction_arguments(ap, args)
     delta = args.delta if args.delta is not None else mindlin_delta(args.mu, args.q)
     print(f"cattaneo3d, mu={args.mu}, d={APPROACH}, delta={delta:.4g} in {STEPS} steps "
           f"(pushed in {PUSH_STEPS})")  # fmt: skip
