@@ -82,6 +82,8 @@ class MortarOperators:
     normals: np.ndarray | None = None
     #: covered fraction of every slave facet (the covered part of its area over its area)
     facet_coverage: np.ndarray | None = None
+    #: the segmentation the operators were integrated on (set by the driver)
+    segmentation: object | None = None
 
 
 def reference_weights(

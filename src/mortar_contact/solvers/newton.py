@@ -115,21 +115,24 @@ _TIMINGS: dict = defaultdict(float)
 
 
 def _operators(pd: _PairData, xs, xm, normals, n_dofs: int, basis: str,
-               values_only: bool = False):  # fmt: skip
+               values_only: bool = False, seg=None):  # fmt: skip
     """Segment the candidate pairs at the current coordinates and assemble the values of
     the mortar operators (2D line2 or 3D tri3 / quad4): no rows of G and dD and no C, which
     :meth:`_Contact.with_rows` and :meth:`_Contact.with_multipliers` add from the stored
     pair moments for a state that goes on to a solve. ``normals``: the nodal normals, or
     the rule that computes them (and their derivative) from the coverage of this
     segmentation. ``values_only``: a state whose derivatives are never asked for (the
-    reference operators), which a 3D interface may then assemble without compiling."""
+    reference operators), which a 3D interface may then assemble without compiling.
+    ``seg``: the segmentation of these coordinates when it is at hand (it does not depend
+    on the normals); the operators keep theirs as ``mo.segmentation``."""
     rows = np.zeros(pd.s_nodes.shape[0], dtype=bool)
     t0 = time.perf_counter()
     if xs.shape[1] == 3:
         from mortar_contact.conditions.mortar_facet3 import assemble_mortar_facet3
         from mortar_contact.segmentation.facet3 import segment_candidates
 
-        seg = segment_candidates(xs, pd.sf, xm, pd.mf, pd.cand_s, pd.cand_m)
+        if seg is None:
+            seg = segment_candidates(xs, pd.sf, xm, pd.mf, pd.cand_s, pd.cand_m)
         t1 = time.perf_counter()
         out = assemble_mortar_facet3(
             xs, xm, pd.sf, pd.mf, seg, normals, pd.s_dofs, pd.m_dofs, n_dofs,
@@ -138,7 +141,9 @@ def _operators(pd: _PairData, xs, xm, normals, n_dofs: int, basis: str,
     else:
         from mortar_contact.conditions.mortar_line2 import assemble_mortar_line2
 
-        seg = segment_line2(xs[pd.sf[pd.cand_s]], xm[pd.mf[pd.cand_m]], pd.cand_s, pd.cand_m)
+        if seg is None:
+            seg = segment_line2(xs[pd.sf[pd.cand_s]], xm[pd.mf[pd.cand_m]], pd.cand_s,
+                                pd.cand_m)  # fmt: skip
         t1 = time.perf_counter()
         out = assemble_mortar_line2(
             xs, xm, pd.sf, pd.mf, seg.slave_facet, seg.master_facet, seg.case, normals,
@@ -147,6 +152,7 @@ def _operators(pd: _PairData, xs, xm, normals, n_dofs: int, basis: str,
     t2 = time.perf_counter()
     _TIMINGS["segmentation"] += t1 - t0
     _TIMINGS["kernels"] += t2 - t1
+    out.segmentation = seg
     return out
 
 
@@ -297,7 +303,7 @@ def _evaluate_current(problem, pdata, pairs, u, nv: bool = False,
         if not nv and pd.normals0 is None and problem.settings.normal_source == "master":
             # the master's normals through the mortar projection of this configuration
             n = _master_normals(pair.master, xm, mo)
-            mo = _operators(pd, xs, xm, n, problem.n_dofs, basis, values_only)
+            mo = _operators(pd, xs, xm, n, problem.n_dofs, basis, values_only, mo.segmentation)
         n = mo.normals
         if not nv and pd.normals0 is None:
             pd.normals0 = n
