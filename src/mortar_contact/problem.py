@@ -233,6 +233,8 @@ class ContactProblem:
         self._X_centred: np.ndarray | None = None
         #: pairs already warned about a slave finer than its master
         self._slave_finer_warned: set[int] = set()
+        #: per pair: the master's curvature near the slave nodes (the sliding warning)
+        self._curvature_cache: dict = {}
 
     # --- global numbering -------------------------------------------------------------
     def surface_nodes(self, surface: Surface | SurfaceUnion) -> np.ndarray:
@@ -330,17 +332,17 @@ class ContactProblem:
                 )
             values[dofs] = bc.value
             owner[dofs] = i
-        self._dirichlet_owner = owner
+        #: the DOFs each condition prescribes (a later condition on a DOF replaces the
+        #: earlier, equal one)
+        self._dirichlet_owned = [np.flatnonzero(owner == i) for i in range(len(self.dirichlet))]
         return np.flatnonzero(owner >= 0), values
 
     def prescribed(self, t: float) -> np.ndarray:
         """(n_dofs,) prescribed displacements at the pseudo-time ``t``: each condition's
         ``value * history(t)`` on its DOFs, zero on the free ones."""
         out = np.zeros(self.n_dofs)
-        owner = self._dirichlet_owner
-        for i, bc in enumerate(self.dirichlet):
-            mask = owner == i
-            out[mask] = self.u_dirichlet[mask] * bc.history(t)
+        for dofs, bc in zip(self._dirichlet_owned, self.dirichlet, strict=True):
+            out[dofs] = self.u_dirichlet[dofs] * bc.history(t)
         return out
 
     def force_at(self, t: float) -> np.ndarray:
@@ -471,7 +473,7 @@ class ContactProblem:
     def _slave_curvature(self, pair, c) -> np.ndarray:
         """The master's curvature (validity.surface_curvature, reference geometry) at the
         master node nearest to each slave node of ``c``, computed once per pair."""
-        cache = self.__dict__.setdefault("_curvature_cache", {})
+        cache = self._curvature_cache
         key = id(pair)
         if key not in cache:
             from scipy.spatial import cKDTree
