@@ -253,9 +253,17 @@ def assemble_mortar_facet3(
     if normal_derivative is not None:
         lam_arr = None if lam is None else np.asarray(lam, dtype=float)
         mo = add_normal_variation(mo, normal_derivative, xs, xm, lam_arr, s_dofs, m_dofs)
+    return _with_coverage(mo, vals, me, ps, slave_facets, area, normals, reference_sizes)
+
+
+def _with_coverage(mo, vals, me, ps, slave_facets, area, normals, reference_sizes):
+    """``mo`` with the nodal normals it was assembled with, the covered fraction of every
+    slave facet (from the element moments ``me``) and, given the reference facet areas,
+    ``D_ref``: the covered parts of the shape-function integrals in reference sizes."""
+    ks = slave_facets.shape[1]
     if reference_sizes is not None:
         mo.D_ref = reference_weights(vals[:, ks * ks : ks * ks + ks], ps, slave_facets,
-                                     reference_sizes / area, xs.shape[0])  # fmt: skip
+                                     reference_sizes / area, mo.D.shape[0])  # fmt: skip
     mo.normals = normals
     mo.facet_coverage = np.minimum(me[:, ks * ks :].sum(axis=1) / area, 1.0)
     return mo
@@ -321,12 +329,7 @@ def _assemble_values(
         s_dofs, m_dofs, n_dofs, None, standard, rows=np.zeros(xs.shape[0], dtype=bool),
         values_only=True,
     )  # fmt: skip
-    if reference_sizes is not None:
-        mo.D_ref = reference_weights(vals[:, ks * ks : ks * ks + ks], ps, slave_facets,
-                                     reference_sizes / area, xs.shape[0])  # fmt: skip
-    mo.normals = normals
-    mo.facet_coverage = np.minimum(me[:, ks * ks :].sum(axis=1) / area, 1.0)
-    return mo
+    return _with_coverage(mo, vals, me, ps, slave_facets, area, normals, reference_sizes)
 
 
 def nodal_normals(
