@@ -37,6 +37,7 @@ import scipy.sparse as sp
 
 from mortar_contact.errors import ContactInputError, ConvergenceError
 from mortar_contact.friction import Coulomb
+from mortar_contact.solvers.enforcement import normal_enforcement
 from mortar_contact.solvers.ncp import NodalSets, enforcement, slip_condition
 
 if TYPE_CHECKING:
@@ -370,7 +371,8 @@ def geometrically_linear_step(system: DiscreteSystem, load_factor: float) -> Ste
 
     # first sets: the active-set guess of the frictionless iteration, every node sticking
     c_start = newton._evaluate_reference(system, base, target)
-    active = newton._active_set(system.formulation, st.lam, c_start, covered, True,
+    normal = normal_enforcement(system.formulation)
+    active = newton._active_set(normal, st.lam, c_start, covered, True,
                                 system.settings.active_check_factor,
                                 float(np.abs((target - u0)[system.fixed]).max())
                                 if system.fixed.size else 0.0)[cov]  # fmt: skip

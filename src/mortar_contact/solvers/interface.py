@@ -197,7 +197,7 @@ class InterfaceSchur:
                      + np.linalg.norm((abs(c.Bt) @ np.abs(lam))[I]))  # fmt: skip
 
     def solve(
-        self, c, R: np.ndarray, lam: np.ndarray, active: np.ndarray, is_alm: bool
+        self, c, R: np.ndarray, lam: np.ndarray, active: np.ndarray, exact: bool
     ) -> tuple[np.ndarray, np.ndarray]:
         """Dense interface correction (full-length du, zero off I) and new multipliers."""
         I = self.dofs
@@ -205,7 +205,7 @@ class InterfaceSchur:
         du = np.zeros(R.shape[0])
         standard = self.system.formulation.basis == "standard"
         scale = row_scale(self.kdiag, c)
-        du[I], lam_new = contact_correction(A, c, R, lam, active, is_alm, standard, I,
+        du[I], lam_new = contact_correction(A, c, R, lam, active, exact, standard, I,
                                             self.local[c.sdofs], scale)  # fmt: skip
         return du, lam_new
 

@@ -311,7 +311,7 @@ class KrylovAMG(DirectCondensed):
 
     # --- Newton correction -----------------------------------------------------------
     def solve(
-        self, c, R: np.ndarray, lam: np.ndarray, active: np.ndarray, is_alm: bool
+        self, c, R: np.ndarray, lam: np.ndarray, active: np.ndarray, exact: bool
     ) -> tuple[np.ndarray, np.ndarray]:
         p = self.system
         free = p.free
@@ -325,7 +325,7 @@ class KrylovAMG(DirectCondensed):
             A = sla.LinearOperator(Kff.shape, matvec=lambda x: Kff @ x - Cff @ x,
                                    dtype=float)  # fmt: skip
         du = np.zeros(p.n_dofs)
-        if not is_alm:
+        if not exact:
             du[free] = self._penalty(A, c, R, active, free)
             return du, lam
         du[free], lam_new = self._alm(A, c, R, lam, active, free)

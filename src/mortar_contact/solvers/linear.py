@@ -115,7 +115,7 @@ def soft_split(c, lam: np.ndarray, active: np.ndarray, cols: np.ndarray):
     return active & ~soft, soft, L, np.where(soft, 0.0, lam)
 
 
-def contact_correction(A, c, R, lam, active, is_alm: bool, standard: bool, cols, sdof, scale):
+def contact_correction(A, c, R, lam, active, exact: bool, standard: bool, cols, sdof, scale):
     """Correction on the unknowns ``cols`` of one semi-smooth Newton iteration.
 
     ``A`` is the tangent without the contact force term (:math:`K - C` or its interface
@@ -130,7 +130,7 @@ def contact_correction(A, c, R, lam, active, is_alm: bool, standard: bool, cols,
     Returns ``(du on cols, multipliers)``.
     """
     Bt = c.Bt[cols]
-    if not is_alm:
+    if not exact:
         BL = Bt @ penalty_tangent(c, active, cols)
         return solve_checked(A - (BL if sp.issparse(A) else BL.toarray()), -R[cols]), lam
     active, soft, L, lam_exact = soft_split(c, lam, active, cols)
@@ -182,7 +182,7 @@ class DirectCondensed:
                      + np.linalg.norm((abs(c.Bt) @ np.abs(lam))[free]))  # fmt: skip
 
     def solve(
-        self, c, R: np.ndarray, lam: np.ndarray, active: np.ndarray, is_alm: bool
+        self, c, R: np.ndarray, lam: np.ndarray, active: np.ndarray, exact: bool
     ) -> tuple[np.ndarray, np.ndarray]:
         """Full-length correction (zero on fixed DOFs) and the new multipliers."""
         p = self.system
@@ -191,7 +191,7 @@ class DirectCondensed:
         sdof = np.where(c.sdofs >= 0, p.dof_to_free[c.sdofs], -1)
         du = np.zeros(p.n_dofs)
         standard = p.formulation.basis == "standard"
-        du[free], lam_new = contact_correction(A, c, R, lam, active, is_alm, standard, free,
+        du[free], lam_new = contact_correction(A, c, R, lam, active, exact, standard, free,
                                                sdof, row_scale(self.kdiag, c))  # fmt: skip
         return du, lam_new
 

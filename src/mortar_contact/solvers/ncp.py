@@ -1,5 +1,7 @@
 """Nodal conditions of frictional contact and their linearisation, one object per
-enforcement (augmented Lagrangian, penalty).
+enforcement (augmented Lagrangian, penalty); the normal condition of frictionless contact
+has its own objects (:mod:`mortar_contact.solvers.enforcement`), so that a frictionless run
+never imports this module.
 
 At a covered slave node j the back end gives the weighted gap
 :math:`\\tilde g_j = (B_n u)_j + g^0_j` and the weighted slip of the step

@@ -6,16 +6,19 @@ Algorithm of one load step (Hüeber & Wohlmuth 2005; Popp et al. 2009, Alg. 1):
    a radius per slave segment that follows its length and the prescribed motion;
 2. at the current state: segment the pairs, assemble D, M, the weighted gap and their
    linearisation;
-3. active set :math:`\\mathcal A = \\{j : s\\lambda_j - \\varepsilon_j\\tilde g_j/D_{jj} > 0\\}`
+3. active set of the enforcement (:mod:`mortar_contact.solvers.enforcement`):
+   :math:`\\mathcal A = \\{j : s\\lambda_j - \\varepsilon_j\\tilde g_j/D_{jj} > 0\\}`
    (ALM, min-type NCP function) or :math:`\\{j : \\tilde g_j < 0\\}` (penalty);
 4. stop when the active set did not change, the force and gap residuals are below their
    tolerances and the last correction is small;
-5. solve the linearised system with the multipliers condensed out, update, go to 2.
+5. the enforcement's correction: the linearised system with the multipliers condensed
+   out; update, go to 2.
 
 With current kinematics (the default) steps 2–5 start from the solution of the
 geometrically linear system. The interface back end solves that system exactly as an LCP
-(one iteration); otherwise it runs through steps 2–5 with reference kinematics. For penalty
-the active set of step 5 is iterated until it agrees with that step's linearisation.
+(one iteration); otherwise it runs through steps 2–5 with reference kinematics. The driver
+does not branch on the enforcement: the parameter, the active set, the multipliers of a
+state, the constraint rows and the correction are the enforcement object's.
 
 In ``"nested"`` mode the active set of step 3 is frozen during an inner Newton loop and
 updated only between passes. After convergence, slave nodes that penetrate the master
@@ -35,11 +38,11 @@ import scipy.sparse as sp
 
 from mortar_contact.conditions.operators import with_derivative_rows
 from mortar_contact.errors import ConvergenceError
-from mortar_contact.formulation import ALM, coverage_penalty
 from mortar_contact.search import find_pairs, penetrating_unpaired
 from mortar_contact.segmentation import segment_line2
 from mortar_contact.solvers.condensation import MIN_FREE_NORMAL
-from mortar_contact.solvers.linear import STIFF_PENALTY, make_linear_solver, penalty_scale
+from mortar_contact.solvers.enforcement import normal_enforcement
+from mortar_contact.solvers.linear import make_linear_solver
 
 if TYPE_CHECKING:
     from mortar_contact.results import StepResult
@@ -55,8 +58,6 @@ MIN_COVERAGE = 1e-10
 #: u = 0 a relative test would chase round-off.
 DU_FLOOR = 1e-10
 MAX_RESEARCH = 3
-#: Largest ALM parameter used in the NCP function, in units of E_min / h_j.
-ALM_NCP_CAP = 1e4
 #: A relative force residual above this stops the step as diverged.
 DIVERGED = 1e8
 #: The step stops as diverged when the residual grows by more than GROWTH_FACTOR in this
@@ -181,17 +182,7 @@ def _pair_data(system, pair, u0: np.ndarray, reach, extra=None) -> _PairData:
     h_elem = pair.slave.element_sizes(system.X[s_nodes])
     # a length per slave node: the tributary length in 2D, the local facet size in 3D
     h = w if xs.shape[1] == 2 else h_elem
-    form = system.formulation
-    e_min = pair.e_min
-    eps = (
-        np.full(h.shape, form.penalty)
-        if form.penalty is not None
-        else form.penalty_factor * e_min / h_elem
-    )
-    if isinstance(form, ALM):
-        # the ALM parameter only steers the active-set test; above ~1e4 E/h that test
-        # follows the round-off and linearisation error of the gap instead of the pressure
-        eps = np.minimum(eps, ALM_NCP_CAP * e_min / h_elem)
+    eps = normal_enforcement(system.formulation).parameter(pair.e_min, h_elem, h)
     X = system.X[s_nodes]
     size0 = pair.slave.facet_areas(X) if xs.shape[1] == 3 else pair.slave.facet_lengths(X)
     return _PairData(
@@ -229,6 +220,7 @@ class _Contact:
     facet_coverage: list | None = None
     #: ALM: the coverage penalty of the slave nodes covered on a sliver, inf where the
     #: constraint is exact (formulation.coverage_penalty); None for penalty
+    #: (set by the enforcement, ncp.AugmentedNormal.with_coverage)
     eps_soft: np.ndarray | None = None
     #: its derivative with respect to the covered share (0 where exact)
     eps_soft_slope: np.ndarray | None = None
@@ -277,14 +269,6 @@ def _evaluate(system, pdata: list[_PairData], pairs, u, nv: bool, base=None) -> 
     return _evaluate_current(system, pdata, pairs, u, nv)
 
 
-def _soft_nodes(system, c: _Contact) -> _Contact:
-    """``c`` with the coverage penalty of the ALM nodes covered on a sliver."""
-    if not isinstance(system.formulation, ALM):
-        return c
-    eps, slope = coverage_penalty(c.D_ref, c.w, c.eps)
-    return replace(c, eps_soft=eps, eps_soft_slope=slope)
-
-
 def _evaluate_current(system, pdata, pairs, u, nv: bool = False,
                       values_only: bool = False) -> _Contact:  # fmt: skip
     """Values of the mortar quantities at the current coordinates (see :func:`_operators`;
@@ -326,7 +310,7 @@ def _evaluate_current(system, pdata, pairs, u, nv: bool = False,
         mortar=[m for m, _ in parts],
         facet_coverage=[m.facet_coverage for m, _ in parts],
     )
-    return _soft_nodes(system, c)
+    return normal_enforcement(system.formulation).with_coverage(c)
 
 
 def _master_normals(master, xm: np.ndarray, mo) -> np.ndarray:
@@ -354,7 +338,7 @@ def _reference_base(system, pdata, pairs):
     for pd in pdata:
         pd.normals0 = None  # weighted by the coverage of this step's candidate pairs
     u0 = np.zeros(system.n_dofs)
-    c0 = _soft_nodes(system, _evaluate_current(system, pdata, pairs, u0, values_only=True))
+    c0 = _evaluate_current(system, pdata, pairs, u0, values_only=True)
     return c0, c0.Bt.T.tocsr()
 
 
@@ -588,8 +572,8 @@ def _contact_nodes(system, c: _Contact, st: _State) -> np.ndarray:
     return covered & ~fixed
 
 
-def _active_set(form, lam, c: _Contact, covered, first: bool, check: float, motion: float = 0.0):
-    r"""Active set from the NCP function; in the first iteration of a step, nodes whose
+def _active_set(enf, lam, c: _Contact, covered, first: bool, check: float, motion: float = 0.0):
+    r"""Active set of the enforcement ``enf``; in the first iteration of a step, nodes whose
     nodal gap is below ``check * h_j`` or below half the step's largest prescribed motion
     ``delta`` are predicted active (the semi-smooth iteration then corrects the guess).
 
@@ -597,17 +581,10 @@ def _active_set(form, lam, c: _Contact, covered, first: bool, check: float, moti
     :math:`g_0 = r^2 / (2R)` pressed together by the approach :math:`\delta` touch up to
     :math:`a^2 = R\delta` (Hertz), where :math:`g_0(a) = \delta / 2`. Flat contacts
     (:math:`g_0 = 0`) are predicted active by either bound."""
-    nodal_gap = np.where(covered, c.gap / np.where(covered, c.D, 1.0), 0.0)
-    if isinstance(form, ALM):
-        act = form.scale_factor * lam - c.eps * nodal_gap > 0
-        if c.eps_soft is not None:
-            # sliver nodes follow their penalty law lam = eps_soft max(0, -g)
-            act = np.where(c.eps_soft < np.inf, nodal_gap < 0, act)
-    else:
-        act = nodal_gap < 0
+    act = enf.active_set(lam, c, covered)
     if first:
-        act |= nodal_gap <= np.maximum(check * c.h, 0.5 * motion)
-    return covered & act
+        act |= covered & (enf.nodal_gap(c, covered) <= np.maximum(check * c.h, 0.5 * motion))
+    return act
 
 
 @dataclass
@@ -635,8 +612,8 @@ def _newton(system, pdata, u_start, load_factor):
     state and active set start the iteration with the current kinematics."""
     s = system.settings
     n_slave = sum(p.s_nodes.shape[0] for p in pdata)
-    lam = np.concatenate(system.multipliers) if isinstance(system.formulation, ALM) else None
-    st = _State(u=u_start.copy(), lam=np.zeros(n_slave) if lam is None else lam, history=[])
+    lam = normal_enforcement(system.formulation).start(system.multipliers, n_slave)
+    st = _State(u=u_start.copy(), lam=lam, history=[])
     du = (u_start - system.u)[system.fixed]
     st.motion = float(np.abs(du).max()) if du.size else 0.0
     t0 = time.perf_counter()
@@ -689,14 +666,7 @@ def _linear_predictor(system, st: _State, solver, base) -> bool:
         return False
     c0, B = base
     covered = _contact_nodes(system, c0, st)
-    form = system.formulation
-    if isinstance(form, ALM):
-        # exact constraints, but the coverage penalty of sliver nodes
-        soft = covered & (c0.eps_soft < np.inf)
-        compliance = (np.where(soft, c0.D / np.where(soft, c0.eps_soft, 1.0), 0.0)
-                      if soft.any() else None)  # fmt: skip
-    else:
-        compliance = np.where(covered, c0.D, 0.0) / c0.eps
+    compliance = normal_enforcement(system.formulation).compliance(c0, covered)
     t0 = time.perf_counter()
     out = predict(c0, B, st.u, covered, compliance)
     _TIMINGS["linear_solve"] += time.perf_counter() - t0
@@ -705,8 +675,7 @@ def _linear_predictor(system, st: _State, solver, base) -> bool:
     u, lam, passes = out
     du = u - st.u
     st.u = u
-    if isinstance(form, ALM):
-        st.lam = lam
+    st.lam = lam  # (a penalty iteration that follows takes the pressure of its state)
     st.active_prev = lam > 0
     st.first = False
     st.n_solves += 1
@@ -718,48 +687,6 @@ def _linear_predictor(system, st: _State, solver, base) -> bool:
     return True
 
 
-def _hint(system, c) -> str:
-    """Likely cause of a failed step, for the error message."""
-    if isinstance(system.formulation, ALM) or c.eps.size == 0:
-        return ""
-    k = penalty_scale(system)
-    if k < STIFF_PENALTY:
-        return ""
-    return (
-        f" (penalty {k:.0e} E/h: the penalised system has a condition number near that "
-        "factor times the bulk one; above ~1e7 E/h it cannot converge in double precision; "
-        "method='alm' enforces the constraint exactly)"
-    )
-
-
-def _penalty_step(solver, c, R, st, active, covered, max_passes: int = 20):
-    """Penalty correction whose active set agrees with its own linearisation.
-
-    With a stiff penalty a node at the edge of the active set flips on the smallest gap
-    change, and the plain semi-smooth step cycles. Here the step is repeated (dense and
-    cheap on the interface) until the linear model
-    :math:`\\lambda_j + L_j\\Delta u > 0` on the active set and
-    :math:`\\tilde g_j + G_j\\Delta u \\ge 0` off it hold, or until a set repeats.
-    """
-    Dsafe = np.where(covered, c.D, 1.0)
-    lam0 = np.where(covered, -c.eps * c.gap / Dsafe, 0.0)
-    seen = {active.tobytes()}
-    for _ in range(max_passes):
-        lam = np.where(active, lam0, 0.0)
-        R_a = R + c.Bt @ (st.lam - lam)  # residual with this active set's pressure
-        du, _ = solver.solve(c, R_a, lam, active, False)
-        gap_new = (c.gap + c.G @ du) / Dsafe
-        lam_new = lam0 - c.eps * (c.G @ du) / Dsafe + c.eps * c.gap / Dsafe**2 * (c.dD @ du)
-        new = covered & np.where(active, lam_new > 0, gap_new < 0)
-        if new.tobytes() in seen:
-            # settled, or cycling between sets (an iterative back end solves each pass only
-            # to its tolerance): the outer iteration continues from this pass
-            break
-        seen.add(new.tobytes())
-        active = new
-    return du, lam, active
-
-
 def _iterate(system, pdata, st: _State, solver, load_factor, base, kinematics,
              predictor: bool = False):  # fmt: skip
     """Semi-smooth Newton (full or nested) with one kinematics until converged.
@@ -768,8 +695,7 @@ def _iterate(system, pdata, st: _State, solver, load_factor, base, kinematics,
     the residuals vanish and no displacement criterion is needed.
     """
     s = system.settings
-    form = system.formulation
-    is_alm = isinstance(form, ALM)
+    enf = normal_enforcement(system.formulation)
     linear = base is not None
     f = system.force_at(load_factor)
     unknowns = solver.dofs
@@ -785,28 +711,16 @@ def _iterate(system, pdata, st: _State, solver, load_factor, base, kinematics,
     while True:
         c = _evaluate(system, pdata, system.pairs, st.u, s.normal_variation, base)
         covered = _contact_nodes(system, c, st)
-        trial = _active_set(form, st.lam, c, covered, st.first, s.active_check_factor,
+        trial = _active_set(enf, st.lam, c, covered, st.first, s.active_check_factor,
                             st.motion)  # fmt: skip
         st.first = False
         if s.mode == "nested" and frozen is None:
             frozen = trial
         active = trial if s.mode == "full" else frozen
-        if not is_alm:
-            # the penalty pressure of this state (the geometric stiffness C is taken at it)
-            st.lam = np.where(active, -c.eps * c.gap / np.where(covered, c.D, 1.0), 0.0)
-        elif c.eps_soft is not None and np.any(c.eps_soft < np.inf):
-            # the sliver nodes' penalty pressure of this state
-            soft = c.eps_soft < np.inf
-            lam_soft = -np.where(soft, c.eps_soft, 0.0) * c.gap / np.where(covered, c.D, 1.0)
-            st.lam = np.where(soft, np.where(active, lam_soft, 0.0), st.lam)
-        # the constraint rows of this iteration: the active set (ALM); for penalty also the
-        # covered nodes whose linearised gap the penalty passes test, those close enough to
-        # close within the step (a node left out is caught by the next active-set update)
-        if is_alm:
-            rows = active
-        else:
-            nodal_gap = c.gap / np.where(covered, c.D, 1.0)
-            rows = active | (covered & (nodal_gap <= 1.5 * st.motion + c.h))
+        # the multipliers of this state (penalty: its pressure, at which the geometric
+        # stiffness C is taken) and the constraint rows of this iteration
+        st.lam = enf.multipliers(st.lam, c, active, covered)
+        rows = enf.rows(c, active, covered, st.motion)
         R = solver.residual(st.u, c, st.lam)
         if st.ref is None:
             # the force scale of the step: the first nonzero of |R|, |K u|, |f|. A step
@@ -817,12 +731,7 @@ def _iterate(system, pdata, st: _State, solver, load_factor, base, kinematics,
             st.ref = ref if ref > 0.0 else None
         norm_r = float(np.linalg.norm(R[unknowns]))
         res = norm_r / st.ref if st.ref is not None else (0.0 if norm_r == 0.0 else np.inf)
-        exact = active if c.eps_soft is None else active & (c.eps_soft == np.inf)
-        ng = (
-            float(np.abs(c.gap[exact] / c.D[exact]).max() / h_min)
-            if is_alm and exact.any()
-            else 0.0
-        )
+        ng = enf.gap_violation(c, active, h_min)
         prev = st.active_prev
         changed = int(np.sum(trial != prev)) if prev is not None else int(trial.sum())
         rec = dict(it=len(st.history), res=res, gap=ng, du=du_rel, kinematics=kinematics,
@@ -831,10 +740,10 @@ def _iterate(system, pdata, st: _State, solver, load_factor, base, kinematics,
         log.info("it %(it)2d (%(kinematics)s) |r| %(res).3e gap %(gap).3e |du| %(du).3e "
                  "active %(n_active)d changed %(n_changed)d", rec)  # fmt: skip
         if not np.all(np.isfinite(R)):
-            raise ConvergenceError(f"non-finite residual{_hint(system, c)}", st.history)
+            raise ConvergenceError(f"non-finite residual{enf.hint(system, c)}", st.history)
         if res > DIVERGED:
             raise ConvergenceError(
-                f"diverged: residual {res:.1e} times the reference force{_hint(system, c)}",
+                f"diverged: residual {res:.1e} times the reference force{enf.hint(system, c)}",
                 st.history,
             )
         growth = growth + 1 if res > GROWTH_FACTOR * res_prev else 0
@@ -843,7 +752,7 @@ def _iterate(system, pdata, st: _State, solver, load_factor, base, kinematics,
             grown = ", ".join(f"{h['res']:.1e}" for h in st.history[-GROWTH_LIMIT - 1 :])
             raise ConvergenceError(
                 f"diverged: the residual grew in {GROWTH_LIMIT} successive iterations "
-                f"({grown}){_hint(system, c)}",
+                f"({grown}){enf.hint(system, c)}",
                 st.history,
             )
         # round-off floor of the residual: a stiff body riding on a soft one carries a rigid
@@ -884,7 +793,7 @@ def _iterate(system, pdata, st: _State, solver, load_factor, base, kinematics,
             du_rel = np.inf
         if st.n_solves >= max_solves:
             raise ConvergenceError(
-                f"no convergence in {st.n_solves} Newton iterations{_hint(system, c)}",
+                f"no convergence in {st.n_solves} Newton iterations{enf.hint(system, c)}",
                 st.history,
             )
         # the tangent of the state solved from (a converged state returned above needs none)
@@ -894,12 +803,11 @@ def _iterate(system, pdata, st: _State, solver, load_factor, base, kinematics,
             solver.newton_residual = (res, tol)
         t0 = time.perf_counter()
         try:
-            if is_alm or linear or s.mode == "nested":
-                du, st.lam = solver.solve(c, R, st.lam, active, is_alm)
-            else:
-                du, st.lam, active = _penalty_step(solver, c, R, st, active, covered)
+            du, st.lam, active = enf.correct(
+                solver, c, R, st.lam, active, covered, plain=linear or s.mode == "nested"
+            )
         except ConvergenceError as exc:
-            raise ConvergenceError(exc.reason + _hint(system, c), st.history) from exc
+            raise ConvergenceError(exc.reason + enf.hint(system, c), st.history) from exc
         _TIMINGS["linear_solve"] += time.perf_counter() - t0
         st.n_solves += 1
         solved_in_pass = True
