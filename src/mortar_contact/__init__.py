@@ -14,6 +14,8 @@ __version__ = "0.1.0"
 _EXPORTS = {
     "Solid": "mortar_contact.solid",
     "ElasticMaterial": "mortar_contact.material",
+    "NeoHookean": "mortar_contact.material",
+    "StVenantKirchhoff": "mortar_contact.material",
     "Surface": "mortar_contact.surface",
     "ContactProblem": "mortar_contact.problem",
     "ContactPair": "mortar_contact.problem",

@@ -1,11 +1,16 @@
-"""Bulk solids: a scikit-fem mesh and vector basis with small-strain linear elasticity.
+"""Bulk solids: a scikit-fem mesh and vector basis with small-strain linear elasticity
+or a finite-strain hyperelastic law.
 
-The stiffness is the bilinear form
+The small-strain stiffness is the bilinear form
 
 .. math:: a(u, v) = \\int_\\Omega \\lambda\\,\\mathrm{div}\\,u\\,\\mathrm{div}\\,v
           + 2\\mu\\,\\varepsilon(u) : \\varepsilon(v)\\,dx,
 
-assembled once by ``skfem.asm`` (it does not change in small strain).
+assembled once by ``skfem.asm`` (it does not change in small strain). A hyperelastic
+material (:class:`~mortar_contact.material.NeoHookean`,
+:class:`~mortar_contact.material.StVenantKirchhoff`) gives the solid a finite-strain bulk
+(:meth:`Solid.hyperelastic`: internal force, tangent and energy at a displacement); its
+:meth:`Solid.stiffness` is then the linearisation at u = 0, the same matrix.
 """
 
 from __future__ import annotations
@@ -106,6 +111,7 @@ class Solid:
         self._basis: skfem.CellBasis | None = None
         self._K: sp.csr_matrix | None = None
         self._vertex_pairs: np.ndarray | None = None
+        self._hyperelastic = None
 
     @property
     def basis(self) -> skfem.CellBasis:
@@ -176,6 +182,29 @@ class Solid:
             else:
                 self._K = skfem.asm(linear_elasticity(lam, mu), self.basis).tocsr()
         return self._K
+
+    @property
+    def finite_strain(self) -> bool:
+        """The material is hyperelastic (the bulk force is nonlinear in u)."""
+        return bool(getattr(self.material, "finite_strain", False))
+
+    def hyperelastic(self):
+        """The finite-strain bulk of a hyperelastic material
+        (:class:`~mortar_contact.hyperelasticity.HyperelasticBulk`, built on first use with
+        the reference gradients and weights of the solid's basis); None for a linear one."""
+        if not self.finite_strain:
+            return None
+        if self._hyperelastic is None:
+            from mortar_contact.hyperelasticity import HyperelasticBulk
+
+            scalar = skfem.CellBasis(self.mesh, self.element.elem, **self._quadrature)
+            # (n_elements, n_points, n_shape_functions, dim) reference gradients
+            dN = np.stack([phi[0].grad for phi in scalar.basis], axis=0).transpose(2, 3, 0, 1)
+            lam, mu = self.material.lame()
+            self._hyperelastic = HyperelasticBulk(self.material.law_code, lam, mu,
+                                                  self.dofs.element_dofs, dN, scalar.dx,
+                                                  self.n_dofs)  # fmt: skip
+        return self._hyperelastic
 
     def boundary_facets(self, boundary: str) -> np.ndarray:
         """Facet indices of a named boundary; clear error when it is missing or empty."""
