@@ -212,9 +212,19 @@ class ContactProblem:
                         "in 'solids'"
                     )
         self._index = ids
+        finite = [s.name for s in self.solids if s.finite_strain]
+        if settings is None:
+            # a hyperelastic body takes the contact of its deformed configuration
+            settings = (NewtonSettings(geometry="current", normal_variation=True) if finite
+                        else NewtonSettings())  # fmt: skip
+        elif finite and settings.geometry == "reference":
+            raise ContactInputError(
+                f"NewtonSettings field 'geometry' = 'reference' with the finite-strain solid "
+                f"'{finite[0]}': its contact is that of the deformed configuration; use "
+                "geometry='current' (and normal_variation=True for the full linearisation)"
+            )
         #: what the solvers take: numbering, operators, settings and the state
-        self.system = DiscreteSystem(self.solids, self.pairs, formulation,
-                                     settings or NewtonSettings())  # fmt: skip
+        self.system = DiscreteSystem(self.solids, self.pairs, formulation, settings)
         self._check_shared_slave_nodes()
         self.dirichlet = list(dirichlet)
         self.loads = list(loads)
@@ -290,6 +300,12 @@ class ContactProblem:
         return self.system.dof_coordinates()
 
     # --- bulk ------------------------------------------------------------------------
+    def internal_force(self, u: np.ndarray | None = None) -> np.ndarray:
+        """The bulk force :math:`f_{int}(u)` of all solids at ``u`` (default: the last
+        converged state): :math:`K u` in small strain. At a converged state its prescribed
+        components minus the external force are the reactions."""
+        return self.system.internal_force(self.u if u is None else u)
+
     def stiffness(self) -> sp.csr_matrix:
         """Block-diagonal bulk stiffness of all solids (assembled once)."""
         return self.system.stiffness()

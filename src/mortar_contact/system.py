@@ -109,3 +109,41 @@ class DiscreteSystem:
         if self._K is None:
             self._K = sp.block_diag([s.stiffness() for s in self.solids], format="csr")
         return self._K
+
+    @property
+    def finite_strain(self) -> bool:
+        """A solid has a hyperelastic law: the bulk force is nonlinear in u and its
+        tangent changes with every iterate."""
+        return any(s.finite_strain for s in self.solids)
+
+    def internal_force(self, u: np.ndarray) -> np.ndarray:
+        """The bulk force :math:`f_{int}(u)` of all solids (:math:`K u` for linear ones)."""
+        if not self.finite_strain:
+            return self.stiffness() @ u
+        return np.concatenate([
+            s.hyperelastic().force(u[a:b]) if s.finite_strain else s.stiffness() @ u[a:b]
+            for s, a, b in zip(self.solids, self.dof_offset[:-1], self.dof_offset[1:],
+                               strict=True)
+        ])  # fmt: skip
+
+    def internal_force_and_tangent(self, u: np.ndarray) -> tuple[np.ndarray, sp.csr_matrix]:
+        """:math:`f_{int}(u)` and the block-diagonal tangent :math:`\\partial f_{int}/\\partial
+        u` of all solids (the stiffness for linear ones)."""
+        if not self.finite_strain:
+            K = self.stiffness()
+            return K @ u, K
+        forces, blocks = [], []
+        for s, a, b in zip(self.solids, self.dof_offset[:-1], self.dof_offset[1:], strict=True):
+            if s.finite_strain:
+                f, K = s.hyperelastic().force_and_tangent(u[a:b])
+            else:
+                K = s.stiffness()
+                f = K @ u[a:b]
+            forces.append(f)
+            blocks.append(K)
+        K = blocks[0] if len(blocks) == 1 else sp.block_diag(blocks, format="csr")
+        return np.concatenate(forces), K.tocsr()
+
+    def inverted_points(self) -> int:
+        """Integration points with J <= 0 at the last finite-strain evaluation."""
+        return sum(s.hyperelastic().inverted for s in self.solids if s.finite_strain)

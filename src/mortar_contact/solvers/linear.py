@@ -199,6 +199,34 @@ class DirectCondensed:
         return u
 
 
+class DirectTangent(DirectCondensed):
+    """Finite strain: the residual :math:`R = f_{int}(u) - f - B^T\\lambda` and the
+    condensed system of the tangent :math:`K_T(u) - C` at each iterate, factorised in every
+    iteration (the bulk tangent changes with u)."""
+
+    name = "direct"
+
+    def __init__(self, system) -> None:
+        super().__init__(system)
+        self._K = system.stiffness()
+
+    def residual(self, u: np.ndarray, c, lam: np.ndarray) -> np.ndarray:
+        """:math:`R = f_{int}(u) - f - B^T\\lambda`; keeps :math:`K_T(u)` for the solve
+        that follows."""
+        f_int, K = self.system.internal_force_and_tangent(u)
+        free = self.system.free
+        self._K = K
+        self.Kff = K[free][:, free].tocsr()
+        self._absK = None
+        return f_int - self._f - c.Bt @ lam
+
+    def residual_scale(self, u: np.ndarray, c, lam: np.ndarray) -> float:
+        self._absK = abs(self._K)
+        free = self.system.free
+        return float(np.linalg.norm((self._absK @ np.abs(u))[free])
+                     + np.linalg.norm((abs(c.Bt) @ np.abs(lam))[free]))  # fmt: skip
+
+
 #: 3D problems with more free DOFs than this use the AMG back end under "auto" (on the
 #: hertz3d meshes it is already twice as fast as the sparse direct solvers at 4000 DOFs).
 AMG_MIN_DOFS = 3000
@@ -250,6 +278,19 @@ def make_linear_solver(system: DiscreteSystem) -> DirectCondensed | InterfaceSch
 
     requested = system.settings.linear_solver
     choice = requested
+    if system.finite_strain:
+        # the bulk tangent changes with every iterate: nothing to factorise once
+        if requested in ("interface", "amg"):
+            from mortar_contact.errors import ContactInputError
+
+            raise ContactInputError(
+                f"NewtonSettings field 'linear_solver' = {requested!r}: a finite-strain "
+                "system takes 'direct' or 'auto'"
+            )
+        cache = system._linear_solvers
+        if "tangent" not in cache:
+            cache["tangent"] = DirectTangent(system)
+        return cache["tangent"]
     if choice == "auto":
         if prefer_amg(system):
             choice = "amg"

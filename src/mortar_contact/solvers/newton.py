@@ -623,7 +623,12 @@ def _newton(system, pdata, u_start, load_factor):
     t0 = time.perf_counter()
     solver.start(st.u, system.force_at(load_factor))
     _TIMINGS["linear_solve"] += time.perf_counter() - t0
-    phases = ("reference", "current") if s.geometry == "current" else ("reference",)
+    if system.finite_strain:
+        # no geometrically linear predictor: the reference pairing of a body that has slid
+        # is not that of its current position
+        phases = ("current",)
+    else:
+        phases = ("reference", "current") if s.geometry == "current" else ("reference",)
     for kinematics in phases:
         base = _reference_base(system, pdata, system.pairs) if kinematics == "reference" else None
         if base is not None and _linear_predictor(system, st, solver, base) and len(phases) > 1:
@@ -639,13 +644,16 @@ def _newton(system, pdata, u_start, load_factor):
 
 def _elastic_step(system, u: np.ndarray, load_factor: float) -> StepResult:
     """A system without contact pairs: one linear solve
-    :math:`K_{ff} u_f = f_f - K_{fd} u_d`."""
+    :math:`K_{ff} u_f = f_f - K_{fd} u_d`, or Newton's method on
+    :math:`f_{int}(u) = f` for finite strain."""
     from mortar_contact.results import StepResult
     from mortar_contact.solvers.linear import solve_checked
 
-    K = system.stiffness()
     free = system.free
     f = system.force_at(load_factor)
+    if system.finite_strain:
+        return _hyperelastic_step(system, u, f)
+    K = system.stiffness()
     ud = u.copy()
     ud[free] = 0.0
     rhs = (f - K @ ud)[free]
@@ -655,6 +663,40 @@ def _elastic_step(system, u: np.ndarray, load_factor: float) -> StepResult:
         raise ConvergenceError(exc.reason, []) from exc
     return StepResult(u=u, multipliers=[], active=[], newton_iterations=1, weights=[],
                       linear_solver="direct")  # fmt: skip
+
+
+def _hyperelastic_step(system, u: np.ndarray, f: np.ndarray) -> StepResult:
+    """Newton's method on :math:`f_{int}(u) = f` without contact, to ``tol_residual``
+    relative to the step's force scale."""
+    from mortar_contact.results import StepResult
+    from mortar_contact.solvers.linear import solve_checked
+
+    s = system.settings
+    free = system.free
+    history: list = []
+    ref = None
+    for it in range(s.max_iterations):
+        f_int, K = system.internal_force_and_tangent(u)
+        if system.inverted_points():
+            raise ConvergenceError(
+                f"{system.inverted_points()} integration points inverted (J <= 0)", history
+            )
+        R = (f_int - f)[free]
+        if ref is None:
+            ref = max(np.linalg.norm(R), np.linalg.norm(f[free]), 1e-300)
+        res = float(np.linalg.norm(R) / ref)
+        history.append(dict(it=it, res=res, gap=0.0, du=np.nan, kinematics="current",
+                            n_active=0, n_changed=0))  # fmt: skip
+        if res <= s.tol_residual or np.linalg.norm(R) <= ROUNDOFF_FACTOR * np.finfo(float).eps * (
+            abs(K) @ np.abs(u)
+        )[free].max(initial=0.0) * np.sqrt(free.size):
+            return StepResult(u=u, multipliers=[], active=[], newton_iterations=it,
+                              weights=[], linear_solver="direct", history=history)  # fmt: skip
+        try:
+            u[free] -= solve_checked(K[free][:, free], R)
+        except ConvergenceError as exc:
+            raise ConvergenceError(exc.reason, history) from exc
+    raise ConvergenceError(f"no convergence in {s.max_iterations} Newton iterations", history)
 
 
 def _linear_predictor(system, st: _State, solver, base) -> bool:
