@@ -480,6 +480,8 @@ class ContactProblem:
             if linear:
                 messages.append(validity.sliding_message(k, c, self._slave_curvature(pair, c)))
         for k, solid in enumerate(self.solids):
+            if solid.finite_strain:
+                continue  # (a hyperelastic law holds at any strain)
             u = result.u[self.dof_offset[k] : self.dof_offset[k + 1]][solid.dofs.nodal_dofs]
             messages.append(validity.strain_message(solid, solid.mesh.p, u))
         for m in messages:

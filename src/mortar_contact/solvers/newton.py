@@ -764,15 +764,18 @@ def _iterate(system, pdata, st: _State, solver, load_factor, base, kinematics,
         st.lam = enf.multipliers(st.lam, c, active, covered)
         rows = enf.rows(c, active, covered, st.motion)
         R = solver.residual(st.u, c, st.lam)
-        if st.ref is None:
-            # the force scale of the step: the first nonzero of |R|, |K u|, |f|. A step
-            # driven only by an initial penetration (no load, nothing prescribed) has none
-            # at u = 0; its scale is then taken at the first iterate that moved
-            Ku = system.stiffness() @ st.u
-            ref = max(np.linalg.norm(R[unknowns]), np.linalg.norm(Ku), np.linalg.norm(f))
-            st.ref = ref if ref > 0.0 else None
         norm_r = float(np.linalg.norm(R[unknowns]))
-        res = norm_r / st.ref if st.ref is not None else (0.0 if norm_r == 0.0 else np.inf)
+        if st.ref is None:
+            # the force scale of the step: the first of |R|, |K u|, |f| above round-off. A
+            # step driven only by an initial penetration (no load, nothing prescribed) has
+            # none at u = 0, nor has one that starts in equilibrium after a rigid motion
+            # (a finite-strain die moved as a whole); its scale is then taken at the first
+            # iterate that moved
+            Ku = system.stiffness() @ st.u
+            ref = max(norm_r, np.linalg.norm(Ku), np.linalg.norm(f))
+            noise = ROUNDOFF_FACTOR * np.finfo(float).eps * solver.residual_scale(st.u, c, st.lam)
+            st.ref = ref if ref > noise else None
+        res = norm_r / st.ref if st.ref is not None else 0.0
         ng = enf.gap_violation(c, active, h_min)
         prev = st.active_prev
         changed = int(np.sum(trial != prev)) if prev is not None else int(trial.sum())
