@@ -48,6 +48,9 @@ __all__ = ["solve_frictional_step", "slip_condition"]
 
 #: stick/slip flips of one node after which its state is frozen for the rest of the step
 FREEZE_AFTER_FLIPS = 4
+#: times a step settled with frozen nodes that violate their conditions is released
+#: (the nodes unfrozen, their states taken from the plain criterion) and iterated on
+MAX_RELEASES = 2
 #: contact changes (touch, lift) of one node after which it re-enters contact slipping
 RETOUCH_SLIPS = 2
 #: a slip direction that turns by more than 90 degrees + acos(REVERSAL_COS) between two
@@ -60,7 +63,13 @@ DIRECTION_TOL_LOOSE = 1e-5
 
 
 def _violated(active, stick, lam_n, lam_hat, sigma, bound, slip, t_free, tol=1e-9) -> int:
-    """Slave nodes of a settled iterate that violate a condition (the guards against
+    """The number of slave nodes of a settled iterate that violate a condition
+    (:func:`violations`)."""
+    return int(violations(active, stick, lam_n, lam_hat, sigma, bound, slip, t_free, tol).sum())
+
+
+def violations(active, stick, lam_n, lam_hat, sigma, bound, slip, t_free, tol=1e-9):
+    """The slave nodes of a settled iterate that violate a condition (the guards against
     chattering choose states by rule, not by the test): a tensile active node, an
     inactive one that penetrates, a stick node beyond its bound, or a slip node whose
     slip points against its friction traction."""
@@ -71,7 +80,7 @@ def _violated(active, stick, lam_n, lam_hat, sigma, bound, slip, t_free, tol=1e-
     bad |= ~active & (lam_hat > tol * scale)
     bad |= active & stick & (size > bound + tol * scale)
     bad |= active & ~stick & (s_slip < -tol * scale * np.linalg.norm(slip, axis=1))
-    return int(bad.sum())
+    return bad
 
 
 def free_tangents(Fn: sp.spmatrix, Ft: sp.spmatrix, nt: int) -> np.ndarray:
@@ -163,6 +172,12 @@ class SetUpdate:
         self.flips = np.zeros(n, dtype=np.int64)
         self.contact_flips = np.zeros(n, dtype=np.int64)
         self.frozen = np.zeros(n, dtype=bool)
+
+    def release(self) -> None:
+        """Unfreeze every node and restart the flip counters (a set settled with frozen
+        nodes that violate their conditions is iterated on from the plain criterion)."""
+        self.flips[:] = 0
+        self.frozen[:] = False
 
     def __call__(self, sets, xi, lam_hat, sigma, bound, exact: bool):
         """``(active, stick, slip directions, turn)``: the new sets, the unit trial

@@ -34,6 +34,7 @@ import scipy.sparse as sp
 
 from mortar_contact.errors import ConvergenceError
 from mortar_contact.friction import Coulomb
+from mortar_contact.solvers.enforcement import normal_enforcement
 from mortar_contact.solvers.ncp import NodalSets, enforcement
 
 
@@ -58,6 +59,7 @@ def solve_frictional_step_current(system, load_factor: float):
     from mortar_contact.solvers import newton
     from mortar_contact.solvers.friction import (
         DIRECTION_TOL,
+        MAX_RELEASES,
         SetUpdate,
         _amg,
         check_settled,
@@ -65,14 +67,22 @@ def solve_frictional_step_current(system, load_factor: float):
         free_tangents,
         frictional_result,
         geometrically_linear_step,
+        violations,
     )
     from mortar_contact.solvers.friction_systems import RTOL, solve_direct, solve_gmres
     from mortar_contact.solvers.linear import prefer_amg
 
     settings = system.settings
-    # the predictor: the step with the geometrically linear kinematics (exact for its
-    # sets in a few solves), from which the iteration on the current geometry starts
-    predictor = geometrically_linear_step(system, load_factor)
+    finite = system.finite_strain
+    if finite:
+        # finite strain starts from the last converged state: the reference pairing of a
+        # body that has slid is not that of its current position
+        predictor = None
+        newton._TIMINGS.clear()
+    else:
+        # the predictor: the step with the geometrically linear kinematics (exact for its
+        # sets in a few solves), from which the iteration on the current geometry starts
+        predictor = geometrically_linear_step(system, load_factor)
     nv = bool(settings.normal_variation)
     T = newton._TIMINGS  # (cleared by the predictor)
     nt, n_dofs = system.dim - 1, system.n_dofs
@@ -116,11 +126,25 @@ def solve_frictional_step_current(system, load_factor: float):
     if choice == "auto":
         choice = "amg" if prefer_amg(system) else "direct"
     amg = _amg(system) if choice == "amg" else None
-    u = predictor.u.copy()
-    lam_n = np.concatenate([r.multiplier for r in predictor.contact])
-    lam_t = np.concatenate([r.tangential for r in predictor.contact])
-    start_active = np.concatenate([r.active for r in predictor.contact])
-    start_stick = np.concatenate([r.stick for r in predictor.contact])
+    if predictor is None:
+        u = target.copy()
+        lam_n = np.concatenate([
+            m if m is not None and m.shape == (k,) else np.zeros(k)
+            for m, k in zip(system.multipliers or [None] * len(pdata), counts, strict=True)
+        ])  # fmt: skip
+        lam_t = lt_prev.copy()
+        start_active = lam_n > 0
+        # nodes at the friction cone of the last step slip on
+        start_stick = start_active & (
+            np.linalg.norm(lam_t, axis=1) < (1.0 - 1e-8) * (a_slip * lam_n + c_slip)
+        )
+    else:
+        u = predictor.u.copy()
+        lam_n = np.concatenate([r.multiplier for r in predictor.contact])
+        lam_t = np.concatenate([r.tangential for r in predictor.contact])
+        start_active = np.concatenate([r.active for r in predictor.contact])
+        start_stick = np.concatenate([r.stick for r in predictor.contact])
+    motion = float(np.abs((target - u0)[system.fixed]).max()) if system.fixed.size else 0.0
 
     def evaluate(u, lam_n, lam_t):
         """The contact quantities at u, linearised there (C at the multipliers)."""
@@ -151,7 +175,7 @@ def solve_frictional_step_current(system, load_factor: float):
         Ft = sp.hstack(Ft_parts).tocsr()
         return c, np.concatenate(s_parts), S, Ft, (c.C + Ct).tocsr(), np.concatenate(frames_all)
 
-    history = list(predictor.history)
+    history = [] if predictor is None else list(predictor.history)
     update = SetUpdate(n_s)
     size_t = np.linalg.norm(lam_t, axis=1)
     xi = np.where((start_active & ~start_stick)[:, None],
@@ -160,6 +184,8 @@ def solve_frictional_step_current(system, load_factor: float):
                      bound=size_t.copy())  # fmt: skip
     du_size = np.inf
     converged = False
+    releases = 0
+    normal = normal_enforcement(system.formulation)
     t_free = None
     for it in range(settings.max_iterations):
         c, slip, S, Ft, C, frames = evaluate(u, lam_n, lam_t)
@@ -172,10 +198,26 @@ def solve_frictional_step_current(system, load_factor: float):
         lam_hat, sigma = law.trial(lam_n, lam_t, c.gap, slip)
         lam_hat = np.where(covered, lam_hat, -1.0)
         bound = law.bound(lam_hat)
-        R = (K @ u - f - c.Bt @ lam_n - Ft @ lam_t.ravel())[free]
-        scale = max(float(np.linalg.norm(fhat)), float(np.linalg.norm(Kff @ u[free])), 1e-300)
+        if finite:
+            # the bulk linearised at u: f_int(u) + K_T (v - u) on the free DOFs
+            f_int, K_T = system.internal_force_and_tangent(u)
+            Kff = K_T[free][:, free].tocsr()
+            fhat = f[free] - f_int[free] + Kff @ u[free]
+            R = (f_int - f - c.Bt @ lam_n - Ft @ lam_t.ravel())[free]
+            scale = max(float(np.linalg.norm(f[free])), float(np.linalg.norm(f_int)), 1e-300)
+        else:
+            R = (K @ u - f - c.Bt @ lam_n - Ft @ lam_t.ravel())[free]
+            scale = max(float(np.linalg.norm(fhat)), float(np.linalg.norm(Kff @ u[free])),
+                        1e-300)  # fmt: skip
         res = float(np.linalg.norm(R)) / scale
         new_active, new_stick, new_xi, turn = update(sets, xi, lam_hat, sigma, bound, True)
+        if it == 0 and predictor is None:
+            # the first guess of the frictionless iteration: nodes closer than half the
+            # step's prescribed motion are active, sticking
+            guess = newton._active_set(normal, lam_n, c, covered, True,
+                                       settings.active_check_factor, motion)  # fmt: skip
+            new_stick |= guess & ~new_active
+            new_active |= guess
         new_active &= covered
         changed = int(np.sum(new_active != sets.active) + np.sum(new_stick != sets.stick))
         slipping = new_active & ~new_stick
@@ -191,8 +233,21 @@ def solve_frictional_step_current(system, load_factor: float):
         if (changed == 0 and turn <= DIRECTION_TOL
                 and res <= settings.tol_residual
                 and du_size <= settings.tol_displacement * u_size):  # fmt: skip
-            converged = True
-            break
+            bad = violations(new_active, new_stick, lam_n, lam_hat, sigma, bound, slip,
+                             t_free)  # fmt: skip
+            if not (bad.any() and update.frozen.any() and releases < MAX_RELEASES):
+                converged = True
+                break
+            # frozen nodes settled in a state that violates their conditions: iterate on
+            # with every node unfrozen and the sets of the plain criterion
+            releases += 1
+            update.release()
+            new_active = covered & (lam_hat > 0)
+            new_stick = new_active & (np.linalg.norm(sigma, axis=1) <= bound)
+            slipping = new_active & ~new_stick
+            xi = np.where(slipping[:, None], new_xi, xi)
+            new_sets = NodalSets(active=new_active, stick=new_stick, sigma=sigma,
+                                 bound=np.maximum(bound, 0.0))  # fmt: skip
         sets = new_sets
         # the rows of this linearisation on the free DOFs: gap = G u + g0 and
         # slip = -(-S) u + s0, with g0 = g_k - G u_k and s0 = s_k - S u_k
