@@ -171,3 +171,105 @@ def mirrored(mesh, drop: tuple[str, ...] = ()):
             name: np.concatenate([e, e + t.shape[1]]) for name, e in mesh.subdomains.items()
         })  # fmt: skip
     return full.with_boundaries(boundaries)
+
+
+#: ironing2d mesh sizes per level: (slab top h_s, die arc h_d, slab bottom H_s); level 1
+#: has the sizes of the shared ironing2d_L1 mesh, every level halves them
+IRONING2D_LEVEL1 = (0.1, 0.075, 0.5)
+
+
+def _alternating_triangles(m: skfem.MeshQuad1, x_lines: np.ndarray, y_lines: np.ndarray):
+    """The quads of a tensor grid split into triangles whose diagonals alternate in a
+    checkerboard (mirror symmetric about every second grid line, unlike one diagonal
+    direction everywhere, which biases a sliding contact)."""
+    centre = m.p[:, m.t].mean(axis=1)
+    i = np.searchsorted(x_lines, centre[0])
+    j = np.searchsorted(y_lines, centre[1])
+    q = m.t
+    even = (i + j) % 2 == 0
+    t = np.hstack([np.where(even, q[[0, 1, 2]], q[[0, 1, 3]]),
+                   np.where(even, q[[0, 2, 3]], q[[1, 2, 3]])])  # fmt: skip
+    a, b, c = m.p[:, t[0]], m.p[:, t[1]], m.p[:, t[2]]
+    det = (b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0])
+    return skfem.MeshTri1(m.p, np.ascontiguousarray(np.where(det > 0, t, t[[0, 2, 1]])))
+
+
+def _die_points(h: float) -> np.ndarray:
+    """Points of the ironing die (the half disc of radius 1 centred at (2, 5) below y = 5
+    and the block [1, 3] x [5, 6]), mirror symmetric about x = 2: the arc split into
+    ``round(pi / (2 h))`` equal arcs per quarter, rings of spacing ~h inside it, and a
+    lattice in the block with h on its edges."""
+    n_q = max(int(round(np.pi / (2.0 * h))), 2)
+    pts = []
+    r = 1.0
+    while r > 0.5 * h:
+        n = max(int(round(n_q * r)), 1)
+        theta = np.pi + np.pi * np.arange(2 * n + 1) / (2 * n)
+        ring = np.stack([2.0 + r * np.cos(theta), 5.0 + r * np.sin(theta)])
+        if r < 1.0:
+            ring = ring[:, 1:-1]  # the ends of the inner rings lie on the block's bottom
+        pts.append(ring)
+        r -= h * (1.0 if r < 1.0 else 1.0)
+    pts.append(np.array([[2.0], [5.0]]))
+    n_x = 2 * max(int(round(1.0 / h)), 1)  # (even: a column of points on the axis x = 2)
+    n_y = max(int(round(1.0 / h)), 1)
+    X, Y = np.meshgrid(np.linspace(1.0, 3.0, n_x + 1), np.linspace(5.0, 6.0, n_y + 1)[1:])
+    pts.append(np.stack([X.ravel(), Y.ravel()]))
+    # the diameter y = 5, between the arc's ends
+    pts.append(np.stack([np.linspace(1.0, 3.0, n_x + 1)[1:-1], np.full(n_x - 1, 5.0)]))
+    p = np.hstack(pts)
+    # no two points closer than h / 3 (the ring ends and the diameter's points)
+    keep = np.ones(p.shape[1], dtype=bool)
+    from scipy.spatial import cKDTree
+
+    for a, b in sorted(cKDTree(p.T).query_pairs(h / 3.0)):
+        if keep[a] and keep[b]:
+            keep[b] = False
+    return p[:, keep]
+
+
+def ironing2d_meshes(level: int = 1, quad: bool = False):
+    """(die mesh, slab mesh) of the ironing benchmark (``benchmarks/ironing2d/SPEC.md``)
+    with its boundary names: the slab [0, 12] x [0, 4] (``slab_contact`` y = 4,
+    ``slab_bottom``, ``slab_left``, ``slab_right``), the die the half disc of radius 1
+    centred at (2, 5) joined to the block [1, 3] x [5, 6] (``die_contact`` the arc,
+    ``die_top`` y = 6, ``die_sides``). Level 1 has the sizes of the shared L1 mesh (slab
+    top 0.1, die arc 0.075, slab bottom 0.5); each level halves them. The die is the
+    Delaunay triangulation of rings of points inside its arc and a lattice in its block
+    (the region is convex); the slab a tensor grid graded from its top, split into
+    triangles with alternating diagonals, or Q1 quads with ``quad`` (the die stays P1)."""
+    from scipy.spatial import Delaunay
+
+    if not (isinstance(level, int | np.integer) and level >= 1):
+        raise ValueError(f"level = {level!r}: must be an integer >= 1")
+    scale = 0.5 ** (int(level) - 1)
+    h_s, h_d, H_s = (scale * v for v in IRONING2D_LEVEL1)
+    # the left half (convex too) triangulated and mirrored: an exactly symmetric die
+    p = _die_points(h_d)
+    p = p[:, p[0] <= 2.0 + 1e-12] - np.array([[2.0], [0.0]])
+    p[0, np.abs(p[0]) < 1e-12] = 0.0
+    t = Delaunay(p.T).simplices.T
+    a, b, c = p[:, t[0]], p[:, t[1]], p[:, t[2]]
+    det = (b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0])
+    t = t[:, np.abs(det) > 1e-10 * h_d**2]  # (collinear points on the block's edges)
+    half = skfem.MeshTri1(p, np.ascontiguousarray(t))
+    die = mirrored(half)
+    die = skfem.MeshTri1(die.p + np.array([[2.0], [0.0]]), die.t)
+    xs = np.linspace(0.0, 12.0, int(round(12.0 / h_s)) + 1)
+    ys = 4.0 - graded_points(4.0, h_s, r_fine=1.0, r_coarse=4.0, h_max=H_s)[::-1]
+    slab = skfem.MeshQuad1.init_tensor(xs, ys)
+    if not quad:
+        slab = _alternating_triangles(slab, xs, ys)
+    tol = 1e-9
+    die = die.with_boundaries({
+        "die_contact": lambda x: x[1] < 5.0 - tol,
+        "die_top": lambda x: x[1] > 6.0 - tol,
+        "die_sides": lambda x: (x[1] > 5.0 - tol) & (np.abs(x[0] - 2.0) > 1.0 - tol),
+    }, boundaries_only=True)  # fmt: skip
+    slab = slab.with_boundaries({
+        "slab_contact": lambda x: x[1] > 4.0 - tol,
+        "slab_bottom": lambda x: x[1] < tol,
+        "slab_left": lambda x: x[0] < tol,
+        "slab_right": lambda x: x[0] > 12.0 - tol,
+    }, boundaries_only=True)  # fmt: skip
+    return die, slab
