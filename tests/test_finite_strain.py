@@ -1,0 +1,185 @@
+"""Finite-strain contact (hyperelastic bodies, contact on the deformed configuration):
+frictional patch tests on deformed non-matching meshes, the small-load limit against
+small strain, quadratic convergence, and the settings a hyperelastic problem takes."""
+
+import numpy as np
+import pytest
+import skfem
+
+import mortar_contact as mc
+
+E, NU = 100.0, 0.3
+
+
+def pk1(F: np.ndarray) -> np.ndarray:
+    """First Piola-Kirchhoff stress of the compressible Neo-Hookean law at F."""
+    lam, mu = E * NU / ((1 + NU) * (1 - 2 * NU)), E / (2 * (1 + NU))
+    C = F.T @ F
+    Ci = np.linalg.inv(C)
+    return F @ (lam * np.log(np.linalg.det(F)) * Ci + mu * (np.eye(len(F)) - Ci))
+
+
+def _plane(d: int, v: float):
+    return lambda x: np.isclose(x[d], v)
+
+
+def box(kind: str, lo, hi, n):
+    """A tensor mesh of [lo, hi] with the boundaries x0, x1, y0, y1 (, z0, z1)."""
+    M = {"tri": skfem.MeshTri, "quad": skfem.MeshQuad, "tet": skfem.MeshTet,
+         "hex": skfem.MeshHex}[kind]  # fmt: skip
+    m = M.init_tensor(*[np.linspace(a, b, k + 1) for a, b, k in zip(lo, hi, n, strict=True)])
+    names = {}
+    for d, ax in enumerate("xyz"[: len(lo)]):
+        names[f"{ax}0"] = _plane(d, lo[d])
+        names[f"{ax}1"] = _plane(d, hi[d])
+    return m.with_boundaries(names)
+
+
+def prescribed(solid, nodes, F, shift=0.0):
+    """Dirichlet conditions u = (F - I) X (+ shift along x) on the vertices ``nodes``."""
+    X = solid.mesh.p[:, nodes]
+    U = (F - np.eye(len(F))) @ X
+    U[0] += shift
+    return [mc.DirichletBC(solid, [node], (c,), float(U[c, k]))
+            for k, node in enumerate(nodes) for c in range(len(F))]  # fmt: skip
+
+
+def homogeneous_patch(dim, kinds, F, mu, delta):
+    """A block on a wider base, both Neo-Hookean, non-matching. The base has the
+    deformation diag(F) at every node; the block the deformation F, the top prescribed
+    (moved by ``delta`` along x in addition: gross slip), the sides loaded by the nominal
+    tractions P N of the uniform stress. Its interface stays flat, so the contact
+    traction of the exact solution is the uniform Cauchy traction sigma e_n."""
+    n_t = [5 if dim == 2 else 3] * (dim - 1)
+    base = mc.Solid(box(kinds[0], [-0.5] * (dim - 1) + [-1.0], [1.5] * (dim - 1) + [0.0],
+                        [8] * (dim - 1) + [2]),
+                    material=mc.NeoHookean(E=E, nu=NU), name="base")  # fmt: skip
+    block = mc.Solid(box(kinds[1], [0.0] * dim, [1.0] * dim, n_t + [3]),
+                     material=mc.NeoHookean(E=E, nu=NU), name="block")  # fmt: skip
+    ax_n = "xyz"[dim - 1]
+    top = np.unique(block.mesh.facets[:, block.mesh.boundaries[f"{ax_n}1"]])
+    bcs = prescribed(base, np.arange(base.n_nodes), np.diag(np.diag(F)))
+    bcs += prescribed(block, top, F, delta)
+    P = pk1(F)
+    loads = []
+    for d in range(dim - 1):
+        ax = "xyz"[d]
+        loads += [mc.TractionLoad(block, f"{ax}1", tuple(P[:, d])),
+                  mc.TractionLoad(block, f"{ax}0", tuple(-P[:, d]))]  # fmt: skip
+    pair = mc.ContactPair(slave=(block, f"{ax_n}0"), master=(base, f"{ax_n}1"),
+                          friction=mc.Coulomb(mu))  # fmt: skip
+    return mc.ContactProblem([base, block], [pair], dirichlet=bcs, loads=loads), block
+
+
+KINDS = [(2, ("quad", "tri")), (2, ("tri", "quad")), (3, ("hex", "tet")), (3, ("tet", "hex"))]
+
+
+@pytest.mark.parametrize("dim, kinds", KINDS, ids=["Q1-P1", "P1-Q1", "hex-tet", "tet-hex"])
+@pytest.mark.parametrize("case", ["stick", "slip"])
+def test_deformed_frictional_patch_is_exact(dim, kinds, case):
+    """The block compressed by 10 %, stretched sideways and sheared (F upper triangular):
+    in stick (mu twice the traction ratio) and in gross slip (the top moved by 0.05
+    more, mu the traction ratio itself) the displacement is (F - I) X (+ 0.05) and the
+    normal and tangential multipliers the uniform Cauchy tractions, to 1e-10."""
+    F = np.eye(dim)
+    F[-1, -1], F[0, 0], F[0, -1] = 0.9, 1.03, 0.08
+    if dim == 3:
+        F[1, 1] = 0.98
+    P = pk1(F)
+    sigma = P @ F.T / np.linalg.det(F)
+    ratio = sigma[0, -1] / -sigma[-1, -1]
+    mu, delta = (2.0 * ratio, 0.0) if case == "stick" else (ratio, 0.05)
+    pr, block = homogeneous_patch(dim, kinds, F, mu, delta)
+    r = pr.solve()
+    c = r.contact[0]
+    assert c.active.all()
+    assert c.stick.all() if case == "stick" else not c.stick.any()
+    u = r.u[pr.node_dofs][pr.solids[0].n_nodes :]
+    ue = ((F - np.eye(dim)) @ block.mesh.p).T
+    ue[:, 0] += delta
+    assert np.abs(u - ue).max() <= 1e-10 * np.abs(ue).max()
+    np.testing.assert_allclose(c.multiplier, -sigma[-1, -1], rtol=1e-10)
+    traction = np.einsum("na,nac->nc", c.tangential, c.tangents)
+    expected = np.zeros(dim)
+    expected[0] = sigma[0, -1]
+    np.testing.assert_allclose(traction, np.tile(expected, (len(c.nodes), 1)), rtol=0,
+                               atol=1e-10 * abs(sigma[0, -1]))  # fmt: skip
+
+
+def hertz(law, approach):
+    """The Hertz half model of examples/hertz2d (level 1) pressed by ``approach``,
+    contact on the current geometry with normal variation."""
+    from examples import hertz2d
+
+    cyl, block = mc.meshing.hertz2d_meshes(0.25)
+    solids, sc, sb = hertz2d.body_solids(cyl, block, ("cylinder", "block"), hertz2d.E,
+                                         hertz2d.NU)  # fmt: skip
+    if law is not None:
+        for s in solids:
+            s.material = law(E=hertz2d.E, nu=hertz2d.NU)
+    bcs = [mc.DirichletBC(sb, "block_bottom"), mc.DirichletBC(sc, "cyl_sym", (0,)),
+           mc.DirichletBC(sb, "block_sym", (0,)),
+           mc.DirichletBC(sc, "cyl_top", (1,), -approach)]  # fmt: skip
+    pair = mc.ContactPair(slave=(sc, "cyl_contact"), master=(sb, "block_contact"))
+    settings = mc.NewtonSettings(geometry="current", normal_variation=True)
+    pr = mc.ContactProblem(solids, [pair], bcs, settings=settings)
+    r = pr.solve()
+    f = pr.internal_force(r.u)
+    bottom = sb.boundary_dofs("block_bottom", (1,)) + pr.dof_offset[pr.solids.index(sb)]
+    return r, float(f[bottom].sum())
+
+
+def test_small_loads_agree_with_small_strain_to_the_order_of_the_strain():
+    """Hertz with Neo-Hookean and St. Venant-Kirchhoff bodies against linear elasticity
+    (the same contact kinematics): the reaction differs by less than the strain a/R and
+    the difference falls with the load (measured: 1.2e-4 at approach 0.03, 1.4e-3 at
+    0.3)."""
+    out = {}
+    for approach in (0.03, 0.3):
+        _, P_lin = hertz(None, approach)
+        for law in (mc.NeoHookean, mc.StVenantKirchhoff):
+            r, P = hertz(law, approach)
+            a = np.sqrt(4 * P * 10.0 / (np.pi * hertz_estar()))
+            out[(law, approach)] = abs(P - P_lin) / P_lin
+            assert out[(law, approach)] < a / 10.0
+    for law in (mc.NeoHookean, mc.StVenantKirchhoff):
+        assert out[(law, 0.03)] < 0.3 * out[(law, 0.3)]
+
+
+def hertz_estar():
+    from examples import hertz2d
+
+    return hertz2d.E_STAR
+
+
+def test_finite_strain_newton_converges_quadratically():
+    """Once the active set has settled the residual falls quadratically (the tangent of
+    the bulk and of the contact on the deformed geometry is consistent)."""
+    r, _ = hertz(mc.NeoHookean, 0.3)
+    res = [h["res"] for h in r.history]
+    changed = [h["n_changed"] for h in r.history]
+    settled = [k for k in range(1, len(res)) if changed[k] == 0 and changed[k - 1] == 0]
+    pairs = [(res[k - 1], res[k]) for k in settled if 1e-13 < res[k] and res[k - 1] < 1e-2]
+    assert pairs, res
+    for a, b in pairs:
+        assert b <= 10.0 * a**2 + 1e-13, res
+
+
+def test_hyperelastic_problems_take_the_deformed_configuration():
+    cyl, block = mc.meshing.hertz2d_meshes(0.25)
+    s = mc.Solid(cyl, material=mc.NeoHookean(E=1.0, nu=0.3))
+    b = mc.Solid(block, E=1.0, nu=0.3)
+    pair = mc.ContactPair(slave=(s, "cyl_contact"), master=(b, "block_contact"))
+    pr = mc.ContactProblem([s, b], [pair], [mc.DirichletBC(b, "block_bottom")])
+    assert pr.settings.geometry == "current" and pr.settings.normal_variation
+    with pytest.raises(mc.ContactInputError, match="'geometry' = 'reference'"):
+        mc.ContactProblem([s, b], [pair], [mc.DirichletBC(b, "block_bottom")],
+                          settings=mc.NewtonSettings())  # fmt: skip
+    with pytest.raises(mc.ContactInputError, match="'linear_solver' = 'interface'"):
+        bad = mc.NewtonSettings(geometry="current", linear_solver="interface")
+        mc.ContactProblem(
+            [s, b],
+            [pair],
+            [mc.DirichletBC(b, "block_bottom"), mc.DirichletBC(s, "cyl_top", (1,), -0.1)],
+            settings=bad,
+        ).solve()
