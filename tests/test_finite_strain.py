@@ -183,3 +183,69 @@ def test_hyperelastic_problems_take_the_deformed_configuration():
             [mc.DirichletBC(b, "block_bottom"), mc.DirichletBC(s, "cyl_top", (1,), -0.1)],
             settings=bad,
         ).solve()
+
+
+def compressed_block(dim: int, c: float):
+    m = (skfem.MeshTri if dim == 2 else skfem.MeshTet).init_tensor(*[np.linspace(0, 1, 5)] * dim)
+    m = m.with_boundaries({"bottom": lambda x: np.isclose(x[-1], 0.0),
+                           "top": lambda x: np.isclose(x[-1], 1.0)})  # fmt: skip
+    s = mc.Solid(m, material=mc.NeoHookean(E=1.0, nu=0.3))
+    bcs = [mc.DirichletBC(s, "bottom"), mc.DirichletBC(s, "top", (dim - 1,), -c)]
+    return mc.ContactProblem([s], [], bcs), s
+
+
+@pytest.mark.parametrize("dim", [2, 3])
+def test_the_energy_line_search_holds_a_block_compressed_by_half_in_one_step(dim, monkeypatch):
+    """Newton's full steps invert elements of a Neo-Hookean block compressed by 50 % in
+    one step; the backtracking line search on the potential energy converges, to the
+    solution reached in ten steps (hyperelasticity is path independent)."""
+    from mortar_contact.solvers import newton
+
+    pr, s = compressed_block(dim, 0.5)
+    r = pr.solve()
+    assert min(h["step_length"] for h in r.history[:-1]) < 1.0
+    ref, _ = compressed_block(dim, 0.5)
+    for t in np.linspace(0.1, 1.0, 10):
+        r10 = ref.solve(float(t))
+    np.testing.assert_allclose(r.u, r10.u, rtol=0, atol=1e-9 * np.abs(r10.u).max())
+    monkeypatch.setattr(newton, "LINE_SEARCH", False)
+    pr, _ = compressed_block(dim, 0.5)
+    with pytest.raises(mc.ConvergenceError, match="inverted"):
+        pr.solve()
+
+
+def test_a_failed_step_is_split_and_the_state_kept_when_splitting_is_off():
+    """The Neo-Hookean cylinder pressed by 3 (a third of its radius) in one step does not
+    converge; NewtonSettings(max_splits=2) solves it in sub-steps, to the state of four
+    explicit steps. Without splitting the error leaves the problem's state as it was."""
+    from examples import hertz2d
+
+    def problem(splits):
+        cyl, block = mc.meshing.hertz2d_meshes(0.25)
+        solids, sc, sb = hertz2d.body_solids(cyl, block, ("cylinder", "block"), hertz2d.E,
+                                             hertz2d.NU)  # fmt: skip
+        for s in solids:
+            s.material = mc.NeoHookean(E=hertz2d.E, nu=hertz2d.NU)
+        bcs = [
+            mc.DirichletBC(sb, "block_bottom"),
+            mc.DirichletBC(sc, "cyl_sym", (0,)),
+            mc.DirichletBC(sb, "block_sym", (0,)),
+            mc.DirichletBC(sc, "cyl_top", (1,), -3.0),
+        ]
+        pair = mc.ContactPair(slave=(sc, "cyl_contact"), master=(sb, "block_contact"))
+        settings = mc.NewtonSettings(geometry="current", normal_variation=True,
+                                     max_splits=splits)  # fmt: skip
+        return mc.ContactProblem(solids, [pair], bcs, settings=settings)
+
+    pr = problem(0)
+    with pytest.raises(mc.ConvergenceError):
+        pr.solve()
+    assert not pr.u.any() and pr.load_factor == 0.0
+    r = problem(2).solve()
+    assert r.substeps >= 2
+    ref = problem(0)
+    for t in (0.25, 0.5, 0.75, 1.0):
+        r4 = ref.solve(t)
+    np.testing.assert_allclose(r.u, r4.u, rtol=0, atol=1e-8 * np.abs(r4.u).max())
+    with pytest.raises(mc.ContactInputError, match="'max_splits' = -1"):
+        mc.NewtonSettings(max_splits=-1)

@@ -383,6 +383,34 @@ class ContactProblem:
             raise ContactInputError(
                 f"solve: load_factor = {load_factor!r}: must be a finite number"
             )
+        saved = (self.u, self.multipliers, self.tangential_multipliers, self.load_factor)
+        try:
+            return self._solve_split(float(load_factor), self.settings.max_splits)
+        except ConvergenceError:
+            # the state from before the step, whichever sub-steps converged
+            (self.u, self.multipliers, self.tangential_multipliers, self.load_factor) = saved
+            raise
+
+    def _solve_split(self, load_factor: float, splits: int) -> StepResult:
+        """The step to ``load_factor``; when it fails and ``splits`` > 0, its two halves
+        (each split again when it fails), from the last converged state."""
+        try:
+            return self._solve_step(load_factor)
+        except ConvergenceError as exc:
+            if splits <= 0:
+                raise
+            start = self.load_factor
+            middle = 0.5 * (start + load_factor)
+            log.warning("load step %g -> %g did not converge (%s); split at %g", start,
+                        load_factor, exc.reason, middle)  # fmt: skip
+        first = self._solve_split(middle, splits - 1)
+        second = self._solve_split(load_factor, splits - 1)
+        second.substeps += first.substeps
+        second.newton_iterations += first.newton_iterations
+        return second
+
+    def _solve_step(self, load_factor: float) -> StepResult:
+        """One step from the last converged state, unsplit."""
         t0 = time.perf_counter()
         if any(p.friction is not None for p in self.pairs):
             from mortar_contact.solvers.friction import solve_frictional_step as solve_step

@@ -147,6 +147,8 @@ class StepResult:
     offsets: np.ndarray | None = None
     #: the solids of the problem, in order (references, not copies)
     solids: tuple = ()
+    #: sub-steps the step was solved in (NewtonSettings.max_splits; 1: not split)
+    substeps: int = 1
 
     def _solid_index(self, solid) -> int:
         if isinstance(solid, int | np.integer):

@@ -127,7 +127,9 @@ def solve_frictional_step_current(system, load_factor: float):
         choice = "amg" if prefer_amg(system) else "direct"
     amg = _amg(system) if choice == "amg" else None
     if predictor is None:
-        u = target.copy()
+        from mortar_contact.solvers.finite_strain import first_iterate, step_length
+
+        u = first_iterate(system, u0, target).copy()
         lam_n = np.concatenate([
             m if m is not None and m.shape == (k,) else np.zeros(k)
             for m, k in zip(system.multipliers or [None] * len(pdata), counts, strict=True)
@@ -271,6 +273,15 @@ def solve_frictional_step_current(system, load_factor: float):
         except ConvergenceError as exc:
             raise ConvergenceError(exc.reason, history) from exc
         T["linear_solve"] += time.perf_counter() - t0
+        if finite:
+            # the share of the correction that keeps every element's J > 0
+            du = np.zeros(n_dofs)
+            du[free] = x[:nf] - u[free]
+            alpha = step_length(system, u, du)
+            if alpha < 1.0:
+                history[-1]["step_length"] = alpha
+                x = np.concatenate([u[free], lam_n, lam_t.ravel()]) + alpha * (
+                    x - np.concatenate([u[free], lam_n, lam_t.ravel()]))  # fmt: skip
         du_size = float(np.abs(x[:nf] - u[free]).max(initial=0.0))
         u = u.copy()
         u[free] = x[:nf]

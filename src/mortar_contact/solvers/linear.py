@@ -220,6 +220,13 @@ class DirectTangent(DirectCondensed):
         self._absK = None
         return f_int - self._f - c.Bt @ lam
 
+    def step_length(self, u: np.ndarray, du: np.ndarray) -> float:
+        """The share of the correction ``du`` that inverts no element
+        (:func:`~mortar_contact.solvers.finite_strain.step_length`)."""
+        from mortar_contact.solvers.finite_strain import step_length
+
+        return step_length(self.system, u, du)
+
     def residual_scale(self, u: np.ndarray, c, lam: np.ndarray) -> float:
         self._absK = abs(self._K)
         free = self.system.free

@@ -58,6 +58,7 @@ MIN_COVERAGE = 1e-10
 #: u = 0 a relative test would chase round-off.
 DU_FLOOR = 1e-10
 MAX_RESEARCH = 3
+LINE_SEARCH = True
 #: A relative force residual above this stops the step as diverged.
 DIVERGED = 1e8
 #: The step stops as diverged when the residual grows by more than GROWTH_FACTOR in this
@@ -438,6 +439,10 @@ def solve_step(system: DiscreteSystem, load_factor: float) -> StepResult:
     u_search = np.zeros_like(u0) if linear else u0
     radii = search_radii(system, u_search, target)
     extra = [None] * len(system.pairs)
+    if system.finite_strain:
+        from mortar_contact.solvers.finite_strain import first_iterate
+
+        target = first_iterate(system, u0, target)
     for attempt in range(MAX_RESEARCH + 1):
         pdata = [_pair_data(system, p, u_search, r, e)
                  for p, r, e in zip(system.pairs, radii, extra, strict=True)]  # fmt: skip
@@ -667,14 +672,18 @@ def _elastic_step(system, u: np.ndarray, load_factor: float) -> StepResult:
 
 def _hyperelastic_step(system, u: np.ndarray, f: np.ndarray) -> StepResult:
     """Newton's method on :math:`f_{int}(u) = f` without contact, to ``tol_residual``
-    relative to the step's force scale."""
+    relative to the step's force scale, each correction shortened by the backtracking
+    line search on the potential energy
+    (:func:`~mortar_contact.solvers.finite_strain.energy_step`)."""
     from mortar_contact.results import StepResult
+    from mortar_contact.solvers.finite_strain import energy_step, first_iterate
     from mortar_contact.solvers.linear import solve_checked
 
     s = system.settings
     free = system.free
     history: list = []
     ref = None
+    u = first_iterate(system, system.u, u)
     for it in range(s.max_iterations):
         f_int, K = system.internal_force_and_tangent(u)
         if system.inverted_points():
@@ -693,9 +702,13 @@ def _hyperelastic_step(system, u: np.ndarray, f: np.ndarray) -> StepResult:
             return StepResult(u=u, multipliers=[], active=[], newton_iterations=it,
                               weights=[], linear_solver="direct", history=history)  # fmt: skip
         try:
-            u[free] -= solve_checked(K[free][:, free], R)
+            du = np.zeros_like(u)
+            du[free] = -solve_checked(K[free][:, free], R)
         except ConvergenceError as exc:
             raise ConvergenceError(exc.reason, history) from exc
+        alpha = energy_step(system, u, du, f, R) if LINE_SEARCH else 1.0
+        history[-1]["step_length"] = alpha
+        u = u + alpha * du
     raise ConvergenceError(f"no convergence in {s.max_iterations} Newton iterations", history)
 
 
@@ -745,6 +758,7 @@ def _iterate(system, pdata, st: _State, solver, load_factor, base, kinematics,
     if hasattr(solver, "predicting"):
         solver.predicting = predictor
     max_solves = s.max_iterations * (s.max_passes if s.mode == "nested" else 1)
+    shorten = getattr(solver, "step_length", None)
     du_rel = np.inf
     frozen = None
     solved_in_pass = False
@@ -847,6 +861,7 @@ def _iterate(system, pdata, st: _State, solver, load_factor, base, kinematics,
             # an iterative back end solves only as accurately as this iterate needs
             solver.newton_residual = (res, tol)
         t0 = time.perf_counter()
+        lam_old = st.lam
         try:
             du, st.lam, active = enf.correct(
                 solver, c, R, st.lam, active, covered, plain=linear or s.mode == "nested"
@@ -858,6 +873,14 @@ def _iterate(system, pdata, st: _State, solver, load_factor, base, kinematics,
         solved_in_pass = True
         if not np.all(np.isfinite(du)):
             raise ConvergenceError("linear solve returned non-finite values", st.history)
+        if shorten is not None:
+            # a back end whose bulk can invert (finite strain) takes the share of the
+            # correction that keeps every element's J > 0
+            alpha = shorten(st.u, du)
+            if alpha < 1.0:
+                du = alpha * du
+                st.lam = lam_old + alpha * (st.lam - lam_old)
+                rec["step_length"] = alpha
         st.u += du
         # relative to |u|, with a floor for states near u = 0 (a step back to no load):
         # lengths of 1e-10 of the smallest slave facet are round-off there

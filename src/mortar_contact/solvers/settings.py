@@ -53,6 +53,12 @@ class NewtonSettings:
         than 3000 free DOFs and dual multipliers, 20000 with a penalty of 1e5 E/h or
         more; else interface when there are contact pairs and at most
         min(4000, 4 sqrt(n_free)) free surface DOFs; direct otherwise).
+    max_splits : a load step that does not converge is split in two halves, each solved
+        from the last converged state (and split again when it fails), down to this many
+        levels (a step becomes at most 2**max_splits sub-steps); 0 (default): no splitting.
+        The result of a split step is that of its end; ``StepResult.substeps`` counts its
+        sub-steps and ``newton_iterations`` their iterations. When a sub-step fails at the
+        deepest level the problem keeps the state from before the step.
     """
 
     max_iterations: int = 30
@@ -67,6 +73,7 @@ class NewtonSettings:
     geometry: str = "reference"
     active_check_factor: float = 1e-3
     normals: str | None = None
+    max_splits: int = 0
 
     @property
     def normal_source(self) -> str:
@@ -109,6 +116,12 @@ class NewtonSettings:
             raise ContactInputError(
                 f"NewtonSettings field 'normal_variation' = {self.normal_variation!r}: "
                 "allowed True, False"
+            )
+        if not (isinstance(self.max_splits, int) and not isinstance(self.max_splits, bool)
+                and 0 <= self.max_splits <= 20):  # fmt: skip
+            raise ContactInputError(
+                f"NewtonSettings field 'max_splits' = {self.max_splits!r}: must be an integer "
+                "from 0 to 20"
             )
         for name in ("max_iterations", "max_passes"):
             v = getattr(self, name)
