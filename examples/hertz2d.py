@@ -68,6 +68,11 @@ BASIS = "dual"
 #: ``--normals``): the NewtonSettings fields ``geometry`` and ``normals`` (the package's
 #: defaults: geometrically linear contact along the master's normals)
 KINEMATICS = {"geometry": "reference", "normals": None}
+#: bulk law of both bodies (``--law``): None for small-strain linear elasticity, else a
+#: hyperelastic material class (finite strain; the contact then on the current geometry
+#: with the variation of the normals)
+LAW = None
+LAWS = {"linear": None, "neo-hookean": mc.NeoHookean, "svk": mc.StVenantKirchhoff}
 
 
 def add_kinematics_arguments(ap) -> None:
@@ -81,19 +86,25 @@ def add_kinematics_arguments(ap) -> None:
 
 
 def kinematics_record() -> dict:
-    """The kinematics of the run, resolved: ``geometry`` and ``normals``."""
+    """The kinematics of the run, resolved: ``geometry``, ``normals`` and
+    ``normal_variation``."""
     s = mc.NewtonSettings(**KINEMATICS)
-    return {"geometry": s.geometry, "normals": s.normal_source}
+    return {
+        "geometry": s.geometry,
+        "normals": s.normal_source,
+        "normal_variation": s.normal_variation,
+    }
 
 
 def body_solids(first, second, names: tuple[str, str], E: float, nu: float):
     """``(solids, first solid, second solid)``: one Solid for a mesh holding both bodies
     (``second`` is None), else one Solid per mesh."""
+    material = (LAW or mc.ElasticMaterial)(E=E, nu=nu)
     if second is None:
-        s = mc.Solid(first, E=E, nu=nu)
+        s = mc.Solid(first, material=material)
         return [s], s, s
-    a = mc.Solid(first, E=E, nu=nu, name=names[0])
-    b = mc.Solid(second, E=E, nu=nu, name=names[1])
+    a = mc.Solid(first, material=material, name=names[0])
+    b = mc.Solid(second, material=material, name=names[1])
     return [a, b], a, b
 
 
@@ -146,8 +157,7 @@ def line_contact_errors(problem, result, bottom, top, R_slave, R_eff, e_star) ->
     force; ``R_slave``: radius of the slave arc (centre (0, R_slave)); ``R_eff``: Hertz
     radius :math:`(1/R_1 + 1/R_2)^{-1}`; ``e_star``: :math:`(\\sum (1-\\nu^2)/E)^{-1}`.
     """
-    K = problem.stiffness()
-    fint = K @ result.u
+    fint = problem.internal_force(result.u)
     (sb, name_b), (sc, name_t) = bottom, top
     bot = sb.boundary_dofs(name_b, (1,)) + problem.dof_offset[problem.solids.index(sb)]
     tp = sc.boundary_dofs(name_t, (1,)) + problem.dof_offset[problem.solids.index(sc)]
@@ -204,6 +214,31 @@ def write_vtu(result, directory: str | None, name: str) -> None:
         stem = "".join(ch if ch.isalnum() or ch in "-_." else "_" for ch in base)
         for path in mc.write_vtu(result, directory, name=stem):
             print(f"wrote {path}")
+
+
+def set_law(name: str) -> None:
+    """``--law``: the bulk law of both bodies; a finite-strain law takes the contact on
+    the current geometry with the variation of the normals."""
+    global LAW
+    LAW = LAWS[name]
+    if LAW is None:
+        KINEMATICS.pop("normal_variation", None)
+    else:
+        KINEMATICS.update(geometry="current", normal_variation=True, normals=None)
+
+
+def small_strain_difference(load, method: str, rec: dict) -> float:
+    """|P - P_lin| / P_lin: the finite-strain reaction against that of linear elasticity
+    with the same contact kinematics (current geometry, normal variation)."""
+    global LAW
+    law, LAW = LAW, None
+    try:
+        cyl, block = load()
+        problem, sc, sb = build_problem(cyl, block, method)
+        P_lin = hertz_errors(problem, problem.solve(), sc, sb)["P_bottom"]
+    finally:
+        LAW = law
+    return abs(rec["P_bottom"] - P_lin) / abs(P_lin)
 
 
 def run_case(load, method: str, repeat: int = 1, vtu: str | None = None,
@@ -365,9 +400,15 @@ def main(argv=None) -> list[dict]:
     ap.add_argument("--json", help="write one record per mesh to this file")
     ap.add_argument("--memory", action="store_true", help="also report peak memory")
     ap.add_argument("--vtu", metavar="DIR", help="write each solved mesh as VTU files to DIR")
+    ap.add_argument("--law", default="linear", choices=sorted(LAWS),
+                    help="bulk law: small-strain linear elasticity, or Neo-Hookean / St. "
+                         "Venant-Kirchhoff finite strain (contact on the current geometry "
+                         "with normal variation; dP_small_strain compares the reaction with "
+                         "the linear solution of the same kinematics)")  # fmt: skip
     add_kinematics_arguments(ap)
     args = ap.parse_args(argv)
     KINEMATICS.update(geometry=args.geometry, normals=args.normals)
+    set_law(args.law)
     cases = []
     if args.mesh:
         cases = [(path, path) for path in args.mesh]
@@ -402,6 +443,9 @@ def main(argv=None) -> list[dict]:
         rec["basis"] = BASIS
         rec.update(kinematics_record())
         rec["approach"] = APPROACH
+        rec["law"] = args.law
+        if LAW is not None:
+            rec["dP_small_strain"] = small_strain_difference(load, args.method, rec)
         rec["time_elastic_s"] = elastic_solve_time(load, None, args.repeat)
         rec["time_elastic_mmd_s"] = elastic_solve_time(load, "MMD_AT_PLUS_A", args.repeat)
         fastest = min(rec["time_elastic_s"], rec["time_elastic_mmd_s"])
