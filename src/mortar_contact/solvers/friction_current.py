@@ -214,8 +214,12 @@ def solve_frictional_step_current(system, load_factor: float):
         res = float(np.linalg.norm(R)) / scale
         new_active, new_stick, new_xi, turn = update(sets, xi, lam_hat, sigma, bound, True)
         if it == 0 and predictor is None:
-            # the first guess of the frictionless iteration: nodes closer than half the
-            # step's prescribed motion are active, sticking
+            # the nodes in contact keep their state of the last step (at the first iterate
+            # their slip is still zero, which makes every node look sticking); the first
+            # guess of the frictionless iteration adds nodes closer than half the step's
+            # prescribed motion, sticking
+            kept = new_active & start_active
+            new_stick = np.where(kept, start_stick, new_stick)
             guess = newton._active_set(normal, lam_n, c, covered, True,
                                        settings.active_check_factor, motion)  # fmt: skip
             new_stick |= guess & ~new_active
