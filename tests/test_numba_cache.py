@@ -47,9 +47,17 @@ def test_second_process_loads_kernels_from_cache(tmp_path):
     compiled = {n for n, (_, _, nsig) in first["kernels"].items() if nsig > 0}
     assert compiled == used  # nothing else is compiled by a small 2D frictionless run
     assert not [m for m in first["modules"] if "3" in m.rsplit(".", 1)[-1]]  # no 3D module
-    # nor the frictional route: its solver and the tangential operators
-    for module in ("solvers.friction", "solvers.ncp", "solvers.friction_systems",
-                   "conditions.tangential"):  # fmt: skip
+    # nor the frictional route (its solver and the tangential operators) nor finite
+    # strain (the hyperelastic kernels, its step control)
+    left_out = (
+        "solvers.friction",
+        "solvers.ncp",
+        "solvers.friction_systems",
+        "conditions.tangential",
+        "hyperelasticity",
+        "solvers.finite_strain",
+    )
+    for module in left_out:
         assert f"mortar_contact.{module}" not in first["modules"]
     for name in used:
         hits, misses, nsig = first["kernels"][name]
