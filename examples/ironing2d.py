@@ -28,7 +28,9 @@ load or compilation of the kernels, every search, segmentation, assembly and lin
 solve), without reading the mesh and the imports; ``time_first_step_s`` is that of the
 first step alone. Tolerances: the NewtonSettings defaults (force residual 1e-10 of the
 step's force scale, correction 1e-6 of the displacement, the sets and slip directions
-repeated).
+repeated). A step that does not converge is halved, up to three times
+(``NewtonSettings(max_splits=3)``; ``split_steps`` counts them, ``newton_iterations`` then
+sums the sub-steps' iterations): every reported point is one of the SPEC's step ends.
 """
 
 from __future__ import annotations
@@ -97,6 +99,10 @@ def build_problem(die_mesh, slab_mesh, mu: float, settings=None):
     ]
     pair = mc.ContactPair(slave=(die, "die_contact"), master=(slab, "slab_contact"),
                           friction=mc.Coulomb(mu) if mu > 0 else None)  # fmt: skip
+    if settings is None:
+        # a step that does not converge is halved (up to 3 times): every reported point
+        # stays a step end of the SPEC
+        settings = mc.NewtonSettings(geometry="current", normal_variation=True, max_splits=3)
     return mc.ContactProblem([die, slab], [pair], bcs, settings=settings), die, slab
 
 
@@ -133,7 +139,7 @@ def run(mesh: str | None, level: int, mu: float, t_end: float, verbose: bool = T
     off = problem.dof_offset[1]
     bot_x = slab.boundary_dofs("slab_bottom", (0,)) + off
     bot_y = slab.boundary_dofs("slab_bottom", (1,)) + off
-    ts, Fx, Fy, its, dF = [], [], [], [], []
+    ts, Fx, Fy, its, dF, substeps = [], [], [], [], [], []
     converged, failure, t_first = True, None, None
     for t in step_times(t_end):
         try:
@@ -150,6 +156,7 @@ def run(mesh: str | None, level: int, mu: float, t_end: float, verbose: bool = T
         Fx.append(fx)
         Fy.append(fy)
         its.append(int(r.newton_iterations))
+        substeps.append(int(r.substeps))
         dF.append(float(np.hypot(fx + gx, fy + gy) / max(np.hypot(fx, fy), 1e-300)))
         if verbose:
             print(f"t {t:6.2f}  Fx {fx:10.4f}  Fy {fy:10.4f}  its {its[-1]:2d}  "
@@ -163,6 +170,7 @@ def run(mesh: str | None, level: int, mu: float, t_end: float, verbose: bool = T
         n_steps=len(ts), time_total_s=total, time_first_step_s=t_first,
         newton_all=[min(its), statistics.median(its), max(its)] if its else None,
         equilibrium_max=max(dF) if dF else None,
+        substeps=substeps, split_steps=int(sum(k > 1 for k in substeps)),
         tolerances=dict(tol_residual=problem.settings.tol_residual,
                         tol_displacement=problem.settings.tol_displacement),
     )  # fmt: skip
@@ -181,7 +189,8 @@ def report(rec: dict) -> None:
     if rec["newton_all"]:
         print("  Newton iterations min/median/max: all steps {} / window {}".format(
             rec["newton_all"], rec.get("newton_window")))  # fmt: skip
-        print(f"  |die top + slab bottom reactions| / |F| <= {rec['equilibrium_max']:.1e}")
+        print(f"  |die top + slab bottom reactions| / |F| <= {rec['equilibrium_max']:.1e}; "
+              f"steps split: {rec['split_steps']}")  # fmt: skip
     if "mean_Fy" in rec:
         print(f"  window t in {list(WINDOW)}: mean Fx {rec['mean_Fx']:.4f}, mean Fy "
               f"{rec['mean_Fy']:.4f}, Fx/Fy {rec['ratio_Fx_Fy']:.4f}; oscillation "

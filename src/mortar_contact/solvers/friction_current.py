@@ -217,11 +217,14 @@ def solve_frictional_step_current(system, load_factor: float):
             # the nodes in contact keep their state of the last step (at the first iterate
             # their slip is still zero, which makes every node look sticking); the first
             # guess of the frictionless iteration adds nodes closer than half the step's
-            # prescribed motion, sticking
+            # prescribed motion, sticking, when nothing touched before (once in contact
+            # the zone moves by a node or less per step: the guess would only add nodes
+            # at its edges that the next iteration lifts off)
             kept = new_active & start_active
             new_stick = np.where(kept, start_stick, new_stick)
+            reach = 0.0 if start_active.any() else motion
             guess = newton._active_set(normal, lam_n, c, covered, True,
-                                       settings.active_check_factor, motion)  # fmt: skip
+                                       settings.active_check_factor, reach)  # fmt: skip
             new_stick |= guess & ~new_active
             new_active |= guess
         new_active &= covered
