@@ -50,6 +50,8 @@ import numpy as np  # noqa: E402
 
 import mortar_contact as mc  # noqa: E402
 
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+
 E_DIE, E_SLAB, NU = 6896.0, 689.6, 0.32
 DEPTH = 0.5
 SPEED = 10.0 / 14.0
@@ -201,7 +203,7 @@ def report(rec: dict) -> None:
 
 def plot(records: list[dict], path: str) -> None:
     """Fx and Fy against t, one line per record."""
-    from examples.hertz2d import pyplot, save_figure
+    from hertz2d import pyplot, save_figure
 
     plt = pyplot()
     fig, axes = plt.subplots(2, 1, figsize=(7, 6), sharex=True)

@@ -229,3 +229,71 @@ def hertz3d_meshes(
         "block_sides": lambda x: (np.abs(x[0] - L) < tol) | (np.abs(x[1] - L) < tol),
     })  # fmt: skip
     return sphere, block
+
+
+def _ball_and_cylinder(q: np.ndarray) -> np.ndarray:
+    """Map the box [-1, 1] x [-1, 1] x [-1, 1] onto the unit lower half ball (z <= 0) with
+    the cylinder of radius 1 and height 1 on it (z >= 0): below z = 0 the cube-to-ball map
+    :math:`w = q\\,|q|_\\infty/|q|_2`, above it the square-to-disc map of (x, y) at fixed z
+    (the two agree on z = 0)."""
+    out = q.copy()
+    low = q[2] < 0
+    r_inf = np.abs(q[:, low]).max(axis=0)
+    r_2 = np.linalg.norm(q[:, low], axis=0)
+    out[:, low] = q[:, low] * np.where(r_2 > 0, r_inf / np.where(r_2 > 0, r_2, 1.0), 0.0)
+    xy = q[:2, ~low]
+    s_inf = np.abs(xy).max(axis=0)
+    s_2 = np.linalg.norm(xy, axis=0)
+    out[:2, ~low] = xy * np.where(s_2 > 0, s_inf / np.where(s_2 > 0, s_2, 1.0), 0.0)
+    return out
+
+
+#: ironing3d sizes of level 1: die cells per unit length, slab surface size, slab
+#: bottom size; every level halves the sizes
+IRONING3D_LEVEL1 = (4, 0.25, 1.0)
+
+
+def ironing3d_meshes(level: int = 1, kind: str = "hex"):
+    """(die mesh, slab mesh) of the 3D ironing problem, the half model y <= 2 of the slab
+    [0, 12] x [0, 4] x [0, 4] and of the die: the lower half ball of radius 1 centred at
+    (2, 2, 5) with the cylinder of radius 1 and height 1 on it (the 3D analogue of the 2D
+    die's half disc and block). Boundaries: ``die_contact`` (the half ball's surface),
+    ``die_top`` (z = 6), ``die_side`` (the cylinder's side), ``die_sym`` and ``slab_sym``
+    (y = 2), ``slab_contact`` (z = 4), ``slab_bottom`` (z = 0). The die is a box mapped
+    onto the ball and cylinder (:func:`_ball_and_cylinder`); the slab a tensor grid with
+    the surface size up to depth 1, growing to the bottom size at z = 0. ``kind``:
+    ``"hex"`` or ``"tet"`` (six Kuhn tetrahedra per hexahedron)."""
+    if not (isinstance(level, int | np.integer) and level >= 1):
+        raise ValueError(f"level = {level!r}: must be an integer >= 1")
+    if kind not in ("hex", "tet"):
+        raise ValueError(f"kind = {kind!r}: allowed 'hex', 'tet'")
+    from mortar_contact.meshing import graded_points
+
+    scale = 2 ** (int(level) - 1)
+    n_die, h_s, H_s = IRONING3D_LEVEL1
+    n_die, h_s, H_s = n_die * scale, h_s / scale, H_s / scale
+    g = np.linspace(-1.0, 1.0, 2 * n_die + 1)
+    box = skfem.MeshHex.init_tensor(g, np.linspace(-1.0, 0.0, n_die + 1), g)
+    p = _ball_and_cylinder(box.p) + np.array([[2.0], [2.0], [5.0]])
+    die = skfem.MeshHex1(p, box.t)
+    xs = np.linspace(0.0, 12.0, int(round(12.0 / h_s)) + 1)
+    ys = np.linspace(0.0, 2.0, int(round(2.0 / h_s)) + 1)
+    zs = 4.0 - graded_points(4.0, h_s, r_fine=1.0, r_coarse=4.0, h_max=H_s)[::-1]
+    slab = skfem.MeshHex.init_tensor(xs, ys, zs)
+    if kind == "tet":
+        die = skfem.MeshTet1(die.p, kuhn_tetrahedra(die.t))
+        slab = skfem.MeshTet1(slab.p, kuhn_tetrahedra(slab.t))
+    tol = 1e-9
+    die = die.with_boundaries({
+        "die_contact": lambda x: (x[2] < 5.0 - tol) & (np.abs(x[1] - 2.0) > tol),
+        "die_top": lambda x: x[2] > 6.0 - tol,
+        "die_sym": lambda x: np.abs(x[1] - 2.0) < tol,
+        "die_side": lambda x: (x[2] > 5.0 - tol) & (x[2] < 6.0 - tol)
+        & (np.abs(x[1] - 2.0) > tol),
+    }, boundaries_only=True)  # fmt: skip
+    slab = slab.with_boundaries({
+        "slab_contact": lambda x: x[2] > 4.0 - tol,
+        "slab_bottom": lambda x: x[2] < tol,
+        "slab_sym": lambda x: np.abs(x[1] - 2.0) < tol,
+    }, boundaries_only=True)  # fmt: skip
+    return die, slab

@@ -48,9 +48,9 @@ __all__ = ["solve_frictional_step", "slip_condition"]
 
 #: stick/slip flips of one node after which its state is frozen for the rest of the step
 FREEZE_AFTER_FLIPS = 4
-#: times a step settled with frozen nodes that violate their conditions is released
-#: (the nodes unfrozen, their states taken from the plain criterion) and iterated on
-MAX_RELEASES = 2
+#: times a step settled with frozen nodes that violate their conditions is corrected (those
+#: nodes take the other state, still frozen) and iterated on
+MAX_RELEASES = 4
 #: contact changes (touch, lift) of one node after which it re-enters contact slipping
 RETOUCH_SLIPS = 2
 #: a slip direction that turns by more than 90 degrees + acos(REVERSAL_COS) between two
@@ -172,12 +172,6 @@ class SetUpdate:
         self.flips = np.zeros(n, dtype=np.int64)
         self.contact_flips = np.zeros(n, dtype=np.int64)
         self.frozen = np.zeros(n, dtype=bool)
-
-    def release(self) -> None:
-        """Unfreeze every node and restart the flip counters (a set settled with frozen
-        nodes that violate their conditions is iterated on from the plain criterion)."""
-        self.flips[:] = 0
-        self.frozen[:] = False
 
     def __call__(self, sets, xi, lam_hat, sigma, bound, exact: bool):
         """``(active, stick, slip directions, turn)``: the new sets, the unit trial

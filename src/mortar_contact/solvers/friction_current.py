@@ -244,17 +244,17 @@ def solve_frictional_step_current(system, load_factor: float):
                 and du_size <= settings.tol_displacement * u_size):  # fmt: skip
             bad = violations(new_active, new_stick, lam_n, lam_hat, sigma, bound, slip,
                              t_free)  # fmt: skip
-            if not (bad.any() and update.frozen.any() and releases < MAX_RELEASES):
+            frozen_bad = bad & update.frozen & new_active
+            if not (frozen_bad.any() and releases < MAX_RELEASES):
                 converged = True
                 break
-            # frozen nodes settled in a state that violates their conditions: iterate on
-            # with every node unfrozen and the sets of the plain criterion
+            # frozen nodes settled in the state that violates their conditions (a slip node
+            # whose trial traction lies inside the cone or against its slip, a stick node
+            # beyond it): they take the other state, still frozen, and the iteration goes on
             releases += 1
-            update.release()
-            new_active = covered & (lam_hat > 0)
-            new_stick = new_active & (np.linalg.norm(sigma, axis=1) <= bound)
+            new_stick = np.where(frozen_bad, ~new_stick, new_stick)
             slipping = new_active & ~new_stick
-            xi = np.where(slipping[:, None], new_xi, xi)
+            xi = np.where((frozen_bad & slipping)[:, None], new_xi, xi)
             new_sets = NodalSets(active=new_active, stick=new_stick, sigma=sigma,
                                  bound=np.maximum(bound, 0.0))  # fmt: skip
         sets = new_sets
@@ -275,8 +275,12 @@ def solve_frictional_step_current(system, load_factor: float):
             if amg is None:
                 x = solve_direct(A, b)
             else:
+                # the correction from the iterate, to RTOL of its own residual (the
+                # system's right-hand side holds K u, far larger than the force residual
+                # near convergence)
                 x0 = np.concatenate([u[free], lam_n, lam_t.ravel()])
-                x, _ = solve_gmres(A, b, Crow, amg, x0, RTOL)
+                dx, _ = solve_gmres(A, b - A @ x0, Crow, amg, np.zeros_like(x0), RTOL)
+                x = x0 + dx
         except ConvergenceError as exc:
             raise ConvergenceError(exc.reason, history) from exc
         T["linear_solve"] += time.perf_counter() - t0
