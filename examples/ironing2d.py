@@ -115,6 +115,20 @@ def oscillation(t: np.ndarray, F: np.ndarray, degree: int) -> float:
     return float((F - trend).max() - (F - trend).min()) / abs(float(F.mean()))
 
 
+#: degree of the smooth trend that the jitter measure removes
+JITTER_DEGREE = 8
+
+
+def jitter(t: np.ndarray, F: np.ndarray) -> float:
+    """(max - min of F - smooth) / |mean F| about the least-squares polynomial of degree
+    ``JITTER_DEGREE`` through F(t) (on t scaled to [-1, 1]): the step-to-step jitter
+    without the slow bow beyond a quadratic, which is the same on every mesh (the end of
+    the slab comes near from t = 9)."""
+    s = (2.0 * t - t.min() - t.max()) / (t.max() - t.min())
+    smooth = np.polynomial.legendre.legval(s, np.polynomial.legendre.legfit(s, F, JITTER_DEGREE))
+    return float((F - smooth).max() - (F - smooth).min()) / abs(float(F.mean()))
+
+
 def window_measures(t: np.ndarray, Fx: np.ndarray, Fy: np.ndarray, its: list) -> dict:
     """The SPEC's derived measures over the steady window."""
     sel = (t >= WINDOW[0] - 1e-9) & (t <= WINDOW[1] + 1e-9)
@@ -127,6 +141,8 @@ def window_measures(t: np.ndarray, Fx: np.ndarray, Fy: np.ndarray, its: list) ->
         ratio_Fx_Fy=float(fx.mean() / fy.mean()),
         Fy_osc=oscillation(tw, fy, 2), Fx_osc=oscillation(tw, fx, 2),
         Fy_osc_linear=oscillation(tw, fy, 1), Fx_osc_linear=oscillation(tw, fx, 1),
+        Fy_jitter=jitter(tw, fy), Fx_jitter=jitter(tw, fx),
+        Fx_range_over_Fy=float(fx.max() - fx.min()) / abs(float(fy.mean())),
         newton_window=[min(its_w), statistics.median(its_w), max(its_w)],
     )  # fmt: skip
 
@@ -198,7 +214,10 @@ def report(rec: dict) -> None:
               f"{rec['mean_Fy']:.4f}, Fx/Fy {rec['ratio_Fx_Fy']:.4f}; oscillation "
               f"(quadratic trend) Fy {100 * rec['Fy_osc']:.3f} %, Fx {100 * rec['Fx_osc']:.3f} "
               f"%; (linear) Fy {100 * rec['Fy_osc_linear']:.3f} %, "
-              f"Fx {100 * rec['Fx_osc_linear']:.3f} %")  # fmt: skip
+              f"Fx {100 * rec['Fx_osc_linear']:.3f} %; jitter about a degree-"
+              f"{JITTER_DEGREE} trend Fy {100 * rec['Fy_jitter']:.3f} %, Fx "
+              f"{100 * rec['Fx_jitter']:.3f} %; (max - min Fx) / |mean Fy| "
+              f"{100 * rec['Fx_range_over_Fy']:.3f} %")  # fmt: skip
 
 
 def plot(records: list[dict], path: str) -> None:

@@ -37,6 +37,9 @@ from mortar_contact.friction import Coulomb
 from mortar_contact.solvers.enforcement import normal_enforcement
 from mortar_contact.solvers.ncp import NodalSets, enforcement
 
+#: the loosest relative tolerance of a GMRES correction (inexact Newton)
+FORCING_MAX = 1e-3
+
 
 def _node_major(blocks: list[sp.spmatrix], axis: int) -> sp.csr_matrix:
     """Stack the per-tangent blocks (n rows or columns each) node-major: index nt j + a."""
@@ -278,8 +281,11 @@ def solve_frictional_step_current(system, load_factor: float):
                 # the correction from the iterate, to RTOL of its own residual (the
                 # system's right-hand side holds K u, far larger than the force residual
                 # near convergence)
+                # (inexact Newton: to a tenth of this iterate's relative residual, at most
+                # FORCING_MAX, and never below RTOL)
                 x0 = np.concatenate([u[free], lam_n, lam_t.ravel()])
-                dx, _ = solve_gmres(A, b - A @ x0, Crow, amg, np.zeros_like(x0), RTOL)
+                rtol = max(RTOL, min(FORCING_MAX, 0.1 * res))
+                dx, _ = solve_gmres(A, b - A @ x0, Crow, amg, np.zeros_like(x0), rtol)
                 x = x0 + dx
         except ConvergenceError as exc:
             raise ConvergenceError(exc.reason, history) from exc
