@@ -15,8 +15,8 @@ oscillations of Fx and Fz about their quadratic trends (``Fz_osc``, ``Fx_osc``).
 
 Usage::
 
-    python examples/ironing3d.py                  # level 1 (hexahedra), a few minutes
-    python examples/ironing3d.py --level 2 --kind tet --json out.json --plot f.png
+    python examples/ironing3d.py                  # level 1 (tetrahedra)
+    python examples/ironing3d.py --level 2 --json out.json --plot f.png
 """
 
 from __future__ import annotations
@@ -163,7 +163,8 @@ def plot(records: list[dict], path: str) -> None:
 def main(argv=None) -> list[dict]:
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("--level", type=int, nargs="+", default=[1], help="built-in mesh levels")
-    ap.add_argument("--kind", default="hex", choices=["hex", "tet"])
+    ap.add_argument("--kind", default="tet", choices=["tet", "hex"],
+                    help="tetrahedra (default) or hexahedra")  # fmt: skip
     ap.add_argument("--mu", type=float, default=0.3, help="friction coefficient (0: none)")
     ap.add_argument("--t-end", type=float, default=T_END, help="last step end (11)")
     ap.add_argument("--json", help="write one record per level to this file")

@@ -62,7 +62,7 @@ def test_ironing_meshes_have_the_spec_geometry():
     np.testing.assert_allclose(np.hypot(die.p[0, arc] - 2, die.p[1, arc] - 5), 1.0, atol=1e-12)
     assert len(slab.boundaries["slab_contact"]) == 120
     die3, slab3 = mc.meshing3d.ironing3d_meshes(1)
-    vol = skfem.CellBasis(die3, skfem.ElementHex1()).dx.sum()
+    vol = skfem.CellBasis(die3, skfem.ElementTetP1()).dx.sum()
     assert vol == pytest.approx((2 * np.pi / 3 + np.pi) / 2, rel=2e-2)
     nodes = np.unique(die3.facets[:, die3.boundaries["die_contact"]])
     r = np.linalg.norm(die3.p[:, nodes] - np.array([[2.0], [2.0], [5.0]]), axis=0)

@@ -253,7 +253,7 @@ def _ball_and_cylinder(q: np.ndarray) -> np.ndarray:
 IRONING3D_LEVEL1 = (4, 0.25, 1.0)
 
 
-def ironing3d_meshes(level: int = 1, kind: str = "hex"):
+def ironing3d_meshes(level: int = 1, kind: str = "tet"):
     """(die mesh, slab mesh) of the 3D ironing problem, the half model y <= 2 of the slab
     [0, 12] x [0, 4] x [0, 4] and of the die: the lower half ball of radius 1 centred at
     (2, 2, 5) with the cylinder of radius 1 and height 1 on it (the 3D analogue of the 2D
@@ -262,7 +262,9 @@ def ironing3d_meshes(level: int = 1, kind: str = "hex"):
     (y = 2), ``slab_contact`` (z = 4), ``slab_bottom`` (z = 0). The die is a box mapped
     onto the ball and cylinder (:func:`_ball_and_cylinder`); the slab a tensor grid with
     the surface size up to depth 1, growing to the bottom size at z = 0. ``kind``:
-    ``"hex"`` or ``"tet"`` (six Kuhn tetrahedra per hexahedron)."""
+    ``"tet"`` (default: six Kuhn tetrahedra per hexahedron) or ``"hex"`` (the mapped box's
+    cells next to its edges are warped quadrilaterals on the ball, which the contact
+    segmentation refuses once they deform)."""
     if not (isinstance(level, int | np.integer) and level >= 1):
         raise ValueError(f"level = {level!r}: must be an integer >= 1")
     if kind not in ("hex", "tet"):

@@ -439,7 +439,15 @@ def _run(xs, sfac, xm, mfac, cs, cm, slave_facet, master_facet) -> Segmentation3
         o = _segment(xs, sfac, xm, mfac, cs, cm, TOL, MIN_AREA, src, nvert, verts, kind, va,
                      vb, frame)  # fmt: skip
     if o < 0:
-        raise RuntimeError("clip polygon with more than 8 vertices (non-convex facet)")
+        from mortar_contact.errors import ConvergenceError
+
+        # (a ConvergenceError: a smaller load step, with less distorted facets, may pass)
+        raise ConvergenceError(
+            "a slave and a master facet overlap in a polygon of more than "
+            f"{MAX_VERTICES} vertices: one of them is non-convex in the auxiliary plane "
+            "(a warped quadrilateral, or one distorted by the deformation); split such "
+            "facets into triangles (tetrahedra) or refine", [],
+        )  # fmt: skip
     keep = src[:o]
     return Segmentation3D(
         slave_facet=slave_facet[keep], master_facet=master_facet[keep],
