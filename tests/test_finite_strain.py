@@ -199,7 +199,7 @@ def test_the_energy_line_search_holds_a_block_compressed_by_half_in_one_step(dim
     """Newton's full steps invert elements of a Neo-Hookean block compressed by 50 % in
     one step; the backtracking line search on the potential energy converges, to the
     solution reached in ten steps (hyperelasticity is path independent)."""
-    from mortar_contact.solvers import newton
+    from mortar_contact.solvers import finite_strain
 
     pr, s = compressed_block(dim, 0.5)
     r = pr.solve()
@@ -208,7 +208,7 @@ def test_the_energy_line_search_holds_a_block_compressed_by_half_in_one_step(dim
     for t in np.linspace(0.1, 1.0, 10):
         r10 = ref.solve(float(t))
     np.testing.assert_allclose(r.u, r10.u, rtol=0, atol=1e-9 * np.abs(r10.u).max())
-    monkeypatch.setattr(newton, "LINE_SEARCH", False)
+    monkeypatch.setattr(finite_strain, "LINE_SEARCH", False)
     pr, _ = compressed_block(dim, 0.5)
     with pytest.raises(mc.ConvergenceError, match="inverted"):
         pr.solve()

@@ -20,6 +20,8 @@ import numpy as np
 
 from mortar_contact.errors import ConvergenceError
 
+#: the Newton iteration without contact shortens its corrections by the energy line search
+LINE_SEARCH = True
 #: halvings of a correction before it is taken as it is
 MAX_HALVINGS = 8
 
@@ -108,3 +110,45 @@ def dirichlet_predictor(system, u0: np.ndarray, target: np.ndarray) -> np.ndarra
     u = target.copy()
     u[free] += du_f
     return u
+
+
+def hyperelastic_step(system, u: np.ndarray, f: np.ndarray):
+    """Newton's method on :math:`f_{int}(u) = f` without contact, to ``tol_residual``
+    relative to the step's force scale, each correction shortened by the backtracking
+    line search on the potential energy
+    (:func:`energy_step`; ``LINE_SEARCH = False`` takes the full corrections)."""
+    from mortar_contact.results import StepResult
+    from mortar_contact.solvers.linear import solve_checked
+    from mortar_contact.solvers.newton import ROUNDOFF_FACTOR
+
+    s = system.settings
+    free = system.free
+    history: list = []
+    ref = None
+    u = first_iterate(system, system.u, u)
+    for it in range(s.max_iterations):
+        f_int, K = system.internal_force_and_tangent(u)
+        if system.inverted_points():
+            raise ConvergenceError(
+                f"{system.inverted_points()} integration points inverted (J <= 0)", history
+            )
+        R = (f_int - f)[free]
+        if ref is None:
+            ref = max(np.linalg.norm(R), np.linalg.norm(f[free]), 1e-300)
+        res = float(np.linalg.norm(R) / ref)
+        history.append(dict(it=it, res=res, gap=0.0, du=np.nan, kinematics="current",
+                            n_active=0, n_changed=0))  # fmt: skip
+        # (or at the round-off floor of the residual, eps |K| |u|)
+        floor = ROUNDOFF_FACTOR * np.finfo(float).eps * np.linalg.norm((abs(K) @ np.abs(u))[free])
+        if res <= s.tol_residual or np.linalg.norm(R) <= floor:
+            return StepResult(u=u, multipliers=[], active=[], newton_iterations=it,
+                              weights=[], linear_solver="direct", history=history)  # fmt: skip
+        try:
+            du = np.zeros_like(u)
+            du[free] = -solve_checked(K[free][:, free], R)
+        except ConvergenceError as exc:
+            raise ConvergenceError(exc.reason, history) from exc
+        alpha = energy_step(system, u, du, f, R) if LINE_SEARCH else 1.0
+        history[-1]["step_length"] = alpha
+        u = u + alpha * du
+    raise ConvergenceError(f"no convergence in {s.max_iterations} Newton iterations", history)

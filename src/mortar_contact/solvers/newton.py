@@ -58,7 +58,6 @@ MIN_COVERAGE = 1e-10
 #: u = 0 a relative test would chase round-off.
 DU_FLOOR = 1e-10
 MAX_RESEARCH = 3
-LINE_SEARCH = True
 #: A relative force residual above this stops the step as diverged.
 DIVERGED = 1e8
 #: The step stops as diverged when the residual grows by more than GROWTH_FACTOR in this
@@ -657,7 +656,9 @@ def _elastic_step(system, u: np.ndarray, load_factor: float) -> StepResult:
     free = system.free
     f = system.force_at(load_factor)
     if system.finite_strain:
-        return _hyperelastic_step(system, u, f)
+        from mortar_contact.solvers.finite_strain import hyperelastic_step
+
+        return hyperelastic_step(system, u, f)
     K = system.stiffness()
     ud = u.copy()
     ud[free] = 0.0
@@ -668,48 +669,6 @@ def _elastic_step(system, u: np.ndarray, load_factor: float) -> StepResult:
         raise ConvergenceError(exc.reason, []) from exc
     return StepResult(u=u, multipliers=[], active=[], newton_iterations=1, weights=[],
                       linear_solver="direct")  # fmt: skip
-
-
-def _hyperelastic_step(system, u: np.ndarray, f: np.ndarray) -> StepResult:
-    """Newton's method on :math:`f_{int}(u) = f` without contact, to ``tol_residual``
-    relative to the step's force scale, each correction shortened by the backtracking
-    line search on the potential energy
-    (:func:`~mortar_contact.solvers.finite_strain.energy_step`)."""
-    from mortar_contact.results import StepResult
-    from mortar_contact.solvers.finite_strain import energy_step, first_iterate
-    from mortar_contact.solvers.linear import solve_checked
-
-    s = system.settings
-    free = system.free
-    history: list = []
-    ref = None
-    u = first_iterate(system, system.u, u)
-    for it in range(s.max_iterations):
-        f_int, K = system.internal_force_and_tangent(u)
-        if system.inverted_points():
-            raise ConvergenceError(
-                f"{system.inverted_points()} integration points inverted (J <= 0)", history
-            )
-        R = (f_int - f)[free]
-        if ref is None:
-            ref = max(np.linalg.norm(R), np.linalg.norm(f[free]), 1e-300)
-        res = float(np.linalg.norm(R) / ref)
-        history.append(dict(it=it, res=res, gap=0.0, du=np.nan, kinematics="current",
-                            n_active=0, n_changed=0))  # fmt: skip
-        if res <= s.tol_residual or np.linalg.norm(R) <= ROUNDOFF_FACTOR * np.finfo(float).eps * (
-            abs(K) @ np.abs(u)
-        )[free].max(initial=0.0) * np.sqrt(free.size):
-            return StepResult(u=u, multipliers=[], active=[], newton_iterations=it,
-                              weights=[], linear_solver="direct", history=history)  # fmt: skip
-        try:
-            du = np.zeros_like(u)
-            du[free] = -solve_checked(K[free][:, free], R)
-        except ConvergenceError as exc:
-            raise ConvergenceError(exc.reason, history) from exc
-        alpha = energy_step(system, u, du, f, R) if LINE_SEARCH else 1.0
-        history[-1]["step_length"] = alpha
-        u = u + alpha * du
-    raise ConvergenceError(f"no convergence in {s.max_iterations} Newton iterations", history)
 
 
 def _linear_predictor(system, st: _State, solver, base) -> bool:
