@@ -464,3 +464,19 @@ def test_cattaneo2d_on_the_current_geometry(tmp_path):
     assert abs(cur["Q_over_muP"] - lin["Q_over_muP"]) < 0.01
     with pytest.raises(SystemExit):
         cattaneo2d.main(["--levels", "1", "--normal-variation"])
+
+
+def test_hertz2d_neo_hookean_agrees_with_small_strain():
+    """``--law neo-hookean`` on level 1: the finite-strain reaction is within 0.5 % of the
+    linear one of the same kinematics (measured 0.14 %; the strain a/R is 0.13), and the
+    Hertz errors stay those of the mesh."""
+    from examples import hertz2d
+
+    try:
+        (rec,) = hertz2d.main(["--levels", "1", "--law", "neo-hookean"])
+    finally:
+        hertz2d.set_law("linear")
+        hertz2d.KINEMATICS.update(geometry="reference", normals=None)
+    assert rec["law"] == "neo-hookean" and rec["normal_variation"]
+    assert 0 < rec["dP_small_strain"] < 5e-3
+    assert rec["e_L2_force"] < 0.03 and rec["dP_rel"] < 1e-8
