@@ -315,7 +315,7 @@ def _assemble_values(
         from mortar_contact.conditions.facet3_numpy import pair_values
 
         gp, gw = _rule(2 if ks == km == 3 else 4)
-        vals = pair_values(xs_pairs.reshape(n, -1), xm_pairs.reshape(n, -1),
+        vals = pair_values(xs_pairs.reshape(n, 3 * ks), xm_pairs.reshape(n, 3 * km),
                            sub.n_vertices, sub.kind, sub.a, sub.b, gp, gw)  # fmt: skip
     else:
         vals, _ = pair_moments(xs_pairs, xm_pairs, sub, np.zeros(n, dtype=bool),

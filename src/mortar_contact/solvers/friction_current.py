@@ -96,12 +96,18 @@ def solve_frictional_step_current(system, load_factor: float):
     radii = newton.search_radii(system, u0, target)
     pdata = [newton._pair_data(system, p, u0, r) for p, r in zip(pairs, radii, strict=True)]
     # the reference normals (fixed without normal variation) and the operators D^n, M^n
-    # of the last converged configuration
-    newton._reference_base(system, pdata, pairs)
-    # the construction axes of the 3D tangent frames, from the reference normals: fixed,
-    # so that the frames turn continuously with the normals
-    axes = [frame_axes(pd.normals0) for pd in pdata]
+    # of the last converged configuration. Finite strain takes the normals of that
+    # configuration instead: a body that has slid no longer overlaps its partner in the
+    # reference configuration
+    if finite:
+        for pd in pdata:
+            pd.normals0 = None
+    else:
+        newton._reference_base(system, pdata, pairs)
     previous = newton._evaluate_current(system, pdata, pairs, u0, False, values_only=True).parts
+    # the construction axes of the 3D tangent frames, from those normals: fixed within the
+    # step, so that the frames turn continuously with the normals
+    axes = [frame_axes(pd.normals0) for pd in pdata]
     counts = [pd.s_nodes.shape[0] for pd in pdata]
     n_s = int(sum(counts))
     coeffs = [(p.friction or Coulomb(0.0)).coefficients(load_factor) for p in pairs]
