@@ -160,8 +160,7 @@ def nodal_projections(X: np.ndarray, facets: np.ndarray, p) -> tuple[np.ndarray,
 
 def hertz_errors(problem, result, ss, sb) -> dict:
     """Reactions, the Hertz reference and the error measures."""
-    K = problem.stiffness()
-    fint = K @ result.u
+    fint = problem.internal_force(result.u)
     bot = sb.boundary_dofs("block_bottom", (2,)) + problem.dof_offset[problem.solids.index(sb)]
     top = ss.boundary_dofs("sph_top", (2,)) + problem.dof_offset[problem.solids.index(ss)]
     P_bottom = 4.0 * float(fint[bot].sum())
@@ -326,8 +325,12 @@ def main(argv=None) -> list[dict]:
     ap.add_argument("--repeat", type=int, default=1, help="median of N warm solves")
     ap.add_argument("--json", help="write one record per mesh to this file")
     ap.add_argument("--vtu", metavar="DIR", help="write each solved mesh as VTU files to DIR")
+    ap.add_argument("--law", default="linear", choices=sorted(hertz2d.LAWS),
+                    help="bulk law (as in hertz2d.py): a finite-strain law takes the contact "
+                         "on the current geometry with normal variation")  # fmt: skip
     hertz2d.add_kinematics_arguments(ap)
     args = ap.parse_args(argv)
+    hertz2d.set_law(args.law)
     if not (np.isfinite(args.approach) and args.approach > 0):
         ap.error(f"--approach {args.approach}: must be a finite number > 0")
     if args.master_ratio is None:
@@ -344,8 +347,13 @@ def main(argv=None) -> list[dict]:
             args.core = CORE * a_d
         tag = "" if args.master_ratio == 1.0 else f" m={args.master_ratio:g}"
         cases = [(f"builtin {args.kind} h_c={h:g}{tag}", (h, args.kind)) for h in hs]
-    settings = mc.NewtonSettings(linear_solver=args.linear_solver, geometry=args.geometry,
-                                 normals=args.normals)  # fmt: skip
+    settings = (
+        mc.NewtonSettings(linear_solver=args.linear_solver, geometry="current",
+                          normal_variation=True)
+        if hertz2d.LAW is not None
+        else mc.NewtonSettings(linear_solver=args.linear_solver, geometry=args.geometry,
+                               normals=args.normals)
+    )  # fmt: skip
     print(
         f"hertz3d, method={args.method}, approach d={APPROACH}, "
         f"OPENBLAS_NUM_THREADS={hertz2d.BLAS_THREADS}"
@@ -362,7 +370,12 @@ def main(argv=None) -> list[dict]:
         rec["mesh"] = str(name)
         rec["approach"] = APPROACH
         rec["master_ratio"] = args.master_ratio if not args.mesh else None
-        rec.update(geometry=settings.geometry, normals=settings.normal_source)
+        rec.update(
+            geometry=settings.geometry,
+            normals=settings.normal_source,
+            law=args.law,
+            normal_variation=settings.normal_variation,
+        )
         records.append(rec)
         mortar = rec["time_search_s"] + rec["time_segmentation_s"] + rec["time_kernels_s"]
         print(f"{Path(name).name:>24} {rec['n_dofs']:>7d} {rec['a_over_h']:>5.1f} "

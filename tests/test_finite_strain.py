@@ -249,3 +249,24 @@ def test_a_failed_step_is_split_and_the_state_kept_when_splitting_is_off():
     np.testing.assert_allclose(r.u, r4.u, rtol=0, atol=1e-8 * np.abs(r4.u).max())
     with pytest.raises(mc.ContactInputError, match="'max_splits' = -1"):
         mc.NewtonSettings(max_splits=-1)
+
+
+@pytest.mark.parametrize("solver", ["direct", "amg"])
+def test_frictionless_finite_strain_patch_with_each_back_end(solver):
+    """The 3D block compressed by 10 % and stretched sideways on its base, frictionless:
+    both finite-strain back ends (SuperLU of K_T - C, and GMRES with the AMG hierarchy of
+    the first tangent) give (F - I) X and the uniform Cauchy pressure."""
+    F = np.diag([1.03, 0.98, 0.9])
+    pr, block = homogeneous_patch(3, ("hex", "tet"), F, 0.5, 0.0)
+    pr.pairs[0].friction = None
+    pr.settings = mc.NewtonSettings(geometry="current", normal_variation=True,
+                                    linear_solver=solver)  # fmt: skip
+    r = pr.solve()
+    assert r.linear_solver == solver
+    sigma = pk1(F) @ F.T / np.linalg.det(F)
+    u = r.u[pr.node_dofs][pr.solids[0].n_nodes :]
+    ue = ((F - np.eye(3)) @ block.mesh.p).T
+    tol = 1e-10 if solver == "direct" else 1e-8
+    assert np.abs(u - ue).max() <= tol * np.abs(ue).max()
+    np.testing.assert_allclose(r.multipliers[0][r.active[0]], -sigma[2, 2], rtol=tol)
+    assert r.active[0].all()

@@ -39,7 +39,13 @@ import scipy.sparse.linalg as sla
 
 from mortar_contact.errors import ContactInputError, ConvergenceError
 from mortar_contact.rigid_modes import null_space
-from mortar_contact.solvers.linear import DirectCondensed, penalty_tangent, row_scale, soft_split
+from mortar_contact.solvers.linear import (
+    DirectCondensed,
+    TangentBulk,
+    penalty_tangent,
+    row_scale,
+    soft_split,
+)
 
 log = logging.getLogger(__name__)
 
@@ -443,3 +449,16 @@ class KrylovAMG(DirectCondensed):
         lam_new = np.zeros(c.D.shape[0])
         lam_new[act] = ((A @ du)[sl] - r[sl]) / bj
         return du, lam_new
+
+
+class KrylovTangent(TangentBulk, KrylovAMG):
+    """Finite strain, AMG: GMRES on the condensed system of :math:`K_T(u) - C`,
+    preconditioned by the hierarchy of the first tangent and a contact-zone solve rebuilt
+    with every tangent."""
+
+    name = "amg"
+
+    def bulk_changed(self) -> None:
+        self._zone = None
+        self._zone_key = None
+        self._slot_columns = None

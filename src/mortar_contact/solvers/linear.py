@@ -199,16 +199,11 @@ class DirectCondensed:
         return u
 
 
-class DirectTangent(DirectCondensed):
-    """Finite strain: the residual :math:`R = f_{int}(u) - f - B^T\\lambda` and the
-    condensed system of the tangent :math:`K_T(u) - C` at each iterate, factorised in every
-    iteration (the bulk tangent changes with u)."""
-
-    name = "direct"
-
-    def __init__(self, system) -> None:
-        super().__init__(system)
-        self._K = system.stiffness()
+class TangentBulk:
+    """Finite strain for a condensed back end (mixed in before it): the residual
+    :math:`R = f_{int}(u) - f - B^T\\lambda` and the bulk tangent :math:`K_T(u)` of each
+    iterate in place of the fixed stiffness (``Kff``), and the step length that keeps
+    every element's J > 0."""
 
     def residual(self, u: np.ndarray, c, lam: np.ndarray) -> np.ndarray:
         """:math:`R = f_{int}(u) - f - B^T\\lambda`; keeps :math:`K_T(u)` for the solve
@@ -218,7 +213,11 @@ class DirectTangent(DirectCondensed):
         self._K = K
         self.Kff = K[free][:, free].tocsr()
         self._absK = None
+        self.bulk_changed()
         return f_int - self._f - c.Bt @ lam
+
+    def bulk_changed(self) -> None:
+        """Drop what was built from the last tangent (nothing here)."""
 
     def step_length(self, u: np.ndarray, du: np.ndarray) -> float:
         """The share of the correction ``du`` that inverts no element
@@ -228,10 +227,18 @@ class DirectTangent(DirectCondensed):
         return step_length(self.system, u, du)
 
     def residual_scale(self, u: np.ndarray, c, lam: np.ndarray) -> float:
-        self._absK = abs(self._K)
+        K = getattr(self, "_K", None)
+        self._absK = abs(K if K is not None else self.system.stiffness())
         free = self.system.free
         return float(np.linalg.norm((self._absK @ np.abs(u))[free])
                      + np.linalg.norm((abs(c.Bt) @ np.abs(lam))[free]))  # fmt: skip
+
+
+class DirectTangent(TangentBulk, DirectCondensed):
+    """Finite strain, direct: the condensed system of :math:`K_T(u) - C` factorised in
+    every iteration."""
+
+    name = "direct"
 
 
 #: 3D problems with more free DOFs than this use the AMG back end under "auto" (on the
@@ -287,17 +294,25 @@ def make_linear_solver(system: DiscreteSystem) -> DirectCondensed | InterfaceSch
     choice = requested
     if system.finite_strain:
         # the bulk tangent changes with every iterate: nothing to factorise once
-        if requested in ("interface", "amg"):
+        if requested == "interface":
             from mortar_contact.errors import ContactInputError
 
             raise ContactInputError(
                 f"NewtonSettings field 'linear_solver' = {requested!r}: a finite-strain "
-                "system takes 'direct' or 'auto'"
+                "system takes 'direct', 'amg' or 'auto'"
             )
+        if choice == "auto":
+            choice = "amg" if prefer_amg(system) else "direct"
         cache = system._linear_solvers
-        if "tangent" not in cache:
-            cache["tangent"] = DirectTangent(system)
-        return cache["tangent"]
+        key = f"tangent-{choice}"
+        if key not in cache:
+            if choice == "amg":
+                from mortar_contact.solvers.krylov import KrylovTangent
+
+                cache[key] = KrylovTangent(system)
+            else:
+                cache[key] = DirectTangent(system)
+        return cache[key]
     if choice == "auto":
         if prefer_amg(system):
             choice = "amg"
