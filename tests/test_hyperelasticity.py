@@ -126,3 +126,12 @@ def test_finite_strain_material_fields_are_checked():
         mc.StVenantKirchhoff(E=1.0, nu=0.5)
     linear = mc.Solid(skfem.MeshTri(), E=1.0, nu=0.3)
     assert linear.hyperelastic() is None and not linear.finite_strain
+
+
+def test_the_kernel_equals_the_scikit_fem_forms():
+    """examples/hyperelastic_assembly.py: the Neo-Hookean tangent and force written as
+    scikit-fem forms and the numba kernel agree to round-off (2D and 3D P1)."""
+    from examples import hyperelastic_assembly
+
+    for rec in hyperelastic_assembly.main(["--sizes", "1", "--repeat", "1"]):
+        assert rec["rel_diff_K"] < 1e-12 and rec["rel_diff_f"] < 1e-12
