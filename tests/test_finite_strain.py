@@ -270,3 +270,71 @@ def test_frictionless_finite_strain_patch_with_each_back_end(solver):
     assert np.abs(u - ue).max() <= tol * np.abs(ue).max()
     np.testing.assert_allclose(r.multipliers[0][r.active[0]], -sigma[2, 2], rtol=tol)
     assert r.active[0].all()
+
+
+@pytest.mark.parametrize("kind", ["tri", "quad", "tet", "hex"])
+@pytest.mark.parametrize("follower", [True, False], ids=["follower", "dead"])
+def test_hydrostatic_pressure_gives_the_closed_form_stretch(kind, follower):
+    """A Neo-Hookean unit square (cube) on symmetry rollers under the pressure p = 0.3 E on
+    its other faces compresses uniformly, x = s X. A follower pressure is the Cauchy
+    stress sigma = (lam ln J + mu (s^2 - 1)) / J = -p; a dead one the nominal stress
+    P = s S = sigma J / s = -p (J = s^dim). Exact to 1e-10 (the linear field is in the
+    element space)."""
+    from scipy.optimize import brentq
+
+    dim = 2 if kind in ("tri", "quad") else 3
+    lam, mu = E * NU / ((1 + NU) * (1 - 2 * NU)), E / (2 * (1 + NU))
+    p = 0.3 * E
+    mesh = box(kind, [0.0] * dim, [1.0] * dim, [3] * dim)
+    s = mc.Solid(mesh, material=mc.NeoHookean(E=E, nu=NU))
+    axes = "xyz"[:dim]
+    bcs = [mc.DirichletBC(s, f"{a}0", (d,)) for d, a in enumerate(axes)]
+    loads = [mc.PressureLoad(s, f"{a}1", p, follower=follower) for a in axes]
+    pr = mc.ContactProblem([s], [], bcs, loads=loads)
+    r = pr.solve()
+
+    def cauchy(st):
+        J = st**dim
+        return (lam * np.log(J) + mu * (st**2 - 1.0)) / J
+
+    if follower:
+        stretch = brentq(lambda st: cauchy(st) + p, 0.3, 1.0)
+    else:
+        stretch = brentq(lambda st: cauchy(st) * st ** (dim - 1) + p, 0.3, 1.0)
+    u = r.u[s.dofs.nodal_dofs]
+    np.testing.assert_allclose(u, (stretch - 1.0) * mesh.p, rtol=0, atol=1e-10)
+
+
+def test_a_follower_load_needs_a_finite_strain_solid():
+    m = box("tri", [0.0, 0.0], [1.0, 1.0], [2, 2])
+    s = mc.Solid(m, E=1.0, nu=0.3)
+    with pytest.raises(mc.ContactInputError, match="'follower' = True"):
+        mc.ContactProblem([s], [], [mc.DirichletBC(s, "y0")],
+                          loads=[mc.PressureLoad(s, "y1", 1.0, follower=True)])  # fmt: skip
+    with pytest.raises(mc.ContactInputError, match="'pressure' = nan"):
+        mc.PressureLoad(s, "y1", float("nan"))
+
+
+@pytest.mark.parametrize("kind", ["tri", "quad", "tet", "hex"])
+def test_follower_load_stiffness_matches_finite_differences(kind):
+    """The residual force f_int(u) - f_follow(u) of a deformed Neo-Hookean block with a
+    follower pressure on two faces, and its tangent (bulk minus load stiffness), against
+    central differences (<= 1e-7 relative; the load stiffness alone is not symmetric)."""
+    dim = 2 if kind in ("tri", "quad") else 3
+    mesh = box(kind, [0.0] * dim, [1.0] * dim, [2] * dim)
+    s = mc.Solid(mesh, material=mc.NeoHookean(E=E, nu=NU))
+    loads = [mc.PressureLoad(s, "x1", 7.0, follower=True),
+             mc.PressureLoad(s, f"{'xyz'[dim - 1]}1", -3.0, follower=True)]  # fmt: skip
+    pr = mc.ContactProblem([s], [], [mc.DirichletBC(s, "x0")], loads=loads)
+    system = pr.system
+    system.time = 0.7
+    rng = np.random.default_rng(3)
+    u = 0.05 * rng.standard_normal(system.n_dofs)
+    f, K = system.residual_force_and_tangent(u)
+    v = rng.standard_normal(system.n_dofs)
+    h = 1e-6
+    fd = (system.residual_force_and_tangent(u + h * v)[0]
+          - system.residual_force_and_tangent(u - h * v)[0]) / (2 * h)  # fmt: skip
+    assert np.linalg.norm(K @ v - fd) <= 1e-7 * np.linalg.norm(K @ v)
+    f_bulk, K_bulk = system.internal_force_and_tangent(u)
+    assert abs((K - K_bulk) - (K - K_bulk).T).max() > 1e-6  # the load stiffness is there

@@ -23,6 +23,7 @@ _EXPORTS = {
     "TractionLoad": "mortar_contact.loads",
     "BodyForce": "mortar_contact.loads",
     "PointLoad": "mortar_contact.loads",
+    "PressureLoad": "mortar_contact.loads",
     "Ramp": "mortar_contact.history",
     "Step": "mortar_contact.history",
     "Coulomb": "mortar_contact.friction",

@@ -6,7 +6,10 @@ on the reference configuration, as small-strain theory has them.
   t\\cdot v\\,ds`;
 * :class:`BodyForce`: a uniform force per volume (self-weight :math:`\\rho g`),
   :math:`f = \\int_\\Omega b\\cdot v\\,dx`;
-* :class:`PointLoad`: a force on each vertex of a node set.
+* :class:`PointLoad`: a force on each vertex of a node set;
+* :class:`PressureLoad`: a pressure on a named boundary, dead (per reference area along
+  the reference normal) or, for finite strain, a follower load on the deformed boundary
+  (:mod:`mortar_contact.follower`).
 """
 
 from __future__ import annotations
@@ -114,5 +117,50 @@ class PointLoad:
         return f
 
 
+@dataclass(frozen=True, eq=False)
+class PressureLoad:
+    """Pressure ``pressure`` (positive when it pushes into the body) on a named boundary,
+    scaled by its history (by default the load factor).
+
+    ``follower=False``: a dead load, per reference area along the reference outward
+    normal, :math:`f = -\\int_\\Gamma p\\,n_0\\cdot v\\,dA`. ``follower=True``: per
+    current area along the current normal, :math:`f = -\\int_\\gamma p\\,n\\cdot v\\,da`,
+    with its load stiffness in the Newton tangent; finite-strain problems only (a linear
+    problem has no deformed boundary to follow)."""
+
+    solid: Solid
+    boundary: str
+    pressure: float
+    history: Callable[[float], float] | None = None
+    follower: bool = False
+
+    def __post_init__(self) -> None:
+        owner = f"PressureLoad on {self.boundary!r}"
+        if not (isinstance(self.pressure, int | float | np.number) and np.isfinite(self.pressure)
+                and not isinstance(self.pressure, bool)):  # fmt: skip
+            raise ContactInputError(f"{owner} field 'pressure' = {self.pressure!r}: must be "
+                                    "a finite number")  # fmt: skip
+        if not isinstance(self.follower, bool):
+            raise ContactInputError(f"{owner} field 'follower' = {self.follower!r}: allowed "
+                                    "True, False")  # fmt: skip
+        self.solid.boundary_facets(self.boundary)  # checks the name
+        object.__setattr__(self, "history", check_history(owner, self.history))
+
+    def force(self) -> np.ndarray:
+        """The solid's nodal force vector at load factor 1 (zero for a follower load,
+        which the discrete system evaluates on the current geometry)."""
+        s = self.solid
+        if self.follower:
+            return np.zeros(s.n_dofs)
+        p = float(self.pressure)
+        fb = skfem.FacetBasis(s.mesh, s.element, facets=s.boundary_facets(self.boundary))
+
+        @skfem.LinearForm
+        def load(v, w):
+            return -p * sum(w.n[c] * v[c] for c in range(s.dim))
+
+        return skfem.asm(load, fb)
+
+
 #: The load types a ContactProblem takes.
-LOADS = (TractionLoad, BodyForce, PointLoad)
+LOADS = (TractionLoad, BodyForce, PointLoad, PressureLoad)

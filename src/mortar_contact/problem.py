@@ -231,6 +231,7 @@ class ContactProblem:
         fixed, values = self._dirichlet_dofs()
         self.u_dirichlet = values
         self.system.constrain(fixed, self.prescribed, self.force_at)
+        self.system.followers = self._followers()
         self._f: np.ndarray | None = None
         self.load_factor = 0.0
         self._rigid_checked = False
@@ -328,6 +329,30 @@ class ContactProblem:
             self._f = sum(parts, np.zeros(self.n_dofs))
         return self._f
 
+    def _followers(self) -> list:
+        """The follower pressures of the loads, on the oriented facets of their boundaries
+        (refused on a problem without a finite-strain solid)."""
+        from mortar_contact.loads import PressureLoad
+
+        out = []
+        for ld in self.loads:
+            if not (isinstance(ld, PressureLoad) and ld.follower):
+                continue
+            if not ld.solid.finite_strain:
+                raise ContactInputError(
+                    f"PressureLoad on {ld.boundary!r} field 'follower' = True: solid "
+                    f"'{ld.solid.name}' is linear elastic (small strain); a follower load "
+                    "needs a hyperelastic material (mc.NeoHookean, mc.StVenantKirchhoff)"
+                )
+            from mortar_contact.follower import FollowerPressure
+
+            k = self._index[id(ld.solid)]
+            surface = Surface(ld.solid, ld.boundary)
+            nodes = surface.nodes[surface.facets] + self.node_offset[k]
+            out.append(FollowerPressure(nodes, self.system.node_dofs[nodes], ld.pressure,
+                                        ld.history))  # fmt: skip
+        return out
+
     def _dirichlet_dofs(self) -> tuple[np.ndarray, np.ndarray]:
         values = np.zeros(self.n_dofs)
         owner = np.full(self.n_dofs, -1)  # the condition that prescribes each DOF
@@ -424,6 +449,7 @@ class ContactProblem:
             self._check_rigid_motions()
             self._rigid_checked = True
         t_setup = time.perf_counter() - t0
+        self.system.time = float(load_factor)
         try:
             result = solve_step(self.system, float(load_factor))
         except ConvergenceError as exc:

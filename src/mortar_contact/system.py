@@ -54,6 +54,10 @@ class DiscreteSystem:
         self.multipliers = [np.zeros(p.slave.n_nodes) for p in self.pairs]
         #: frictional pairs: the tangential multipliers of the last converged step
         self.tangential_multipliers: list | None = None
+        #: follower loads (mortar_contact.follower.FollowerPressure), finite strain only
+        self.followers: list = []
+        #: the pseudo-time of the step being solved (the follower loads' histories)
+        self.time = 0.0
 
     def constrain(self, fixed: np.ndarray, prescribed: Callable | None,
                   force_at: Callable | None) -> None:  # fmt: skip
@@ -143,6 +147,20 @@ class DiscreteSystem:
             blocks.append(K)
         K = blocks[0] if len(blocks) == 1 else sp.block_diag(blocks, format="csr")
         return np.concatenate(forces), K.tocsr()
+
+    def residual_force_and_tangent(self, u: np.ndarray) -> tuple[np.ndarray, sp.csr_matrix]:
+        """The part of the residual that depends on u besides contact:
+        :math:`f_{int}(u) - f_{follow}(u, t)` at the step's pseudo-time ``time``, and its
+        derivative (the bulk tangent minus the load stiffness of the follower loads)."""
+        f, K = self.internal_force_and_tangent(u)
+        if not self.followers:
+            return f, K
+        x = self.coordinates(u)
+        for load in self.followers:
+            fl, Kl = load.force_and_tangent(x, self.time, self.n_dofs)
+            f = f - fl
+            K = K - Kl
+        return f, K.tocsr()
 
     def inverted_points(self) -> int:
         """Integration points with J <= 0 at the last finite-strain evaluation."""

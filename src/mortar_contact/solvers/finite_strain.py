@@ -79,6 +79,9 @@ def energy_step(system, u: np.ndarray, du: np.ndarray, f: np.ndarray, R: np.ndar
     step length alpha with the Armijo decrease :math:`\\Pi(u + \\alpha\\,\\Delta u) \\le
     \\Pi(u) + c\\,\\alpha\\,R\\cdot\\Delta u` of the potential energy (``R`` the residual
     on the free DOFs, ``du`` the full-length correction); 1 when none qualifies."""
+    if system.followers:
+        # (a follower load has no potential: the step length only keeps J > 0)
+        return step_length(system, u, du)
     pi0 = energy(system, u, f)
     slope = float(R @ du[system.free])
     if not np.isfinite(pi0) or slope >= 0.0:
@@ -127,7 +130,7 @@ def hyperelastic_step(system, u: np.ndarray, f: np.ndarray):
     ref = None
     u = first_iterate(system, system.u, u)
     for it in range(s.max_iterations):
-        f_int, K = system.internal_force_and_tangent(u)
+        f_int, K = system.residual_force_and_tangent(u)
         if system.inverted_points():
             raise ConvergenceError(
                 f"{system.inverted_points()} integration points inverted (J <= 0)", history

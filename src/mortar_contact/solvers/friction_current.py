@@ -211,7 +211,7 @@ def solve_frictional_step_current(system, load_factor: float):
         bound = law.bound(lam_hat)
         if finite:
             # the bulk linearised at u: f_int(u) + K_T (v - u) on the free DOFs
-            f_int, K_T = system.internal_force_and_tangent(u)
+            f_int, K_T = system.residual_force_and_tangent(u)
             Kff = K_T[free][:, free].tocsr()
             fhat = f[free] - f_int[free] + Kff @ u[free]
             R = (f_int - f - c.Bt @ lam_n - Ft @ lam_t.ravel())[free]

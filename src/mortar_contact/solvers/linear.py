@@ -201,14 +201,15 @@ class DirectCondensed:
 
 class TangentBulk:
     """Finite strain for a condensed back end (mixed in before it): the residual
-    :math:`R = f_{int}(u) - f - B^T\\lambda` and the bulk tangent :math:`K_T(u)` of each
+    :math:`R = f_{int}(u) - f_{follow}(u) - f - B^T\\lambda` and the bulk tangent
+    (with the follower loads' stiffness) :math:`K_T(u)` of each
     iterate in place of the fixed stiffness (``Kff``), and the step length that keeps
     every element's J > 0."""
 
     def residual(self, u: np.ndarray, c, lam: np.ndarray) -> np.ndarray:
         """:math:`R = f_{int}(u) - f - B^T\\lambda`; keeps :math:`K_T(u)` for the solve
         that follows."""
-        f_int, K = self.system.internal_force_and_tangent(u)
+        f_int, K = self.system.residual_force_and_tangent(u)
         free = self.system.free
         self._K = K
         self.Kff = K[free][:, free].tocsr()
