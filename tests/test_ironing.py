@@ -69,3 +69,16 @@ def test_ironing_meshes_have_the_spec_geometry():
     np.testing.assert_allclose(r, 1.0, atol=1e-12)
     assert {"die_top", "die_sym", "die_side"} <= set(die3.boundaries)
     assert {"slab_contact", "slab_bottom", "slab_sym"} <= set(slab3.boundaries)
+
+
+def test_ironing3d_first_steps():
+    """The 3D half model on its default mesh, the first two indentation steps: they
+    converge, the reactions balance to 1e-9, and the die is pushed down (Fz < 0) with Fx
+    small against it (friction only resists the slab's lateral bulge)."""
+    from examples import ironing3d
+
+    rec = ironing3d.run(1, "tet", 0.3, 0.1, verbose=False)
+    assert rec["converged"] and rec["n_steps"] == 2
+    assert rec["equilibrium_max"] < 1e-9
+    assert rec["Fz"][-1] < rec["Fz"][0] < 0
+    assert abs(rec["Fx"][-1]) < 0.1 * abs(rec["Fz"][-1])
