@@ -253,3 +253,72 @@ def facet3_normals(
         shape=(3 * n_nodes, 3 * n_nodes),
     )
     return n, (Pm @ dv).tocsr()
+
+
+def symmetry_plane_nodes(surface, s_dofs: np.ndarray, dof_to_free: np.ndarray,
+                         dims: tuple[int, ...] = (2,)) -> np.ndarray:  # fmt: skip
+    """(n_nodes,) the coordinate axis of the symmetry plane each slave node lies on, or -1:
+    a node on the boundary of the slave surface (the end of a 2D chain, a 3D edge that one
+    facet uses) whose displacement is prescribed along exactly one axis, the others free,
+    while its neighbour along the surface moves freely along that axis (a roller on a
+    symmetry line or plane of a half or quarter model, not a constraint of the whole
+    surface). Only for the
+    surfaces of the dimensions ``dims``: by default 2D; in 3D the turned normals of such
+    nodes make the frictional sets cycle in the ironing3d half model (its first steps no
+    longer converge), which is not yet understood, so 3D keeps the one-sided normals."""
+    n = surface.n_nodes
+    facets = surface.facets
+    dim = s_dofs.shape[1]
+    if dim not in dims:
+        return np.full(n, -1)
+    if facets.shape[1] == 2:
+        edge = np.zeros(n, dtype=bool)
+        edge[surface.prev_node < 0] = True
+        edge[surface.next_node < 0] = True
+    else:
+        e = np.sort(np.stack([facets, np.roll(facets, -1, axis=1)], axis=2).reshape(-1, 2), axis=1)
+        key = e[:, 0] * np.int64(n) + e[:, 1]
+        uniq, count = np.unique(key, return_counts=True)
+        once = uniq[count == 1]
+        edge = np.zeros(n, dtype=bool)
+        edge[once // n] = True
+        edge[once % n] = True
+    fixed = dof_to_free[s_dofs] < 0  # (n, dim)
+    one = edge & (fixed.sum(axis=1) == 1)
+    axis = np.argmax(fixed, axis=1)
+    if facets.shape[1] == 2:
+        # a plane of symmetry, not a constraint of the whole surface: the chain neighbour
+        # moves freely along that axis
+        nb = np.where(surface.next_node >= 0, surface.next_node, surface.prev_node)
+        free_nb = ~fixed[np.maximum(nb, 0), axis] & (nb >= 0)
+        one &= free_nb
+    return np.where(one, axis, -1)
+
+
+def in_symmetry_planes(n: np.ndarray, dn: sp.csr_matrix | None, axis: np.ndarray):
+    """The nodal normals of the nodes on a symmetry plane (``axis[j]`` >= 0, from
+    :func:`symmetry_plane_nodes`) turned into the plane, :math:`n' = P n/|P n|` with
+    :math:`P = I - e e^T`: the normal of the node with its mirror image's facets (their
+    out-of-plane components cancel). Derivative rows :math:`J\\,\\delta n_j` with
+    :math:`J = (I - n'n'^T) P / |P n|` (rows dim j + c)."""
+    on = np.flatnonzero(axis >= 0)
+    if on.size == 0:
+        return n, dn
+    dim = n.shape[1]
+    P = np.repeat(np.eye(dim)[None], on.size, axis=0)
+    P[np.arange(on.size), axis[on], axis[on]] = 0.0
+    pn = np.einsum("jab,jb->ja", P, n[on])
+    size = np.linalg.norm(pn, axis=1)
+    ok = size > 0.5 * np.linalg.norm(n[on], axis=1)  # (a normal along the axis stays)
+    on, P, pn, size = on[ok], P[ok], pn[ok], size[ok]
+    out = n.copy()
+    out[on] = pn / size[:, None]
+    if dn is None or on.size == 0:
+        return out, dn
+    J = (np.eye(dim)[None] - out[on][:, :, None] * out[on][:, None, :]) @ P / size[:, None, None]
+    n_rows = dn.shape[0]
+    T = sp.identity(n_rows, format="lil")
+    for q, j in enumerate(on):
+        rows = dim * j + np.arange(dim)
+        T[np.ix_(rows, rows)] = J[q]
+    return out, (T.tocsr() @ dn).tocsr()

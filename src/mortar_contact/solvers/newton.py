@@ -96,19 +96,33 @@ class _PairData:
     #: the nodal normals of the reference configuration, weighted by its coverage (set by
     #: the first evaluation there, :func:`_reference_base`)
     normals0: np.ndarray | None = None
+    #: per slave node: the axis of the symmetry plane it lies on, or -1
+    #: (conditions.normals.symmetry_plane_nodes)
+    planes: np.ndarray | None = None
 
 
-def _normal_rule(surface, xs: np.ndarray, s_dofs: np.ndarray, n_dofs: int, derivative: bool):
+def _normal_rule(surface, xs: np.ndarray, s_dofs: np.ndarray, n_dofs: int, derivative: bool,
+                 planes: np.ndarray | None = None):  # fmt: skip
     """The covered-area weighted nodal normals of a slave surface at the coordinates
     ``xs`` (:mod:`mortar_contact.conditions.normals`), as the rule the assemblers call
     with the coverage of their segmentation; with ``derivative`` it also returns the
-    sparse derivative of the normals."""
-    from mortar_contact.conditions.normals import facet3_normals, line2_normals
+    sparse derivative of the normals. The nodes on a symmetry plane (``planes``,
+    :func:`~mortar_contact.conditions.normals.symmetry_plane_nodes`) have their normals
+    turned into it."""
+    from mortar_contact.conditions.normals import (
+        facet3_normals,
+        in_symmetry_planes,
+        line2_normals,
+    )
 
     dofs = s_dofs if derivative else None
     if xs.shape[1] == 3:
-        return lambda cov: facet3_normals(surface.facets, xs, cov, dofs, n_dofs)
-    return lambda cov: line2_normals(surface, xs, cov, dofs, n_dofs)
+        rule = lambda cov: facet3_normals(surface.facets, xs, cov, dofs, n_dofs)  # noqa: E731
+    else:
+        rule = lambda cov: line2_normals(surface, xs, cov, dofs, n_dofs)  # noqa: E731
+    if planes is None or not np.any(planes >= 0):
+        return rule
+    return lambda cov: in_symmetry_planes(*rule(cov), planes)
 
 
 #: Wall time of the phases of the step being solved (search, segmentation, kernels,
@@ -185,10 +199,14 @@ def _pair_data(system, pair, u0: np.ndarray, reach, extra=None) -> _PairData:
     eps = normal_enforcement(system.formulation).parameter(pair.e_min, h_elem, h)
     X = system.X[s_nodes]
     size0 = pair.slave.facet_areas(X) if xs.shape[1] == 3 else pair.slave.facet_lengths(X)
+    from mortar_contact.conditions.normals import symmetry_plane_nodes
+
+    s_dofs = system.node_dofs[s_nodes]
     return _PairData(
-        s_nodes=s_nodes, m_nodes=m_nodes, s_dofs=system.node_dofs[s_nodes],
+        s_nodes=s_nodes, m_nodes=m_nodes, s_dofs=s_dofs,
         m_dofs=system.node_dofs[m_nodes], sf=pair.slave.facets, mf=pair.master.facets,
         cand_s=cs, cand_m=cm, h=h, h_elem=h_elem, w=w, eps=eps, size0=size0,
+        planes=symmetry_plane_nodes(pair.slave, s_dofs, system.dof_to_free),
     )  # fmt: skip
 
 
@@ -280,7 +298,7 @@ def _evaluate_current(system, pdata, pairs, u, nv: bool = False,
         if nv or pd.normals0 is None:
             # current normals (with their derivative), or the reference ones at the first
             # evaluation of a step, which is at the reference configuration
-            normals = _normal_rule(pair.slave, xs, pd.s_dofs, system.n_dofs, nv)
+            normals = _normal_rule(pair.slave, xs, pd.s_dofs, system.n_dofs, nv, pd.planes)
         else:
             normals = pd.normals0
         basis = system.formulation.basis
