@@ -82,3 +82,19 @@ def test_ironing3d_first_steps():
     assert rec["equilibrium_max"] < 1e-9
     assert rec["Fz"][-1] < rec["Fz"][0] < 0
     assert abs(rec["Fx"][-1]) < 0.1 * abs(rec["Fz"][-1])
+
+
+def test_ironing2d_writes_its_json_and_plot(tmp_path):
+    """The command line: two steps on the built-in level 1 write the JSON record with the
+    keys the issue names, and the force plot."""
+    import json
+
+    from examples import ironing2d
+
+    out, png = tmp_path / "out.json", tmp_path / "forces.png"
+    ironing2d.main(["--t-end", "0.1", "--quiet", "--json", str(out), "--plot", str(png)])
+    (rec,) = json.loads(out.read_text())
+    for key in ("t", "Fx", "Fy", "newton_iterations", "converged", "n_dofs", "time_total_s"):
+        assert key in rec
+    assert rec["t"] == [0.05, 0.1] and rec["converged"]
+    assert png.stat().st_size > 1000
