@@ -35,6 +35,8 @@ import numba
 import numpy as np
 import scipy.sparse as sp
 
+from mortar_contact.elasticity import _adjugate3
+
 #: law codes of the kernel
 NEO_HOOKEAN = 0
 ST_VENANT_KIRCHHOFF = 1
@@ -51,16 +53,7 @@ def _inverse(A, out):
         out[0, 1] = -A[0, 1] / det
         out[1, 0] = -A[1, 0] / det
         return det
-    out[0, 0] = A[1, 1] * A[2, 2] - A[1, 2] * A[2, 1]
-    out[0, 1] = A[0, 2] * A[2, 1] - A[0, 1] * A[2, 2]
-    out[0, 2] = A[0, 1] * A[1, 2] - A[0, 2] * A[1, 1]
-    out[1, 0] = A[1, 2] * A[2, 0] - A[1, 0] * A[2, 2]
-    out[1, 1] = A[0, 0] * A[2, 2] - A[0, 2] * A[2, 0]
-    out[1, 2] = A[0, 2] * A[1, 0] - A[0, 0] * A[1, 2]
-    out[2, 0] = A[1, 0] * A[2, 1] - A[1, 1] * A[2, 0]
-    out[2, 1] = A[0, 1] * A[2, 0] - A[0, 0] * A[2, 1]
-    out[2, 2] = A[0, 0] * A[1, 1] - A[0, 1] * A[1, 0]
-    det = A[0, 0] * out[0, 0] + A[0, 1] * out[1, 0] + A[0, 2] * out[2, 0]
+    det = _adjugate3(A, out)
     for i in range(3):
         for j in range(3):
             out[i, j] /= det
