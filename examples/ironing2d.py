@@ -129,22 +129,25 @@ def jitter(t: np.ndarray, F: np.ndarray) -> float:
     return float((F - smooth).max() - (F - smooth).min()) / abs(float(F.mean()))
 
 
-def window_measures(t: np.ndarray, Fx: np.ndarray, Fy: np.ndarray, its: list) -> dict:
-    """The SPEC's derived measures over the steady window."""
+def window_measures(t: np.ndarray, Fx: np.ndarray, Fn: np.ndarray, its: list,
+                    normal: str = "Fy") -> dict:  # fmt: skip
+    """The SPEC's derived measures over the steady window, of Fx and of the normal force
+    ``Fn`` (named ``normal``: Fy in 2D, Fz in 3D)."""
     sel = (t >= WINDOW[0] - 1e-9) & (t <= WINDOW[1] + 1e-9)
     if sel.sum() < 4:
         return {}
-    tw, fx, fy = t[sel], Fx[sel], Fy[sel]
+    tw, fx, fn = t[sel], Fx[sel], Fn[sel]
     its_w = [i for i, s in zip(its, sel, strict=False) if s]
-    return dict(
-        mean_Fx=float(fx.mean()), mean_Fy=float(fy.mean()),
-        ratio_Fx_Fy=float(fx.mean() / fy.mean()),
-        Fy_osc=oscillation(tw, fy, 2), Fx_osc=oscillation(tw, fx, 2),
-        Fy_osc_linear=oscillation(tw, fy, 1), Fx_osc_linear=oscillation(tw, fx, 1),
-        Fy_jitter=jitter(tw, fy), Fx_jitter=jitter(tw, fx),
-        Fx_range_over_Fy=float(fx.max() - fx.min()) / abs(float(fy.mean())),
-        newton_window=[min(its_w), statistics.median(its_w), max(its_w)],
-    )  # fmt: skip
+    n = normal
+    return {
+        "mean_Fx": float(fx.mean()), f"mean_{n}": float(fn.mean()),
+        f"ratio_Fx_{n}": float(fx.mean() / fn.mean()),
+        f"{n}_osc": oscillation(tw, fn, 2), "Fx_osc": oscillation(tw, fx, 2),
+        f"{n}_osc_linear": oscillation(tw, fn, 1), "Fx_osc_linear": oscillation(tw, fx, 1),
+        f"{n}_jitter": jitter(tw, fn), "Fx_jitter": jitter(tw, fx),
+        f"Fx_range_over_{n}": float(fx.max() - fx.min()) / abs(float(fn.mean())),
+        "newton_window": [min(its_w), statistics.median(its_w), max(its_w)],
+    }  # fmt: skip
 
 
 def run(mesh: str | None, level: int, mu: float, t_end: float, verbose: bool = True) -> dict:
@@ -197,8 +200,9 @@ def run(mesh: str | None, level: int, mu: float, t_end: float, verbose: bool = T
     return rec
 
 
-def report(rec: dict) -> None:
-    """Print the summary of one record."""
+def report(rec: dict, normal: str = "Fy") -> None:
+    """Print the summary of one record (``normal``: the name of the normal force)."""
+    n = normal
     print(f"\n{rec['mesh']}, mu = {rec['mu']}: {rec['n_dofs']} DOFs, {rec['n_steps']} steps, "
           f"converged {rec['converged']}, {rec['time_total_s']:.1f} s "
           f"(first step {rec['time_first_step_s'] or 0:.1f} s)")  # fmt: skip
@@ -209,19 +213,19 @@ def report(rec: dict) -> None:
             rec["newton_all"], rec.get("newton_window")))  # fmt: skip
         print(f"  |die top + slab bottom reactions| / |F| <= {rec['equilibrium_max']:.1e}; "
               f"steps split: {rec['split_steps']}")  # fmt: skip
-    if "mean_Fy" in rec:
-        print(f"  window t in {list(WINDOW)}: mean Fx {rec['mean_Fx']:.4f}, mean Fy "
-              f"{rec['mean_Fy']:.4f}, Fx/Fy {rec['ratio_Fx_Fy']:.4f}; oscillation "
-              f"(quadratic trend) Fy {100 * rec['Fy_osc']:.3f} %, Fx {100 * rec['Fx_osc']:.3f} "
-              f"%; (linear) Fy {100 * rec['Fy_osc_linear']:.3f} %, "
+    if f"mean_{n}" in rec:
+        print(f"  window t in {list(WINDOW)}: mean Fx {rec['mean_Fx']:.4f}, mean {n} "
+              f"{rec[f'mean_{n}']:.4f}, Fx/{n} {rec[f'ratio_Fx_{n}']:.4f}; oscillation "
+              f"(quadratic trend) {n} {100 * rec[f'{n}_osc']:.3f} %, Fx "
+              f"{100 * rec['Fx_osc']:.3f} %; (linear) {n} {100 * rec[f'{n}_osc_linear']:.3f} %, "
               f"Fx {100 * rec['Fx_osc_linear']:.3f} %; jitter about a degree-"
-              f"{JITTER_DEGREE} trend Fy {100 * rec['Fy_jitter']:.3f} %, Fx "
-              f"{100 * rec['Fx_jitter']:.3f} %; (max - min Fx) / |mean Fy| "
-              f"{100 * rec['Fx_range_over_Fy']:.3f} %")  # fmt: skip
+              f"{JITTER_DEGREE} trend {n} {100 * rec[f'{n}_jitter']:.3f} %, Fx "
+              f"{100 * rec['Fx_jitter']:.3f} %; (max - min Fx) / |mean {n}| "
+              f"{100 * rec[f'Fx_range_over_{n}']:.3f} %")  # fmt: skip
 
 
-def plot(records: list[dict], path: str) -> None:
-    """Fx and Fy against t, one line per record."""
+def plot(records: list[dict], path: str, normal: str = "Fy") -> None:
+    """Fx and the normal force (``normal``) against t, one line per record."""
     from hertz2d import pyplot, save_figure
 
     plt = pyplot()
@@ -229,9 +233,9 @@ def plot(records: list[dict], path: str) -> None:
     for rec in records:
         label = f"{Path(str(rec['mesh'])).name}, mu = {rec['mu']}"
         axes[0].plot(rec["t"], rec["Fx"], label=label)
-        axes[1].plot(rec["t"], rec["Fy"], label=label)
+        axes[1].plot(rec["t"], rec[normal], label=label)
     axes[0].set_ylabel("Fx (die top)")
-    axes[1].set_ylabel("Fy (die top)")
+    axes[1].set_ylabel(f"{normal} (die top)")
     axes[1].set_xlabel("t")
     for ax in axes:
         ax.axvspan(*WINDOW, color="0.9")

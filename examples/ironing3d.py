@@ -43,11 +43,12 @@ from ironing2d import (  # noqa: E402  (the SPEC's materials, load path and meas
     E_SLAB,
     NU,
     T_END,
-    WINDOW,
-    oscillation,
+    plot,
+    report,
     step_times,
     u_x,
     u_y,
+    window_measures,
 )
 
 
@@ -111,53 +112,9 @@ def run(level: int, kind: str, mu: float, t_end: float, verbose: bool = True) ->
         equilibrium_max=max(dF) if dF else None, substeps=substeps,
         split_steps=int(sum(k > 1 for k in substeps)),
     )  # fmt: skip
-    t_arr = np.array(ts)
-    sel = (t_arr >= WINDOW[0] - 1e-9) & (t_arr <= WINDOW[1] + 1e-9)
-    if sel.sum() >= 4:
-        tw, fx, fz = t_arr[sel], F[sel, 0], F[sel, 2]
-        its_w = [i for i, s in zip(its, sel, strict=False) if s]
-        rec.update(mean_Fx=float(fx.mean()), mean_Fz=float(fz.mean()),
-                   ratio_Fx_Fz=float(fx.mean() / fz.mean()),
-                   Fz_osc=oscillation(tw, fz, 2), Fx_osc=oscillation(tw, fx, 2),
-                   Fz_osc_linear=oscillation(tw, fz, 1), Fx_osc_linear=oscillation(tw, fx, 1),
-                   newton_window=[min(its_w), statistics.median(its_w), max(its_w)])  # fmt: skip
+    if its:
+        rec.update(window_measures(np.array(ts), F[:, 0], F[:, 2], its, normal="Fz"))
     return rec
-
-
-def report(rec: dict) -> None:
-    print(f"\n{rec['mesh']}, mu = {rec['mu']}: {rec['n_dofs']} DOFs, {rec['n_steps']} steps, "
-          f"converged {rec['converged']}, {rec['time_total_s']:.1f} s "
-          f"(first step {rec['time_first_step_s'] or 0:.1f} s)")  # fmt: skip
-    if rec.get("failure"):
-        print("  failed at", rec["failure"])
-    if rec["newton_all"]:
-        print(f"  Newton iterations min/median/max: all steps {rec['newton_all']} / window "
-              f"{rec.get('newton_window')}; steps split: {rec['split_steps']}; "
-              f"|top + bottom reactions| / |F| <= {rec['equilibrium_max']:.1e}")  # fmt: skip
-    if "mean_Fz" in rec:
-        print(f"  window t in {list(WINDOW)}: mean Fx {rec['mean_Fx']:.4f}, mean Fz "
-              f"{rec['mean_Fz']:.4f}, Fx/Fz {rec['ratio_Fx_Fz']:.4f}; oscillation "
-              f"(quadratic trend) Fz {100 * rec['Fz_osc']:.3f} %, Fx {100 * rec['Fx_osc']:.3f} "
-              f"%; (linear) Fz {100 * rec['Fz_osc_linear']:.3f} %, "
-              f"Fx {100 * rec['Fx_osc_linear']:.3f} %")  # fmt: skip
-
-
-def plot(records: list[dict], path: str) -> None:
-    from hertz2d import pyplot, save_figure
-
-    plt = pyplot()
-    fig, axes = plt.subplots(2, 1, figsize=(7, 6), sharex=True)
-    for rec in records:
-        label = f"{rec['mesh']}, mu = {rec['mu']}"
-        axes[0].plot(rec["t"], rec["Fx"], label=label)
-        axes[1].plot(rec["t"], rec["Fz"], label=label)
-    axes[0].set_ylabel("Fx (die top)")
-    axes[1].set_ylabel("Fz (die top)")
-    axes[1].set_xlabel("t")
-    for ax in axes:
-        ax.axvspan(*WINDOW, color="0.9")
-        ax.legend(fontsize=8)
-    save_figure(fig, path)
 
 
 def main(argv=None) -> list[dict]:
@@ -176,13 +133,13 @@ def main(argv=None) -> list[dict]:
     records = []
     for level in args.level:
         rec = run(level, args.kind, args.mu, args.t_end, verbose=not args.quiet)
-        report(rec)
+        report(rec, normal="Fz")
         records.append(rec)
     if args.json:
         Path(args.json).write_text(json.dumps(records, indent=1))
         print(f"wrote {args.json}")
     if args.plot:
-        plot(records, args.plot)
+        plot(records, args.plot, normal="Fz")
     return records
 
 
