@@ -42,6 +42,7 @@ Three kernels are derived, each with its exact derivatives:
 from __future__ import annotations
 
 import sys
+from dataclasses import dataclass
 from pathlib import Path
 
 import sympy as sp
@@ -61,7 +62,34 @@ def _syms(prefix: str, n: int) -> list[sp.Symbol]:
     return list(sp.symbols(f"{prefix}0:{n}", real=True))
 
 
-def pair_moments() -> Kernel:
+@dataclass
+class PairGeometry:
+    """The projection of a master segment onto a slave segment, as kernel steps.
+
+    ``inter`` = (L, xi1, xi2, xia, xib): the slave length, the slave coordinates of the
+    projected master nodes and the overlap ends selected by the case flags; ``steps``
+    assigns them and their gradients with respect to the eight coordinates ``(s1, s2, m1,
+    m2)``; :meth:`chain` differentiates expressions of the intermediates by the chain rule.
+    """
+
+    xs: list
+    xm: list
+    case: list
+    inter: tuple
+    steps: list
+    grads: dict
+
+    def chain(self, exprs: list) -> dict:
+        """``{(r, k): d exprs[r] / d coordinate k}`` through the intermediates."""
+        jac = {}
+        for r, e in enumerate(exprs):
+            parts = [(v, sp.diff(e, v)) for v in self.inter]
+            for k in range(8):
+                jac[(r, k)] = sp.Add(*[p * self.grads[v][k] for v, p in parts if p != 0])
+        return jac
+
+
+def pair_geometry() -> PairGeometry:
     xs = _syms("s", 4)
     xm = _syms("m", 4)
     ka1, ka2, kb1, kb2 = sp.symbols("ka1 ka2 kb1 kb2", real=True)
@@ -81,26 +109,6 @@ def pair_moments() -> Kernel:
     }
     defs[xia] = -(1 - ka1 - ka2) + ka1 * xi1 + ka2 * xi2
     defs[xib] = (1 - kb1 - kb2) + kb1 * xi1 + kb2 * xi2
-
-    xi = sp.Symbol("xi", real=True)
-    N = [(1 - xi) / 2, (1 + xi) / 2]
-    eta = (2 * xi - xi1 - xi2) / (xi2 - xi1)
-    NM = [(1 - eta) / 2, (1 + eta) / 2]
-
-    def integral(f):
-        return sp.factor(sp.integrate(sp.expand(L / 2 * f), (xi, xia, xib)))
-
-    vals = [
-        integral(N[0] * N[0]),
-        integral(N[0] * N[1]),
-        integral(N[1] * N[1]),
-        integral(N[0]),
-        integral(N[1]),
-        integral(N[0] * NM[0]),
-        integral(N[0] * NM[1]),
-        integral(N[1] * NM[0]),
-        integral(N[1] * NM[1]),
-    ]
     # Gradients of the intermediates with respect to the 8 coordinates.
     steps = []
     grads = {}
@@ -124,22 +132,41 @@ def pair_moments() -> Kernel:
             )
             gv.append(g)
         grads[v] = gv
-    inter = [L, xi1, xi2, xia, xib]
+    return PairGeometry(xs, xm, [ka1, ka2, kb1, kb2], (L, xi1, xi2, xia, xib), steps, grads)
+
+
+def pair_moments() -> Kernel:
+    g = pair_geometry()
+    L, xi1, xi2, xia, xib = g.inter
+    xi = sp.Symbol("xi", real=True)
+    N = [(1 - xi) / 2, (1 + xi) / 2]
+    eta = (2 * xi - xi1 - xi2) / (xi2 - xi1)
+    NM = [(1 - eta) / 2, (1 + eta) / 2]
+
+    def integral(f):
+        return sp.factor(sp.integrate(sp.expand(L / 2 * f), (xi, xia, xib)))
+
+    vals = [
+        integral(N[0] * N[0]),
+        integral(N[0] * N[1]),
+        integral(N[1] * N[1]),
+        integral(N[0]),
+        integral(N[1]),
+        integral(N[0] * NM[0]),
+        integral(N[0] * NM[1]),
+        integral(N[1] * NM[0]),
+        integral(N[1] * NM[1]),
+    ]
     val = {(r,): e for r, e in enumerate(vals)}
-    jac = {}
-    for r, e in enumerate(vals):
-        parts = [(v, sp.diff(e, v)) for v in inter]
-        for k in range(8):
-            jac[(r, k)] = sp.Add(*[p * grads[v][k] for v, p in parts if p != 0])
     return Kernel(
         name="line2_pair_moments",
         doc=(
             "Moments Me(11,12,22), De(1,2), Q(11,12,21,22) of one slave/master segment pair "
             "and their derivatives w.r.t. (s1, s2, m1, m2)."
         ),
-        inputs=[("xs", xs), ("xm", xm), ("case", [ka1, ka2, kb1, kb2])],
-        outputs=[("val", (9,), val), ("jac", (9, 8), jac)],
-        steps=steps,
+        inputs=[("xs", g.xs), ("xm", g.xm), ("case", g.case)],
+        outputs=[("val", (9,), val), ("jac", (9, 8), g.chain(vals))],
+        steps=g.steps,
     )
 
 

@@ -73,6 +73,8 @@ KINEMATICS = {"geometry": "reference", "normals": None}
 #: with the variation of the normals)
 LAW = None
 LAWS = {"linear": None, "neo-hookean": mc.NeoHookean, "svk": mc.StVenantKirchhoff}
+#: the contact geometry takes the smoothed master curve (``--smooth-master``)
+SMOOTH_MASTER = False
 
 
 def add_kinematics_arguments(ap) -> None:
@@ -83,6 +85,13 @@ def add_kinematics_arguments(ap) -> None:
     ap.add_argument("--normals", default=None, choices=["master", "slave"],
                     help="the master's normals projected onto the slave, or the slave's "
                          "(default: master with the reference geometry, else slave)")  # fmt: skip
+
+
+def add_smoothing_argument(ap) -> None:
+    """``--smooth-master``: the smoothed master curve (ContactPair.smooth_master)."""
+    ap.add_argument("--smooth-master", action="store_true",
+                    help="contact against a smooth Hermite curve through the master nodes "
+                         "instead of its facets")  # fmt: skip
 
 
 def kinematics_record() -> dict:
@@ -117,7 +126,8 @@ def build_problem(cyl, block, method: str, settings=None):
         mc.DirichletBC(sb, "block_sym", (0,)),
         mc.DirichletBC(sc, "cyl_top", (1,), -APPROACH),
     ]
-    pair = mc.ContactPair(slave=(sc, "cyl_contact"), master=(sb, "block_contact"))
+    pair = mc.ContactPair(slave=(sc, "cyl_contact"), master=(sb, "block_contact"),
+                          smooth_master=SMOOTH_MASTER)  # fmt: skip
     if isinstance(method, str):
         method = {"alm": mc.ALM, "penalty": mc.Penalty}[method](basis=BASIS)
     if settings is None:
@@ -406,7 +416,10 @@ def main(argv=None) -> list[dict]:
                          "with normal variation; dP_small_strain compares the reaction with "
                          "the linear solution of the same kinematics)")  # fmt: skip
     add_kinematics_arguments(ap)
+    add_smoothing_argument(ap)
     args = ap.parse_args(argv)
+    global SMOOTH_MASTER
+    SMOOTH_MASTER = args.smooth_master
     KINEMATICS.update(geometry=args.geometry, normals=args.normals)
     set_law(args.law)
     cases = []
@@ -444,6 +457,7 @@ def main(argv=None) -> list[dict]:
         rec.update(kinematics_record())
         rec["approach"] = APPROACH
         rec["law"] = args.law
+        rec["smooth_master"] = SMOOTH_MASTER
         if LAW is not None:
             rec["dP_small_strain"] = small_strain_difference(load, args.method, rec)
         rec["time_elastic_s"] = elastic_solve_time(load, None, args.repeat)

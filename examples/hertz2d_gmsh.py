@@ -39,8 +39,10 @@ GROUPS_1D = ((11, "cyl_contact"), (12, "cyl_top"), (13, "cyl_sym"), (21, "block_
              (25, "block_right"))  # fmt: skip
 
 
-def make_mesh(h_c: float, path: str) -> int:
-    """Write the mesh of contact-zone size ``h_c`` to ``path``; returns its node count."""
+def make_mesh(h_c: float, path: str, block_ratio: float = 1.0) -> int:
+    """Write the mesh of contact-zone size ``h_c`` to ``path``; returns its node count.
+    ``block_ratio``: the block's contact zone takes ``block_ratio * h_c`` (a master coarser
+    than the slave; each body then has its own size field, restricted to its surface)."""
     import gmsh
 
     gmsh.initialize()
@@ -61,13 +63,32 @@ def make_mesh(h_c: float, path: str) -> int:
         block = g.addPlaneSurface([g.addCurveLoop(lines)])
         g.synchronize()
         field = gmsh.model.mesh.field
-        dist = field.add("Distance")
-        field.setNumbers(dist, "PointsList", [c_origin, b[0]])
-        thr = field.add("Threshold")
-        for name, value in (("InField", dist), ("SizeMin", h_c), ("SizeMax", HFAR),
-                            ("DistMin", ZONE), ("DistMax", RFAR)):  # fmt: skip
-            field.setNumber(thr, name, value)
-        field.setAsBackgroundMesh(thr)
+
+        def threshold(points, size):
+            dist = field.add("Distance")
+            field.setNumbers(dist, "PointsList", points)
+            thr = field.add("Threshold")
+            for name, value in (("InField", dist), ("SizeMin", size), ("SizeMax", HFAR),
+                                ("DistMin", ZONE), ("DistMax", RFAR)):  # fmt: skip
+                field.setNumber(thr, name, value)
+            return thr
+
+        if block_ratio == 1.0:
+            field.setAsBackgroundMesh(threshold([c_origin, b[0]], h_c))
+        else:
+            parts = []
+            for pts, size, surf, crv in (
+                ([c_origin], h_c, cylinder, [arc, top, sym]),
+                ([b[0]], min(block_ratio * h_c, HFAR), block, lines),
+            ):
+                res = field.add("Restrict")
+                field.setNumber(res, "InField", threshold(pts, size))
+                field.setNumbers(res, "SurfacesList", [surf])
+                field.setNumbers(res, "CurvesList", crv)
+                parts.append(res)
+            both = field.add("Min")
+            field.setNumbers(both, "FieldsList", parts)
+            field.setAsBackgroundMesh(both)
         for name, value in (("Mesh.MeshSizeExtendFromBoundary", 0), ("Mesh.MeshSizeFromPoints", 0),
                             ("Mesh.MeshSizeFromCurvature", 0), ("Mesh.Algorithm", 6),
                             ("Mesh.MshFileVersion", 4.1)):  # fmt: skip
@@ -93,17 +114,23 @@ def main(argv=None) -> list[dict]:
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("--h", type=float, nargs="+", default=[0.1, 0.05, 0.04, 0.02])
     ap.add_argument("--out", default=".", help="directory of the .msh files")
+    ap.add_argument("--block-ratio", type=float, default=1.0,
+                    help="the block's contact-zone size over the cylinder's (a coarser "
+                    "master: 4 gives the coarse-master case of the smoothing study)")  # fmt: skip
     ap.add_argument("--vtu", metavar="DIR", help="also write every mesh as VTU to DIR")
     args = ap.parse_args(argv)
     if any(not 0 < h <= HFAR for h in args.h):
         ap.error(f"--h {args.h}: every size must be in (0, {HFAR}]")
+    if not args.block_ratio > 0:
+        ap.error(f"--block-ratio {args.block_ratio}: must be > 0")
     out = Path(args.out)
     out.mkdir(parents=True, exist_ok=True)
     records = []
     for h in args.h:
-        path = out / f"hertz2d_gmsh_h{h:g}.msh"
+        ratio = "" if args.block_ratio == 1.0 else f"_block{args.block_ratio:g}"
+        path = out / f"hertz2d_gmsh_h{h:g}{ratio}.msh"
         t0 = time.perf_counter()
-        n = make_mesh(h, str(path))
+        n = make_mesh(h, str(path), args.block_ratio)
         records.append(dict(h_c=h, path=str(path), n_nodes=n, time_s=time.perf_counter() - t0))
         print(f"{path}: {n} nodes, {records[-1]['time_s']:.1f} s")
         if args.vtu:

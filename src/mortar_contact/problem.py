@@ -96,12 +96,15 @@ class ContactPair:
     node carries one multiplier, so a slave surface that touches several bodies belongs to
     one pair with all of them as its master. ``friction``: a law of
     :mod:`mortar_contact.friction` (``mc.Coulomb(mu)``, ``mc.Tresca(g)``), or None for
-    frictionless contact.
+    frictionless contact. ``smooth_master``: the contact geometry takes a smooth curve
+    through the master nodes instead of its facets (2D; the Hermite curve of
+    :mod:`mortar_contact.conditions.smoothing`, exact for straight masters).
     """
 
     slave: Surface | tuple[Solid, str]
     master: Surface | SurfaceUnion | tuple[Solid, str] | list
     friction: Coulomb | Tresca | None = None
+    smooth_master: bool = False
 
     def __post_init__(self) -> None:
         if self.friction is not None and not isinstance(self.friction, LAWS):
@@ -116,6 +119,16 @@ class ContactPair:
             self.master = parts[0] if len(parts) == 1 else SurfaceUnion(parts)
         elif isinstance(self.master, tuple):
             self.master = Surface(*self.master)
+        if not isinstance(self.smooth_master, bool):
+            raise ContactInputError(
+                f"ContactPair field 'smooth_master' = {self.smooth_master!r}: must be True "
+                "or False"
+            )
+        if self.smooth_master and self.slave.solid.dim != 2:
+            raise ContactInputError(
+                f"ContactPair field 'smooth_master' = True on a {self.slave.solid.dim}D "
+                "pair: the smoothed master exists for 2D pairs only"
+            )
         for m in surface_parts(self.master):
             if self.slave.solid is m.solid and self.slave.boundary == m.boundary:
                 raise ContactInputError(

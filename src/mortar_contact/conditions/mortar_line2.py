@@ -36,6 +36,7 @@ from mortar_contact.conditions.operators import (
     reference_weights,
     vectorised,
 )
+from mortar_contact.conditions.smoothing import MasterCurve, smooth_master_moments
 
 #: Covered fraction of a slave element below which it carries no dual basis.
 SLIVER = 1e-10
@@ -66,6 +67,7 @@ def assemble_mortar_line2(
     basis: str = "dual",
     rows: np.ndarray | None = None,
     reference_sizes: np.ndarray | None = None,
+    master_curve: MasterCurve | None = None,
 ) -> MortarLine2:
     """Assemble D, M, the weighted gap and their linearisation.
 
@@ -99,6 +101,10 @@ def assemble_mortar_line2(
         Slave segment lengths in the reference configuration: ``D_ref`` of the result
         then holds the covered parts :math:`\\int N_j` measured in the reference lengths
         (the area of the nominal pressure).
+    master_curve : optional
+        The smoothed master (:func:`~mortar_contact.conditions.smoothing.hermite_master_curve`):
+        ``M`` then integrates the dual basis against its Hermite weights, four master
+        nodes per segment; the segmentation stays that of the faceted master.
     """
     standard = basis == "standard"
     order = np.argsort(pair_slave, kind="stable")
@@ -152,6 +158,16 @@ def assemble_mortar_line2(
              dac[:, :, 3], dac[:, :, 4]], axis=2,
         )  # fmt: skip
 
+    # the moments in the layout of the element assembler, with the master nodes of each
+    # pair: the faceted segment's two, or the smoothed curve's stencil of four
+    if master_curve is None:
+        op_vals, op_jac, op_mf = vals[:, _LAYOUT], jac[:, _LAYOUT], master_facets
+    else:
+        op_vals, op_jac = smooth_master_moments(
+            vals[:, _LAYOUT], jac[:, _LAYOUT], xsp, xmp, case, pair_master, master_curve
+        )
+        op_mf = master_curve.stencil
+
     def along(directions, d_directions=None, lam_d=None, rows_d=None):
         """D, M, the weighted gap along ``directions`` (n_slave, 2),
         :math:`\\tilde g^d_j = d_j\\cdot(\\sum_l M_{jl} x_l - \\sum_k D_{jk} x_k)`, its
@@ -160,7 +176,7 @@ def assemble_mortar_line2(
         at ``lam_d``: the operators along the normals, or along a tangent."""
         lam_arr = None if lam_d is None else np.asarray(lam_d, dtype=float)
         out = assemble_operators(
-            vals[:, _LAYOUT], jac[:, _LAYOUT], a, da, xs, xm, slave_facets, master_facets,
+            op_vals, op_jac, a, da, xs, xm, slave_facets, op_mf,
             pair_slave, pair_master, directions, s_dofs, m_dofs, n_dofs, lam_arr, standard,
             rows=rows_d,
         )  # fmt: skip

@@ -99,6 +99,8 @@ class _PairData:
     #: per slave node: the axis of the symmetry plane it lies on, or -1
     #: (conditions.normals.symmetry_plane_nodes)
     planes: np.ndarray | None = None
+    #: the smoothed master (conditions.smoothing.MasterCurve), or None for the faceted one
+    master_curve: object | None = None
 
 
 def _normal_rule(surface, xs: np.ndarray, s_dofs: np.ndarray, n_dofs: int, derivative: bool,
@@ -164,6 +166,7 @@ def _operators(pd: _PairData, xs, xm, normals, n_dofs: int, basis: str,
         out = assemble_mortar_line2(
             xs, xm, pd.sf, pd.mf, seg.slave_facet, seg.master_facet, seg.case, normals,
             pd.s_dofs, pd.m_dofs, n_dofs, basis=basis, rows=rows, reference_sizes=pd.size0,
+            master_curve=pd.master_curve,
         )  # fmt: skip
     t2 = time.perf_counter()
     _TIMINGS["segmentation"] += t1 - t0
@@ -207,7 +210,24 @@ def _pair_data(system, pair, u0: np.ndarray, reach, extra=None) -> _PairData:
         m_dofs=system.node_dofs[m_nodes], sf=pair.slave.facets, mf=pair.master.facets,
         cand_s=cs, cand_m=cm, h=h, h_elem=h_elem, w=w, eps=eps, size0=size0,
         planes=symmetry_plane_nodes(pair.slave, s_dofs, system.dof_to_free),
+        master_curve=_master_curve(system, pair, m_nodes),
     )  # fmt: skip
+
+
+def _master_curve(system, pair, m_nodes: np.ndarray):
+    """The smoothed master of a pair with ``smooth_master`` (2D: the Hermite curve over
+    the reference coordinates of the master nodes ``m_nodes``, with zero end derivatives
+    on symmetry lines; :mod:`mortar_contact.conditions.smoothing`), else None."""
+    if not getattr(pair, "smooth_master", False):
+        return None
+    from mortar_contact.conditions.normals import symmetry_plane_nodes
+    from mortar_contact.conditions.smoothing import hermite_master_curve
+
+    master = pair.master
+    planes = None
+    if hasattr(master, "prev_node"):  # one surface (a union has no chain of its own)
+        planes = symmetry_plane_nodes(master, system.node_dofs[m_nodes], system.dof_to_free)
+    return hermite_master_curve(system.X[m_nodes], master.facets, planes=planes)
 
 
 @dataclass

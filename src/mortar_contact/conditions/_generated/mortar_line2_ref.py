@@ -3,7 +3,7 @@
 Generator: codegen/generate_mortar_line2.py
 Command: python -m codegen.generate_mortar_line2
 sympy: 1.14.0
-Generator source hash: a9a86fbc2ab8afb7
+Generator source hash: fd8328f4d29ea74e
 """
 
 # fmt: off
