@@ -90,8 +90,9 @@ def load_meshes(mesh: str | None, level: int):
     return m.restrict(m.subdomains["die"]), m.restrict(m.subdomains["slab"])
 
 
-def build_problem(die_mesh, slab_mesh, mu: float, settings=None):
-    """The SPEC's problem: ``(problem, die, slab)``."""
+def build_problem(die_mesh, slab_mesh, mu: float, settings=None, smooth_master: bool = False):
+    """The SPEC's problem: ``(problem, die, slab)``; ``smooth_master``: the slab's top as
+    the smoothed master curve (ContactPair.smooth_master)."""
     die = mc.Solid(die_mesh, material=mc.NeoHookean(E=E_DIE, nu=NU), name="die")
     slab = mc.Solid(slab_mesh, material=mc.NeoHookean(E=E_SLAB, nu=NU), name="slab")
     bcs = [
@@ -100,7 +101,8 @@ def build_problem(die_mesh, slab_mesh, mu: float, settings=None):
         mc.DirichletBC(die, "die_top", (1,), 1.0, history=u_y),
     ]
     pair = mc.ContactPair(slave=(die, "die_contact"), master=(slab, "slab_contact"),
-                          friction=mc.Coulomb(mu) if mu > 0 else None)  # fmt: skip
+                          friction=mc.Coulomb(mu) if mu > 0 else None,
+                          smooth_master=smooth_master)  # fmt: skip
     if settings is None:
         # a step that does not converge is halved (up to 3 times): every reported point
         # stays a step end of the SPEC
@@ -150,11 +152,12 @@ def window_measures(t: np.ndarray, Fx: np.ndarray, Fn: np.ndarray, its: list,
     }  # fmt: skip
 
 
-def run(mesh: str | None, level: int, mu: float, t_end: float, verbose: bool = True) -> dict:
+def run(mesh: str | None, level: int, mu: float, t_end: float, verbose: bool = True,
+        smooth_master: bool = False) -> dict:  # fmt: skip
     """All steps of one mesh; the record of the JSON output."""
     die_mesh, slab_mesh = load_meshes(mesh, level)
     t0 = time.perf_counter()
-    problem, die, slab = build_problem(die_mesh, slab_mesh, mu)
+    problem, die, slab = build_problem(die_mesh, slab_mesh, mu, smooth_master=smooth_master)
     top_x = die.boundary_dofs("die_top", (0,))
     top_y = die.boundary_dofs("die_top", (1,))
     off = problem.dof_offset[1]
@@ -186,6 +189,7 @@ def run(mesh: str | None, level: int, mu: float, t_end: float, verbose: bool = T
     t_arr, fx_arr, fy_arr = np.array(ts), np.array(Fx), np.array(Fy)
     rec = dict(
         mesh=mesh if mesh is not None else f"built-in level {level}", mu=mu,
+        smooth_master=smooth_master,
         n_dofs=int(problem.n_dofs), t=ts, Fx=Fx, Fy=Fy, newton_iterations=its,
         converged=converged and len(ts) == len(step_times(t_end)), failure=failure,
         n_steps=len(ts), time_total_s=total, time_first_step_s=t_first,
@@ -253,13 +257,17 @@ def main(argv=None) -> list[dict]:
     ap.add_argument("--json", help="write one record per mesh to this file")
     ap.add_argument("--plot", help="save the force history to this image")
     ap.add_argument("--quiet", action="store_true", help="no line per step")
+    from hertz2d import add_smoothing_argument
+
+    add_smoothing_argument(ap)
     args = ap.parse_args(argv)
     if args.mu < 0 or not np.isfinite(args.mu):
         ap.error(f"--mu {args.mu}: must be a finite number >= 0")
     runs = [(m, 0) for m in args.mesh] if args.mesh else [(None, k) for k in args.level]
     records = []
     for mesh, level in runs:
-        rec = run(mesh, level, args.mu, args.t_end, verbose=not args.quiet)
+        rec = run(mesh, level, args.mu, args.t_end, verbose=not args.quiet,
+                  smooth_master=args.smooth_master)  # fmt: skip
         report(rec)
         records.append(rec)
     if args.json:

@@ -44,7 +44,7 @@ def prescribed(solid, nodes, F, shift=0.0):
             for k, node in enumerate(nodes) for c in range(len(F))]  # fmt: skip
 
 
-def homogeneous_patch(dim, kinds, F, mu, delta):
+def homogeneous_patch(dim, kinds, F, mu, delta, smooth_master=False):
     """A block on a wider base, both Neo-Hookean, non-matching. The base has the
     deformation diag(F) at every node; the block the deformation F, the top prescribed
     (moved by ``delta`` along x in addition: gross slip), the sides loaded by the nominal
@@ -67,7 +67,7 @@ def homogeneous_patch(dim, kinds, F, mu, delta):
         loads += [mc.TractionLoad(block, f"{ax}1", tuple(P[:, d])),
                   mc.TractionLoad(block, f"{ax}0", tuple(-P[:, d]))]  # fmt: skip
     pair = mc.ContactPair(slave=(block, f"{ax_n}0"), master=(base, f"{ax_n}1"),
-                          friction=mc.Coulomb(mu))  # fmt: skip
+                          friction=mc.Coulomb(mu), smooth_master=smooth_master)  # fmt: skip
     return mc.ContactProblem([base, block], [pair], dirichlet=bcs, loads=loads), block
 
 
@@ -76,7 +76,7 @@ KINDS = [(2, ("quad", "tri")), (2, ("tri", "quad")), (3, ("hex", "tet")), (3, ("
 
 @pytest.mark.parametrize("dim, kinds", KINDS, ids=["Q1-P1", "P1-Q1", "hex-tet", "tet-hex"])
 @pytest.mark.parametrize("case", ["stick", "slip"])
-def test_deformed_frictional_patch_is_exact(dim, kinds, case):
+def test_deformed_frictional_patch_is_exact(dim, kinds, case, smooth_master=False):
     """The block compressed by 10 %, stretched sideways and sheared (F upper triangular):
     in stick (mu twice the traction ratio) and in gross slip (the top moved by 0.05
     more, mu the traction ratio itself) the displacement is (F - I) X (+ 0.05) and the
@@ -89,7 +89,7 @@ def test_deformed_frictional_patch_is_exact(dim, kinds, case):
     sigma = P @ F.T / np.linalg.det(F)
     ratio = sigma[0, -1] / -sigma[-1, -1]
     mu, delta = (2.0 * ratio, 0.0) if case == "stick" else (ratio, 0.05)
-    pr, block = homogeneous_patch(dim, kinds, F, mu, delta)
+    pr, block = homogeneous_patch(dim, kinds, F, mu, delta, smooth_master)
     r = pr.solve()
     c = r.contact[0]
     assert c.active.all()

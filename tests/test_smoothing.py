@@ -3,6 +3,9 @@ assembled operators on it, against exact values and central differences."""
 
 import numpy as np
 import pytest
+import skfem
+
+import mortar_contact as mc
 
 from mortar_contact.conditions._generated import smooth_line2 as gen
 from mortar_contact.conditions._generated import smooth_line2_ref as ref
@@ -11,6 +14,7 @@ from mortar_contact.conditions.normals import line2_normals
 from mortar_contact.conditions.smoothing import hermite_master_curve
 from mortar_contact.segmentation.line2 import segment_line2
 from tests.test_kernels import random_pairs
+from tests.test_finite_strain import test_deformed_frictional_patch_is_exact as deformed_patch
 from tests.test_mortar_linearization import M_DOFS, MF, S_DOFS, SF, chain, configuration2d
 
 RNG = np.random.default_rng(7)
@@ -176,3 +180,49 @@ def test_smoothed_tangent_matches_finite_differences(seed, normal_variation, ove
     assert np.abs(Gfd - o.G.toarray()).max() <= 1e-6 * np.abs(Gfd).max()
     assert np.abs(Cfd - o.C.toarray()).max() <= 1e-6 * np.abs(Cfd).max()
     assert np.abs(Dfd - o.dD.toarray()).max() <= 1e-6 * np.abs(Dfd).max()
+
+
+@pytest.mark.parametrize("kinds", [("quad", "tri"), ("tri", "quad")], ids=["Q1-P1", "P1-Q1"])
+@pytest.mark.parametrize("case", ["stick", "slip"])
+def test_deformed_frictional_patch_on_the_smoothed_master_is_exact(kinds, case):
+    """The finite-strain frictional patch (tests/test_finite_strain.py) on the smoothed
+    master: its base is straight and deformed homogeneously, which the curve reproduces
+    exactly, so displacements and both tractions stay exact to 1e-10."""
+    deformed_patch(2, kinds, case, smooth_master=True)
+
+
+def test_master_loads_of_a_uniform_pressure():
+    """The nodal loads a uniform traction puts on the smoothed master,
+    :math:`\\int C_l\\,ds`: the consistent ones :math:`\\int \\hat N_l\\,ds` of the faceted
+    master on evenly spaced interior nodes and at a symmetry end (zero end derivative),
+    but not at a free end (one-sided derivative; the defect is
+    :math:`\\tfrac{1}{12}\\sum_e h_e (W^a_{e,l} - W^b_{e,l})` with :math:`W^{a,b}` the weights
+    of the end derivatives): there the smoothed master does not pass the patch test."""
+    n = 9
+    h = 0.2
+    X = np.stack([h * np.arange(n), np.zeros(n)], axis=1)
+    planes = np.full(n, -1)
+    planes[0] = 0  # node 0 on the symmetry line x = 0
+    curve = hermite_master_curve(X, open_chain(n), planes=planes)
+    # int_{-1}^{1} eta^p d eta * h / 2
+    moments = h / 2 * np.array([2.0, 0.0, 2.0 / 3.0, 0.0])
+    loads = np.zeros(n)
+    np.add.at(loads, curve.stencil.ravel(), (curve.coeff @ moments).ravel())
+    consistent = np.full(n, h)
+    consistent[[0, -1]] = h / 2
+    np.testing.assert_allclose(loads[:-3], consistent[:-3], rtol=1e-13)
+    # free end: m_N = (x_{N-2} - 4 x_{N-1} + 3 x_N) / 2 shifts -h/24, h/6, -h/8 onto the
+    # last three nodes
+    np.testing.assert_allclose(loads[-3:], [h - h / 24, h + h / 6, 3 / 8 * h], rtol=1e-13)
+    np.testing.assert_allclose(loads.sum(), h * (n - 1), rtol=1e-13)
+
+
+def test_a_smoothed_master_is_refused_in_3d():
+    m = skfem.MeshTet.init_tensor(*[np.linspace(0, 1, 2)] * 3).with_boundaries(
+        {"top": lambda x: np.isclose(x[2], 1), "bottom": lambda x: np.isclose(x[2], 0)}
+    )
+    a, b = mc.Solid(m, E=1.0, nu=0.3, name="a"), mc.Solid(m, E=1.0, nu=0.3, name="b")
+    with pytest.raises(mc.ContactInputError, match="smooth_master"):
+        mc.ContactPair(slave=(a, "bottom"), master=(b, "top"), smooth_master=True)
+    with pytest.raises(mc.ContactInputError, match="smooth_master"):
+        mc.ContactPair(slave=(a, "bottom"), master=(b, "top"), smooth_master="yes")

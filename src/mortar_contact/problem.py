@@ -121,8 +121,7 @@ class ContactPair:
             self.master = Surface(*self.master)
         if not isinstance(self.smooth_master, bool):
             raise ContactInputError(
-                f"ContactPair field 'smooth_master' = {self.smooth_master!r}: must be True "
-                "or False"
+                f"ContactPair field 'smooth_master' = {self.smooth_master!r}: must be True or False"
             )
         if self.smooth_master and self.slave.solid.dim != 2:
             raise ContactInputError(

@@ -53,6 +53,17 @@ combination of the current coordinates of the four nodes :math:`(p, a, b, q)`:
 The overlap of a slave and a master segment and the affine map :math:`\\eta(\\xi)` stay
 those of the faceted segmentation: the curve passes through the master nodes, so the
 ends of the overlaps are the same points.
+
+**Limit: the patch test.** The master takes the contact force through the curve's
+weights, :math:`f_l = \\sum_j M_{jl}\\lambda_j`; under a uniform pressure it receives
+:math:`\\int C_l\\,ds` instead of the consistent :math:`\\int \\hat N_l\\,ds`. The two differ
+by :math:`\\tfrac{1}{12}\\sum_e h_e (W^a_{e,l} - W^b_{e,l})` (the weights of the two end
+derivatives of each segment, fully covered segments): zero on evenly spaced interior
+nodes and at a symmetry end, not at a free end, on graded spacing, or on a partly
+covered master segment. A patch test whose master body deforms is then not exact (the
+stress is uniform only to about 1 % near those nodes); a straight master whose nodes are
+all prescribed, and the geometry itself (every affine field and every parabola of the
+reference arc length), are exact. The option is therefore off by default.
 """
 
 from __future__ import annotations
