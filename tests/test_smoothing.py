@@ -6,15 +6,14 @@ import pytest
 import skfem
 
 import mortar_contact as mc
-
 from mortar_contact.conditions._generated import smooth_line2 as gen
 from mortar_contact.conditions._generated import smooth_line2_ref as ref
 from mortar_contact.conditions.mortar_line2 import assemble_mortar_line2
 from mortar_contact.conditions.normals import line2_normals
 from mortar_contact.conditions.smoothing import hermite_master_curve
 from mortar_contact.segmentation.line2 import segment_line2
-from tests.test_kernels import random_pairs
 from tests.test_finite_strain import test_deformed_frictional_patch_is_exact as deformed_patch
+from tests.test_kernels import random_pairs
 from tests.test_mortar_linearization import M_DOFS, MF, S_DOFS, SF, chain, configuration2d
 
 RNG = np.random.default_rng(7)
