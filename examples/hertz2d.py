@@ -75,6 +75,8 @@ LAW = None
 LAWS = {"linear": None, "neo-hookean": mc.NeoHookean, "svk": mc.StVenantKirchhoff}
 #: the contact geometry takes the smoothed master curve (``--smooth-master``)
 SMOOTH_MASTER = False
+#: the pressure ripple (record key ``ripple``) is measured over x <= RIPPLE a
+RIPPLE = 0.8
 
 
 def add_kinematics_arguments(ap) -> None:
@@ -192,6 +194,16 @@ def line_contact_errors(problem, result, bottom, top, R_slave, R_eff, e_star) ->
         return e_p0, e_l2, a_h
 
     e_p0, e_l2, a_h = measures(p_mult)
+    # max - min of the pressure error inside the contact zone, in p0: over x <= RIPPLE a
+    # (the oscillation at a coarse master's node spacing; the square-root edge of the
+    # Hertz pressure, whose nodal error does not depend on the master, is left out) and
+    # over the whole zone x <= a
+    err = (p_mult - p_exact) / p0
+
+    def spread(limit):
+        inside = err[x <= limit * a]
+        return float(inside.max() - inside.min()) if inside.size else 0.0
+
     e_p0_f, e_l2_f, _ = measures(p_force)
     # share of e_L2^2 from the last slave node inside the Hertz contact zone (the square-root
     # edge of the Hertz pressure makes nodal point errors there largest)
@@ -203,18 +215,19 @@ def line_contact_errors(problem, result, bottom, top, R_slave, R_eff, e_star) ->
         pmax=float(p_mult.max()), e_p0=e_p0, e_L2=e_l2, a_h=a_h, e_a=abs(a_h - a) / a,
         e_p0_force=e_p0_f, e_L2_force=e_l2_f, sum_wp=float(np.sum(w * p_mult)),
         e_L2_edge_share=edge_share, edge_position=float((a - x[edge]) / w[edge]),
+        ripple=spread(RIPPLE), ripple_zone=spread(1.0),
     )  # fmt: skip
 
 
 ERROR_HEADER = (f"{'e_p0':>7} {'e_L2':>7} {'e_a':>7} {'e_p0_f':>7} {'e_L2_f':>7} "
-                f"{'edge':>5}")  # fmt: skip
+                f"{'edge':>5} {'ripple':>7}")  # fmt: skip
 
 
 def error_columns(rec: dict) -> str:
     """The error measures of one record, in the columns of ``ERROR_HEADER``."""
     return (f"{100 * rec['e_p0']:>6.2f}% {100 * rec['e_L2']:>6.2f}% {100 * rec['e_a']:>6.2f}% "
             f"{100 * rec['e_p0_force']:>6.2f}% {100 * rec['e_L2_force']:>6.2f}% "
-            f"{100 * rec['e_L2_edge_share']:>4.0f}%")  # fmt: skip
+            f"{100 * rec['e_L2_edge_share']:>4.0f}% {100 * rec['ripple']:>6.2f}%")  # fmt: skip
 
 
 def write_vtu(result, directory: str | None, name: str) -> None:
@@ -489,7 +502,9 @@ loaded slave node; _f: the same from the force-consistent pressure (internal for
 length). The pressure is the nominal one (force per reference length). e_L2 need not fall
 with every refinement: Hertz's pressure ends in a square root at x = a, and most of e_L2^2
 comes from the one node next to it (column 'edge'), whose error is set by where that node
-falls within its element (docs/benchmarks.md)."""
+falls within its element (docs/benchmarks.md). ripple: max - min of (p - p_Hertz) / p0 over
+x <= 0.8 a (the oscillation at the node spacing of a coarse master; the record's
+ripple_zone takes the whole zone x <= a, where the square-root edge adds its own error)."""
 
 
 if __name__ == "__main__":

@@ -31,12 +31,13 @@ def block(y0, y1, nx, ny, quad):
     })  # fmt: skip
 
 
-def make_problem(quad, method="alm", nx=(5, 7), moduli=(E, E), settings=None):
+def make_problem(quad, method="alm", nx=(5, 7), moduli=(E, E), settings=None,
+                 smooth_master=False):  # fmt: skip
     lo = mc.Solid(block(-1, 0, nx[0], 4, quad), E=moduli[0], nu=NU, name="lower")
     up = mc.Solid(block(0, 1, nx[1], 6, quad), E=moduli[1], nu=NU, name="upper")
     pr = mc.ContactProblem(
         [lo, up],
-        [mc.ContactPair(slave=(up, "bottom"), master=(lo, "top"))],
+        [mc.ContactPair(slave=(up, "bottom"), master=(lo, "top"), smooth_master=smooth_master)],
         dirichlet=[
             mc.DirichletBC(lo, "bottom", (1,)),
             mc.DirichletBC(lo, "left", (0,)),

@@ -15,6 +15,7 @@ from mortar_contact.segmentation.line2 import segment_line2
 from tests.test_finite_strain import test_deformed_frictional_patch_is_exact as deformed_patch
 from tests.test_kernels import random_pairs
 from tests.test_mortar_linearization import M_DOFS, MF, S_DOFS, SF, chain, configuration2d
+from tests.test_patch import EXX, EYY, P, make_problem
 
 RNG = np.random.default_rng(7)
 
@@ -114,8 +115,10 @@ def test_power_moments_twin_fd_and_by_hand():
     val, jac = np.empty((n, 8)), np.empty((n, 8, 8))
     gen.line2_pair_power_moments(xs, xm, case, val, jac)
     rv, rj = ref.line2_pair_power_moments(xs, xm, case)
-    np.testing.assert_allclose(val, rv, rtol=1e-13, atol=1e-15)
-    np.testing.assert_allclose(jac, rj, rtol=1e-13, atol=1e-15)
+    # the same statements in another order of evaluation: round-off of the cancelling
+    # terms, relative to the largest entry
+    np.testing.assert_allclose(val, rv, rtol=0, atol=1e-13 * np.abs(rv).max())
+    np.testing.assert_allclose(jac, rj, rtol=0, atol=1e-13 * np.abs(rj).max())
     x = np.hstack([xs, xm])
     h = 1e-6
     fd = np.empty_like(jac)
@@ -190,30 +193,53 @@ def test_deformed_frictional_patch_on_the_smoothed_master_is_exact(kinds, case):
     deformed_patch(2, kinds, case, smooth_master=True)
 
 
-def test_master_loads_of_a_uniform_pressure():
-    """The nodal loads a uniform traction puts on the smoothed master,
-    :math:`\\int C_l\\,ds`: the consistent ones :math:`\\int \\hat N_l\\,ds` of the faceted
-    master on evenly spaced interior nodes and at a symmetry end (zero end derivative),
-    but not at a free end (one-sided derivative; the defect is
-    :math:`\\tfrac{1}{12}\\sum_e h_e (W^a_{e,l} - W^b_{e,l})` with :math:`W^{a,b}` the weights
-    of the end derivatives): there the smoothed master does not pass the patch test."""
-    n = 9
-    h = 0.2
-    X = np.stack([h * np.arange(n), np.zeros(n)], axis=1)
-    planes = np.full(n, -1)
-    planes[0] = 0  # node 0 on the symmetry line x = 0
-    curve = hermite_master_curve(X, open_chain(n), planes=planes)
-    # int_{-1}^{1} eta^p d eta * h / 2
-    moments = h / 2 * np.array([2.0, 0.0, 2.0 / 3.0, 0.0])
-    loads = np.zeros(n)
-    np.add.at(loads, curve.stencil.ravel(), (curve.coeff @ moments).ravel())
-    consistent = np.full(n, h)
-    consistent[[0, -1]] = h / 2
-    np.testing.assert_allclose(loads[:-3], consistent[:-3], rtol=1e-13)
-    # free end: m_N = (x_{N-2} - 4 x_{N-1} + 3 x_N) / 2 shifts -h/24, h/6, -h/8 onto the
-    # last three nodes
-    np.testing.assert_allclose(loads[-3:], [h - h / 24, h + h / 6, 3 / 8 * h], rtol=1e-13)
-    np.testing.assert_allclose(loads.sum(), h * (n - 1), rtol=1e-13)
+@pytest.mark.parametrize("quad", [False, True], ids=["P1", "Q1"])
+@pytest.mark.parametrize("nx", [(5, 7), (7, 3)], ids=["fine-slave", "coarse-slave"])
+@pytest.mark.parametrize("geometry", ["reference", "current"])
+def test_small_strain_patch_on_the_smoothed_master_is_exact(quad, nx, geometry):
+    """The small-strain patch of tests/test_patch.py on the smoothed master (one end on
+    the symmetry line x = 0, the other free): the gap of the straight master is exact on
+    the curve and the forces act through the facets, so the uniform pressure and strain
+    hold to 1e-10."""
+    pr, _, _ = make_problem(quad, "alm", nx, settings=mc.NewtonSettings(geometry=geometry),
+                            smooth_master=True)  # fmt: skip
+    r = pr.solve()
+    u = r.u[pr.node_dofs]
+    ue = np.stack([EXX * pr.X[:, 0], EYY * (pr.X[:, 1] + 1)], axis=1)
+    assert np.abs(u - ue).max() <= 1e-10 * np.abs(ue).max()
+    np.testing.assert_allclose(r.pressure[0], P, rtol=1e-10)
+
+
+def test_the_gap_is_smoothed_and_the_forces_are_not():
+    """On a curved master the smoothed operators keep the facets' force matrix B^T and
+    change the gap: its constraint matrix Bg is that of the curve, and the gap of a slave
+    node on the curve is zero where the faceted one is not."""
+    t = np.linspace(-0.6, 0.6, 7)
+    xm = np.stack([np.sin(t), np.cos(t) - 1.0], axis=1)[::-1]  # a unit circle's top
+    mf = open_chain(7)
+    curve = hermite_master_curve(xm, mf)
+    # slave nodes on the curve of the middle segments, eight per segment
+    pts = curve.points(xm, np.linspace(-1, 1, 9)[:-1])[2:4].reshape(-1, 2)
+    xs = pts[np.argsort(pts[:, 0])]
+    sf = open_chain(xs.shape[0])
+    cs = np.repeat(np.arange(sf.shape[0]), mf.shape[0])
+    cm = np.tile(np.arange(mf.shape[0]), sf.shape[0])
+    seg = segment_line2(xs[sf[cs]], xm[mf[cm]], cs, cm)
+    n_s, n_m = xs.shape[0], xm.shape[0]
+    s_dofs = np.arange(2 * n_s).reshape(n_s, 2)
+    m_dofs = 2 * n_s + np.arange(2 * n_m).reshape(n_m, 2)
+    normals = np.tile([0.0, -1.0], (n_s, 1))
+    args = (xs, xm, sf, mf, seg.slave_facet, seg.master_facet, seg.case, normals, s_dofs,
+            m_dofs, 2 * (n_s + n_m))  # fmt: skip
+    flat = assemble_mortar_line2(*args)
+    smooth = assemble_mortar_line2(*args, master_curve=curve)
+    assert (flat.Bt != smooth.Bt).nnz == 0 and flat.Bg is None
+    covered = smooth.D > 0.5 * smooth.D.max()
+    # the curve passes through the slave nodes, not the slave chords between them: the
+    # weighted gap is their distance, (h_m / 8)^2 / 8 against the facets' h_m^2 / 8
+    assert np.abs(flat.gap[covered]).max() > 1e-3 * smooth.D.max()
+    assert np.abs(smooth.gap[covered]).max() < 0.05 * np.abs(flat.gap[covered]).max()
+    assert abs(smooth.Bg - smooth.Bt).max() > 1e-3
 
 
 def test_a_smoothed_master_is_refused_in_3d():

@@ -575,13 +575,16 @@ class ContactProblem:
         from mortar_contact.resolution import SLAVE_FINER_WARNING
 
         for k, ratio in enumerate(ratios):
+            pair = self.pairs[k]
+            if pair.smooth_master:  # the curve takes the master's kinks away
+                continue
             if ratio < SLAVE_FINER_WARNING and k not in self._slave_finer_warned:
                 self._slave_finer_warned.add(k)
-                pair = self.pairs[k]
+                smooth = ", or smooth it (ContactPair(smooth_master=True))" if self.dim == 2 else ""
                 log.warning(
                     "contact pair %d (slave %r, master %r): where the surfaces touch the slave "
                     "facets are %.2f times the size of the master facets (median); the "
                     "multiplier pressure then oscillates at the master's node spacing. Make "
-                    "the coarser surface the slave or refine the master (docs/usage.md)",
-                    k, pair.slave.boundary, pair.master.boundary, ratio,
+                    "the coarser surface the slave or refine the master%s (docs/usage.md)",
+                    k, pair.slave.boundary, pair.master.boundary, ratio, smooth,
                 )  # fmt: skip

@@ -19,6 +19,8 @@ domain (through the pair kernels) and, optionally, of the nodal normals.
 
 from __future__ import annotations
 
+from dataclasses import replace
+
 import numpy as np
 import scipy.sparse as sp
 
@@ -159,22 +161,24 @@ def assemble_mortar_line2(
         )  # fmt: skip
 
     # the moments in the layout of the element assembler, with the master nodes of each
-    # pair: the faceted segment's two, or the smoothed curve's stencil of four
-    if master_curve is None:
-        op_vals, op_jac, op_mf = vals[:, _LAYOUT], jac[:, _LAYOUT], master_facets
-    else:
-        op_vals, op_jac = smooth_master_moments(
-            vals[:, _LAYOUT], jac[:, _LAYOUT], xsp, xmp, case, pair_master, master_curve
+    # pair: the faceted segment's two, and for the gap of a smoothed master the curve's
+    # stencil of four
+    faceted = (vals[:, _LAYOUT], jac[:, _LAYOUT], master_facets)
+    smoothed = None
+    if master_curve is not None:
+        smoothed = (
+            *smooth_master_moments(*faceted[:2], xsp, xmp, case, pair_master, master_curve),
+            master_curve.stencil,
         )
-        op_mf = master_curve.stencil
 
-    def along(directions, d_directions=None, lam_d=None, rows_d=None):
+    def along(directions, d_directions=None, lam_d=None, rows_d=None, moments=faceted):
         """D, M, the weighted gap along ``directions`` (n_slave, 2),
         :math:`\\tilde g^d_j = d_j\\cdot(\\sum_l M_{jl} x_l - \\sum_k D_{jk} x_k)`, its
         derivative G (rows ``rows_d``, default all; with the variation ``d_directions`` of
         the directions when given), the force per unit multiplier and the force tangent C
         at ``lam_d``: the operators along the normals, or along a tangent."""
         lam_arr = None if lam_d is None else np.asarray(lam_d, dtype=float)
+        op_vals, op_jac, op_mf = moments
         out = assemble_operators(
             op_vals, op_jac, a, da, xs, xm, slave_facets, op_mf,
             pair_slave, pair_master, directions, s_dofs, m_dofs, n_dofs, lam_arr, standard,
@@ -185,6 +189,8 @@ def assemble_mortar_line2(
         return out
 
     mo = along(normals, normal_derivative, lam, rows)
+    if smoothed is not None:
+        mo = _with_smoothed_gap(mo, along(normals, normal_derivative, None, rows, smoothed))
     if reference_sizes is not None:
         mo.D_ref = reference_weights(vals[:, 3:5], pair_slave, slave_facets,
                                      reference_sizes / length, xs.shape[0])  # fmt: skip
@@ -193,3 +199,15 @@ def assemble_mortar_line2(
     mo.facet_coverage = np.minimum((me[:, 3] + me[:, 4]) / length, 1.0)
     mo.along = along
     return mo
+
+
+def _with_smoothed_gap(mo: MortarLine2, ms: MortarLine2) -> MortarLine2:
+    """The operators ``mo`` of the facets with the normal gap, its derivative ``G`` and
+    its constraint matrix ``Bg`` taken from ``ms``, those of the smoothed master: the
+    gap is measured on the curve, the contact forces act through the facets."""
+    inner, inner_s = mo.derivatives, ms.derivatives
+
+    def derivatives(mask: np.ndarray) -> tuple[sp.csr_matrix, sp.csr_matrix]:
+        return inner_s(mask)[0], inner(mask)[1]
+
+    return replace(mo, gap=ms.gap, G=ms.G, Bg=ms.Bt, derivatives=derivatives)

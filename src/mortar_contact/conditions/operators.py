@@ -86,6 +86,10 @@ class MortarOperators:
     segmentation: object | None = None
     #: the derivative of ``normals`` (dim n_slave, n_dofs) when they vary, else None
     normal_derivative: sp.spmatrix | None = None
+    #: the constraint matrix of the gap at fixed operators, (n_dofs, n_slave), where it is
+    #: not ``Bt``: a smoothed master's gap is measured on its curve while the forces act
+    #: through its facets (None: the gap's is ``Bt``)
+    Bg: sp.csr_matrix | None = None
     #: ``along(directions, d_directions, lam)``: the same operators contracted with
     #: another nodal vector field (a tangent instead of the normal; ``d_directions`` its
     #: derivative, as ``normal_derivative``; set by the 2D assembly)

@@ -26,44 +26,42 @@ on its side (at :math:`a`: :math:`a, b, q`, with :math:`h_+ = |X_q - X_b|`),
     \\frac{\\partial x}{\\partial s}\\Big|_a = -\\frac{2 h_e + h_+}{h_e (h_e + h_+)}\\,x_a
     + \\frac{h_e + h_+}{h_e h_+}\\,x_b - \\frac{h_e}{h_+ (h_e + h_+)}\\,x_q,
 
-exact for parabolas; a segment with no such neighbour on either side takes the chord
-:math:`m = x_b - x_a`. An end on a symmetry line (``planes``) takes :math:`m = 0`: the
-mirrored curve's derivative there, :math:`m = e\\,e\\cdot(x_b - x_a)` with :math:`e` the
-line's normal, has no component along the line, which is all of it that enters the gap
-where the contact normal lies in the line (a one-sided derivative from the nodal data
-lets the end tilt, and the pressure at the pole of a half model then errs by 30 % at
-every mesh size). The zero derivative leaves the point of the end segment at parameter
-:math:`t` off the mirrored curve's by :math:`e\\,e\\cdot(x_b - x_a)\\,t(1 - t)^2` along
-:math:`e`: the tangential (friction) slip on that segment is not exact.
+exact for parabolas (an end on a symmetry line, where the deformed master is even in
+:math:`s`, meets the line at a right angle to third order); a segment with no such
+neighbour on either side takes the chord :math:`m = x_b - x_a`.
 
 The weights depend on the reference lengths only, so the curve is a fixed linear
 combination of the current coordinates of the four nodes :math:`(p, a, b, q)`:
-:math:`\\hat x(\\eta) = \\sum_k \\sum_p c_{kp}\\,\\eta^p\\,x_k`. Hence
+:math:`\\hat x(\\eta) = \\sum_k \\sum_p c_{kp}\\,\\eta^p\\,x_k`. Its weights sum to one and
+reproduce every affine field of the reference arc length (a master that is straight in
+the reference and deformed homogeneously is exactly its faceted self), and every
+parabola of it; neighbouring segments share the tangent at their common node (the
+curve is :math:`C^1` in :math:`s`).
 
-* the mortar operator keeps its form, :math:`M_{jl} = \\sum_e \\int \\Phi_j C_l(\\eta)`,
-  with four master nodes per segment, and its linearisation is that of the faceted
-  master plus the fixed weights (no new derivative terms);
-* the weights sum to one and reproduce every affine field of the reference arc length:
-  a master that is straight in the reference and deformed homogeneously is exactly its
-  faceted self (the patch tests hold), and one whose deformed shape is a parabola in
-  :math:`s` is reproduced exactly (the end segments too);
-* neighbouring segments share the tangent at their common node (the curve is
-  :math:`C^1` in :math:`s`).
+**What the curve changes: the normal gap, not the forces.** The weighted gap is
+measured on the curve,
+
+.. math::
+    \\tilde g_j = n_j\\cdot\\Big(\\sum_l \\tilde M_{jl}\\,x_l - D_{jj}\\,x_j\\Big),\\qquad
+    \\tilde M_{jl} = \\sum_e \\int \\Phi_j\\,C_l(\\eta)\\,ds,
+
+with four master nodes per segment, while the contact force stays that of the facets,
+:math:`f = B^T\\lambda` with the faceted :math:`M_{jl}` (as the smooth-surface contact of
+Puso and Laursen's Gregory patches is applied in Sierra/SM: gap on the smooth surface,
+forces through the linear shape functions of the face). If the forces went through the
+curve's weights too, a uniform pressure would put :math:`\\int C_l\\,ds` on the master
+nodes instead of the consistent :math:`\\int \\hat N_l\\,ds`: they differ by
+:math:`\\tfrac{1}{12}\\sum_e h_e (W^a_{e,l} - W^b_{e,l})` (the weights of the segment's two
+end derivatives) at free ends, on graded spacing and on partly covered segments, and
+the patch test would fail. With the faceted forces it holds: the gap of a straight
+master is exact on the curve, the forces are the consistent ones. The Newton matrix is
+then not symmetric (the gap's constraint matrix ``Bg`` is not ``Bt`` transposed); its
+linearisation stays exact (the gap's through the fixed weights, the force's that of
+the facets). The tangential slip of friction is measured on the facets.
 
 The overlap of a slave and a master segment and the affine map :math:`\\eta(\\xi)` stay
 those of the faceted segmentation: the curve passes through the master nodes, so the
 ends of the overlaps are the same points.
-
-**Limit: the patch test.** The master takes the contact force through the curve's
-weights, :math:`f_l = \\sum_j M_{jl}\\lambda_j`; under a uniform pressure it receives
-:math:`\\int C_l\\,ds` instead of the consistent :math:`\\int \\hat N_l\\,ds`. The two differ
-by :math:`\\tfrac{1}{12}\\sum_e h_e (W^a_{e,l} - W^b_{e,l})` (the weights of the two end
-derivatives of each segment, fully covered segments): zero on evenly spaced interior
-nodes and at a symmetry end, not at a free end, on graded spacing, or on a partly
-covered master segment. A patch test whose master body deforms is then not exact (the
-stress is uniform only to about 1 % near those nodes); a straight master whose nodes are
-all prescribed, and the geometry itself (every affine field and every parabola of the
-reference arc length), are exact. The option is therefore off by default.
 """
 
 from __future__ import annotations
@@ -133,15 +131,10 @@ def _neighbours(master_facets: np.ndarray, n_nodes: int) -> np.ndarray:
 
 
 def hermite_master_curve(
-    X: np.ndarray,
-    master_facets: np.ndarray,
-    corner_angle: float = CORNER_ANGLE,
-    planes: np.ndarray | None = None,
+    X: np.ndarray, master_facets: np.ndarray, corner_angle: float = CORNER_ANGLE
 ) -> MasterCurve:
     """The smoothed master of the segments ``master_facets`` (n_mf, 2) over the nodes at
-    the reference coordinates ``X`` (n_master, 2); ``planes`` (n_master,): the axis of the
-    symmetry line an end node lies on, or -1
-    (:func:`~mortar_contact.conditions.normals.symmetry_plane_nodes`)."""
+    the reference coordinates ``X`` (n_master, 2)."""
     X = np.asarray(X, dtype=float)
     mf = np.asarray(master_facets, dtype=np.int64)
     nb = _neighbours(mf, X.shape[0])
@@ -199,10 +192,6 @@ def hermite_master_curve(
         [he / (hm * (he + hm)), -(he + hm) / (he * hm), (2 * he + hm) / (he * (he + hm)),
          0 * he], axis=1,
     )  # fmt: skip
-    if planes is not None:
-        # an end on a symmetry line: zero derivative (the mirrored curve's along the line)
-        W[(p < 0) & (planes[a] >= 0), :, 1] = 0.0
-        W[(q < 0) & (planes[b] >= 0), :, 3] = 0.0
     stencil = np.stack([pp, a, b, qq], axis=1)
     return MasterCurve(stencil=stencil, coeff=W @ _HERMITE_ETA)
 

@@ -233,7 +233,9 @@ class InterfaceSchur:
         out[I] = cho_solve(chol, self._fhat)
         q = (c0.gap + B @ out)[cov]
         FB = cho_solve(chol, Bt)
-        M = Bt.T @ FB
+        # B F B^T; with a smoothed master the gap's B is not (B^T)^T and M is not
+        # symmetric (close to it: the active-set passes of solve_lcp still apply)
+        M = Bt.T @ FB if c0.Bg is None else B[cov][:, I].toarray() @ FB
         if compliance is not None:
             M[np.diag_indices_from(M)] += compliance[cov]
         lam_c, passes, ok = solve_lcp(M, q)

@@ -210,24 +210,19 @@ def _pair_data(system, pair, u0: np.ndarray, reach, extra=None) -> _PairData:
         m_dofs=system.node_dofs[m_nodes], sf=pair.slave.facets, mf=pair.master.facets,
         cand_s=cs, cand_m=cm, h=h, h_elem=h_elem, w=w, eps=eps, size0=size0,
         planes=symmetry_plane_nodes(pair.slave, s_dofs, system.dof_to_free),
-        master_curve=_master_curve(system, pair, m_nodes),
+        master_curve=_master_curve(pair, system.X[m_nodes]),
     )  # fmt: skip
 
 
-def _master_curve(system, pair, m_nodes: np.ndarray):
+def _master_curve(pair, Xm: np.ndarray):
     """The smoothed master of a pair with ``smooth_master`` (2D: the Hermite curve over
-    the reference coordinates of the master nodes ``m_nodes``, with zero end derivatives
-    on symmetry lines; :mod:`mortar_contact.conditions.smoothing`), else None."""
-    if not getattr(pair, "smooth_master", False):
+    the reference coordinates ``Xm`` of its nodes, :mod:`mortar_contact.conditions.smoothing`),
+    else None."""
+    if not pair.smooth_master:
         return None
-    from mortar_contact.conditions.normals import symmetry_plane_nodes
     from mortar_contact.conditions.smoothing import hermite_master_curve
 
-    master = pair.master
-    planes = None
-    if hasattr(master, "prev_node"):  # one surface (a union has no chain of its own)
-        planes = symmetry_plane_nodes(master, system.node_dofs[m_nodes], system.dof_to_free)
-    return hermite_master_curve(system.X[m_nodes], master.facets, planes=planes)
+    return hermite_master_curve(Xm, pair.master.facets)
 
 
 @dataclass
@@ -262,6 +257,9 @@ class _Contact:
     eps_soft: np.ndarray | None = None
     #: its derivative with respect to the covered share (0 where exact)
     eps_soft_slope: np.ndarray | None = None
+    #: the gap's constraint matrix where it is not Bt (MortarOperators.Bg: a smoothed
+    #: master), stacked over the pairs; None when every pair's is Bt
+    Bg: sp.csr_matrix | None = None
 
     def with_rows(self, rows: np.ndarray) -> _Contact:
         """This state with the rows of G and dD of the slave nodes ``rows`` (stacked
@@ -347,7 +345,9 @@ def _evaluate_current(system, pdata, pairs, u, nv: bool = False,
         parts=[m for m, _ in parts],
         mortar=[m for m, _ in parts],
         facet_coverage=[m.facet_coverage for m, _ in parts],
-    )
+        Bg=None if all(m.Bg is None for m, _ in parts)
+        else sp.hstack([m.Bt if m.Bg is None else m.Bg for m, _ in parts]).tocsr(),
+    )  # fmt: skip
     return normal_enforcement(system.formulation).with_coverage(c)
 
 
@@ -377,13 +377,14 @@ def _reference_base(system, pdata, pairs):
         pd.normals0 = None  # weighted by the coverage of this step's candidate pairs
     u0 = np.zeros(system.n_dofs)
     c0 = _evaluate_current(system, pdata, pairs, u0, values_only=True)
-    return c0, c0.Bt.T.tocsr()
+    return c0, (c0.Bt if c0.Bg is None else c0.Bg).T.tocsr()
 
 
 def _evaluate_reference(system, base, u) -> _Contact:
     """Geometrically linear kinematics: D, M, normals at the undeformed configuration X,
-    so :math:`\\tilde g(u) = \\tilde g(X) + B\\,u` with :math:`B = (B^T)^T`, and no
-    geometric stiffness (C = 0, dD = 0)."""
+    so :math:`\\tilde g(u) = \\tilde g(X) + B\\,u` with :math:`B = (B^T)^T` (that of the
+    smoothed gap, ``Bg``, where a master is smoothed), and no geometric stiffness (C = 0,
+    dD = 0)."""
     c0, B = base
     n = system.n_dofs
     return _Contact(
@@ -391,6 +392,7 @@ def _evaluate_reference(system, base, u) -> _Contact:
         dD=sp.csr_matrix((c0.D.shape[0], n)), C=sp.csr_matrix((n, n)),
         sdofs=c0.sdofs, h=c0.h, w=c0.w, eps=c0.eps, eps_soft=c0.eps_soft,
         eps_soft_slope=c0.eps_soft_slope, facet_coverage=c0.facet_coverage, mortar=c0.mortar,
+        Bg=c0.Bg,
     )  # fmt: skip
 
 
