@@ -251,3 +251,29 @@ def test_a_smoothed_master_is_refused_in_3d():
         mc.ContactPair(slave=(a, "bottom"), master=(b, "top"), smooth_master=True)
     with pytest.raises(mc.ContactInputError, match="smooth_master"):
         mc.ContactPair(slave=(a, "bottom"), master=(b, "top"), smooth_master="yes")
+
+
+@pytest.mark.parametrize("geometry", ["reference", "current"])
+def test_the_coarse_master_ripple_of_the_hertz_cylinder_is_halved(geometry):
+    """The built-in Hertz cylinder (h_c 0.125) on a block four times coarser (0.5): the
+    faceted master leaves a pressure ripple at its node spacing, which the smoothed one
+    at least halves (measured 39 % -> 11 % of p0 over x <= 0.8 a), and the peak pressure
+    comes within 1.5 % of Hertz's p0 (faceted 8 %)."""
+    from examples import hertz2d
+
+    cyl = mc.meshing.hertz2d_meshes(0.125)[0]
+    block = mc.meshing.hertz2d_meshes(0.5)[1]
+    settings = mc.NewtonSettings(geometry=geometry)
+    recs = []
+    for smooth in (False, True):
+        hertz2d.SMOOTH_MASTER = smooth
+        try:
+            pr, sc, sb = hertz2d.build_problem(cyl, block, "alm", settings)
+        finally:
+            hertz2d.SMOOTH_MASTER = False
+        assert pr.pairs[0].smooth_master is smooth
+        recs.append(hertz2d.hertz_errors(pr, pr.solve(), sc, sb))
+    faceted, smoothed = recs
+    assert faceted["ripple"] > 0.3
+    assert smoothed["ripple"] <= 0.5 * faceted["ripple"]
+    assert smoothed["e_p0"] < 0.015 < faceted["e_p0"]

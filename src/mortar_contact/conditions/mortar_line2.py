@@ -171,12 +171,9 @@ def assemble_mortar_line2(
             master_curve.stencil,
         )
 
-    def along(directions, d_directions=None, lam_d=None, rows_d=None, moments=faceted):
-        """D, M, the weighted gap along ``directions`` (n_slave, 2),
-        :math:`\\tilde g^d_j = d_j\\cdot(\\sum_l M_{jl} x_l - \\sum_k D_{jk} x_k)`, its
-        derivative G (rows ``rows_d``, default all; with the variation ``d_directions`` of
-        the directions when given), the force per unit multiplier and the force tangent C
-        at ``lam_d``: the operators along the normals, or along a tangent."""
+    def along_moments(directions, d_directions, lam_d, rows_d, moments):
+        """The operators of :func:`along` from the pair ``moments`` (faceted or
+        smoothed)."""
         lam_arr = None if lam_d is None else np.asarray(lam_d, dtype=float)
         op_vals, op_jac, op_mf = moments
         out = assemble_operators(
@@ -188,9 +185,21 @@ def assemble_mortar_line2(
             out = add_normal_variation(out, d_directions, xs, xm, lam_arr, s_dofs, m_dofs)
         return out
 
+    def along(directions, d_directions=None, lam_d=None, rows_d=None):
+        """D, M, the weighted gap along ``directions`` (n_slave, 2),
+        :math:`\\tilde g^d_j = d_j\\cdot(\\sum_l M_{jl} x_l - \\sum_k D_{jk} x_k)`, its
+        derivative G (rows ``rows_d``, default all; with the variation ``d_directions`` of
+        the directions when given), the force per unit multiplier and the force tangent C
+        at ``lam_d``: the operators along the normals, or along a tangent. With a
+        smoothed master the gap and G are those of the curve, the forces the facets'."""
+        out = along_moments(directions, d_directions, lam_d, rows_d, faceted)
+        if smoothed is None:
+            return out
+        return _with_smoothed_gap(
+            out, along_moments(directions, d_directions, None, rows_d, smoothed)
+        )
+
     mo = along(normals, normal_derivative, lam, rows)
-    if smoothed is not None:
-        mo = _with_smoothed_gap(mo, along(normals, normal_derivative, None, rows, smoothed))
     if reference_sizes is not None:
         mo.D_ref = reference_weights(vals[:, 3:5], pair_slave, slave_facets,
                                      reference_sizes / length, xs.shape[0])  # fmt: skip
@@ -202,12 +211,13 @@ def assemble_mortar_line2(
 
 
 def _with_smoothed_gap(mo: MortarLine2, ms: MortarLine2) -> MortarLine2:
-    """The operators ``mo`` of the facets with the normal gap, its derivative ``G`` and
-    its constraint matrix ``Bg`` taken from ``ms``, those of the smoothed master: the
-    gap is measured on the curve, the contact forces act through the facets."""
+    """The operators ``mo`` of the facets with the gap, its derivative ``G``, its
+    constraint matrix ``Bg`` and its ``Mg`` taken from ``ms``, those of the smoothed
+    master: the gap is measured on the curve, the contact forces act through the
+    facets."""
     inner, inner_s = mo.derivatives, ms.derivatives
 
     def derivatives(mask: np.ndarray) -> tuple[sp.csr_matrix, sp.csr_matrix]:
         return inner_s(mask)[0], inner(mask)[1]
 
-    return replace(mo, gap=ms.gap, G=ms.G, Bg=ms.Bt, derivatives=derivatives)
+    return replace(mo, gap=ms.gap, G=ms.G, Bg=ms.Bt, Mg=ms.M, derivatives=derivatives)

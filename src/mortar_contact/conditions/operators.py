@@ -90,6 +90,9 @@ class MortarOperators:
     #: not ``Bt``: a smoothed master's gap is measured on its curve while the forces act
     #: through its facets (None: the gap's is ``Bt``)
     Bg: sp.csr_matrix | None = None
+    #: the mortar matrix of the gap, (n_slave, n_master), where it is not ``M`` (the
+    #: smoothed master's, :math:`\tilde M_{jl} = \sum_e \int \Phi_j C_l`)
+    Mg: sp.csr_matrix | None = None
     #: ``along(directions, d_directions, lam)``: the same operators contracted with
     #: another nodal vector field (a tangent instead of the normal; ``d_directions`` its
     #: derivative, as ``normal_derivative``; set by the 2D assembly)

@@ -91,14 +91,17 @@ def _blocks(b: np.ndarray) -> sp.csr_matrix:
 
 
 def tangential_operator(
-    mo, frames: np.ndarray, s_dofs: np.ndarray, m_dofs: np.ndarray, n_dofs: int
-) -> sp.csr_matrix:
+    mo, frames: np.ndarray, s_dofs: np.ndarray, m_dofs: np.ndarray, n_dofs: int,
+    gap: bool = False,
+) -> sp.csr_matrix:  # fmt: skip
     """:math:`G_t` (n_slave (dim - 1), n_dofs), row :math:`(dim - 1) j + a`, from the
     mortar operators ``mo`` (``M`` (n_s, n_m), the slave block ``Ds`` (n_s, n_s)) and the
-    tangent ``frames`` (n_s, dim - 1, dim)."""
+    tangent ``frames`` (n_s, dim - 1, dim); with ``gap`` the gap's ``Mg`` where the
+    master is smoothed."""
     n_s, nt, dim = frames.shape
     parts = []
-    for block, dofs, sign in ((mo.M, m_dofs, 1.0), (mo.Ds, s_dofs, -1.0)):
+    M = mo.Mg if gap and mo.Mg is not None else mo.M
+    for block, dofs, sign in ((M, m_dofs, 1.0), (mo.Ds, s_dofs, -1.0)):
         b = sp.coo_matrix(block)
         # entry (j, l) times tau_{j,a,c} at row nt j + a, column dofs[l, c]
         rows = nt * b.row[:, None, None] + np.arange(nt)[None, :, None]
@@ -133,7 +136,10 @@ def objective_slip(mo, frames: np.ndarray, dframes: list | None, previous, xs: n
     with ``lam_t`` (n, nt) their force tangent C at those tangential multipliers).
     """
     n_s, nt, dim = frames.shape
-    v_prev = previous.M @ xm - previous.Ds @ xs  # (n_s, dim): M^n y - D^n x, current x, y
+    # (n_s, dim): M^n y - D^n x at the current x, y (the gap's M^n: a smoothed master's
+    # slip is measured on its curve, as its gap)
+    Mg = previous.M if previous.Mg is None else previous.Mg
+    v_prev = Mg @ xm - previous.Ds @ xs
     s = np.zeros((n_s, nt))
     rows, ops = [], []
     for a in range(nt):
@@ -144,7 +150,7 @@ def objective_slip(mo, frames: np.ndarray, dframes: list | None, previous, xs: n
         # h = tau . (M^n y - D^n x): its derivative through x, y (the previous operators)
         # and through tau
         h = np.einsum("jc,jc->j", tau, v_prev)
-        dh = tangential_operator(previous, tau[:, None, :], s_dofs, m_dofs, n_dofs)
+        dh = tangential_operator(previous, tau[:, None, :], s_dofs, m_dofs, n_dofs, gap=True)
         if dtau is not None:
             rows_v = np.repeat(np.arange(n_s), dim)
             V = sp.csr_matrix((v_prev.ravel(), (rows_v, np.arange(n_s * dim))),
