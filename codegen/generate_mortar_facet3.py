@@ -444,7 +444,7 @@ def _pair_moments_template(xs, xm, nvert, kind, va, vb, gp, gw, need, val, jac):
     ks = SLAVE_NODES  # noqa: F821
     km = MASTER_NODES  # noqa: F821
     nc = 3 * (ks + km)
-    nv = ks * ks + ks + ks * km
+    nv = ks * ks + ks + ks * Q_COLUMNS  # noqa: F821
     c = np.empty(6)
     dcs = np.empty((6, 3 * ks))
     dplane = np.zeros((6, nc))
@@ -593,7 +593,7 @@ def _pair_moments_template(xs, xm, nvert, kind, va, vb, gp, gw, need, val, jac):
 def _pair_values_template(xs, xm, nvert, kind, va, vb, gp, gw, skip, val):  # pragma: no cover
     ks = SLAVE_NODES  # noqa: F821
     km = MASTER_NODES  # noqa: F821
-    nv = ks * ks + ks + ks * km
+    nv = ks * ks + ks + ks * Q_COLUMNS  # noqa: F821
     c = np.empty(6)
     V = np.empty((9, 3))
     # work arrays of the clip vertices (derivative slots of size one, never written)
@@ -807,6 +807,7 @@ def drivers() -> str:
                 "CLIP_VERTICES": f"_clip_vertices_{s}_{m}",
                 "SLAVE_NODES": str(ks),
                 "MASTER_NODES": str(km),
+                "Q_COLUMNS": str(km),
             }
             moments = {
                 "PLANE": f"plane_{s}",

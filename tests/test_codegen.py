@@ -6,9 +6,15 @@ import pytest
 
 pytest.importorskip("sympy")
 
-from codegen import generate_mortar_facet3, generate_mortar_line2  # noqa: E402
+from codegen import (  # noqa: E402
+    generate_mortar_facet3,
+    generate_mortar_line2,
+    generate_smooth_facet3,
+    generate_smooth_line2,
+)
 
-GENERATORS = [generate_mortar_line2, generate_mortar_facet3]
+GENERATORS = [generate_mortar_line2, generate_mortar_facet3, generate_smooth_line2,
+              generate_smooth_facet3]  # fmt: skip
 
 
 @pytest.mark.parametrize("gen", GENERATORS, ids=lambda g: g.__name__.rsplit(".", 1)[-1])

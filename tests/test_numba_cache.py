@@ -48,7 +48,7 @@ def test_second_process_loads_kernels_from_cache(tmp_path):
     assert compiled == used  # nothing else is compiled by a small 2D frictionless run
     assert not [m for m in first["modules"] if "3" in m.rsplit(".", 1)[-1]]  # no 3D module
     # nor the frictional route (its solver and the tangential operators) nor finite
-    # strain (the hyperelastic kernels, its step control)
+    # strain (the hyperelastic kernels, its step control) nor the smoothed master
     left_out = (
         "solvers.friction",
         "solvers.ncp",
@@ -56,6 +56,8 @@ def test_second_process_loads_kernels_from_cache(tmp_path):
         "conditions.tangential",
         "hyperelasticity",
         "solvers.finite_strain",
+        "conditions.smoothing",
+        "conditions._generated.smooth_line2_ref",
     )
     for module in left_out:
         assert f"mortar_contact.{module}" not in first["modules"]

@@ -32,6 +32,7 @@ from mortar_contact.conditions.operators import (
     assemble_operators,
     dual_coefficients,
     reference_weights,
+    with_smoothed_gap,
 )
 from mortar_contact.segmentation.facet3 import Segmentation3D
 
@@ -153,6 +154,7 @@ def assemble_mortar_facet3(
     rows: np.ndarray | None = None,
     reference_sizes: np.ndarray | None = None,
     derivatives: bool = True,
+    master_surface=None,
 ) -> MortarOperators:
     """Assemble D, M, the weighted gap and their linearisation of a 3D interface.
 
@@ -187,13 +189,26 @@ def assemble_mortar_facet3(
         :data:`~mortar_contact.conditions.operators.NUMPY_MAX_PAIRS` pairs they are then
         computed in NumPy (:mod:`mortar_contact.conditions.facet3_numpy`), with no
         compiled kernel.
+    master_surface : optional
+        The smoothed master (``smoothing3d.quadratic_master_surface``): the gap and
+        its derivative are then those of its patches, the forces the facets' (all pair
+        derivatives are computed, by the kernels of
+        ``codegen/generate_smooth_facet3.py``).
     """
     standard = basis == "standard"
     sub = seg.take(np.argsort(seg.slave_facet, kind="stable"))
     ps = np.ascontiguousarray(sub.slave_facet)
     pm = np.ascontiguousarray(sub.master_facet)
     xs_pairs, xm_pairs = xs[slave_facets[ps]], xm[master_facets[pm]]
-    if not derivatives:
+    smoothed = None
+    if master_surface is not None:
+        from mortar_contact.conditions.smoothing3d import power_moments, split_moments
+
+        faceted, smoothed = split_moments(
+            *power_moments(xs_pairs, xm_pairs, sub), pm, master_surface,
+            slave_facets.shape[1], master_facets.shape[1],
+        )  # fmt: skip
+    elif not derivatives:
         return _assemble_values(xs, xm, slave_facets, master_facets, sub, xs_pairs, xm_pairs,
                                 normals, s_dofs, m_dofs, n_dofs, standard,
                                 reference_sizes)  # fmt: skip
@@ -202,7 +217,10 @@ def assemble_mortar_facet3(
     if lam is not None:
         hot |= np.asarray(lam) != 0.0
     have = np.any(hot[slave_facets[ps]], axis=1)
-    vals, jac = pair_moments(xs_pairs, xm_pairs, sub, have)
+    if smoothed is None:
+        vals, jac = pair_moments(xs_pairs, xm_pairs, sub, have)
+    else:
+        (vals, jac), have[:] = faceted, True
 
     def fill_jac(want: np.ndarray) -> None:
         """Derivatives of the pairs of the slave facets with a node in ``want``."""
@@ -247,21 +265,31 @@ def assemble_mortar_facet3(
         a[covered] = ac
         da[covered] = dac
 
-    def along(directions, d_directions=None, lam_d=None, rows_d=None):
-        """The operators along ``directions`` (n_slave, 3): the weighted gap
-        :math:`d_j\\cdot(\\sum_l M_{jl} x_l - \\sum_k D_{jk} x_k)`, its derivative (rows
-        ``rows_d``, default all; with the variation ``d_directions``), the force per unit
-        multiplier and the force tangent at ``lam_d``: along the normals, or a tangent."""
+    def along_moments(directions, d_directions, lam_d, rows_d, moments, facets, fill):
         lam_arr = None if lam_d is None else np.asarray(lam_d, dtype=float)
-        if rows_d is None:
-            fill_jac(np.ones(xs.shape[0], dtype=bool))
+        if rows_d is None and fill is not None:
+            fill(np.ones(xs.shape[0], dtype=bool))
         out = assemble_operators(
-            vals, jac, a, da, xs, xm, slave_facets, master_facets, ps, pm, directions,
-            s_dofs, m_dofs, n_dofs, lam_arr, standard, rows=rows_d, fill_jac=fill_jac,
+            *moments, a, da, xs, xm, slave_facets, facets, ps, pm, directions,
+            s_dofs, m_dofs, n_dofs, lam_arr, standard, rows=rows_d, fill_jac=fill,
         )  # fmt: skip
         if d_directions is not None:
             out = add_normal_variation(out, d_directions, xs, xm, lam_arr, s_dofs, m_dofs)
         return out
+
+    def along(directions, d_directions=None, lam_d=None, rows_d=None):
+        """The operators along ``directions`` (n_slave, 3): the weighted gap
+        :math:`d_j\\cdot(\\sum_l M_{jl} x_l - \\sum_k D_{jk} x_k)`, its derivative (rows
+        ``rows_d``, default all; with the variation ``d_directions``), the force per unit
+        multiplier and the force tangent at ``lam_d``: along the normals, or a tangent.
+        With a smoothed master the gap and its derivative are those of the patches."""
+        out = along_moments(directions, d_directions, lam_d, rows_d, (vals, jac),
+                            master_facets, fill_jac if smoothed is None else None)  # fmt: skip
+        if smoothed is None:
+            return out
+        ms = along_moments(directions, d_directions, None, rows_d, smoothed,
+                           master_surface.stencil, None)  # fmt: skip
+        return with_smoothed_gap(out, ms)
 
     mo = along(normals, normal_derivative, lam, rows)
     mo.along = along

@@ -19,7 +19,7 @@ domain (through the pair kernels) and, optionally, of the nodal normals.
 
 from __future__ import annotations
 
-from dataclasses import replace
+from typing import TYPE_CHECKING
 
 import numpy as np
 import scipy.sparse as sp
@@ -37,8 +37,11 @@ from mortar_contact.conditions.operators import (
     assemble_operators,
     reference_weights,
     vectorised,
+    with_smoothed_gap,
 )
-from mortar_contact.conditions.smoothing import MasterCurve, smooth_master_moments
+
+if TYPE_CHECKING:
+    from mortar_contact.conditions.smoothing import MasterCurve
 
 #: Covered fraction of a slave element below which it carries no dual basis.
 SLIVER = 1e-10
@@ -166,6 +169,8 @@ def assemble_mortar_line2(
     faceted = (vals[:, _LAYOUT], jac[:, _LAYOUT], master_facets)
     smoothed = None
     if master_curve is not None:
+        from mortar_contact.conditions.smoothing import smooth_master_moments
+
         smoothed = (
             *smooth_master_moments(*faceted[:2], xsp, xmp, case, pair_master, master_curve),
             master_curve.stencil,
@@ -195,7 +200,7 @@ def assemble_mortar_line2(
         out = along_moments(directions, d_directions, lam_d, rows_d, faceted)
         if smoothed is None:
             return out
-        return _with_smoothed_gap(
+        return with_smoothed_gap(
             out, along_moments(directions, d_directions, None, rows_d, smoothed)
         )
 
@@ -208,16 +213,3 @@ def assemble_mortar_line2(
     mo.facet_coverage = np.minimum((me[:, 3] + me[:, 4]) / length, 1.0)
     mo.along = along
     return mo
-
-
-def _with_smoothed_gap(mo: MortarLine2, ms: MortarLine2) -> MortarLine2:
-    """The operators ``mo`` of the facets with the gap, its derivative ``G``, its
-    constraint matrix ``Bg`` and its ``Mg`` taken from ``ms``, those of the smoothed
-    master: the gap is measured on the curve, the contact forces act through the
-    facets."""
-    inner, inner_s = mo.derivatives, ms.derivatives
-
-    def derivatives(mask: np.ndarray) -> tuple[sp.csr_matrix, sp.csr_matrix]:
-        return inner_s(mask)[0], inner(mask)[1]
-
-    return replace(mo, gap=ms.gap, G=ms.G, Bg=ms.Bt, Mg=ms.M, derivatives=derivatives)

@@ -663,3 +663,16 @@ def add_normal_variation(
             return (inner_c(lam_new) + normal_part(lam_new)).tocsr()
 
     return replace(mo, G=G, C=C, derivatives=derivatives, force_tangent=force_tangent)
+
+
+def with_smoothed_gap(mo: MortarOperators, ms: MortarOperators) -> MortarOperators:
+    """The operators ``mo`` of the facets with the gap, its derivative ``G``, its
+    constraint matrix ``Bg`` and its ``Mg`` taken from ``ms``, those of the smoothed
+    master (:mod:`mortar_contact.conditions.smoothing`, ``smoothing3d``): the gap is
+    measured on the smooth surface, the contact forces act through the facets."""
+    inner, inner_s = mo.derivatives, ms.derivatives
+
+    def derivatives(mask: np.ndarray) -> tuple[sp.csr_matrix, sp.csr_matrix]:
+        return inner_s(mask)[0], inner(mask)[1]
+
+    return replace(mo, gap=ms.gap, G=ms.G, Bg=ms.Bt, Mg=ms.M, derivatives=derivatives)

@@ -3,7 +3,7 @@
 Generator: codegen/generate_mortar_facet3.py
 Command: python -m codegen.generate_mortar_facet3
 sympy: 1.14.0
-Generator source hash: 3635efbcac0d20ed
+Generator source hash: 7bde8300b1a2cbcc
 """
 
 # fmt: off
@@ -2459,7 +2459,7 @@ def pair_moments_tri3_tri3(xs, xm, nvert, kind, va, vb, gp, gw, need, val, jac):
     ks = 3
     km = 3
     nc = 3 * (ks + km)
-    nv = ks * ks + ks + ks * km
+    nv = ks * ks + ks + ks * 3
     c = np.empty(6)
     dcs = np.empty((6, 3 * ks))
     dplane = np.zeros((6, nc))
@@ -2608,7 +2608,7 @@ def pair_values_tri3_tri3(xs, xm, nvert, kind, va, vb, gp, gw, skip, val):
     """Moments Me, De, Q of the tri3 slave / tri3 master pairs with skip[i] False (val: (n, nv); other rows untouched), without derivatives."""
     ks = 3
     km = 3
-    nv = ks * ks + ks + ks * km
+    nv = ks * ks + ks + ks * 3
     c = np.empty(6)
     V = np.empty((9, 3))
     # work arrays of the clip vertices (derivative slots of size one, never written)
@@ -2750,7 +2750,7 @@ def pair_moments_tri3_quad4(xs, xm, nvert, kind, va, vb, gp, gw, need, val, jac)
     ks = 3
     km = 4
     nc = 3 * (ks + km)
-    nv = ks * ks + ks + ks * km
+    nv = ks * ks + ks + ks * 4
     c = np.empty(6)
     dcs = np.empty((6, 3 * ks))
     dplane = np.zeros((6, nc))
@@ -2899,7 +2899,7 @@ def pair_values_tri3_quad4(xs, xm, nvert, kind, va, vb, gp, gw, skip, val):
     """Moments Me, De, Q of the tri3 slave / quad4 master pairs with skip[i] False (val: (n, nv); other rows untouched), without derivatives."""
     ks = 3
     km = 4
-    nv = ks * ks + ks + ks * km
+    nv = ks * ks + ks + ks * 4
     c = np.empty(6)
     V = np.empty((9, 3))
     # work arrays of the clip vertices (derivative slots of size one, never written)
@@ -3041,7 +3041,7 @@ def pair_moments_quad4_tri3(xs, xm, nvert, kind, va, vb, gp, gw, need, val, jac)
     ks = 4
     km = 3
     nc = 3 * (ks + km)
-    nv = ks * ks + ks + ks * km
+    nv = ks * ks + ks + ks * 3
     c = np.empty(6)
     dcs = np.empty((6, 3 * ks))
     dplane = np.zeros((6, nc))
@@ -3190,7 +3190,7 @@ def pair_values_quad4_tri3(xs, xm, nvert, kind, va, vb, gp, gw, skip, val):
     """Moments Me, De, Q of the quad4 slave / tri3 master pairs with skip[i] False (val: (n, nv); other rows untouched), without derivatives."""
     ks = 4
     km = 3
-    nv = ks * ks + ks + ks * km
+    nv = ks * ks + ks + ks * 3
     c = np.empty(6)
     V = np.empty((9, 3))
     # work arrays of the clip vertices (derivative slots of size one, never written)
@@ -3332,7 +3332,7 @@ def pair_moments_quad4_quad4(xs, xm, nvert, kind, va, vb, gp, gw, need, val, jac
     ks = 4
     km = 4
     nc = 3 * (ks + km)
-    nv = ks * ks + ks + ks * km
+    nv = ks * ks + ks + ks * 4
     c = np.empty(6)
     dcs = np.empty((6, 3 * ks))
     dplane = np.zeros((6, nc))
@@ -3481,7 +3481,7 @@ def pair_values_quad4_quad4(xs, xm, nvert, kind, va, vb, gp, gw, skip, val):
     """Moments Me, De, Q of the quad4 slave / quad4 master pairs with skip[i] False (val: (n, nv); other rows untouched), without derivatives."""
     ks = 4
     km = 4
-    nv = ks * ks + ks + ks * km
+    nv = ks * ks + ks + ks * 4
     c = np.empty(6)
     V = np.empty((9, 3))
     # work arrays of the clip vertices (derivative slots of size one, never written)

@@ -3,7 +3,7 @@
 Generator: codegen/generate_mortar_facet3.py
 Command: python -m codegen.generate_mortar_facet3
 sympy: 1.14.0
-Generator source hash: 3635efbcac0d20ed
+Generator source hash: 7bde8300b1a2cbcc
 """
 
 # fmt: off
