@@ -94,7 +94,8 @@ def build_problem(sphere, block, method, settings=None):
         mc.DirichletBC(sb, "block_symy", (1,)),
         mc.DirichletBC(ss, "sph_top", (2,), -APPROACH),
     ]
-    pair = mc.ContactPair(slave=(ss, "sph_contact"), master=(sb, "block_contact"))
+    pair = mc.ContactPair(slave=(ss, "sph_contact"), master=(sb, "block_contact"),
+                          smooth_master=hertz2d.SMOOTH_MASTER)  # fmt: skip
     return mc.ContactProblem(solids, [pair], bcs, method=method, settings=settings), ss, sb
 
 
@@ -189,6 +190,9 @@ def hertz_errors(problem, result, ss, sb) -> dict:
 
     e_p0, e_l2, a_h = measures(p_mult)
     e_p0_f, e_l2_f, _ = measures(p_force)
+    # max - min of the pressure error over r <= RIPPLE a, in p0 (as in hertz2d)
+    inner = (p_mult - p_exact)[r <= hertz2d.RIPPLE * a] / p0
+    ripple = float(inner.max() - inner.min()) if inner.size else 0.0
     # representation floor: the exact Hertz pressure read as nodal values in both ways
     floor_f, floor_d = nodal_projections(
         X, slave.facets,
@@ -201,7 +205,7 @@ def hertz_errors(problem, result, ss, sb) -> dict:
         pmax=float(p_mult.max()), e_p0=e_p0, e_L2=e_l2, a_h=a_h, e_a=abs(a_h - a) / a,
         e_p0_force=e_p0_f, e_L2_force=e_l2_f, e_L2_floor_dual=measures(floor_d)[1],
         e_L2_floor_force=measures(floor_f)[1], h_zone=h_zone, a_over_h=a / h_zone,
-        sum_wp=float(np.sum(w * p_mult)), slave_nodes_in_zone=int(sel.sum()),
+        sum_wp=float(np.sum(w * p_mult)), slave_nodes_in_zone=int(sel.sum()), ripple=ripple,
     )  # fmt: skip
 
 
@@ -329,8 +333,10 @@ def main(argv=None) -> list[dict]:
                     help="bulk law (as in hertz2d.py): a finite-strain law takes the contact "
                          "on the current geometry with normal variation")  # fmt: skip
     hertz2d.add_kinematics_arguments(ap)
+    hertz2d.add_smoothing_argument(ap)
     args = ap.parse_args(argv)
     hertz2d.set_law(args.law)
+    hertz2d.SMOOTH_MASTER = args.smooth_master
     if not (np.isfinite(args.approach) and args.approach > 0):
         ap.error(f"--approach {args.approach}: must be a finite number > 0")
     if args.master_ratio is None:
@@ -361,7 +367,7 @@ def main(argv=None) -> list[dict]:
     print("its: Newton iterations; times in s (t_solve warm, incl. bulk assembly t_asm)")
     print(f"{'mesh':>24} {'dofs':>7} {'a/h':>5} {'its':>3} {'t_first':>7} {'t_solve':>7} "
           f"{'t_asm':>6} {'t_lin':>6} {'t_mortar':>8} {'e_p0':>6} {'e_L2':>6} {'e_a':>6} "
-          f"{'e_p0_f':>6} {'e_L2_f':>6} {'floor':>6}")  # fmt: skip
+          f"{'e_p0_f':>6} {'e_L2_f':>6} {'floor':>6} {'ripple':>6}")  # fmt: skip
     records = []
     for name, source in cases:
         load = _loader(source, args.master_ratio, MASTER_CORE * a_d, core=args.core,
@@ -375,6 +381,7 @@ def main(argv=None) -> list[dict]:
             normals=settings.normal_source,
             law=args.law,
             normal_variation=settings.normal_variation,
+            smooth_master=args.smooth_master,
         )
         records.append(rec)
         mortar = rec["time_search_s"] + rec["time_segmentation_s"] + rec["time_kernels_s"]
@@ -384,7 +391,7 @@ def main(argv=None) -> list[dict]:
               f"{rec['time_linear_s']:>6.2f} {mortar:>8.2f} {100 * rec['e_p0']:>5.2f}% "
               f"{100 * rec['e_L2']:>5.2f}% {100 * rec['e_a']:>5.2f}% "
               f"{100 * rec['e_p0_force']:>5.2f}% {100 * rec['e_L2_force']:>5.2f}% "
-              f"{100 * rec['e_L2_floor_dual']:>5.2f}%")  # fmt: skip
+              f"{100 * rec['e_L2_floor_dual']:>5.2f}% {100 * rec['ripple']:>5.2f}%")  # fmt: skip
         if rec["krylov_iterations"]:
             print(f"{'':>24} {rec['linear_solver']}: Krylov iterations "
                   f"{rec['krylov_iterations']}, hierarchy builds {rec['amg_builds']}")  # fmt: skip

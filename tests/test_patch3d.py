@@ -33,7 +33,8 @@ def block(z0, z1, n, kind):
     })  # fmt: skip
 
 
-def patch_problem(lower, upper, n_lower, n_upper, method="alm", settings=None, slide=0.0):
+def patch_problem(lower, upper, n_lower, n_upper, method="alm", settings=None, slide=0.0,
+                  smooth_master=False):  # fmt: skip
     """The two blocks, lower (master) fixed in z at its bottom, rollers at x = 0, y = 0,
     pressure P on the upper top; ``slide`` moves the upper block's x = 0 face along x."""
     lo = mc.Solid(block(-1, 0, n_lower, lower), E=E, nu=NU, name="lower")
@@ -44,7 +45,7 @@ def patch_problem(lower, upper, n_lower, n_upper, method="alm", settings=None, s
         bcs += [mc.DirichletBC(s, "x0", (0,), x0), mc.DirichletBC(s, "y0", (1,))]
     pr = mc.ContactProblem(
         [lo, up],
-        [mc.ContactPair(slave=(up, "bottom"), master=(lo, "top"))],
+        [mc.ContactPair(slave=(up, "bottom"), master=(lo, "top"), smooth_master=smooth_master)],
         dirichlet=bcs,
         loads=[mc.TractionLoad(up, "top", (0.0, 0.0, -P))],
         method=method,
@@ -53,9 +54,11 @@ def patch_problem(lower, upper, n_lower, n_upper, method="alm", settings=None, s
     return pr
 
 
-def solve(lower, upper, n_lower, n_upper, method="alm", geometry="reference"):
+def solve(lower, upper, n_lower, n_upper, method="alm", geometry="reference",
+          smooth_master=False):  # fmt: skip
     settings = mc.NewtonSettings(geometry=geometry)
-    pr = patch_problem(lower, upper, n_lower, n_upper, method, settings)
+    pr = patch_problem(lower, upper, n_lower, n_upper, method, settings,
+                       smooth_master=smooth_master)  # fmt: skip
     r = pr.solve()
     X = pr.X
     u = r.u[pr.node_dofs]

@@ -242,13 +242,11 @@ def test_the_gap_is_smoothed_and_the_forces_are_not():
     assert abs(smooth.Bg - smooth.Bt).max() > 1e-3
 
 
-def test_a_smoothed_master_is_refused_in_3d():
+def test_a_smoothed_master_takes_only_true_or_false():
     m = skfem.MeshTet.init_tensor(*[np.linspace(0, 1, 2)] * 3).with_boundaries(
         {"top": lambda x: np.isclose(x[2], 1), "bottom": lambda x: np.isclose(x[2], 0)}
     )
     a, b = mc.Solid(m, E=1.0, nu=0.3, name="a"), mc.Solid(m, E=1.0, nu=0.3, name="b")
-    with pytest.raises(mc.ContactInputError, match="smooth_master"):
-        mc.ContactPair(slave=(a, "bottom"), master=(b, "top"), smooth_master=True)
     with pytest.raises(mc.ContactInputError, match="smooth_master"):
         mc.ContactPair(slave=(a, "bottom"), master=(b, "top"), smooth_master="yes")
 

@@ -18,6 +18,7 @@ from mortar_contact.conditions.smoothing3d import (
 from mortar_contact.search import find_pairs
 from mortar_contact.segmentation.facet3 import segment_facets3
 from tests.test_mortar_linearization3d import configuration, grid
+from tests.test_patch3d import CASES, P, solve
 
 TRI_POINTS = (np.array([0.2, 0.5, 0.1, 1 / 3]), np.array([0.3, 0.1, 0.6, 1 / 3]))
 QUAD_POINTS = (np.array([-0.5, 0.3, 0.7, 0.0]), np.array([0.2, -0.6, 0.4, 0.0]))
@@ -40,7 +41,7 @@ def quadratic_field(P):
 def test_patches_reproduce_affine_and_quadratic_fields(tri):
     """On a flat reference master (perturbed triangles, a regular quad grid) every affine
     field is the faceted master itself, and a quadratic field of the reference plane is
-    reproduced exactly on the facets whose nodes have full neighbourhoods."""
+    reproduced exactly, on the boundary too (whose nodes fit over two rings)."""
     rng = np.random.default_rng(0)
     X, f = grid(6, 0.0, 1.0, 0.0, tri, rng, 0.1 if tri else 0.0, False)
     X[:, 2] = 0.0
@@ -55,12 +56,14 @@ def test_patches_reproduce_affine_and_quadratic_fields(tri):
     linear = np.einsum("tk,ekc->etc", N, xa[f])
     np.testing.assert_allclose(surf.points(xa, xi, eta), linear, rtol=0, atol=1e-13)
     exact = quadratic_field(np.einsum("tk,ekc->etc", N, X[f]))
-    err = np.abs(surf.points(quadratic_field(X), xi, eta) - exact).max(axis=(1, 2))
-    inner = (X[:, :2].min(axis=1) > 0.2) & (X[:, :2].max(axis=1) < 0.8)
-    full = inner[f].all(axis=1)
-    assert full.sum() >= 4
-    assert err[full].max() < 1e-13
-    assert err[~full].max() > 1e-4  # the fit at the boundary is linear, not quadratic
+    err = np.abs(surf.points(quadratic_field(X), xi, eta) - exact).max()
+    assert err < 1e-13
+    # a cubic field is not reproduced: the patches are quadratic
+    cubic = quadratic_field(X) + np.array([0.0, 0.0, 1.0]) * X[:, :1] ** 3
+    exact3 = (
+        exact + np.array([0.0, 0.0, 1.0]) * np.einsum("tk,ek->et", N, X[f][..., 0])[..., None] ** 3
+    )
+    assert np.abs(surf.points(cubic, xi, eta) - exact3).max() > 1e-5
 
 
 def test_an_edge_of_the_master_surface_stays_an_edge():
@@ -173,3 +176,32 @@ def test_smoothed_tangent_matches_finite_differences(ks, km, normal_variation):
     assert np.abs(Gfd - o.G.toarray()).max() <= 1e-6 * np.abs(Gfd).max()
     assert np.abs(Cfd - o.C.toarray()).max() <= 1e-6 * np.abs(Cfd).max()
     assert np.abs(Dfd - o.dD.toarray()).max() <= 1e-6 * np.abs(Dfd).max()
+
+
+@pytest.mark.parametrize("lower, upper, n_lower, n_upper", CASES)
+@pytest.mark.parametrize("geometry", ["reference", "current"])
+def test_patch_on_the_smoothed_master_is_exact(lower, upper, n_lower, n_upper, geometry):
+    """The 3D patch tests of tests/test_patch3d.py on the smoothed master: the flat
+    master is its patches, the forces act through the facets, so the uniform pressure
+    and strain hold to 1e-10."""
+    r, err = solve(lower, upper, n_lower, n_upper, geometry=geometry, smooth_master=True)
+    assert err < 1e-10
+    np.testing.assert_allclose(r.pressure[0], P, rtol=1e-10)
+
+
+def test_hertz3d_on_a_coarser_master_gains_from_the_patches():
+    """examples/hertz3d.py, built-in hexahedra, level 1, block cells twice the sphere's:
+    the peak pressure error falls from 12.9 % to 5.4 % with the smoothed master
+    (asserted: at least halved), and e_L2 does not grow."""
+    from examples import hertz2d, hertz3d
+
+    args = ["--kind", "hex", "--levels", "1", "--master-ratio", "2"]
+    try:
+        (faceted,) = hertz3d.main(args)
+        (smoothed,) = hertz3d.main([*args, "--smooth-master"])
+    finally:
+        hertz2d.SMOOTH_MASTER = False
+    assert not faceted["smooth_master"] and smoothed["smooth_master"]
+    assert smoothed["converged"] and smoothed["dP_rel"] < 1e-8
+    assert smoothed["e_p0"] <= 0.5 * faceted["e_p0"]
+    assert smoothed["e_L2"] <= faceted["e_L2"]

@@ -96,9 +96,11 @@ class ContactPair:
     node carries one multiplier, so a slave surface that touches several bodies belongs to
     one pair with all of them as its master. ``friction``: a law of
     :mod:`mortar_contact.friction` (``mc.Coulomb(mu)``, ``mc.Tresca(g)``), or None for
-    frictionless contact. ``smooth_master``: the contact geometry takes a smooth curve
-    through the master nodes instead of its facets (2D; the Hermite curve of
-    :mod:`mortar_contact.conditions.smoothing`, exact for straight masters).
+    frictionless contact. ``smooth_master``: the gap is measured on a smooth surface
+    through the master nodes instead of its facets (2D: the Hermite curve of
+    :mod:`mortar_contact.conditions.smoothing`; 3D: the quadratic patches of
+    :mod:`mortar_contact.conditions.smoothing3d`), the forces still act through the
+    facets.
     """
 
     slave: Surface | tuple[Solid, str]
@@ -122,11 +124,6 @@ class ContactPair:
         if not isinstance(self.smooth_master, bool):
             raise ContactInputError(
                 f"ContactPair field 'smooth_master' = {self.smooth_master!r}: must be True or False"
-            )
-        if self.smooth_master and self.slave.solid.dim != 2:
-            raise ContactInputError(
-                f"ContactPair field 'smooth_master' = True on a {self.slave.solid.dim}D "
-                "pair: the smoothed master exists for 2D pairs only"
             )
         for m in surface_parts(self.master):
             if self.slave.solid is m.solid and self.slave.boundary == m.boundary:
@@ -580,7 +577,7 @@ class ContactProblem:
                 continue
             if ratio < SLAVE_FINER_WARNING and k not in self._slave_finer_warned:
                 self._slave_finer_warned.add(k)
-                smooth = ", or smooth it (ContactPair(smooth_master=True))" if self.dim == 2 else ""
+                smooth = ", or smooth it (ContactPair(smooth_master=True))"
                 log.warning(
                     "contact pair %d (slave %r, master %r): where the surfaces touch the slave "
                     "facets are %.2f times the size of the master facets (median); the "

@@ -12,7 +12,8 @@ a quad4 facet, in the master coordinates :math:`\\xi_m` of the facet,
 where :math:`x_e` is the midpoint of the parabola along the edge :math:`E = X_b - X_a`
 with the end derivatives :math:`\\partial_E x` of the nodes. A node's derivative along a
 direction comes from the least-squares quadratic through its neighbours (the nodes of
-its facets) in coordinates :math:`(u, v)` of the reference tangent plane,
+its facets; on the boundary of the master, where they are fewer than :data:`RING`, the
+nodes of their facets too) in coordinates :math:`(u, v)` of the reference tangent plane,
 :math:`x_k - x_a \\approx \\beta_u u + \\beta_v v + \\tfrac12\\beta_{uu} u^2 + \\beta_{uv} uv
 + \\tfrac12\\beta_{vv} v^2`, so :math:`\\partial_E x|_a = (E\\cdot t_u)\\,\\beta_u +
 (E\\cdot t_v)\\,\\beta_v`: exact for every quadratic field of the reference tangent plane
@@ -36,6 +37,10 @@ from dataclasses import dataclass
 import numpy as np
 
 from mortar_contact.conditions.smoothing import CORNER_ANGLE
+
+#: A node with fewer neighbours than this (on the boundary of the master) fits its
+#: derivatives over its neighbours' facets too.
+RING = 6
 
 #: Monomials of the patch per master facet type: tri3 (1, xi, eta, xi^2, xi eta, eta^2),
 #: quad4 that and (xi^2 eta, xi eta^2), the serendipity span.
@@ -136,6 +141,13 @@ def _node_fits(X: np.ndarray, facets: np.ndarray, corner_angle: float):
         nrm /= np.linalg.norm(nrm)
         fs = fs[unit[fs] @ nrm > cos_max]
         nb = np.setdiff1d(np.unique(facets[fs]), [a])
+        if 0 < nb.size < RING:
+            # a node on the boundary of the master (a symmetry plane, an edge): its
+            # neighbours' facets too, so that the quadratic fit has points on both sides
+            # of the node along the boundary and inwards
+            fs2 = np.unique(np.concatenate([node_facets[k] for k in nb]))
+            fs2 = fs2[unit[fs2] @ nrm > cos_max]
+            nb = np.setdiff1d(np.unique(facets[fs2]), [a])
         if nb.size < 2:
             fits.append(None)
             continue

@@ -155,6 +155,7 @@ def _operators(pd: _PairData, xs, xm, normals, n_dofs: int, basis: str,
         out = assemble_mortar_facet3(
             xs, xm, pd.sf, pd.mf, seg, normals, pd.s_dofs, pd.m_dofs, n_dofs,
             basis=basis, rows=rows, reference_sizes=pd.size0, derivatives=not values_only,
+            master_surface=pd.master_curve,
         )  # fmt: skip
     else:
         from mortar_contact.conditions.mortar_line2 import assemble_mortar_line2
@@ -215,14 +216,24 @@ def _pair_data(system, pair, u0: np.ndarray, reach, extra=None) -> _PairData:
 
 
 def _master_curve(pair, Xm: np.ndarray):
-    """The smoothed master of a pair with ``smooth_master`` (2D: the Hermite curve over
-    the reference coordinates ``Xm`` of its nodes, :mod:`mortar_contact.conditions.smoothing`),
-    else None."""
+    """The smoothed master of a pair with ``smooth_master`` over the reference
+    coordinates ``Xm`` of its nodes (2D: the Hermite curve of
+    :mod:`mortar_contact.conditions.smoothing`; 3D: the quadratic patches of
+    :mod:`mortar_contact.conditions.smoothing3d`, built once per pair), else None."""
     if not pair.smooth_master:
         return None
-    from mortar_contact.conditions.smoothing import hermite_master_curve
+    if Xm.shape[1] == 2:
+        from mortar_contact.conditions.smoothing import hermite_master_curve
 
-    return hermite_master_curve(Xm, pair.master.facets)
+        return hermite_master_curve(Xm, pair.master.facets)
+    key = (Xm.shape, Xm.tobytes())
+    cached = getattr(pair, "_master_surface", None)
+    if cached is None or cached[0] != key:
+        from mortar_contact.conditions.smoothing3d import quadratic_master_surface
+
+        cached = (key, quadratic_master_surface(Xm, pair.master.facets))
+        pair._master_surface = cached
+    return cached[1]
 
 
 @dataclass
