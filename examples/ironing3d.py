@@ -52,8 +52,9 @@ from ironing2d import (  # noqa: E402  (the SPEC's materials, load path and meas
 )
 
 
-def build_problem(die_mesh, slab_mesh, mu: float, settings=None):
-    """The half model: ``(problem, die, slab)``."""
+def build_problem(die_mesh, slab_mesh, mu: float, settings=None, smooth_master: bool = False):
+    """The half model: ``(problem, die, slab)``; ``smooth_master``: the slab's top as the
+    smoothed master surface (ContactPair.smooth_master)."""
     die = mc.Solid(die_mesh, material=mc.NeoHookean(E=E_DIE, nu=NU), name="die")
     slab = mc.Solid(slab_mesh, material=mc.NeoHookean(E=E_SLAB, nu=NU), name="slab")
     bcs = [
@@ -65,17 +66,19 @@ def build_problem(die_mesh, slab_mesh, mu: float, settings=None):
         mc.DirichletBC(die, "die_top", (2,), 1.0, history=u_y),
     ]
     pair = mc.ContactPair(slave=(die, "die_contact"), master=(slab, "slab_contact"),
-                          friction=mc.Coulomb(mu) if mu > 0 else None)  # fmt: skip
+                          friction=mc.Coulomb(mu) if mu > 0 else None,
+                          smooth_master=smooth_master)  # fmt: skip
     if settings is None:
         settings = mc.NewtonSettings(geometry="current", normal_variation=True, max_splits=3)
     return mc.ContactProblem([die, slab], [pair], bcs, settings=settings), die, slab
 
 
-def run(level: int, kind: str, mu: float, t_end: float, verbose: bool = True) -> dict:
+def run(level: int, kind: str, mu: float, t_end: float, verbose: bool = True,
+        smooth_master: bool = False) -> dict:  # fmt: skip
     """All steps; the record of the JSON output."""
     die_mesh, slab_mesh = mc.meshing3d.ironing3d_meshes(level, kind)
     t0 = time.perf_counter()
-    problem, die, slab = build_problem(die_mesh, slab_mesh, mu)
+    problem, die, slab = build_problem(die_mesh, slab_mesh, mu, smooth_master=smooth_master)
     top = [die.boundary_dofs("die_top", (c,)) for c in range(3)]
     off = problem.dof_offset[1]
     bottom = [slab.boundary_dofs("slab_bottom", (c,)) + off for c in range(3)]
@@ -105,6 +108,7 @@ def run(level: int, kind: str, mu: float, t_end: float, verbose: bool = True) ->
     F = np.array(F).reshape(-1, 3)
     rec = dict(
         mesh=f"built-in level {level} ({kind})", mu=mu, n_dofs=int(problem.n_dofs),
+        smooth_master=smooth_master,
         t=ts, Fx=F[:, 0].tolist(), Fy=F[:, 1].tolist(), Fz=F[:, 2].tolist(),
         newton_iterations=its, converged=converged and len(ts) == len(step_times(t_end)),
         failure=failure, n_steps=len(ts), time_total_s=total, time_first_step_s=t_first,
@@ -127,12 +131,16 @@ def main(argv=None) -> list[dict]:
     ap.add_argument("--json", help="write one record per level to this file")
     ap.add_argument("--plot", help="save the force history to this image")
     ap.add_argument("--quiet", action="store_true", help="no line per step")
+    from hertz2d import add_smoothing_argument
+
+    add_smoothing_argument(ap)
     args = ap.parse_args(argv)
     if args.mu < 0 or not np.isfinite(args.mu):
         ap.error(f"--mu {args.mu}: must be a finite number >= 0")
     records = []
     for level in args.level:
-        rec = run(level, args.kind, args.mu, args.t_end, verbose=not args.quiet)
+        rec = run(level, args.kind, args.mu, args.t_end, verbose=not args.quiet,
+                  smooth_master=args.smooth_master)  # fmt: skip
         report(rec, normal="Fz")
         records.append(rec)
     if args.json:
