@@ -17,6 +17,7 @@ Usage::
     python examples/hertz2d.py --quad                # the same with Q1 quadrilaterals
     python examples/hertz2d.py --block 640           # built-in meshes, block 640 x 640
     python examples/hertz2d.py --mesh L3.msh L4.msh --method alm --repeat 3 --json out.json
+    python examples/hertz2d.py --mesh coarse_block.msh --smooth-master  # a smooth master
 
 ``time_solve_s`` covers the setup after mesh reading (basis, assembly), search,
 segmentation and all Newton iterations, warm (imports and JIT excluded); it is the median

@@ -22,6 +22,7 @@ Usage::
     python examples/ironing2d.py                          # built-in level-1 meshes
     python examples/ironing2d.py --mesh ironing2d_L1.msh  # a gmsh file with the SPEC's groups
     python examples/ironing2d.py --level 2 --mu 0 --json out.json --plot forces.png
+    python examples/ironing2d.py --mesh ironing2d_L1.msh --smooth-master  # smooth slab top
 
 ``time_total_s`` is the wall time of all steps (the set-up of the problem, the first-call
 load or compilation of the kernels, every search, segmentation, assembly and linear

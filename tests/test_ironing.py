@@ -17,13 +17,16 @@ def mirrored(mesh):
     return out.with_boundaries({k: v for k, v in mesh.boundaries.items()})
 
 
-def test_ironing2d_slides_at_the_coulomb_ratio():
+@pytest.mark.parametrize("smooth", [False, True], ids=["faceted", "smoothed"])
+def test_ironing2d_slides_at_the_coulomb_ratio(smooth):
     """Built-in level 1, mu = 0.3, to t = 1.6 (the die pressed 0.5, then slid 0.43):
     all 32 steps converge in at most 10 iterations, the die-top and slab-bottom reactions
-    balance to 1e-9, and once in gross slip Fx / |Fy| is within 2 % of mu."""
+    balance to 1e-9, and once in gross slip Fx / |Fy| is within 2 % of mu; on the faceted
+    slab top and on the smoothed one."""
     from examples import ironing2d
 
-    rec = ironing2d.run(None, 1, 0.3, 1.6, verbose=False)
+    rec = ironing2d.run(None, 1, 0.3, 1.6, verbose=False, smooth_master=smooth)
+    assert rec["smooth_master"] is smooth
     assert rec["converged"] and rec["n_steps"] == 32
     assert max(rec["newton_iterations"]) <= 10
     assert rec["equilibrium_max"] < 1e-9
@@ -32,15 +35,17 @@ def test_ironing2d_slides_at_the_coulomb_ratio():
     assert Fx[-1] / -Fy[-1] == pytest.approx(0.3, rel=0.02)
 
 
-def test_ironing2d_indentation_is_mirror_equivariant():
+@pytest.mark.parametrize("smooth", [False, True], ids=["faceted", "smoothed"])
+def test_ironing2d_indentation_is_mirror_equivariant(smooth):
     """The frictionless indentation (five steps to t = 0.25) on the mirrored meshes gives
-    Fx of the opposite sign and the same Fy, to 1e-9: the method prefers no direction."""
+    Fx of the opposite sign and the same Fy, to 1e-9: the method prefers no direction,
+    nor does the smoothed master."""
     from examples import ironing2d
 
     die, slab = mc.meshing.ironing2d_meshes(1)
     out = []
     for d, s in ((die, slab), (mirrored(die), mirrored(slab))):
-        pr, sd, _ = ironing2d.build_problem(d, s, 0.0)
+        pr, sd, _ = ironing2d.build_problem(d, s, 0.0, smooth_master=smooth)
         for t in ironing2d.step_times(0.25):
             r = pr.solve(float(t))
         f = pr.internal_force(r.u)
@@ -61,6 +66,12 @@ def test_ironing_meshes_have_the_spec_geometry():
     arc = np.unique(die.facets[:, die.boundaries["die_contact"]])
     np.testing.assert_allclose(np.hypot(die.p[0, arc] - 2, die.p[1, arc] - 5), 1.0, atol=1e-12)
     assert len(slab.boundaries["slab_contact"]) == 120
+    _, long = mc.meshing.ironing2d_meshes(1, length=24.0)  # the study of the slab's end
+    assert len(long.boundaries["slab_contact"]) == 240
+    right = np.unique(long.facets[:, long.boundaries["slab_right"]])
+    np.testing.assert_allclose(long.p[0, right], 24.0)
+    with pytest.raises(ValueError, match="length"):
+        mc.meshing.ironing2d_meshes(1, length=2.0)
     die3, slab3 = mc.meshing3d.ironing3d_meshes(1)
     vol = skfem.CellBasis(die3, skfem.ElementTetP1()).dx.sum()
     assert vol == pytest.approx((2 * np.pi / 3 + np.pi) / 2, rel=2e-2)

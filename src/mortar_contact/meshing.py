@@ -228,7 +228,7 @@ def _die_points(h: float) -> np.ndarray:
     return p[:, keep]
 
 
-def ironing2d_meshes(level: int = 1, quad: bool = False):
+def ironing2d_meshes(level: int = 1, quad: bool = False, length: float = 12.0):
     """(die mesh, slab mesh) of the ironing benchmark (``benchmarks/ironing2d/SPEC.md``)
     with its boundary names: the slab [0, 12] x [0, 4] (``slab_contact`` y = 4,
     ``slab_bottom``, ``slab_left``, ``slab_right``), the die the half disc of radius 1
@@ -237,7 +237,8 @@ def ironing2d_meshes(level: int = 1, quad: bool = False):
     top 0.1, die arc 0.075, slab bottom 0.5); each level halves them. The die is the
     Delaunay triangulation of rings of points inside its arc and a lattice in its block
     (the region is convex); the slab a tensor grid graded from its top, split into
-    triangles with alternating diagonals, or Q1 quads with ``quad`` (the die stays P1)."""
+    triangles with alternating diagonals, or Q1 quads with ``quad`` (the die stays P1).
+    ``length``: the slab's length instead of the SPEC's 12 (a study of its end)."""
     from scipy.spatial import Delaunay
 
     if not (isinstance(level, int | np.integer) and level >= 1):
@@ -255,7 +256,9 @@ def ironing2d_meshes(level: int = 1, quad: bool = False):
     half = skfem.MeshTri1(p, np.ascontiguousarray(t))
     die = mirrored(half)
     die = skfem.MeshTri1(die.p + np.array([[2.0], [0.0]]), die.t)
-    xs = np.linspace(0.0, 12.0, int(round(12.0 / h_s)) + 1)
+    if not (np.isfinite(length) and length > 3.0):
+        raise ValueError(f"length = {length!r}: the slab must be longer than 3 (the die)")
+    xs = np.linspace(0.0, length, int(round(length / h_s)) + 1)
     ys = 4.0 - graded_points(4.0, h_s, r_fine=1.0, r_coarse=4.0, h_max=H_s)[::-1]
     slab = skfem.MeshQuad1.init_tensor(xs, ys)
     if not quad:
@@ -270,6 +273,6 @@ def ironing2d_meshes(level: int = 1, quad: bool = False):
         "slab_contact": lambda x: x[1] > 4.0 - tol,
         "slab_bottom": lambda x: x[1] < tol,
         "slab_left": lambda x: x[0] < tol,
-        "slab_right": lambda x: x[0] > 12.0 - tol,
+        "slab_right": lambda x: x[0] > length - tol,
     }, boundaries_only=True)  # fmt: skip
     return die, slab
