@@ -33,7 +33,7 @@ def block3d(z0, z1, n, kind):
     })  # fmt: skip
 
 
-def patch(lower, upper, law, shear=None, delta=None, nu=0.0):
+def patch(lower, upper, law, shear=None, delta=None, nu=0.0, smooth_master=False):
     """Two non-matching blocks, the lower clamped at its bottom, the pressure P on the
     upper top. ``shear``: a tangential traction on the upper top with the side tractions
     of the uniform shear stress (held by stick alone); ``delta``: the upper top moved by
@@ -53,7 +53,8 @@ def patch(lower, upper, law, shear=None, delta=None, nu=0.0):
         bcs.append(mc.DirichletBC(up, "top", (0,), delta))
         if dim == 3:
             bcs.append(mc.DirichletBC(up, "top", (1,), 0.0))
-    pair = mc.ContactPair(slave=(up, "bottom"), master=(lo, "top"), friction=law)
+    pair = mc.ContactPair(slave=(up, "bottom"), master=(lo, "top"), friction=law,
+                          smooth_master=smooth_master)  # fmt: skip
     return mc.ContactProblem([lo, up], [pair], dirichlet=bcs, loads=loads)
 
 
@@ -78,12 +79,15 @@ def traction_vectors(c):
 CASES_2D = [(q, nx) for q in (False, True) for nx in ((5, 7), (7, 3))]
 
 
+@pytest.mark.parametrize("smooth", [False, True], ids=["faceted", "smoothed"])
 @pytest.mark.parametrize("quad, nx", CASES_2D, ids=["P1-fine", "P1-coarse", "Q1-fine", "Q1-coarse"])
-def test_patch_2d_stick_and_slip_are_exact(quad, nx):
+def test_patch_2d_stick_and_slip_are_exact(quad, nx, smooth):
+    """Also on the smoothed master, whose gap is measured on its curve (exact on the
+    straight master) and whose slip and forces are the facets'."""
     law = mc.Coulomb(0.5)
     lo, up = block2d(-1, 0, nx[0], 4, quad), block2d(0, 1, nx[1], 6, quad)
     # stick: shear 2 < mu P = 3.5, the upper block held sideways by friction alone
-    pr = patch(lo, up, law, shear=2.0)
+    pr = patch(lo, up, law, shear=2.0, smooth_master=smooth)
     r = pr.solve()
     c = r.contact[0]
     u = r.u[pr.node_dofs]
@@ -94,7 +98,7 @@ def test_patch_2d_stick_and_slip_are_exact(quad, nx):
     np.testing.assert_allclose(traction_vectors(c), [[2.0, 0.0]] * len(c.nodes), atol=1e-10)
     np.testing.assert_allclose(c.resultant, [-2.0, P], rtol=1e-10)  # on the slave
     # slip: the top moved by 0.05; the friction traction is mu P, against the slip
-    pr = patch(lo, up, law, delta=0.05)
+    pr = patch(lo, up, law, delta=0.05, smooth_master=smooth)
     r = pr.solve()
     c = r.contact[0]
     u = r.u[pr.node_dofs]
@@ -110,10 +114,11 @@ KINDS_3D = [("tet", "tet"), ("hex", "hex"), ("tet", "hex"), ("hex", "tet")]
 
 
 @pytest.mark.parametrize("kinds", KINDS_3D, ids=["tri-tri", "quad-quad", "quad-tri", "tri-quad"])
-def test_patch_3d_stick_and_slip_are_exact(kinds):
+@pytest.mark.parametrize("smooth", [False, True], ids=["faceted", "smoothed"])
+def test_patch_3d_stick_and_slip_are_exact(kinds, smooth):
     law = mc.Coulomb(0.5)
     lo, up = block3d(-1, 0, 3, kinds[0]), block3d(0, 1, 4, kinds[1])
-    pr = patch(lo, up, law, shear=2.0)
+    pr = patch(lo, up, law, shear=2.0, smooth_master=smooth)
     r = pr.solve()
     c = r.contact[0]
     ue = exact(pr, 2.0)
@@ -121,7 +126,7 @@ def test_patch_3d_stick_and_slip_are_exact(kinds):
     assert c.stick.all()
     np.testing.assert_allclose(c.multiplier, P, rtol=1e-10)
     np.testing.assert_allclose(traction_vectors(c), [[2.0, 0.0, 0.0]] * len(c.nodes), atol=1e-10)
-    pr = patch(lo, up, law, delta=0.05)
+    pr = patch(lo, up, law, delta=0.05, smooth_master=smooth)
     r = pr.solve()
     c = r.contact[0]
     ue = exact(pr, 3.5, delta=0.05)

@@ -249,8 +249,9 @@ def _choose_backend(system) -> str:
     return choice
 
 
-def _backend(system, choice: str, Bn, Gt, target, f):
-    """The linear back end ``choice`` for the covered nodes' rows ``Bn``, ``Gt``."""
+def _backend(system, choice: str, Bn, Gt, target, f, Bf=None):
+    """The linear back end ``choice`` for the covered nodes' rows ``Bn``, ``Gt`` (and
+    ``Bf``, the normal force rows where they are not ``Bn``)."""
     from mortar_contact.solvers.friction_systems import (
         InterfaceSystem,
         SaddleDirect,
@@ -259,12 +260,14 @@ def _backend(system, choice: str, Bn, Gt, target, f):
 
     if choice == "interface":
         touched = np.union1d(Bn.tocoo().col, Gt.tocoo().col)
+        if Bf is not None:
+            touched = np.union1d(touched, Bf.tocoo().col)
         touched = touched[system.dof_to_free[touched] >= 0]
         if touched.size == 0:  # nothing covered: the whole contact surfaces
             from mortar_contact.solvers.interface import interface_dofs
 
             touched = interface_dofs(system)
-        return InterfaceSystem(_interface_schur(system, touched), Bn, Gt, f, target)
+        return InterfaceSystem(_interface_schur(system, touched), Bn, Gt, f, target, Bf)
     K = system.stiffness()
     free = system.free
     ud = target.copy()
@@ -272,8 +275,8 @@ def _backend(system, choice: str, Bn, Gt, target, f):
     fhat = (f - K @ ud)[free]
     kdiag = K.diagonal()
     if choice == "direct":
-        return SaddleDirect(free_stiffness(system), free, Bn, Gt, fhat, kdiag)
-    return SaddleKrylov(_amg(system), free, Bn, Gt, fhat, kdiag)
+        return SaddleDirect(free_stiffness(system), free, Bn, Gt, fhat, kdiag, Bf)
+    return SaddleKrylov(_amg(system), free, Bn, Gt, fhat, kdiag, Bf)
 
 
 def solve_frictional_step(system: DiscreteSystem, load_factor: float) -> StepResult:
@@ -341,9 +344,12 @@ def geometrically_linear_step(system: DiscreteSystem, load_factor: float) -> Ste
     n_c = cov.size
     rows_t = (nt * cov[:, None] + np.arange(nt)[None, :]).ravel()
     Bn_c, Gt_c = B[cov].tocsr(), Gt[rows_t].tocsr()
+    # a smoothed master: the gap rows B are its surface's, the normal forces its facets'
+    Bf_c = None if c0.Bg is None else c0.Bt.T.tocsr()[cov]
     choice = _choose_backend(system)
     t0 = time.perf_counter()
-    backend = _backend(system, choice, Bn_c, Gt_c, target, system.force_at(load_factor))
+    backend = _backend(system, choice, Bn_c, Gt_c, target, system.force_at(load_factor),
+                       Bf_c)  # fmt: skip
     T["factorisation"] += time.perf_counter() - t0
     U = backend.dofs
     BnU, GtU = backend.operators()
@@ -366,7 +372,8 @@ def geometrically_linear_step(system: DiscreteSystem, load_factor: float) -> Ste
     # tangents whose force on the free DOFs is independent of the normal's (a held one
     # carries no multiplier)
     free = system.free
-    t_free = free_tangents(Bn_c[:, free].T.tocsc(), Gt_c[:, free].T.tocsc(), nt)
+    Bforce = Bn_c if Bf_c is None else Bf_c
+    t_free = free_tangents(Bforce[:, free].T.tocsc(), Gt_c[:, free].T.tocsc(), nt)
     law = enforcement(system.formulation, D, eps, a_slip[cov], c_slip[cov], t_free,
                       lt_prev_all[cov], backend.scale)  # fmt: skip
     ln_prev = np.concatenate([

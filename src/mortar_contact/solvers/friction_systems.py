@@ -51,9 +51,11 @@ class InterfaceSystem:
     iterative = False
 
     def __init__(self, schur, Bn: sp.csr_matrix, Gt: sp.csr_matrix, f: np.ndarray,
-                 target: np.ndarray) -> None:  # fmt: skip
+                 target: np.ndarray, Bf: sp.csr_matrix | None = None) -> None:  # fmt: skip
         """``Bn`` (n_c, n_dofs), ``Gt`` (n_c nt, n_dofs): the covered nodes' rows;
-        ``schur`` started for the step (``schur.start(target, f)`` done here)."""
+        ``schur`` started for the step (``schur.start(target, f)`` done here). ``Bf``:
+        the normal multipliers' force rows where they are not ``Bn`` (a smoothed master:
+        the gap on its surface, the forces through its facets)."""
         self.schur = schur
         schur.start(target, f)
         self.dofs = schur.dofs
@@ -61,7 +63,8 @@ class InterfaceSystem:
         self.Bn = Bn[:, I].toarray()
         self.Gt = Gt[:, I].toarray()
         self.n_c = Bn.shape[0]
-        self.A12 = -np.vstack([self.Bn, self.Gt]).T  # S u_I + A12 lam = fhat
+        force = self.Bn if Bf is None else Bf[:, I].toarray()
+        self.A12 = -np.vstack([force, self.Gt]).T  # S u_I + A12 lam = fhat
         self.S = schur.S
         self.fhat = schur._fhat
         self.scale = float(np.abs(np.diag(self.S)).mean()) if I.size else 1.0
@@ -112,17 +115,19 @@ class SaddleDirect:
     iterative = False
 
     def __init__(self, Kff: sp.csr_matrix, free: np.ndarray, Bn, Gt, fhat: np.ndarray,
-                 kdiag: np.ndarray) -> None:  # fmt: skip
+                 kdiag: np.ndarray, Bf=None) -> None:  # fmt: skip
         """``Kff`` the bulk stiffness on the free DOFs ``free``, ``fhat`` the load with the
-        prescribed values moved to the right (:math:`f - K_{fc} u_c`)."""
+        prescribed values moved to the right (:math:`f - K_{fc} u_c`); ``Bf`` the force
+        rows of the normal multipliers where they are not ``Bn``."""
         self.dofs = free
         self.Kff = Kff
         self.Bn = sp.csr_matrix(Bn[:, free])
         self.Gt = sp.csr_matrix(Gt[:, free])
         self.fhat = fhat
         self.n_c = Bn.shape[0]
-        self.BT = sp.vstack([self.Bn, self.Gt]).T.tocsr()
-        touched = np.unique(sp.vstack([self.Bn, self.Gt]).tocoo().col)
+        force = self.Bn if Bf is None else sp.csr_matrix(Bf[:, free])
+        self.BT = sp.vstack([force, self.Gt]).T.tocsr()
+        touched = np.unique(sp.vstack([self.Bn, force, self.Gt]).tocoo().col)
         self.touched = touched
         self.scale = float(kdiag[free][touched].mean()) if touched.size else 1.0
         self.timings = {"linear_solve": 0.0}
@@ -194,10 +199,10 @@ class SaddleKrylov(SaddleDirect):
     #: solves of sets that may still change stop at RTOL_LOOSE (``exact=False``)
     iterative = True
 
-    def __init__(self, amg, free, Bn, Gt, fhat, kdiag) -> None:
+    def __init__(self, amg, free, Bn, Gt, fhat, kdiag, Bf=None) -> None:
         """``amg``: the frictionless :class:`~mortar_contact.solvers.krylov.KrylovAMG` of
         the system (its bulk hierarchy is shared)."""
-        super().__init__(amg.Kff, free, Bn, Gt, fhat, kdiag)
+        super().__init__(amg.Kff, free, Bn, Gt, fhat, kdiag, Bf)
         self.layers = ZONE_LAYERS
         self.amg = amg
         self.iterations: list[int] = []
