@@ -1,0 +1,132 @@
+"""Pair moments of quadratic (line3) 2D mortar contact, integrated on linear pieces.
+
+A line3 facet has its corners at nodes 0 and 1 and its middle node 2, the parent
+coordinate :math:`\\xi \\in [-1, 1]` and the shape functions
+
+.. math:: N_0 = \\tfrac12\\xi(\\xi - 1),\\qquad N_1 = \\tfrac12\\xi(\\xi + 1),\\qquad
+          N_2 = 1 - \\xi^2.
+
+It is integrated on its two straight pieces, (0, 2) on :math:`\\xi \\in [-1, 0]` and
+(2, 1) on :math:`[0, 1]` (Puso and Laursen 2004; Popp, Gee, Wall 2009 for the quadratic
+case: the segmentation of the linear pieces, the quadratic shape functions evaluated
+exactly on each). On a piece the parent coordinate is affine in the piece coordinate
+:math:`\\xi_p`, :math:`\\xi = c + d\\,\\xi_p`, so that every moment of a slave piece and a
+master piece,
+
+.. math::
+    M^e_{ik} = \\tfrac{L}{2}\\int N_i N_k\\,d\\xi_p,\\quad D^e_i = \\tfrac{L}{2}\\int N_i\\,d\\xi_p,
+    \\quad Q_{il} = \\tfrac{L}{2}\\int N_i\\,\\hat N_l\\,d\\xi_p,
+
+is a fixed linear combination of the moments :math:`S_{ab} = \\tfrac{L}{2}\\int \\xi_p^a
+\\eta_p^b` of the generated kernel (``codegen/generate_mortar_line3.py``), with
+:math:`L` the length of the slave piece. Each piece pair counts as a pair of its parent
+facets: the element assembler of :mod:`mortar_contact.conditions.operators` sums them per
+slave element, with the derivatives placed at the parent nodes of the pieces' ends.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+#: local nodes of the two pieces of a line3 facet, and the map xi = c + d xi_p of each
+PIECES = np.array([[0, 2], [2, 1]])
+PIECE_MAP = ((-0.5, 0.5), (0.5, 0.5))
+
+#: line3 shape functions as polynomials of xi: N_i = sum_q SHAPE[i, q] xi^q
+SHAPE = np.array([[0.0, -0.5, 0.5], [0.0, 0.5, 0.5], [1.0, 0.0, -1.0]])
+
+#: the powers of the kernel's moments S(a, b): a <= 4 (slave), b <= 2 (master)
+SLAVE_DEGREE, MASTER_DEGREE = 4, 2
+
+
+def _on_piece(k: int) -> np.ndarray:
+    """(3, 3): the shape functions on piece ``k`` as polynomials of its coordinate."""
+    c, d = PIECE_MAP[k]
+    out = np.zeros((3, 3))
+    # xi^q = (c + d t)^q expanded in t
+    binom = [[1.0], [c, d], [c * c, 2 * c * d, d * d]]
+    for q in range(3):
+        out[:, : q + 1] += SHAPE[:, q : q + 1] * np.array(binom[q])[None, :]
+    return out
+
+
+def _combination(ks: int, km: int) -> np.ndarray:
+    """(21, 15): the layout [Me (3 x 3), De (3), Q (3 x 3)] of a (slave piece ``ks``,
+    master piece ``km``) pair from the kernel's S (row-major a, b)."""
+    Ps, Pm = _on_piece(ks), _on_piece(km)
+    nb = MASTER_DEGREE + 1
+    T = np.zeros((21, (SLAVE_DEGREE + 1) * nb))
+    for i in range(3):
+        for k in range(3):
+            for q in range(3):
+                for r in range(3):
+                    T[3 * i + k, (q + r) * nb] += Ps[i, q] * Ps[k, r]
+        for q in range(3):
+            T[9 + i, q * nb] += Ps[i, q]
+        for m in range(3):
+            for q in range(3):
+                for r in range(3):
+                    T[12 + 3 * i + m, q * nb + r] += Ps[i, q] * Pm[m, r]
+    return T
+
+
+_COMBINATIONS = np.stack([np.stack([_combination(a, b) for b in range(2)]) for a in range(2)])
+
+
+def piece_facets(facets: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """The straight pieces of line3 ``facets`` (n, 3): their node pairs (2 n, 2), the
+    parent facet and the piece index (0 or 1) of each."""
+    facets = np.asarray(facets, dtype=np.int64)
+    n = facets.shape[0]
+    pieces = facets[:, PIECES].reshape(2 * n, 2)
+    return pieces, np.repeat(np.arange(n), 2), np.tile(np.arange(2), n)
+
+
+def piece_pair_moments(
+    xs: np.ndarray,
+    xm: np.ndarray,
+    slave_facets: np.ndarray,
+    master_facets: np.ndarray,
+    piece_slave: np.ndarray,
+    piece_master: np.ndarray,
+    case: np.ndarray,
+) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+    """The moments of the segmented piece pairs ``(piece_slave, piece_master)`` (indices
+    into :func:`piece_facets` of the slave and master line3 facets) in the element
+    assembler's layout ``[Me (3 x 3), De (3), Q (3 x 3)]`` (n, 21), their derivatives
+    (n, 21, 12) with respect to the parent facets' coordinates (slave nodes 0, 1, 2, then
+    master nodes 0, 1, 2) and the parent pair ``(slave facet, master facet)`` of each."""
+    from mortar_contact.conditions.operators import vectorised
+
+    piece_slave = np.asarray(piece_slave, dtype=np.int64)
+    piece_master = np.asarray(piece_master, dtype=np.int64)
+    ps_nodes, ps_parent, ps_k = piece_facets(slave_facets)
+    pm_nodes, pm_parent, pm_k = piece_facets(master_facets)
+    n = piece_slave.shape[0]
+    xsp = np.ascontiguousarray(xs[ps_nodes[piece_slave]].reshape(n, 4))
+    xmp = np.ascontiguousarray(xm[pm_nodes[piece_master]].reshape(n, 4))
+    case = np.ascontiguousarray(case, dtype=float)
+    if vectorised(n):
+        from mortar_contact.conditions._generated import mortar_line3_ref as ref
+
+        S, dS = ref.line2_pair_bipower_moments(xsp, xmp, case)
+    else:
+        from mortar_contact.conditions._generated import mortar_line3 as gen
+
+        S = np.empty((n, 15))
+        dS = np.empty((n, 15, 8))
+        gen.line2_pair_bipower_moments(xsp, xmp, case, S, dS)
+    ks, km = ps_k[piece_slave], pm_k[piece_master]
+    T = _COMBINATIONS[ks, km]  # (n, 21, 15)
+    vals = np.einsum("nrs,ns->nr", T, S)
+    d8 = np.einsum("nrs,nsc->nrc", T, dS)
+    # the piece coordinates (s1, s2, m1, m2) at the parent coordinates
+    jac = np.zeros((n, 21, 12))
+    rows = np.arange(n)
+    for end in range(2):
+        for c in range(2):
+            col_s = 2 * PIECES[ks, end] + c
+            col_m = 6 + 2 * PIECES[km, end] + c
+            jac[rows, :, col_s] += d8[:, :, 2 * end + c]
+            jac[rows, :, col_m] += d8[:, :, 4 + 2 * end + c]
+    return vals, jac, ps_parent[piece_slave], pm_parent[piece_master]

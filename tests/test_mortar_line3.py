@@ -1,0 +1,145 @@
+"""Quadratic (line3) 2D mortar moments on linear pieces (conditions.mortar_line3): the
+generated kernel against its twin, the moments against quadrature of the quadratic shape
+functions, their derivatives against central differences, and the line3 element
+integrals against their closed forms."""
+
+import numpy as np
+import pytest
+
+from mortar_contact.conditions._generated import mortar_line3 as gen
+from mortar_contact.conditions._generated import mortar_line3_ref as ref
+from mortar_contact.conditions.mortar_line3 import SHAPE, piece_facets, piece_pair_moments
+from mortar_contact.conditions.operators import dual_coefficients
+from mortar_contact.segmentation.line2 import segment_line2
+
+RNG = np.random.default_rng(3)
+
+
+def shapes(xi):
+    return np.stack([SHAPE[i, 0] + SHAPE[i, 1] * xi + SHAPE[i, 2] * xi**2 for i in range(3)])
+
+
+def line3_chain(x0, x1, n, bulge, rng, amp):
+    """A chain of n line3 facets from x0 to x1 (corners on the line, middle nodes off it
+    by ``bulge`` of the facet length, all perturbed by ``amp``)."""
+    t = np.linspace(0.0, 1.0, 2 * n + 1)
+    x = (1 - t)[:, None] * x0 + t[:, None] * x1
+    d = (x1 - x0) / np.linalg.norm(x1 - x0)
+    nrm = np.array([-d[1], d[0]])
+    h = np.linalg.norm(x1 - x0) / n
+    x[1::2] += bulge * h * nrm
+    x += amp * h * rng.standard_normal(x.shape)
+    corners = np.arange(0, 2 * n + 1, 2)
+    facets = np.stack([corners[:-1], corners[1:], corners[:-1] + 1], axis=1)
+    return x, facets
+
+
+def segmented(xs, sf, xm, mf):
+    ps, _, _ = piece_facets(sf)
+    pm, _, _ = piece_facets(mf)
+    cs = np.repeat(np.arange(ps.shape[0]), pm.shape[0])
+    cm = np.tile(np.arange(pm.shape[0]), ps.shape[0])
+    seg = segment_line2(xs[ps[cs]], xm[pm[cm]], cs, cm)
+    return seg
+
+
+def test_kernel_against_its_twin():
+    xs = np.array([[0.0, 0.0, 1.0, 0.05]]) + 0.02 * RNG.standard_normal((50, 4))
+    xm = np.array([[1.2, 0.1, -0.3, 0.08]]) + 0.05 * RNG.standard_normal((50, 4))
+    case = np.tile([0.0, 0.0, 0.0, 0.0], (50, 1))
+    v, j = np.empty((50, 15)), np.empty((50, 15, 8))
+    gen.line2_pair_bipower_moments(xs, xm, case, v, j)
+    rv, rj = ref.line2_pair_bipower_moments(xs, xm, case)
+    np.testing.assert_allclose(v, rv, rtol=0, atol=1e-13 * np.abs(rv).max())
+    np.testing.assert_allclose(j, rj, rtol=0, atol=1e-13 * np.abs(rj).max())
+
+
+@pytest.mark.parametrize("bulge", [0.0, 0.08])
+def test_piece_moments_match_quadrature_and_finite_differences(bulge):
+    """Non-matching chains (2 slave facets on 3 master facets), curved middle nodes: the
+    moments of every piece pair equal Gauss quadrature of the quadratic shape functions
+    over its overlap, and their derivatives central differences."""
+    xs, sf = line3_chain(np.array([0.0, 0.0]), np.array([1.0, 0.0]), 2, bulge, RNG, 0.01)
+    xm, mf = line3_chain(np.array([1.2, 0.03]), np.array([-0.2, 0.03]), 3, -bulge, RNG, 0.01)
+    seg = segmented(xs, sf, xm, mf)
+    vals, jac, p_s, p_m = piece_pair_moments(xs, xm, sf, mf, seg.slave_facet,
+                                             seg.master_facet, seg.case)  # fmt: skip
+    assert vals.shape[0] >= 6
+    ps, _, ks = piece_facets(sf)
+    pm, _, km = piece_facets(mf)
+    g, w = np.polynomial.legendre.leggauss(8)
+    for n in range(vals.shape[0]):
+        a, b = seg.xi_a[n], seg.xi_b[n]
+        t = (a + b) / 2 + (b - a) / 2 * g
+        s1, s2 = xs[ps[seg.slave_facet[n]]]
+        m1, m2 = xm[pm[seg.master_facet[n]]]
+        L = np.linalg.norm(s2 - s1)
+        d = s2 - s1
+        x1 = 2 * (m1 - s1) @ d / (L * L) - 1
+        x2 = 2 * (m2 - s1) @ d / (L * L) - 1
+        eta = (2 * t - x1 - x2) / (x2 - x1)
+        c_s, d_s = (-0.5, 0.5) if ks[seg.slave_facet[n]] == 0 else (0.5, 0.5)
+        c_m, d_m = (-0.5, 0.5) if km[seg.master_facet[n]] == 0 else (0.5, 0.5)
+        N = shapes(c_s + d_s * t)
+        Nm = shapes(c_m + d_m * eta)
+        wt = w * (b - a) / 2 * L / 2
+        exact = np.concatenate([(N[:, None] * N[None, :] * wt).sum(-1).ravel(),
+                                (N * wt).sum(-1),
+                                (N[:, None] * Nm[None, :] * wt).sum(-1).ravel()])  # fmt: skip
+        np.testing.assert_allclose(vals[n], exact, rtol=0, atol=1e-13)
+    # derivatives w.r.t. the parent coordinates (with the segmentation's case flags fixed)
+    h = 1e-6
+    x = np.concatenate([xs[sf[p_s]].reshape(-1, 6), xm[mf[p_m]].reshape(-1, 6)], axis=1)
+    for k in range(12):
+        e = np.zeros(12)
+        e[k] = h
+        out = []
+        for sgn in (1.0, -1.0):
+            Xs, Xm = xs.copy(), xm.copy()
+            got = np.empty_like(vals)
+            for n in range(vals.shape[0]):
+                Xs, Xm = xs.copy(), xm.copy()
+                Xs[sf[p_s[n]]] = (x[n, :6] + sgn * e[:6]).reshape(3, 2)
+                Xm[mf[p_m[n]]] = (x[n, 6:] + sgn * e[6:]).reshape(3, 2)
+                v1, _, _, _ = piece_pair_moments(Xs, Xm, sf, mf, seg.slave_facet[n : n + 1],
+                                                 seg.master_facet[n : n + 1],
+                                                 seg.case[n : n + 1])  # fmt: skip
+                got[n] = v1[0]
+            out.append(got)
+        fd = (out[0] - out[1]) / (2 * h)
+        assert np.abs(fd - jac[:, :, k]).max() <= 1e-6 * np.abs(jac).max()
+
+
+def test_element_integrals_and_dual_basis_of_a_straight_line3():
+    """A straight line3 slave facet of length 2 fully covered by a longer master: the
+    summed moments are the line3 integrals, int N = L (1/6, 1/6, 2/3) and the mass matrix
+    L/30 [[4, -1, 2], [-1, 4, 2], [2, 2, 16]]; on a master with the same nodes Q = Me; the
+    dual basis is biorthogonal, int Phi_j N_k = delta_jk int N_j."""
+    xs = np.array([[0.0, 0.0], [2.0, 0.0], [1.0, 0.0]])
+    sf = np.array([[0, 1, 2]])
+    masters = [np.array([[2.0, 0.01], [0.0, 0.01], [1.0, 0.01]]),  # the same length
+               np.array([[3.0, 0.02], [-1.0, 0.02], [1.0, 0.02]])]  # fmt: skip
+    for xm in masters:
+        mf = np.array([[0, 1, 2]])
+        seg = segmented(xs, sf, xm, mf)
+        vals, _, p_s, _ = piece_pair_moments(xs, xm, sf, mf, seg.slave_facet,
+                                             seg.master_facet, seg.case)  # fmt: skip
+        total = vals.sum(axis=0)
+        L = 2.0
+        Me = total[:9].reshape(3, 3)
+        np.testing.assert_allclose(total[9:12], L * np.array([1, 1, 4]) / 6, rtol=1e-13)
+        np.testing.assert_allclose(Me, L / 30 * np.array([[4, -1, 2], [-1, 4, 2], [2, 2, 16]]),
+                                   rtol=1e-13, atol=1e-15)  # fmt: skip
+    # the master with the slave's nodes (reversed facet, same middle node): Q = Me
+    xm, mf = xs.copy(), np.array([[1, 0, 2]])
+    seg = segmented(xs, sf, xm, mf)
+    vals, _, _, _ = piece_pair_moments(xs, xm, sf, mf, seg.slave_facet, seg.master_facet,
+                                       seg.case)  # fmt: skip
+    total = vals.sum(axis=0)
+    Q = total[12:].reshape(3, 3)[:, [1, 0, 2]]  # master nodes in the slave's order
+    np.testing.assert_allclose(Q, total[:9].reshape(3, 3), rtol=1e-12, atol=1e-15)
+    a = np.empty((1, 3, 3))
+    da = np.empty((1, 9, 12))
+    dual_coefficients(np.ascontiguousarray(total[None, :12]), 3, a, da)
+    Me = total[:9].reshape(3, 3)
+    np.testing.assert_allclose(a[0] @ Me, np.diag(total[9:12]), atol=1e-14)
