@@ -8,7 +8,12 @@ import pytest
 
 from mortar_contact.conditions._generated import mortar_line3 as gen
 from mortar_contact.conditions._generated import mortar_line3_ref as ref
-from mortar_contact.conditions.mortar_line3 import SHAPE, piece_facets, piece_pair_moments
+from mortar_contact.conditions.mortar_line3 import (
+    SHAPE,
+    assemble_mortar_line3,
+    piece_facets,
+    piece_pair_moments,
+)
 from mortar_contact.conditions.operators import dual_coefficients
 from mortar_contact.segmentation.line2 import segment_line2
 
@@ -143,3 +148,74 @@ def test_element_integrals_and_dual_basis_of_a_straight_line3():
     dual_coefficients(np.ascontiguousarray(total[None, :12]), 3, a, da)
     Me = total[:9].reshape(3, 3)
     np.testing.assert_allclose(a[0] @ Me, np.diag(total[9:12]), atol=1e-14)
+
+
+def line3_operators(xs, sf, xm, mf, u, normals, lam):
+    ns, nm = xs.shape[0], xm.shape[0]
+    s_dofs = np.arange(2 * ns).reshape(ns, 2)
+    m_dofs = 2 * ns + np.arange(2 * nm).reshape(nm, 2)
+    X, Y = xs + u[s_dofs], xm + u[m_dofs]
+    seg = segmented(X, sf, Y, mf)
+    mo = assemble_mortar_line3(X, Y, sf, mf, seg.slave_facet, seg.master_facet, seg.case,
+                               normals, s_dofs, m_dofs, 2 * (ns + nm), lam=lam)  # fmt: skip
+    return mo, seg
+
+
+def test_assembled_line3_operators_match_finite_differences():
+    """Curved, non-matching line3 chains: G, C = d(B^T lam)/du and dD against central
+    differences (fixed normals), and sum_l M_jl = D_jj (the master's partition of unity)."""
+    rng = np.random.default_rng(11)
+    xs, sf = line3_chain(np.array([0.0, 0.0]), np.array([1.0, 0.0]), 2, 0.06, rng, 0.01)
+    xm, mf = line3_chain(np.array([1.3, 0.02]), np.array([-0.3, 0.02]), 3, -0.05, rng, 0.01)
+    normals = np.tile([0.0, 1.0], (xs.shape[0], 1)) + 0.05 * rng.standard_normal((5, 2))
+    normals /= np.linalg.norm(normals, axis=1)[:, None]
+    lam = rng.uniform(0.5, 1.5, xs.shape[0])
+    n = 2 * (xs.shape[0] + xm.shape[0])
+    o, seg = line3_operators(xs, sf, xm, mf, np.zeros(n), normals, lam)
+    np.testing.assert_allclose(np.asarray(o.M.sum(axis=1)).ravel(), o.D, rtol=1e-12)
+    assert (o.D > 0).all()
+    h = 1e-6
+    Gfd, Cfd, Dfd = np.zeros((5, n)), np.zeros((n, n)), np.zeros((5, n))
+    for k in range(n):
+        e = np.zeros(n)
+        e[k] = h
+        op, sp_ = line3_operators(xs, sf, xm, mf, e, normals, lam)
+        om, sm = line3_operators(xs, sf, xm, mf, -e, normals, lam)
+        np.testing.assert_array_equal(sp_.case, sm.case)
+        Gfd[:, k] = (op.gap - om.gap) / (2 * h)
+        Cfd[:, k] = (op.Bt @ lam - om.Bt @ lam) / (2 * h)
+        Dfd[:, k] = (op.D - om.D) / (2 * h)
+    assert np.abs(Gfd - o.G.toarray()).max() <= 1e-6 * np.abs(Gfd).max()
+    assert np.abs(Cfd - o.C.toarray()).max() <= 1e-6 * np.abs(Cfd).max()
+    assert np.abs(Dfd - o.dD.toarray()).max() <= 1e-6 * np.abs(Dfd).max()
+
+
+def test_line3_gap_on_a_curve_both_surfaces_represent():
+    """Slave and master line3 chains on the parabola y = 0.1 t (1 - t) (which line3 facets
+    with evenly spaced nodes represent exactly), opposite orientation: matching facets
+    give a zero weighted gap to round-off; non-matching ones (2 slave facets on 4 master
+    facets, then refined) leave only the mismatch of the piece-wise projection between
+    the curves, of second order and far below the chord sagitta kappa h^2 / 8 of the
+    master pieces that a linear master would leave (measured 5.1e-6 against 3.9e-4)."""
+
+    def parabola(n, reverse):
+        t = np.linspace(0.0, 1.0, 2 * n + 1)
+        x = np.stack([t, 0.1 * t * (1 - t)], axis=1)
+        if reverse:
+            x = x[::-1].copy()
+        corners = np.arange(0, 2 * n + 1, 2)
+        return x, np.stack([corners[:-1], corners[1:], corners[:-1] + 1], axis=1)
+
+    def nodal_gap(ns, nm):
+        xs, sf = parabola(ns, False)
+        xm, mf = parabola(nm, True)
+        normals = np.tile([0.0, 1.0], (xs.shape[0], 1))
+        o, _ = line3_operators(xs, sf, xm, mf, np.zeros(2 * (xs.shape[0] + xm.shape[0])),
+                               normals, None)  # fmt: skip
+        return np.abs(o.gap / o.D).max()
+
+    assert nodal_gap(2, 2) < 1e-15
+    coarse, fine = nodal_gap(2, 4), nodal_gap(4, 8)
+    sagitta = 0.2 * (1 / 8) ** 2 / 8
+    assert coarse < 0.05 * sagitta
+    assert coarse / fine > 3.0

@@ -130,3 +130,58 @@ def piece_pair_moments(
             jac[rows, :, col_s] += d8[:, :, 2 * end + c]
             jac[rows, :, col_m] += d8[:, :, 4 + 2 * end + c]
     return vals, jac, ps_parent[piece_slave], pm_parent[piece_master]
+
+
+def assemble_mortar_line3(
+    xs: np.ndarray,
+    xm: np.ndarray,
+    slave_facets: np.ndarray,
+    master_facets: np.ndarray,
+    piece_slave: np.ndarray,
+    piece_master: np.ndarray,
+    case: np.ndarray,
+    normals: np.ndarray,
+    s_dofs: np.ndarray,
+    m_dofs: np.ndarray,
+    n_dofs: int,
+    lam: np.ndarray | None = None,
+    normal_derivative=None,
+):
+    """D, M, the weighted gap and their linearisation of a line3 interface (dual
+    multipliers), from the segmentation of the facets' pieces (:func:`piece_facets`,
+    :func:`~mortar_contact.segmentation.line2.segment_line2` on them): the operators of
+    :mod:`mortar_contact.conditions.operators` with three slave and three master nodes
+    per pair. The dual basis of a slave facet, :math:`A = D_e M_e^{-1}` from the moments
+    summed over its piece pairs, exists and is positive enough for the nodal conditions:
+    :math:`\\int N_i = L (1/6, 1/6, 2/3) > 0` on a line3 facet (the standard dual basis,
+    no transformation needed in 2D)."""
+    from mortar_contact.conditions.operators import (
+        add_normal_variation,
+        assemble_operators,
+        dual_coefficients,
+    )
+
+    vals, jac, p_s, p_m = piece_pair_moments(xs, xm, slave_facets, master_facets,
+                                             piece_slave, piece_master, case)  # fmt: skip
+    order = np.argsort(p_s, kind="stable")
+    vals, jac, p_s, p_m = vals[order], jac[order], p_s[order], p_m[order]
+    n_sf = slave_facets.shape[0]
+    me = np.zeros((n_sf, 12))
+    np.add.at(me, p_s, vals[:, :12])
+    covered = np.bincount(p_s, minlength=n_sf) > 0
+    a = np.zeros((n_sf, 3, 3))
+    da = np.zeros((n_sf, 9, 12))
+    if covered.any():
+        ac = np.empty((int(covered.sum()), 3, 3))
+        dac = np.empty((int(covered.sum()), 9, 12))
+        dual_coefficients(np.ascontiguousarray(me[covered]), 3, ac, dac)
+        a[covered], da[covered] = ac, dac
+    lam_arr = None if lam is None else np.asarray(lam, dtype=float)
+    mo = assemble_operators(
+        np.ascontiguousarray(vals), np.ascontiguousarray(jac), a, da, xs, xm, slave_facets,
+        master_facets, p_s, p_m, normals, s_dofs, m_dofs, n_dofs, lam_arr, False,
+    )  # fmt: skip
+    if normal_derivative is not None:
+        mo = add_normal_variation(mo, normal_derivative, xs, xm, lam_arr, s_dofs, m_dofs)
+    mo.normals = normals
+    return mo
