@@ -11,6 +11,7 @@ from mortar_contact.conditions._generated import mortar_line3_ref as ref
 from mortar_contact.conditions.mortar_line3 import (
     SHAPE,
     assemble_mortar_line3,
+    line3_normals,
     piece_facets,
     piece_pair_moments,
 )
@@ -219,3 +220,32 @@ def test_line3_gap_on_a_curve_both_surfaces_represent():
     sagitta = 0.2 * (1 / 8) ** 2 / 8
     assert coarse < 0.05 * sagitta
     assert coarse / fine > 3.0
+
+
+def test_line3_normals_follow_the_quadratic_geometry_and_their_derivative():
+    """On a circle's arc made of line3 facets with nodes on the circle, the nodal normals
+    are radial to the order of the geometry (the quadratic tangent at the node, not a
+    chord's), and their derivative matches central differences."""
+    R = 2.0
+    th = np.linspace(0.2, 1.4, 9)  # 4 facets: corners at even, middles at odd angles
+    x = R * np.stack([np.cos(th), np.sin(th)], axis=1)
+    corners = np.arange(0, 9, 2)
+    # counter-clockwise, the outward side on the right
+    facets = np.stack([corners[:-1], corners[1:], corners[:-1] + 1], axis=1)
+    n, _ = line3_normals(x, facets)
+    radial = x / R
+    # measured 8.2e-4; a facet's chord normal is 0.15 rad off the radius at its ends
+    assert np.abs(n - radial).max() < 2e-3
+    rng = np.random.default_rng(4)
+    y = x + 0.02 * rng.standard_normal(x.shape)
+    dofs = np.arange(18).reshape(9, 2)
+    n0, D = line3_normals(y, facets, dofs, 18)
+    h = 1e-6
+    fd = np.zeros((18, 18))
+    for k in range(18):
+        e = np.zeros(18)
+        e[k] = h
+        npl, _ = line3_normals(y + e.reshape(9, 2), facets)
+        nmi, _ = line3_normals(y - e.reshape(9, 2), facets)
+        fd[:, k] = ((npl - nmi) / (2 * h)).ravel()
+    assert np.abs(fd - D.toarray()).max() <= 1e-7 * np.abs(fd).max()

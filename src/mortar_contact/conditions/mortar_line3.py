@@ -185,3 +185,57 @@ def assemble_mortar_line3(
         mo = add_normal_variation(mo, normal_derivative, xs, xm, lam_arr, s_dofs, m_dofs)
     mo.normals = normals
     return mo
+
+
+#: derivative of the line3 shape functions at the parent coordinates of the nodes
+#: (-1, 1, 0): DSHAPE[node][i] = dN_i/dxi there
+DSHAPE = np.array([[-1.5, -0.5, 2.0], [0.5, 1.5, -2.0], [-0.5, 0.5, 0.0]])
+
+
+def line3_normals(x: np.ndarray, facets: np.ndarray, dofs: np.ndarray | None = None,
+                  n_dofs: int = 0):  # fmt: skip
+    """Unit nodal normals of a line3 chain from its quadratic geometry and, with ``dofs``
+    (n_nodes, 2), their derivative as a sparse (2 n_nodes, n_dofs) matrix (row 2 j + c).
+
+    At node :math:`j` of facet :math:`f` the tangent is :math:`t_{fj} = \\partial x/\\partial
+    \\xi = \\sum_i N_i'(\\xi_j)\\,x_i`; the normal is the normalised sum of the unit facet
+    normals there, :math:`n_j = v_j/|v_j|`, :math:`v_j = \\sum_f R\\,t_{fj}/|t_{fj}|` with
+    :math:`R` the rotation by -90 degrees (the outward side on the right of the chain, as
+    for line2 surfaces). A middle node has one facet; a corner between two smooth facets
+    gets the common tangent's normal."""
+    import scipy.sparse as sp
+
+    x = np.asarray(x, dtype=float)
+    facets = np.asarray(facets, dtype=np.int64)
+    n_nodes = x.shape[0]
+    xf = x[facets]  # (n_f, 3, 2)
+    t = np.einsum("ji,fic->fjc", DSHAPE, xf)  # tangent at local node j of each facet
+    size = np.linalg.norm(t, axis=2)
+    u = np.stack([t[..., 1], -t[..., 0]], axis=2) / size[..., None]  # unit normals
+    v = np.zeros((n_nodes, 2))
+    np.add.at(v, facets.ravel(), u.reshape(-1, 2))
+    nv = np.linalg.norm(v, axis=1)
+    n = v / nv[:, None]
+    if dofs is None:
+        return n, None
+    # d u / d t = R (I - tt^T/|t|^2) / |t|; d t / d x_i = N_i'(xi_j) I
+    R = np.array([[0.0, 1.0], [-1.0, 0.0]])
+    that = t / size[..., None]
+    P = np.eye(2)[None, None] - that[..., :, None] * that[..., None, :]
+    dudt = np.einsum("ab,fjbc->fjac", R, P) / size[..., None, None]  # (n_f, 3, 2, 2)
+    # d n / d v = (I - n n^T) / |v|
+    Pn = (np.eye(2)[None] - n[:, :, None] * n[:, None, :]) / nv[:, None, None]
+    rows, cols, vals = [], [], []
+    for j in range(3):
+        node = facets[:, j]
+        dn_dt = np.einsum("fab,fbc->fac", Pn[node], dudt[:, j])  # (n_f, 2, 2)
+        for i in range(3):
+            block = dn_dt * DSHAPE[j, i]  # d n_node / d x_(facet node i)
+            for a in range(2):
+                for c in range(2):
+                    rows.append(2 * node + a)
+                    cols.append(dofs[facets[:, i], c])
+                    vals.append(block[:, a, c])
+    D = sp.csr_matrix((np.concatenate(vals), (np.concatenate(rows), np.concatenate(cols))),
+                      shape=(2 * n_nodes, n_dofs))  # fmt: skip
+    return n, D
