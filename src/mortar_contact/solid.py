@@ -162,6 +162,27 @@ class Solid:
         """(n_nodes, dim) DOF indices of the mesh vertices (local to this solid)."""
         return self.dofs.nodal_dofs.T.copy()
 
+    def field_nodes(self) -> tuple[np.ndarray, np.ndarray]:
+        """``(X, dofs)``: every node of the displacement field, the mesh vertices first
+        (in their order), then one per facet (edge in 2D) and one per element where the
+        element has such DOFs (P2, Q2); ``X`` (n, dim) their coordinates (the DOF
+        locations of the basis: edge midpoints on a straight-sided mesh), ``dofs`` (n,
+        dim) their DOFs. For P1 / Q1 these are the vertices and :attr:`node_dofs`."""
+        groups = [self.dofs.nodal_dofs]
+        for extra in (self.dofs.edge_dofs if self.dim == 3 else None, self.dofs.facet_dofs,
+                      self.dofs.interior_dofs):  # fmt: skip
+            if extra is not None and extra.size:
+                if extra.shape[0] != self.dim:
+                    raise ValueError(
+                        f"Solid '{self.name}': {type(self.element.elem).__name__} has "
+                        f"{extra.shape[0] // self.dim} DOFs per component on an entity; "
+                        "field nodes need one"
+                    )
+                groups.append(extra)
+        dofs = np.concatenate(groups, axis=1).T
+        X = self.basis.doflocs[:, dofs[:, 0]].T
+        return np.ascontiguousarray(X), np.ascontiguousarray(dofs)
+
     def stiffness(self) -> sp.csr_matrix:
         """Small-strain stiffness matrix (assembled once, then cached; P1 tetrahedra and
         Q1 hexahedra by the kernels of :mod:`mortar_contact.elasticity`)."""
