@@ -91,12 +91,16 @@ def contact_fields(result: StepResult, k: int) -> dict:
     for c in result.contact:
         if c.solid_index != k:
             continue
-        point["contact_pressure"][c.nodes] = c.pressure
-        point["contact_multiplier"][c.nodes] = c.multiplier
-        point["gap"][c.nodes] = c.gap
-        point["active"][c.nodes] = c.active
-        point["slave"][c.nodes] = 1.0
-        point["slip"][c.nodes, : c.slip.shape[1]] = c.slip
+        # the mesh vertices among the slave nodes (a quadratic surface's middle nodes are
+        # not points of the VTU mesh)
+        on = c.nodes < n
+        nodes = c.nodes[on]
+        point["contact_pressure"][nodes] = c.pressure[on]
+        point["contact_multiplier"][nodes] = c.multiplier[on]
+        point["gap"][nodes] = c.gap[on]
+        point["active"][nodes] = c.active[on]
+        point["slave"][nodes] = 1.0
+        point["slip"][nodes, : c.slip.shape[1]] = c.slip[on]
     return point
 
 

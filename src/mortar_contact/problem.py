@@ -125,6 +125,13 @@ class ContactPair:
             raise ContactInputError(
                 f"ContactPair field 'smooth_master' = {self.smooth_master!r}: must be True or False"
             )
+        quadratic = [hasattr(side, "facets3") for side in (self.slave, *surface_parts(self.master))]
+        if any(quadratic) and not all(quadratic):
+            raise ContactInputError(
+                f"ContactPair (slave {self.slave.boundary!r}): a quadratic (P2 / Q2) contact "
+                "surface against a linear one is not supported yet; both surfaces must be "
+                "linear or both quadratic"
+            )
         for m in surface_parts(self.master):
             if self.slave.solid is m.solid and self.slave.boundary == m.boundary:
                 raise ContactInputError(

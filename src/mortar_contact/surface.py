@@ -40,6 +40,10 @@ class Surface:
             from mortar_contact.surface3d import Surface3D
 
             return Surface3D(solid, boundary)
+        if cls is Surface and solid.element.elem.facet_dofs > 0:
+            from mortar_contact.surface_line3 import SurfaceLine3
+
+            return SurfaceLine3(solid, boundary)
         return super().__new__(cls)
 
     def __init__(self, solid: Solid, boundary: str) -> None:

@@ -36,13 +36,16 @@ class DiscreteSystem:
         self.dim = self.solids[0].dim
         self._index = {id(s): k for k, s in enumerate(self.solids)}
         n_d = [s.n_dofs for s in self.solids]
-        n_n = [s.n_nodes for s in self.solids]
+        # every node of each solid's field: its mesh vertices first, then (P2, Q2) the
+        # nodes of its facet and element DOFs (Solid.field_nodes)
+        fields = [s.field_nodes() for s in self.solids]
+        n_n = [X.shape[0] for X, _ in fields]
         self.dof_offset = np.concatenate([[0], np.cumsum(n_d)]).astype(np.int64)
         self.node_offset = np.concatenate([[0], np.cumsum(n_n)]).astype(np.int64)
         self.n_dofs = int(self.dof_offset[-1])
-        self.X = np.concatenate([s.mesh.p.T for s in self.solids], axis=0)
+        self.X = np.concatenate([X for X, _ in fields], axis=0)
         self.node_dofs = np.concatenate(
-            [s.node_dofs + self.dof_offset[k] for k, s in enumerate(self.solids)], axis=0
+            [dofs + self.dof_offset[k] for k, (_, dofs) in enumerate(fields)], axis=0
         )
         self.constrain(np.zeros(0, dtype=np.int64), None, None)
         self._K: sp.csr_matrix | None = None

@@ -140,12 +140,14 @@ def assemble_mortar_line3(
     piece_slave: np.ndarray,
     piece_master: np.ndarray,
     case: np.ndarray,
-    normals: np.ndarray,
+    normals,
     s_dofs: np.ndarray,
     m_dofs: np.ndarray,
     n_dofs: int,
     lam: np.ndarray | None = None,
     normal_derivative=None,
+    rows: np.ndarray | None = None,
+    reference_sizes: np.ndarray | None = None,
 ):
     """D, M, the weighted gap and their linearisation of a line3 interface (dual
     multipliers), from the segmentation of the facets' pieces (:func:`piece_facets`,
@@ -154,36 +156,70 @@ def assemble_mortar_line3(
     per pair. The dual basis of a slave facet, :math:`A = D_e M_e^{-1}` from the moments
     summed over its piece pairs, exists and is positive enough for the nodal conditions:
     :math:`\\int N_i = L (1/6, 1/6, 2/3) > 0` on a line3 facet (the standard dual basis,
-    no transformation needed in 2D)."""
+    no transformation needed in 2D).
+
+    ``normals``: an array, or a rule called with the
+    :class:`~mortar_contact.conditions.normals.FacetCoverage` of the slave *pieces* (the
+    2-node chain of the surface); ``rows`` as in
+    :func:`~mortar_contact.conditions.operators.assemble_operators`; ``reference_sizes``
+    the reference lengths of the slave pieces (``D_ref``)."""
+    import scipy.sparse as sp
+
+    from mortar_contact.conditions.normals import FacetCoverage
     from mortar_contact.conditions.operators import (
         add_normal_variation,
         assemble_operators,
         dual_coefficients,
+        reference_weights,
     )
 
     vals, jac, p_s, p_m = piece_pair_moments(xs, xm, slave_facets, master_facets,
                                              piece_slave, piece_master, case)  # fmt: skip
     order = np.argsort(p_s, kind="stable")
     vals, jac, p_s, p_m = vals[order], jac[order], p_s[order], p_m[order]
+    pieces = np.asarray(piece_slave, dtype=np.int64)[order]
     n_sf = slave_facets.shape[0]
     me = np.zeros((n_sf, 12))
     np.add.at(me, p_s, vals[:, :12])
-    covered = np.bincount(p_s, minlength=n_sf) > 0
+    n_pieces = 2 * n_sf
+    # the covered length of every slave piece (sum_i int N_i over its covered part)
+    covered = np.bincount(pieces, weights=vals[:, 9:12].sum(axis=1), minlength=n_pieces)
+    if callable(normals):
+
+        def d_covered() -> sp.csr_matrix:
+            cols = np.concatenate([s_dofs[slave_facets[p_s]].reshape(-1, 6),
+                                   m_dofs[master_facets[p_m]].reshape(-1, 6)], axis=1)  # fmt: skip
+            r = np.broadcast_to(pieces[:, None], cols.shape)
+            return sp.csr_matrix((jac[:, 9:12].sum(axis=1).ravel(), (r.ravel(), cols.ravel())),
+                                 shape=(n_pieces, n_dofs))  # fmt: skip
+
+        normals, normal_derivative = normals(FacetCoverage(covered=covered, d_covered=d_covered))
+    covered_facet = np.bincount(p_s, minlength=n_sf) > 0
     a = np.zeros((n_sf, 3, 3))
     da = np.zeros((n_sf, 9, 12))
-    if covered.any():
-        ac = np.empty((int(covered.sum()), 3, 3))
-        dac = np.empty((int(covered.sum()), 9, 12))
-        dual_coefficients(np.ascontiguousarray(me[covered]), 3, ac, dac)
-        a[covered], da[covered] = ac, dac
+    if covered_facet.any():
+        ac = np.empty((int(covered_facet.sum()), 3, 3))
+        dac = np.empty((int(covered_facet.sum()), 9, 12))
+        dual_coefficients(np.ascontiguousarray(me[covered_facet]), 3, ac, dac)
+        a[covered_facet], da[covered_facet] = ac, dac
     lam_arr = None if lam is None else np.asarray(lam, dtype=float)
     mo = assemble_operators(
         np.ascontiguousarray(vals), np.ascontiguousarray(jac), a, da, xs, xm, slave_facets,
-        master_facets, p_s, p_m, normals, s_dofs, m_dofs, n_dofs, lam_arr, False,
+        master_facets, p_s, p_m, normals, s_dofs, m_dofs, n_dofs, lam_arr, False, rows=rows,
     )  # fmt: skip
     if normal_derivative is not None:
         mo = add_normal_variation(mo, normal_derivative, xs, xm, lam_arr, s_dofs, m_dofs)
+    piece_len = np.linalg.norm(xs[slave_facets[:, [2, 1]]] - xs[slave_facets[:, [0, 2]]],
+                               axis=2)  # fmt: skip
+    length = piece_len.sum(axis=1)
+    if reference_sizes is not None:
+        ref = np.asarray(reference_sizes, dtype=float).reshape(n_sf, 2).sum(axis=1)
+        mo.D_ref = reference_weights(vals[:, 9:12], p_s, slave_facets, ref / length,
+                                     xs.shape[0])  # fmt: skip
     mo.normals = normals
+    mo.normal_derivative = normal_derivative
+    # per piece: the facets of the surface's chain (SurfaceLine3.facets)
+    mo.facet_coverage = np.minimum(covered / piece_len.ravel(), 1.0)
     return mo
 
 

@@ -101,6 +101,10 @@ class _PairData:
     planes: np.ndarray | None = None
     #: the smoothed master (conditions.smoothing.MasterCurve), or None for the faceted one
     master_curve: object | None = None
+    #: line3 surfaces (SurfaceLine3): the quadratic facets of the slave and the master, of
+    #: which ``sf`` and ``mf`` are the straight pieces; None for linear surfaces
+    sf3: np.ndarray | None = None
+    mf3: np.ndarray | None = None
 
 
 def _normal_rule(surface, xs: np.ndarray, s_dofs: np.ndarray, n_dofs: int, derivative: bool,
@@ -164,11 +168,19 @@ def _operators(pd: _PairData, xs, xm, normals, n_dofs: int, basis: str,
             seg = segment_line2(xs[pd.sf[pd.cand_s]], xm[pd.mf[pd.cand_m]], pd.cand_s,
                                 pd.cand_m)  # fmt: skip
         t1 = time.perf_counter()
-        out = assemble_mortar_line2(
-            xs, xm, pd.sf, pd.mf, seg.slave_facet, seg.master_facet, seg.case, normals,
-            pd.s_dofs, pd.m_dofs, n_dofs, basis=basis, rows=rows, reference_sizes=pd.size0,
-            master_curve=pd.master_curve,
-        )  # fmt: skip
+        if pd.sf3 is not None:
+            from mortar_contact.conditions.mortar_line3 import assemble_mortar_line3
+
+            out = assemble_mortar_line3(
+                xs, xm, pd.sf3, pd.mf3, seg.slave_facet, seg.master_facet, seg.case, normals,
+                pd.s_dofs, pd.m_dofs, n_dofs, rows=rows, reference_sizes=pd.size0,
+            )  # fmt: skip
+        else:
+            out = assemble_mortar_line2(
+                xs, xm, pd.sf, pd.mf, seg.slave_facet, seg.master_facet, seg.case, normals,
+                pd.s_dofs, pd.m_dofs, n_dofs, basis=basis, rows=rows,
+                reference_sizes=pd.size0, master_curve=pd.master_curve,
+            )  # fmt: skip
     t2 = time.perf_counter()
     _TIMINGS["segmentation"] += t1 - t0
     _TIMINGS["kernels"] += t2 - t1
@@ -212,7 +224,14 @@ def _pair_data(system, pair, u0: np.ndarray, reach, extra=None) -> _PairData:
         cand_s=cs, cand_m=cm, h=h, h_elem=h_elem, w=w, eps=eps, size0=size0,
         planes=symmetry_plane_nodes(pair.slave, s_dofs, system.dof_to_free),
         master_curve=_master_curve(pair, system.X[m_nodes]),
+        sf3=_line3_facets(pair, "slave"), mf3=_line3_facets(pair, "master"),
     )  # fmt: skip
+
+
+def _line3_facets(pair, side: str):
+    """The line3 facets of a pair's slave or master (SurfaceLine3), or None for linear
+    surfaces (ContactPair refuses a pair of a line3 and a linear surface)."""
+    return getattr(pair.slave if side == "slave" else pair.master, "facets3", None)
 
 
 def _master_curve(pair, Xm: np.ndarray):
