@@ -123,11 +123,20 @@ def test_unsupported_body_gives_a_clear_error():
         pr.solve()
 
 
-def test_contact_surface_with_facet_dofs_is_refused():
+def test_a_2d_quadratic_contact_surface_is_a_line3_one_and_a_3d_one_is_refused():
     m = skfem.MeshTri().refined(2).with_boundaries({"top": lambda x: np.isclose(x[1], 1.0)})
     s = mc.Solid(m, skfem.ElementTriP2(), E=1.0, nu=0.3)
-    with pytest.raises(ContactInputError, match="'top'.*ElementTriP2.*allowed.*ElementTriP1"):
-        mc.Surface(s, "top")
+    surface = mc.Surface(s, "top")
+    assert surface.facets3.shape == (4, 3) and surface.facets.shape == (8, 2)
+    # the middle nodes are the edge midpoints, numbered after the vertices
+    X, _ = s.field_nodes()
+    x = X[surface.nodes]
+    np.testing.assert_allclose(x[surface.facets3[:, 2]],
+                               0.5 * (x[surface.facets3[:, 0]] + x[surface.facets3[:, 1]]))  # fmt: skip
+    m3 = skfem.MeshTet().refined(1).with_boundaries({"top": lambda x: np.isclose(x[2], 1.0)})
+    s3 = mc.Solid(m3, skfem.ElementTetP2(), E=1.0, nu=0.3)
+    with pytest.raises(ContactInputError, match="'top'.*ElementTetP2"):
+        mc.Surface(s3, "top")
 
 
 def test_problem_without_contact_pairs_is_a_linear_elastic_solve():
