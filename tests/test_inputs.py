@@ -131,8 +131,8 @@ def test_a_2d_quadratic_contact_surface_is_a_line3_one_and_a_3d_one_is_refused()
     # the middle nodes are the edge midpoints, numbered after the vertices
     X, _ = s.field_nodes()
     x = X[surface.nodes]
-    np.testing.assert_allclose(x[surface.facets3[:, 2]],
-                               0.5 * (x[surface.facets3[:, 0]] + x[surface.facets3[:, 1]]))  # fmt: skip
+    ends = 0.5 * (x[surface.facets3[:, 0]] + x[surface.facets3[:, 1]])
+    np.testing.assert_allclose(x[surface.facets3[:, 2]], ends)
     m3 = skfem.MeshTet().refined(1).with_boundaries({"top": lambda x: np.isclose(x[2], 1.0)})
     s3 = mc.Solid(m3, skfem.ElementTetP2(), E=1.0, nu=0.3)
     with pytest.raises(ContactInputError, match="'top'.*ElementTetP2"):
