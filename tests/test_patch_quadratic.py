@@ -68,3 +68,86 @@ def test_a_quadratic_patch_writes_its_vtu(tmp_path):
     slave = m.point_data["slave"] > 0
     assert slave.sum() == 8  # the vertices of the upper block's bottom
     np.testing.assert_allclose(p[slave], P, rtol=1e-10)
+
+
+def second_order(m1, arc=None, centre=None, radius=None):
+    """The MeshTri2 of a MeshTri1 (its edge midpoints as the second-order nodes; those of
+    the boundary ``arc`` moved onto the circle of ``centre`` and ``radius``)."""
+    mid = 0.5 * (m1.p[:, m1.facets[0]] + m1.p[:, m1.facets[1]])
+    if arc is not None:
+        f = m1.boundaries[arc]
+        d = mid[:, f] - np.asarray(centre, dtype=float)[:, None]
+        mid[:, f] = np.asarray(centre, dtype=float)[:, None] + radius * d / np.linalg.norm(
+            d, axis=0
+        )
+    m2 = skfem.MeshTri2(np.concatenate([m1.p, mid], axis=1), m1.t, _boundaries=dict(m1.boundaries))
+    assert np.array_equal(m2.facets, m1.facets)
+    return m2
+
+
+@pytest.mark.parametrize("geometry", ["reference", "current"])
+def test_quadratic_patch_on_second_order_meshes_is_exact(geometry):
+    """The P2 patch on MeshTri2 meshes (second-order geometry, here with straight
+    edges): the same exact solution."""
+    lo = mc.Solid(second_order(block(-1, 0, 5, 4, False)), E=E, nu=NU, name="lower",
+                  element=skfem.ElementTriP2())  # fmt: skip
+    up = mc.Solid(second_order(block(0, 1, 7, 6, False)), E=E, nu=NU, name="upper",
+                  element=skfem.ElementTriP2())  # fmt: skip
+    assert lo.n_nodes == 30  # the vertices, though mesh.p holds every DOF location
+    pr = mc.ContactProblem(
+        [lo, up], [mc.ContactPair(slave=(up, "bottom"), master=(lo, "top"))],
+        dirichlet=[mc.DirichletBC(lo, "bottom", (1,)), mc.DirichletBC(lo, "left", (0,)),
+                   mc.DirichletBC(up, "left", (0,))],
+        loads=[mc.TractionLoad(up, "top", (0.0, -P))],
+        settings=mc.NewtonSettings(geometry=geometry),
+    )  # fmt: skip
+    r = pr.solve()
+    u = r.u[pr.node_dofs]
+    ue = np.stack([EXX * pr.X[:, 0], EYY * (pr.X[:, 1] + 1)], axis=1)
+    assert np.abs(u - ue).max() <= 1e-10 * np.abs(ue).max()
+    np.testing.assert_allclose(r.pressure[0], P, rtol=1e-10)
+
+
+def test_the_p2_hertz_cylinder_needs_its_curved_geometry():
+    """The built-in Hertz cylinder (h_c 0.25) with P2 bodies: on the straight-sided mesh
+    its middle nodes lie on the chords of the circle, and the peak pressure errs by 10 %;
+    with the arc's middle nodes on the circle (a MeshTri2) by 0.2 % (measured 10.14 % and
+    0.23 %; e_L2 11.5 % and 2.2 %)."""
+    from examples import hertz2d
+
+    cyl, block_mesh = mc.meshing.hertz2d_meshes(0.25)
+    out = []
+    for mesh in (cyl, second_order(cyl, "cyl_contact", (0.0, hertz2d.R), hertz2d.R)):
+        sc = mc.Solid(mesh, E=hertz2d.E, nu=hertz2d.NU, name="cylinder",
+                      element=skfem.ElementTriP2())  # fmt: skip
+        sb = mc.Solid(block_mesh, E=hertz2d.E, nu=hertz2d.NU, name="block",
+                      element=skfem.ElementTriP2())  # fmt: skip
+        bcs = [mc.DirichletBC(sb, "block_bottom"), mc.DirichletBC(sc, "cyl_sym", (0,)),
+               mc.DirichletBC(sb, "block_sym", (0,)),
+               mc.DirichletBC(sc, "cyl_top", (1,), -hertz2d.APPROACH)]  # fmt: skip
+        pair = mc.ContactPair(slave=(sc, "cyl_contact"), master=(sb, "block_contact"))
+        pr = mc.ContactProblem([sc, sb], [pair], bcs)
+        out.append(hertz2d.hertz_errors(pr, pr.solve(), sc, sb))
+    straight, curved = out
+    assert straight["e_p0"] > 0.05
+    assert curved["e_p0"] < 0.01 and curved["e_L2"] < 0.03
+    assert curved["dP_rel"] < 1e-8
+
+
+def test_a_second_order_mesh_writes_its_vtu_on_its_vertices(tmp_path):
+    meshio = pytest.importorskip("meshio")
+    lo = mc.Solid(second_order(block(-1, 0, 5, 4, False)), E=E, nu=NU, name="lower",
+                  element=skfem.ElementTriP2())  # fmt: skip
+    up = mc.Solid(second_order(block(0, 1, 7, 6, False)), E=E, nu=NU, name="upper",
+                  element=skfem.ElementTriP2())  # fmt: skip
+    pr = mc.ContactProblem(
+        [lo, up], [mc.ContactPair(slave=(up, "bottom"), master=(lo, "top"))],
+        dirichlet=[mc.DirichletBC(lo, "bottom", (1,)), mc.DirichletBC(lo, "left", (0,)),
+                   mc.DirichletBC(up, "left", (0,))],
+        loads=[mc.TractionLoad(up, "top", (0.0, -P))],
+    )  # fmt: skip
+    paths = mc.write_vtu(pr.solve(), tmp_path)
+    m = meshio.read(paths[1])
+    assert m.points.shape[0] == up.n_nodes
+    np.testing.assert_allclose(m.point_data["contact_pressure"][m.point_data["slave"] > 0], P,
+                               rtol=1e-10)  # fmt: skip

@@ -68,7 +68,15 @@ def write_solid(path: str | Path, solid, u: np.ndarray, point_data: dict | None 
 
     point, cell = bulk_fields(solid, u)
     point.update(point_data or {})
-    m = to_meshio(solid.mesh, point_data=point, cell_data=cell, encode_cell_data=False)
+    mesh = solid.mesh
+    if mesh.p.shape[1] != solid.n_nodes:
+        # a second-order mesh (MeshTri2, ...): its vertices and cells, the linear mesh that
+        # the point data (per vertex) belongs to
+        import skfem
+
+        linear = getattr(skfem, type(mesh).__name__[:-1] + "1")
+        mesh = linear(mesh.p[:, : solid.n_nodes], mesh.t)
+    m = to_meshio(mesh, point_data=point, cell_data=cell, encode_cell_data=False)
     if solid.dim == 2:  # VTK points have three coordinates
         m.points = np.hstack([m.points, np.zeros((m.points.shape[0], 1))])
     path = Path(path)

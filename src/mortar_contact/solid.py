@@ -155,7 +155,7 @@ class Solid:
 
     @property
     def n_nodes(self) -> int:
-        return int(self.mesh.p.shape[1])
+        return int(self.mesh.nvertices)
 
     @property
     def node_dofs(self) -> np.ndarray:

@@ -48,7 +48,7 @@ class SurfaceLine3(Surface):
         n = np.stack([t[:, 1], -t[:, 0]], axis=1)
         flip = np.einsum("ij,ij->i", n, 0.5 * (a + b) - centroid) < 0
         fn[flip] = fn[flip][:, ::-1]
-        middle = mesh.p.shape[1] + np.asarray(facets, dtype=np.int64)
+        middle = solid.n_nodes + np.asarray(facets, dtype=np.int64)  # after the vertices
         full = np.concatenate([fn, middle[:, None]], axis=1)
         nodes, inv = np.unique(full, return_inverse=True)
         self.nodes = nodes
