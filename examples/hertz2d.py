@@ -76,6 +76,9 @@ LAW = None
 LAWS = {"linear": None, "neo-hookean": mc.NeoHookean, "svk": mc.StVenantKirchhoff}
 #: the contact geometry takes the smoothed master curve (``--smooth-master``)
 SMOOTH_MASTER = False
+#: polynomial order of both bodies (``--order``): 2 takes P2 triangles, on second-order
+#: meshes whose cylinder arc lies on its circle (mc.meshing.second_order)
+ORDER = 1
 #: the pressure ripple (record key ``ripple``) is measured over x <= RIPPLE a
 RIPPLE = 0.8
 
@@ -108,21 +111,42 @@ def kinematics_record() -> dict:
     }
 
 
-def body_solids(first, second, names: tuple[str, str], E: float, nu: float):
+def body_solids(first, second, names: tuple[str, str], E: float, nu: float, element=None):
     """``(solids, first solid, second solid)``: one Solid for a mesh holding both bodies
-    (``second`` is None), else one Solid per mesh."""
+    (``second`` is None), else one Solid per mesh; ``element`` (a scalar skfem element
+    class) for both, by default the mesh's P1 / Q1."""
     material = (LAW or mc.ElasticMaterial)(E=E, nu=nu)
+    kw = {} if element is None else {"element": element()}
     if second is None:
-        s = mc.Solid(first, material=material)
+        s = mc.Solid(first, material=material, **kw)
         return [s], s, s
-    a = mc.Solid(first, material=material, name=names[0])
-    b = mc.Solid(second, material=material, name=names[1])
+    a = mc.Solid(first, material=material, name=names[0], **kw)
+    b = mc.Solid(second, material=material, name=names[1], **kw)
     return [a, b], a, b
+
+
+def quadratic_meshes(cyl, block):
+    """``--order 2``: the second-order meshes of the bodies, the cylinder's contact arc on
+    its circle of radius R about (0, R)."""
+    import skfem
+
+    if not isinstance(cyl, skfem.MeshTri1) or not (
+        block is None or isinstance(block, skfem.MeshTri1)
+    ):
+        raise SystemExit("--order 2 takes triangle meshes (P2); Q2 quads are not here yet")
+    cyl = mc.meshing.second_order(cyl, "cyl_contact", (0.0, R), R)
+    return cyl, None if block is None else mc.meshing.second_order(block)
 
 
 def build_problem(cyl, block, method: str, settings=None):
     """Problem on one mesh holding both bodies (cyl is block) or on one mesh per body."""
-    solids, sc, sb = body_solids(cyl, block, ("cylinder", "block"), E, NU)
+    element = None
+    if ORDER == 2:
+        import skfem
+
+        cyl, block = quadratic_meshes(cyl, block)
+        element = skfem.ElementTriP2
+    solids, sc, sb = body_solids(cyl, block, ("cylinder", "block"), E, NU, element)
     bcs = [
         mc.DirichletBC(sb, "block_bottom"),
         mc.DirichletBC(sc, "cyl_sym", (0,)),
@@ -431,9 +455,15 @@ def main(argv=None) -> list[dict]:
                          "the linear solution of the same kinematics)")  # fmt: skip
     add_kinematics_arguments(ap)
     add_smoothing_argument(ap)
+    ap.add_argument("--order", type=int, default=1, choices=[1, 2],
+                    help="polynomial order of both bodies: 2 takes P2 triangles on "
+                         "second-order meshes, the cylinder's arc on its circle")  # fmt: skip
     args = ap.parse_args(argv)
-    global SMOOTH_MASTER
+    global SMOOTH_MASTER, ORDER
     SMOOTH_MASTER = args.smooth_master
+    ORDER = args.order
+    if ORDER == 2 and args.quad:
+        ap.error("--order 2 with --quad: Q2 quadrilaterals are not here yet")
     KINEMATICS.update(geometry=args.geometry, normals=args.normals)
     set_law(args.law)
     cases = []
@@ -472,6 +502,7 @@ def main(argv=None) -> list[dict]:
         rec["approach"] = APPROACH
         rec["law"] = args.law
         rec["smooth_master"] = SMOOTH_MASTER
+        rec["order"] = ORDER
         if LAW is not None:
             rec["dP_small_strain"] = small_strain_difference(load, args.method, rec)
         rec["time_elastic_s"] = elastic_solve_time(load, None, args.repeat)

@@ -71,18 +71,7 @@ def test_a_quadratic_patch_writes_its_vtu(tmp_path):
 
 
 def second_order(m1, arc=None, centre=None, radius=None):
-    """The MeshTri2 of a MeshTri1 (its edge midpoints as the second-order nodes; those of
-    the boundary ``arc`` moved onto the circle of ``centre`` and ``radius``)."""
-    mid = 0.5 * (m1.p[:, m1.facets[0]] + m1.p[:, m1.facets[1]])
-    if arc is not None:
-        f = m1.boundaries[arc]
-        d = mid[:, f] - np.asarray(centre, dtype=float)[:, None]
-        mid[:, f] = np.asarray(centre, dtype=float)[:, None] + radius * d / np.linalg.norm(
-            d, axis=0
-        )
-    m2 = skfem.MeshTri2(np.concatenate([m1.p, mid], axis=1), m1.t, _boundaries=dict(m1.boundaries))
-    assert np.array_equal(m2.facets, m1.facets)
-    return m2
+    return mc.meshing.second_order(m1, arc, centre, radius)
 
 
 @pytest.mark.parametrize("geometry", ["reference", "current"])
@@ -151,3 +140,19 @@ def test_a_second_order_mesh_writes_its_vtu_on_its_vertices(tmp_path):
     assert m.points.shape[0] == up.n_nodes
     np.testing.assert_allclose(m.point_data["contact_pressure"][m.point_data["slave"] > 0], P,
                                rtol=1e-10)  # fmt: skip
+
+
+def test_hertz2d_order_2_on_its_smallest_builtin_level():
+    """``examples/hertz2d.py --order 2``: P2 bodies on second-order meshes (the arc on
+    its circle); the record says so, the reactions balance, and the peak pressure is
+    Hertz's within 1 % (measured 0.23 %)."""
+    from examples import hertz2d
+
+    try:
+        (rec,) = hertz2d.main(["--levels", "1", "--order", "2"])
+    finally:
+        hertz2d.ORDER = 1
+    assert rec["order"] == 2 and rec["converged"]
+    assert rec["dP_rel"] < 1e-8
+    assert rec["e_p0"] < 0.01
+    assert rec["newton_iterations"] <= 6
