@@ -156,3 +156,16 @@ def test_hertz2d_order_2_on_its_smallest_builtin_level():
     assert rec["dP_rel"] < 1e-8
     assert rec["e_p0"] < 0.01
     assert rec["newton_iterations"] <= 6
+
+
+def test_second_order_meshes_keep_facets_and_put_the_arc_on_its_circle():
+    cyl, _ = mc.meshing.hertz2d_meshes(0.5)
+    m2 = mc.meshing.second_order(cyl, "cyl_contact", (0.0, 10.0), 10.0)
+    f = cyl.boundaries["cyl_contact"]
+    mid = m2.doflocs[:, cyl.p.shape[1] + f]
+    np.testing.assert_allclose(np.hypot(mid[0], mid[1] - 10.0), 10.0, rtol=1e-14)
+    assert set(m2.boundaries) == set(cyl.boundaries)
+    with pytest.raises(ValueError, match="MeshTri1"):
+        mc.meshing.second_order(skfem.MeshQuad())
+    with pytest.raises(ValueError, match="radius"):
+        mc.meshing.second_order(cyl, "cyl_contact")
