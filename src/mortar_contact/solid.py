@@ -168,6 +168,10 @@ class Solid:
         element has such DOFs (P2, Q2); ``X`` (n, dim) their coordinates (the DOF
         locations of the basis: edge midpoints on a straight-sided mesh), ``dofs`` (n,
         dim) their DOFs. For P1 / Q1 these are the vertices and :attr:`node_dofs`."""
+        elem = self.element.elem
+        if not (elem.facet_dofs or elem.interior_dofs or getattr(elem, "edge_dofs", 0)):
+            # the vertices alone (no basis is built for them)
+            return np.ascontiguousarray(self.mesh.p[:, : self.n_nodes].T), self.node_dofs
         groups = [self.dofs.nodal_dofs]
         for extra in (self.dofs.edge_dofs if self.dim == 3 else None, self.dofs.facet_dofs,
                       self.dofs.interior_dofs):  # fmt: skip
