@@ -70,17 +70,13 @@ def test_a_quadratic_patch_writes_its_vtu(tmp_path):
     np.testing.assert_allclose(p[slave], P, rtol=1e-10)
 
 
-def second_order(m1, arc=None, centre=None, radius=None):
-    return mc.meshing.second_order(m1, arc, centre, radius)
-
-
 @pytest.mark.parametrize("geometry", ["reference", "current"])
 def test_quadratic_patch_on_second_order_meshes_is_exact(geometry):
     """The P2 patch on MeshTri2 meshes (second-order geometry, here with straight
     edges): the same exact solution."""
-    lo = mc.Solid(second_order(block(-1, 0, 5, 4, False)), E=E, nu=NU, name="lower",
+    lo = mc.Solid(mc.meshing.second_order(block(-1, 0, 5, 4, False)), E=E, nu=NU, name="lower",
                   element=skfem.ElementTriP2())  # fmt: skip
-    up = mc.Solid(second_order(block(0, 1, 7, 6, False)), E=E, nu=NU, name="upper",
+    up = mc.Solid(mc.meshing.second_order(block(0, 1, 7, 6, False)), E=E, nu=NU, name="upper",
                   element=skfem.ElementTriP2())  # fmt: skip
     assert lo.n_nodes == 30  # the vertices, though mesh.p holds every DOF location
     pr = mc.ContactProblem(
@@ -106,7 +102,7 @@ def test_the_p2_hertz_cylinder_needs_its_curved_geometry():
 
     cyl, block_mesh = mc.meshing.hertz2d_meshes(0.25)
     out = []
-    for mesh in (cyl, second_order(cyl, "cyl_contact", (0.0, hertz2d.R), hertz2d.R)):
+    for mesh in (cyl, mc.meshing.second_order(cyl, "cyl_contact", (0.0, hertz2d.R), hertz2d.R)):
         sc = mc.Solid(mesh, E=hertz2d.E, nu=hertz2d.NU, name="cylinder",
                       element=skfem.ElementTriP2())  # fmt: skip
         sb = mc.Solid(block_mesh, E=hertz2d.E, nu=hertz2d.NU, name="block",
@@ -125,9 +121,9 @@ def test_the_p2_hertz_cylinder_needs_its_curved_geometry():
 
 def test_a_second_order_mesh_writes_its_vtu_on_its_vertices(tmp_path):
     meshio = pytest.importorskip("meshio")
-    lo = mc.Solid(second_order(block(-1, 0, 5, 4, False)), E=E, nu=NU, name="lower",
+    lo = mc.Solid(mc.meshing.second_order(block(-1, 0, 5, 4, False)), E=E, nu=NU, name="lower",
                   element=skfem.ElementTriP2())  # fmt: skip
-    up = mc.Solid(second_order(block(0, 1, 7, 6, False)), E=E, nu=NU, name="upper",
+    up = mc.Solid(mc.meshing.second_order(block(0, 1, 7, 6, False)), E=E, nu=NU, name="upper",
                   element=skfem.ElementTriP2())  # fmt: skip
     pr = mc.ContactProblem(
         [lo, up], [mc.ContactPair(slave=(up, "bottom"), master=(lo, "top"))],

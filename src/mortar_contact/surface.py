@@ -14,6 +14,21 @@ from mortar_contact.errors import ContactInputError
 from mortar_contact.solid import Solid
 
 
+def oriented_segments(mesh, facets: np.ndarray) -> np.ndarray:
+    """(n_f, 2) vertex ids of the 2D boundary ``facets``, ordered so that the outward
+    normal (away from the element's centroid) lies on the right."""
+    fn = mesh.facets[:, facets].T.copy()
+    elem = mesh.f2t[0, facets]
+    centroid = mesh.p[:, mesh.t[:, elem]].mean(axis=1).T  # (n_f, 2)
+    a = mesh.p[:, fn[:, 0]].T
+    b = mesh.p[:, fn[:, 1]].T
+    t = b - a
+    n = np.stack([t[:, 1], -t[:, 0]], axis=1)
+    flip = np.einsum("ij,ij->i", n, 0.5 * (a + b) - centroid) < 0
+    fn[flip] = fn[flip][:, ::-1]
+    return fn
+
+
 class Surface:
     """Named boundary of a solid used as a slave or master contact surface.
 
@@ -43,7 +58,7 @@ class Surface:
         if cls is Surface and solid.element.elem.facet_dofs > 0:
             from mortar_contact.surface_line3 import SurfaceLine3
 
-            return SurfaceLine3(solid, boundary)
+            return super().__new__(SurfaceLine3)  # a subclass: Python runs its __init__
         return super().__new__(cls)
 
     def __init__(self, solid: Solid, boundary: str) -> None:
@@ -58,15 +73,7 @@ class Surface:
                 "2-node mortar segments do not constrain; allowed on contact surfaces: "
                 "ElementTriP1, ElementQuad1 (P2 bodies may take part without contact)"
             )
-        fn = mesh.facets[:, facets].T.copy()  # (n_f, 2) vertex ids
-        elem = mesh.f2t[0, facets]
-        centroid = mesh.p[:, mesh.t[:, elem]].mean(axis=1).T  # (n_f, 2)
-        a = mesh.p[:, fn[:, 0]].T
-        b = mesh.p[:, fn[:, 1]].T
-        t = b - a
-        n = np.stack([t[:, 1], -t[:, 0]], axis=1)
-        flip = np.einsum("ij,ij->i", n, 0.5 * (a + b) - centroid) < 0
-        fn[flip] = fn[flip][:, ::-1]
+        fn = oriented_segments(mesh, facets)
         nodes, inv = np.unique(fn, return_inverse=True)
         self.nodes = nodes
         self.facets = inv.reshape(fn.shape)

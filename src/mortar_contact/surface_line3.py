@@ -17,15 +17,12 @@ from __future__ import annotations
 import numpy as np
 
 from mortar_contact.errors import ContactInputError
-from mortar_contact.surface import Surface
+from mortar_contact.surface import Surface, oriented_segments
 
 
 class SurfaceLine3(Surface):
     """Named boundary of a 2D P2 / Q2 solid as a line3 contact surface (attributes of
     :class:`~mortar_contact.surface.Surface` on the chain of pieces, and ``facets3``)."""
-
-    def __new__(cls, solid, boundary: str):
-        return object.__new__(cls)
 
     def __init__(self, solid, boundary: str) -> None:
         from mortar_contact.conditions.mortar_line3 import PIECES
@@ -40,14 +37,7 @@ class SurfaceLine3(Surface):
                 f"{type(solid.element.elem).__name__} has {solid.element.elem.facet_dofs} "
                 "DOFs per facet; a line3 surface needs one (P2, Q2)"
             )
-        fn = mesh.facets[:, facets].T.copy()
-        elem = mesh.f2t[0, facets]
-        centroid = mesh.p[:, mesh.t[:, elem]].mean(axis=1).T
-        a, b = mesh.p[:, fn[:, 0]].T, mesh.p[:, fn[:, 1]].T
-        t = b - a
-        n = np.stack([t[:, 1], -t[:, 0]], axis=1)
-        flip = np.einsum("ij,ij->i", n, 0.5 * (a + b) - centroid) < 0
-        fn[flip] = fn[flip][:, ::-1]
+        fn = oriented_segments(mesh, facets)
         middle = solid.n_nodes + np.asarray(facets, dtype=np.int64)  # after the vertices
         full = np.concatenate([fn, middle[:, None]], axis=1)
         nodes, inv = np.unique(full, return_inverse=True)

@@ -61,6 +61,9 @@ class DiscreteSystem:
         self.followers: list = []
         #: the pseudo-time of the step being solved (the follower loads' histories)
         self.time = 0.0
+        #: the smoothed masters of the pairs with ``smooth_master``, by id of the pair,
+        #: built once from the reference coordinates (solvers.newton._master_curve)
+        self.master_surfaces: dict = {}
 
     def constrain(self, fixed: np.ndarray, prescribed: Callable | None,
                   force_at: Callable | None) -> None:  # fmt: skip

@@ -223,7 +223,7 @@ def _pair_data(system, pair, u0: np.ndarray, reach, extra=None) -> _PairData:
         m_dofs=system.node_dofs[m_nodes], sf=pair.slave.facets, mf=pair.master.facets,
         cand_s=cs, cand_m=cm, h=h, h_elem=h_elem, w=w, eps=eps, size0=size0,
         planes=symmetry_plane_nodes(pair.slave, s_dofs, system.dof_to_free),
-        master_curve=_master_curve(pair, system.X[m_nodes]),
+        master_curve=_master_curve(system, pair, m_nodes),
         sf3=_line3_facets(pair, "slave"), mf3=_line3_facets(pair, "master"),
     )  # fmt: skip
 
@@ -234,25 +234,22 @@ def _line3_facets(pair, side: str):
     return getattr(pair.slave if side == "slave" else pair.master, "facets3", None)
 
 
-def _master_curve(pair, Xm: np.ndarray):
+def _master_curve(system, pair, m_nodes: np.ndarray):
     """The smoothed master of a pair with ``smooth_master`` over the reference
-    coordinates ``Xm`` of its nodes (2D: the Hermite curve of
+    coordinates of its nodes ``m_nodes`` (2D: the Hermite curve of
     :mod:`mortar_contact.conditions.smoothing`; 3D: the quadratic patches of
-    :mod:`mortar_contact.conditions.smoothing3d`, built once per pair), else None."""
+    :mod:`mortar_contact.conditions.smoothing3d`), built once per system, else None."""
     if not pair.smooth_master:
         return None
-    if Xm.shape[1] == 2:
-        from mortar_contact.conditions.smoothing import hermite_master_curve
-
-        return hermite_master_curve(Xm, pair.master.facets)
-    key = (Xm.shape, Xm.tobytes())
-    cached = getattr(pair, "_master_surface", None)
-    if cached is None or cached[0] != key:
-        from mortar_contact.conditions.smoothing3d import quadratic_master_surface
-
-        cached = (key, quadratic_master_surface(Xm, pair.master.facets))
-        pair._master_surface = cached
-    return cached[1]
+    cache = system.master_surfaces
+    if id(pair) not in cache:
+        Xm = system.X[m_nodes]
+        if Xm.shape[1] == 2:
+            from mortar_contact.conditions.smoothing import hermite_master_curve as build
+        else:
+            from mortar_contact.conditions.smoothing3d import quadratic_master_surface as build
+        cache[id(pair)] = build(Xm, pair.master.facets)
+    return cache[id(pair)]
 
 
 @dataclass
