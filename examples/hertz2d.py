@@ -61,7 +61,7 @@ R = 10.0
 E = 200000.0
 NU = 0.3
 APPROACH = 0.3
-E_STAR = 1.0 / (2.0 * (1.0 - NU**2) / E)
+E_STAR = 1.0 / (2.0 * (1.0 - NU**2) / E)  # of the benchmark's NU (--nu changes NU)
 LEVELS = {1: 0.25, 2: 0.125, 3: 0.0625}
 #: multiplier basis of the formulation built from a method name (``--basis``)
 BASIS = "dual"
@@ -162,9 +162,16 @@ def build_problem(cyl, block, method: str, settings=None):
     return mc.ContactProblem(solids, [pair], bcs, method=method, settings=settings), sc, sb
 
 
+def e_star(nu: float) -> float:
+    """Plane-strain contact modulus of two bodies of modulus E and Poisson ratio nu."""
+    return 1.0 / (2.0 * (1.0 - nu**2) / E)
+
+
 def hertz_errors(problem, result, sc, sb) -> dict:
     """Reactions, Hertz reference and the error measures of SPEC section 4."""
-    return line_contact_errors(problem, result, (sb, "block_bottom"), (sc, "cyl_top"), R, R, E_STAR)
+    return line_contact_errors(
+        problem, result, (sb, "block_bottom"), (sc, "cyl_top"), R, R, e_star(NU)
+    )
 
 
 def slave_pressures(problem, result, fint: np.ndarray | None = None, R_slave: float = R):
@@ -428,7 +435,7 @@ def _loader(path):
 
 
 def main(argv=None) -> list[dict]:
-    global BASIS, APPROACH
+    global BASIS, APPROACH, NU
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("--mesh", nargs="+", help="gmsh .msh files (both bodies in one mesh)")
     ap.add_argument("--method", default="alm", choices=["alm", "penalty"])
@@ -458,8 +465,14 @@ def main(argv=None) -> list[dict]:
     ap.add_argument("--order", type=int, default=1, choices=[1, 2],
                     help="polynomial order of both bodies: 2 takes P2 triangles on "
                          "second-order meshes, the cylinder's arc on its circle")  # fmt: skip
+    ap.add_argument("--nu", type=float, default=NU,
+                    help="Poisson ratio of both bodies (0.3 in the benchmark; near 0.5 "
+                         "the P1 bodies lock)")  # fmt: skip
     args = ap.parse_args(argv)
     global SMOOTH_MASTER, ORDER
+    if not (np.isfinite(args.nu) and -1.0 < args.nu < 0.5):
+        ap.error(f"--nu {args.nu}: must be a Poisson ratio in (-1, 0.5)")
+    NU = args.nu
     SMOOTH_MASTER = args.smooth_master
     ORDER = args.order
     if ORDER == 2 and args.quad:
@@ -470,7 +483,7 @@ def main(argv=None) -> list[dict]:
     if args.mesh:
         cases = [(path, path) for path in args.mesh]
     else:
-        kind = "Q1" if args.quad else "P1"
+        kind = ("Q" if args.quad else "P") + str(ORDER)
         if not (np.isfinite(args.block) and args.block > 10.0):
             ap.error(f"--block {args.block}: must be a finite number > 10 (the cylinder radius)")
         size = "" if args.block == 40.0 else f" W={args.block:g}"
@@ -503,6 +516,7 @@ def main(argv=None) -> list[dict]:
         rec["law"] = args.law
         rec["smooth_master"] = SMOOTH_MASTER
         rec["order"] = ORDER
+        rec["nu"] = NU
         if LAW is not None:
             rec["dP_small_strain"] = small_strain_difference(load, args.method, rec)
         rec["time_elastic_s"] = elastic_solve_time(load, None, args.repeat)

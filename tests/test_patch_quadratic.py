@@ -165,3 +165,21 @@ def test_second_order_meshes_keep_facets_and_put_the_arc_on_its_circle():
         mc.meshing.second_order(skfem.MeshQuad())
     with pytest.raises(ValueError, match="radius"):
         mc.meshing.second_order(cyl, "cyl_contact")
+
+
+def test_hertz2d_nu_sets_both_bodies_and_hertz_reference():
+    """``--nu``: both bodies take the Poisson ratio and the Hertz reference its E*; the
+    half-width then follows a = sqrt(4 P R / (pi E*)) of that E* (checked from the
+    record's own force); a ratio outside (-1, 0.5) is refused."""
+    from examples import hertz2d
+
+    try:
+        (rec,) = hertz2d.main(["--levels", "1", "--nu", "0.45", "--block", "20"])
+        with pytest.raises(SystemExit):
+            hertz2d.main(["--levels", "1", "--nu", "0.5"])
+    finally:
+        hertz2d.NU = 0.3
+    assert rec["nu"] == 0.45
+    e_star = 1.0 / (2.0 * (1.0 - 0.45**2) / hertz2d.E)
+    a = np.sqrt(4 * rec["P_bottom"] * hertz2d.R / (np.pi * e_star))
+    assert rec["a"] == pytest.approx(a, rel=1e-12)
