@@ -10,12 +10,14 @@ from codegen import (  # noqa: E402
     generate_mortar_facet3,
     generate_mortar_line2,
     generate_mortar_line3,
+    generate_mortar_quadratic3,
     generate_smooth_facet3,
     generate_smooth_line2,
 )
 
 GENERATORS = [generate_mortar_line2, generate_mortar_facet3, generate_smooth_line2,
-              generate_smooth_facet3, generate_mortar_line3]  # fmt: skip
+              generate_smooth_facet3, generate_mortar_line3,
+              generate_mortar_quadratic3]  # fmt: skip
 
 
 @pytest.mark.parametrize("gen", GENERATORS, ids=lambda g: g.__name__.rsplit(".", 1)[-1])

@@ -123,7 +123,7 @@ def test_unsupported_body_gives_a_clear_error():
         pr.solve()
 
 
-def test_a_2d_quadratic_contact_surface_is_a_line3_one_and_a_3d_one_is_refused():
+def test_quadratic_contact_surfaces_are_line3_in_2d_and_tri6_in_3d():
     m = skfem.MeshTri().refined(2).with_boundaries({"top": lambda x: np.isclose(x[1], 1.0)})
     s = mc.Solid(m, skfem.ElementTriP2(), E=1.0, nu=0.3)
     surface = mc.Surface(s, "top")
@@ -135,8 +135,14 @@ def test_a_2d_quadratic_contact_surface_is_a_line3_one_and_a_3d_one_is_refused()
     np.testing.assert_allclose(x[surface.facets3[:, 2]], ends)
     m3 = skfem.MeshTet().refined(1).with_boundaries({"top": lambda x: np.isclose(x[2], 1.0)})
     s3 = mc.Solid(m3, skfem.ElementTetP2(), E=1.0, nu=0.3)
-    with pytest.raises(ContactInputError, match="'top'.*ElementTetP2"):
-        mc.Surface(s3, "top")
+    top = mc.Surface(s3, "top")
+    # the edge nodes are the midpoints of their corners, and every facet faces up (+z)
+    X3 = s3.field_nodes()[0][top.nodes]
+    f = top.facets3
+    for k, (i, j) in enumerate(((0, 1), (1, 2), (2, 0))):
+        np.testing.assert_allclose(X3[f[:, 3 + k]], 0.5 * (X3[f[:, i]] + X3[f[:, j]]))
+    a = np.cross(X3[f[:, 1]] - X3[f[:, 0]], X3[f[:, 2]] - X3[f[:, 0]])
+    assert np.all(a[:, 2] > 0)
 
 
 def test_problem_without_contact_pairs_is_a_linear_elastic_solve():

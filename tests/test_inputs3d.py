@@ -14,10 +14,17 @@ def cube():
                               "bottom": lambda x: np.isclose(x[2], 0.0)})  # fmt: skip
 
 
-def test_p2_tetrahedra_refused_on_contact_surfaces():
+def test_p2_tetrahedra_give_tri6_surfaces_and_q2_hexahedra_are_refused():
     s = mc.Solid(cube(), skfem.ElementTetP2(), E=1.0, nu=0.3)
-    with pytest.raises(ContactInputError, match="'top'.*ElementTetP2.*ElementTetP1, ElementHex1"):
-        mc.Surface(s, "top")
+    top = mc.Surface(s, "top")
+    assert top.family == "tri6" and top.facets3.shape == (8, 6)
+    assert top.facets.shape == (32, 3)  # four flat pieces per facet
+    hexes = skfem.MeshHex.init_tensor(*(np.linspace(0, 1, 3),) * 3).with_boundaries(
+        {"top": lambda x: np.isclose(x[2], 1.0)}
+    )
+    q2 = mc.Solid(hexes, skfem.ElementHex2(), E=1.0, nu=0.3)
+    with pytest.raises(ContactInputError, match="'top'.*ElementHex2.*ElementTetP2"):
+        mc.Surface(q2, "top")
 
 
 def test_traction_needs_three_components_in_3d():

@@ -97,6 +97,10 @@ class MortarOperators:
     #: another nodal vector field (a tangent instead of the normal; ``d_directions`` its
     #: derivative, as ``normal_derivative``; set by the 2D assembly)
     along: Callable | None = None
+    #: (n_dofs, n_dofs) row transformation P that makes the slave block of ``P Bt``
+    #: diagonal, where the dual basis is built on a transformed slave basis (quadratic 3D
+    #: facets, :mod:`mortar_contact.conditions.mortar_quadratic3`); None: Bt's is
+    slave_rows: sp.csr_matrix | None = None
 
 
 def reference_weights(

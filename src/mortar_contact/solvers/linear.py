@@ -115,6 +115,28 @@ def soft_split(c, lam: np.ndarray, active: np.ndarray, cols: np.ndarray):
     return active & ~soft, soft, L, np.where(soft, 0.0, lam)
 
 
+def transformed_rows(P: sp.csr_matrix, cols: np.ndarray, A, r: np.ndarray, Bt):
+    """``(P A, P r, P B^T)`` on the unknowns ``cols``: the rows of the equilibrium
+    equations combined by the slave rows' transformation P of a transformed dual basis
+    (MortarOperators.slave_rows), after which the slave block of :math:`B^T` is diagonal
+    and the multipliers condense node by node. P may only combine rows of unknowns."""
+    Pc = P[cols]
+    inside = np.zeros(P.shape[1], dtype=bool)
+    inside[cols] = True
+    coo = Pc.tocoo()
+    if np.any(~inside[coo.col] & (coo.data != 0.0)):
+        from mortar_contact.errors import ContactInputError
+
+        raise ContactInputError(
+            "a quadratic slave surface has a fixed displacement component at an edge node "
+            "whose corner is free in that component (or the reverse); fix the corners and "
+            "edge nodes of a slave surface edge together"
+        )
+    Pc = Pc[:, cols].tocsr()
+    A = Pc @ A
+    return (A.tocsr() if sp.issparse(A) else np.asarray(A)), Pc @ r, (Pc @ Bt).tocsr()
+
+
 def contact_correction(A, c, R, lam, active, exact: bool, standard: bool, cols, sdof, scale):
     """Correction on the unknowns ``cols`` of one semi-smooth Newton iteration.
 
@@ -143,6 +165,8 @@ def contact_correction(A, c, R, lam, active, exact: bool, standard: bool, cols, 
         K, rhs, act, s = saddle_system(A, r, Bt, G, c.gap, active, scale)
         du, lam_new = split_solution(solve_checked(K, rhs), cols.shape[0], act, s, c.D.shape[0])
     else:
+        if getattr(c, "slave_rows", None) is not None:
+            A, r, Bt = transformed_rows(c.slave_rows, cols, A, r, Bt)
         cond = condense(A, r, Bt, G, c.gap, c.D, c.normals, active, sdof, scale)
         du = solve_checked(cond.matrix, cond.rhs)
         lam_new = recover_multipliers(cond, A, du, r, c.D.shape[0])

@@ -105,6 +105,8 @@ class _PairData:
     #: which ``sf`` and ``mf`` are the straight pieces; None for linear surfaces
     sf3: np.ndarray | None = None
     mf3: np.ndarray | None = None
+    #: the facet families (slave, master) of quadratic 3D surfaces ("tri6", ...)
+    families: tuple[str, str] | None = None
 
 
 def _normal_rule(surface, xs: np.ndarray, s_dofs: np.ndarray, n_dofs: int, derivative: bool,
@@ -156,6 +158,18 @@ def _operators(pd: _PairData, xs, xm, normals, n_dofs: int, basis: str,
         if seg is None:
             seg = segment_candidates(xs, pd.sf, xm, pd.mf, pd.cand_s, pd.cand_m)
         t1 = time.perf_counter()
+        if pd.sf3 is not None:
+            from mortar_contact.conditions.mortar_quadratic3 import assemble_mortar_quadratic3
+
+            out = assemble_mortar_quadratic3(
+                xs, xm, pd.sf3, pd.mf3, pd.families, seg, normals, pd.s_dofs, pd.m_dofs,
+                n_dofs, rows=rows, reference_sizes=pd.size0, derivatives=not values_only,
+            )  # fmt: skip
+            t2 = time.perf_counter()
+            _TIMINGS["segmentation"] += t1 - t0
+            _TIMINGS["kernels"] += t2 - t1
+            out.segmentation = seg
+            return out
         out = assemble_mortar_facet3(
             xs, xm, pd.sf, pd.mf, seg, normals, pd.s_dofs, pd.m_dofs, n_dofs,
             basis=basis, rows=rows, reference_sizes=pd.size0, derivatives=not values_only,
@@ -225,6 +239,7 @@ def _pair_data(system, pair, u0: np.ndarray, reach, extra=None) -> _PairData:
         planes=symmetry_plane_nodes(pair.slave, s_dofs, system.dof_to_free),
         master_curve=_master_curve(system, pair, m_nodes),
         sf3=_line3_facets(pair, "slave"), mf3=_line3_facets(pair, "master"),
+        families=(getattr(pair.slave, "family", None), getattr(pair.master, "family", None)),
     )  # fmt: skip
 
 
@@ -287,6 +302,10 @@ class _Contact:
     #: the gap's constraint matrix where it is not Bt (MortarOperators.Bg: a smoothed
     #: master), stacked over the pairs; None when every pair's is Bt
     Bg: sp.csr_matrix | None = None
+    #: the row transformation that makes the slave block of Bt diagonal where a pair's
+    #: dual basis is built on a transformed slave basis (MortarOperators.slave_rows, all
+    #: pairs in one (n_dofs, n_dofs) matrix); None when no pair has one
+    slave_rows: sp.csr_matrix | None = None
 
     def with_rows(self, rows: np.ndarray) -> _Contact:
         """This state with the rows of G and dD of the slave nodes ``rows`` (stacked
@@ -374,8 +393,19 @@ def _evaluate_current(system, pdata, pairs, u, nv: bool = False,
         facet_coverage=[m.facet_coverage for m, _ in parts],
         Bg=None if all(m.Bg is None for m, _ in parts)
         else sp.hstack([m.Bt if m.Bg is None else m.Bg for m, _ in parts]).tocsr(),
+        slave_rows=_slave_rows([m for m, _ in parts], system.n_dofs),
     )  # fmt: skip
     return normal_enforcement(system.formulation).with_coverage(c)
+
+
+def _slave_rows(parts: list, n_dofs: int) -> sp.csr_matrix | None:
+    """The pairs' slave row transformations in one matrix, :math:`I + \\sum_p (P_p - I)`
+    (they act on the DOFs of different slave surfaces), or None when no pair has one."""
+    rows = [m.slave_rows for m in parts if getattr(m, "slave_rows", None) is not None]
+    if not rows:
+        return None
+    eye = sp.identity(n_dofs, format="csr")
+    return (eye + sum((P - eye for P in rows[1:]), rows[0] - eye)).tocsr()
 
 
 def _master_normals(master, xm: np.ndarray, mo) -> np.ndarray:
@@ -419,7 +449,7 @@ def _evaluate_reference(system, base, u) -> _Contact:
         dD=sp.csr_matrix((c0.D.shape[0], n)), C=sp.csr_matrix((n, n)),
         sdofs=c0.sdofs, h=c0.h, w=c0.w, eps=c0.eps, eps_soft=c0.eps_soft,
         eps_soft_slope=c0.eps_soft_slope, facet_coverage=c0.facet_coverage, mortar=c0.mortar,
-        Bg=c0.Bg,
+        Bg=c0.Bg, slave_rows=c0.slave_rows,
     )  # fmt: skip
 
 
@@ -574,12 +604,16 @@ def _contact_results(system, pdata, c: _Contact, lam, active, u) -> list:
     r"""One :class:`~mortar_contact.results.ContactResult` per pair at the converged state:
     the slave force :math:`f = B^T\lambda` on the slave DOFs, the nominal pressure
     :math:`p^0_j = -n_j\cdot f_j / D^0_j` (dual multipliers: :math:`D_{jj}\lambda_j /
-    D^0_j`; zero where nothing is covered) and the nodal gap."""
+    D^0_j`; zero where nothing is covered; on a transformed slave basis f are the forces
+    of its nodal unknowns, ``slave_rows`` f) and the nodal gap."""
     from mortar_contact.results import ContactResult
 
-    f = (c.Bt @ lam)[c.sdofs]  # (n_slave, dim) force on each slave node
+    force = c.Bt @ lam
+    f = force[c.sdofs]  # (n_slave, dim) force on each slave node
     u_nodes = u[system.node_dofs]
-    fn = -np.einsum("ij,ij->i", f, c.normals)
+    # a transformed slave basis: the pressure from the forces of its nodal unknowns
+    f_dual = f if c.slave_rows is None else (c.slave_rows @ force)[c.sdofs]
+    fn = -np.einsum("ij,ij->i", f_dual, c.normals)
     covered = c.D > 0
     pressure = np.where(c.D_ref > 0, fn / np.where(c.D_ref > 0, c.D_ref, 1.0), 0.0)
     gap = np.where(covered, c.gap / np.where(covered, c.D, 1.0), np.nan)

@@ -1,0 +1,135 @@
+"""Quadratic 3D contact surfaces (tri6 of P2 tetrahedra): the piece moments against the
+exact tri6 integrals and finite differences, the basis transformation, and the patch
+test of non-matching P2 blocks."""
+
+import numpy as np
+import pytest
+import skfem
+
+import mortar_contact as mc
+from mortar_contact.conditions import mortar_quadratic3 as q3
+from mortar_contact.segmentation.facet3 import segment_candidates
+from tests.test_patch3d import EXX, NU, E, P, block
+
+#: tri6 mass matrix on a facet of area A, times 180 / A (corners 0-2, edge nodes 3-5)
+TRI6_MASS = np.array([
+    [6, -1, -1, 0, -4, 0], [-1, 6, -1, 0, 0, -4], [-1, -1, 6, -4, 0, 0],
+    [0, 0, -4, 32, 16, 16], [-4, 0, 0, 16, 32, 16], [0, -4, 0, 16, 16, 32],
+], dtype=float)  # fmt: skip
+
+
+def tri6_nodes(corners):
+    c = np.asarray(corners, dtype=float)
+    return np.vstack([c, (c[0] + c[1]) / 2, (c[1] + c[2]) / 2, (c[2] + c[0]) / 2])
+
+
+def pair_moments(xs, xm, sf, mf, families=("tri6", "tri6")):
+    ps = q3.piece_facets(sf, families[0])[0]
+    pm = q3.piece_facets(mf, families[1])[0]
+    cs, cm = np.meshgrid(np.arange(ps.shape[0]), np.arange(pm.shape[0]), indexing="ij")
+    seg = segment_candidates(xs, ps, xm, pm, cs.ravel(), cm.ravel())
+    return q3.parent_pair_moments(xs, xm, sf, mf, families, seg)
+
+
+def test_fully_covered_tri6_moments_are_the_exact_integrals():
+    """A flat tri6 under a large master: M_e is the tri6 mass matrix, D_e = (0, 0, 0,
+    A/3, A/3, A/3), and the four pieces are covered by their areas."""
+    xs = tri6_nodes([[0, 0, 0], [1, 0, 0], [0, 1, 0]])
+    xm = tri6_nodes([[-1, -1, 0.1], [-1, 3, 0.1], [3, -1, 0.1]])
+    six = np.arange(6)[None, :]
+    vals, _, _, _, covered, _ = pair_moments(xs, xm, six, six)
+    area = 0.5
+    np.testing.assert_allclose(vals[0, :36].reshape(6, 6), TRI6_MASS * area / 180, atol=1e-15)
+    np.testing.assert_allclose(vals[0, 36:42], [0, 0, 0, area / 3, area / 3, area / 3],
+                               atol=1e-15)  # fmt: skip
+    np.testing.assert_allclose(covered, area / 4, rtol=1e-14)
+
+
+def test_transformed_basis_has_positive_weights_and_keeps_the_partition_of_unity():
+    """N~ = T N with alpha = 1/5: int N~ = 2 alpha A / 3 at the corners and (1 - 2 alpha)
+    A / 3 at the edge nodes (both positive), and sum N~ = sum N = 1."""
+    T = q3.transformation("tri6")
+    de = np.array([0, 0, 0, 1 / 3, 1 / 3, 1 / 3])
+    np.testing.assert_allclose(T @ de, [2 / 15] * 3 + [1 / 5] * 3, rtol=1e-14)
+    np.testing.assert_allclose(T.sum(axis=0), 1.0, rtol=1e-14)
+    # the global node maps are inverse to each other (T^{-T} and T^T)
+    f = np.array([[0, 1, 2, 3, 4, 5], [1, 6, 2, 7, 8, 4]])
+    inv = q3.slave_nodes_transform(f, "tri6", 9).toarray()
+    fwd = q3.slave_nodes_transform(f, "tri6", 9, inverse=False).toarray()
+    np.testing.assert_allclose(inv @ fwd, np.eye(9), atol=1e-15)
+
+
+@pytest.mark.parametrize("families", [("tri6", "tri6"), ("tri6", "tri3"), ("tri3", "tri6")])
+def test_piece_pair_moments_match_finite_differences(families):
+    """Curved facets (edge nodes off the chords), a tilted master that covers part of the
+    slave (clip vertices of all three kinds): the derivatives of every summed moment with
+    respect to the parent coordinates match central differences."""
+    rng = np.random.default_rng(3)
+    xs = tri6_nodes([[0, 0, 0], [1, 0, 0], [0, 1, 0]])
+    xs[3:, 2] += [0.02, -0.03, 0.01]
+    xs[:, :2] += 0.02 * rng.standard_normal((6, 2))
+    xm = tri6_nodes([[0.3, -0.2, 0.1], [1.0, 0.3, 0.08], [-0.1, 0.9, 0.12]])
+    xm[3:, 2] += [0.01, -0.015, 0.02]
+    ks, km = (q3.FAMILY_NODES[f] for f in families)
+    xs, xm = xs[:ks], xm[:km]
+    sf, mf = np.arange(ks)[None, :], np.array([[0, 2, 1, 5, 4, 3][:km]])
+    if km == 3:
+        mf = np.array([[0, 2, 1]])
+    vals, jac, *_ = pair_moments(xs, xm, sf, mf, families)
+    x0 = np.concatenate([xs.ravel(), xm.ravel()])
+    # parent-local order of the master's coordinates
+    local = np.concatenate(
+        [np.arange(3 * ks), 3 * ks + (3 * mf[0][:, None] + np.arange(3)).ravel()]
+    )
+    h = 1e-6
+    fd = np.zeros_like(jac[0])
+    for k in range(x0.shape[0]):
+        out = []
+        for step in (h, -h):
+            x = x0.copy()
+            x[k] += step
+            out.append(pair_moments(x[: 3 * ks].reshape(ks, 3), x[3 * ks :].reshape(km, 3), sf,
+                                    mf, families)[0][0])  # fmt: skip
+        fd[:, np.flatnonzero(local == k)[0]] = (out[0] - out[1]) / (2 * h)
+    assert np.abs(jac[0]).max() > 0.05
+    np.testing.assert_allclose(jac[0], fd, atol=1e-8)
+
+
+def p2_patch(n_lower, n_upper, geometry):
+    p2 = skfem.ElementTetP2()
+    lo = mc.Solid(block(-1, 0, n_lower, "tet"), E=E, nu=NU, name="lower", element=p2)
+    up = mc.Solid(block(0, 1, n_upper, "tet"), E=E, nu=NU, name="upper", element=p2)
+    bcs = [mc.DirichletBC(lo, "bottom", (2,))]
+    for s in (lo, up):
+        bcs += [mc.DirichletBC(s, "x0", (0,)), mc.DirichletBC(s, "y0", (1,))]
+    return mc.ContactProblem(
+        [lo, up], [mc.ContactPair(slave=(up, "bottom"), master=(lo, "top"))], dirichlet=bcs,
+        loads=[mc.TractionLoad(up, "top", (0.0, 0.0, -P))],
+        settings=mc.NewtonSettings(geometry=geometry),
+    )  # fmt: skip
+
+
+@pytest.mark.parametrize("geometry", ["reference", "current"])
+@pytest.mark.parametrize("n_lower, n_upper", [(3, 4), (4, 3)])
+def test_p2_tet_patch_is_exact(n_lower, n_upper, geometry):
+    """Non-matching P2 blocks (tri6 slave on tri6 master): the uniaxial stress state
+    is reproduced to round-off at every field node (vertices and edge nodes), the
+    multiplier is the traction (per current area on the current geometry) and the
+    nominal pressure is P at every slave node."""
+    pr = p2_patch(n_lower, n_upper, geometry)
+    r = pr.solve()
+    X = pr.X
+    u = r.u[pr.node_dofs]
+    ue = np.stack([EXX * X[:, 0], EXX * X[:, 1], -P / E * (X[:, 2] + 1)], axis=1)
+    assert np.abs(u - ue).max() < 1e-10 * np.abs(ue).max()
+    assert r.active[0].all()
+    lam = P if geometry == "reference" else P / (1 + EXX) ** 2
+    np.testing.assert_allclose(r.multipliers[0], lam, rtol=1e-10)
+    np.testing.assert_allclose(r.pressure[0], P, rtol=1e-10)
+    # the slave's nodal forces are the consistent loads of a uniform pressure on tri6
+    # facets: nothing at the corners, P A / 3 per facet at the edge nodes
+    slave = pr.pairs[0].slave
+    fz = r.contact[0].force[:, 2]  # the master pushes the slave up
+    corners = np.unique(slave.facets3[:, :3])
+    assert np.abs(fz[corners]).max() < 1e-10 * P
+    assert fz.sum() == pytest.approx(P, rel=1e-10)
