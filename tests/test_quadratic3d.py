@@ -133,3 +133,47 @@ def test_p2_tet_patch_is_exact(n_lower, n_upper, geometry):
     corners = np.unique(slave.facets3[:, :3])
     assert np.abs(fz[corners]).max() < 1e-10 * P
     assert fz.sum() == pytest.approx(P, rel=1e-10)
+
+
+@pytest.mark.parametrize("slave_order, master_order", [(2, 1), (1, 2)])
+def test_quadratic_on_linear_patch_is_exact(slave_order, master_order):
+    """A P2 block on a P1 one and the reverse (tri6 on tri3 facets, tri3 on tri6),
+    non-matching: exact to round-off, the multiplier the traction."""
+    el = {1: skfem.ElementTetP1(), 2: skfem.ElementTetP2()}
+    lo = mc.Solid(block(-1, 0, 4, "tet"), E=E, nu=NU, name="lower", element=el[master_order])
+    up = mc.Solid(block(0, 1, 3, "tet"), E=E, nu=NU, name="upper", element=el[slave_order])
+    bcs = [mc.DirichletBC(lo, "bottom", (2,))]
+    for s in (lo, up):
+        bcs += [mc.DirichletBC(s, "x0", (0,)), mc.DirichletBC(s, "y0", (1,))]
+    pr = mc.ContactProblem(
+        [lo, up], [mc.ContactPair(slave=(up, "bottom"), master=(lo, "top"))], dirichlet=bcs,
+        loads=[mc.TractionLoad(up, "top", (0.0, 0.0, -P))],
+    )  # fmt: skip
+    r = pr.solve()
+    X = pr.X
+    u = r.u[pr.node_dofs]
+    ue = np.stack([EXX * X[:, 0], EXX * X[:, 1], -P / E * (X[:, 2] + 1)], axis=1)
+    assert np.abs(u - ue).max() < 1e-10 * np.abs(ue).max()
+    np.testing.assert_allclose(r.multipliers[0], P, rtol=1e-10)
+    np.testing.assert_allclose(r.pressure[0], P, rtol=1e-10)
+
+
+def test_a_quadratic_surface_against_quad4_facets_is_refused():
+    hexes = mc.Solid(block(-1, 0, 3, "hex"), E=E, nu=NU, name="lower")
+    p2 = mc.Solid(block(0, 1, 3, "tet"), E=E, nu=NU, name="upper", element=skfem.ElementTetP2())
+    with pytest.raises(mc.ContactInputError, match="quad4 facets of 'top'.*tri3"):
+        mc.ContactPair(slave=(p2, "bottom"), master=(hexes, "top"))
+
+
+def test_p2_tet_patch_on_the_krylov_solver():
+    """GMRES with the AMG hierarchy on the condensed system, whose slave rows are
+    combined by the basis transformation: the patch solution to the GMRES tolerance."""
+    pr = p2_patch(3, 4, "reference")
+    pr.settings = mc.NewtonSettings(linear_solver="amg")
+    r = pr.solve()
+    assert r.linear_solver == "amg"
+    X = pr.X
+    u = r.u[pr.node_dofs]
+    ue = np.stack([EXX * X[:, 0], EXX * X[:, 1], -P / E * (X[:, 2] + 1)], axis=1)
+    assert np.abs(u - ue).max() < 1e-8 * np.abs(ue).max()
+    np.testing.assert_allclose(r.multipliers[0], P, rtol=1e-8)

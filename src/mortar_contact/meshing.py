@@ -278,24 +278,35 @@ def ironing2d_meshes(level: int = 1, quad: bool = False, length: float = 12.0):
     return die, slab
 
 
-def second_order(mesh: skfem.MeshTri1, arc: str | None = None, centre=None,
-                 radius: float | None = None) -> skfem.MeshTri2:  # fmt: skip
-    """The second-order triangle mesh (``skfem.MeshTri2``) of a linear one: its edge
-    midpoints as the second-order nodes, those of the boundary ``arc`` moved radially onto
-    the circle of ``centre`` and ``radius`` (a curved body meshed with straight edges gets
-    its curved boundary back). The boundaries keep their names and facets."""
-    if not isinstance(mesh, skfem.MeshTri1):
-        raise ValueError(f"second_order: a MeshTri1 is needed, not {type(mesh).__name__}")
-    mid = 0.5 * (mesh.p[:, mesh.facets[0]] + mesh.p[:, mesh.facets[1]])
+def second_order(mesh, arc: str | None = None, centre=None, radius: float | None = None):
+    """The second-order mesh of a linear triangle or tetrahedron mesh (``skfem.MeshTri2``,
+    ``skfem.MeshTet2``): its edge midpoints as the second-order nodes, those on the
+    boundary ``arc`` moved radially onto the circle (2D) or sphere (3D) of ``centre`` and
+    ``radius`` (a curved body meshed with straight edges gets its curved boundary back).
+    The boundaries keep their names and facets."""
+    if isinstance(mesh, skfem.MeshTri1):
+        ends, cls = mesh.facets, skfem.MeshTri2
+    elif isinstance(mesh, skfem.MeshTet1):
+        ends, cls = mesh.edges, skfem.MeshTet2
+    else:
+        raise ValueError(
+            f"second_order: a MeshTri1 or MeshTet1 is needed, not {type(mesh).__name__}"
+        )
+    mid = 0.5 * (mesh.p[:, ends[0]] + mesh.p[:, ends[1]])
     if arc is not None:
         if radius is None or centre is None or not radius > 0:
             raise ValueError(f"second_order: arc {arc!r} needs a centre and a radius > 0")
         f = mesh.boundaries[arc]
+        if cls is skfem.MeshTet2:
+            f = np.unique(mesh.f2e[:, f])  # the edges of the boundary's facets
         c = np.asarray(centre, dtype=float)[:, None]
         d = mid[:, f] - c
         mid[:, f] = c + radius * d / np.linalg.norm(d, axis=0)
-    out = skfem.MeshTri2(np.concatenate([mesh.p, mid], axis=1), mesh.t,
-                         _boundaries=dict(mesh.boundaries or {}))  # fmt: skip
-    if not np.array_equal(out.facets, mesh.facets):  # the midpoints follow the facets
-        raise RuntimeError("second_order: the facets of the two meshes differ")
+    out = cls(np.concatenate([mesh.p, mid], axis=1), mesh.t,
+              _boundaries=dict(mesh.boundaries or {}))  # fmt: skip
+    same = np.array_equal(out.facets, mesh.facets) and (
+        cls is skfem.MeshTri2 or np.array_equal(out.edges, mesh.edges)
+    )
+    if not same:  # the midpoints follow the edges
+        raise RuntimeError("second_order: the edges of the two meshes differ")
     return out

@@ -125,12 +125,22 @@ class ContactPair:
             raise ContactInputError(
                 f"ContactPair field 'smooth_master' = {self.smooth_master!r}: must be True or False"
             )
-        quadratic = [hasattr(side, "facets3") for side in (self.slave, *surface_parts(self.master))]
-        if any(quadratic) and not all(quadratic):
+        sides = (self.slave, *surface_parts(self.master))
+        quadratic = [hasattr(side, "facets3") for side in sides]
+        mixed_3d = self.slave.solid.dim == 3 and len(sides) == 2
+        if mixed_3d and any(quadratic) and not all(quadratic):
+            linear = sides[quadratic.index(False)]
+            if linear.facet_type != "tri3":
+                raise ContactInputError(
+                    f"ContactPair (slave {self.slave.boundary!r}): the quadratic surface "
+                    f"meets the {linear.facet_type} facets of {linear.boundary!r}; the linear "
+                    "side of a quadratic pair must have tri3 facets (P1 tetrahedra)"
+                )
+        if any(quadratic) and not all(quadratic) and not mixed_3d:
             raise ContactInputError(
                 f"ContactPair (slave {self.slave.boundary!r}): a quadratic (P2 / Q2) contact "
-                "surface against a linear one is not supported yet; both surfaces must be "
-                "linear or both quadratic"
+                "surface against a linear one is supported in 3D with one master surface; "
+                "here both surfaces must be linear or both quadratic"
             )
         for m in surface_parts(self.master):
             if self.slave.solid is m.solid and self.slave.boundary == m.boundary:

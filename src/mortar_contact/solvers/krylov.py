@@ -44,6 +44,7 @@ from mortar_contact.solvers.linear import (
     TangentBulk,
     penalty_tangent,
     row_scale,
+    rows_on_unknowns,
     soft_split,
 )
 
@@ -374,6 +375,17 @@ class KrylovAMG(DirectCondensed):
     def _alm_exact(self, A, c, R, lam, active, free):
         p = self.system
         n = free.shape[0]
+        if c.slave_rows is not None:
+            # a transformed slave basis: combine the equilibrium rows (slave_rows P) so
+            # that the slave block of P B^T is diagonal and each multiplier has its slot
+            from dataclasses import replace
+
+            P = c.slave_rows
+            Pf = rows_on_unknowns(P, free)
+            A0 = A
+            A = sla.LinearOperator(A0.shape, matvec=lambda x: Pf @ (A0 @ x), dtype=float)
+            R = P @ R
+            c = replace(c, Bt=(P @ c.Bt).tocsr(), slave_rows=None)
         sdof = np.where(c.sdofs >= 0, p.dof_to_free[c.sdofs], -1)
         act = np.flatnonzero(active)
         fr = sdof[act] >= 0

@@ -115,11 +115,10 @@ def soft_split(c, lam: np.ndarray, active: np.ndarray, cols: np.ndarray):
     return active & ~soft, soft, L, np.where(soft, 0.0, lam)
 
 
-def transformed_rows(P: sp.csr_matrix, cols: np.ndarray, A, r: np.ndarray, Bt):
-    """``(P A, P r, P B^T)`` on the unknowns ``cols``: the rows of the equilibrium
-    equations combined by the slave rows' transformation P of a transformed dual basis
-    (MortarOperators.slave_rows), after which the slave block of :math:`B^T` is diagonal
-    and the multipliers condense node by node. P may only combine rows of unknowns."""
+def rows_on_unknowns(P: sp.csr_matrix, cols: np.ndarray) -> sp.csr_matrix:
+    """The block of the slave rows' transformation P on the unknowns ``cols``; refused
+    when a row of an unknown would take in the row of a fixed DOF (whose reaction is not
+    an unknown of the system)."""
     Pc = P[cols]
     inside = np.zeros(P.shape[1], dtype=bool)
     inside[cols] = True
@@ -132,7 +131,15 @@ def transformed_rows(P: sp.csr_matrix, cols: np.ndarray, A, r: np.ndarray, Bt):
             "whose corner is free in that component (or the reverse); fix the corners and "
             "edge nodes of a slave surface edge together"
         )
-    Pc = Pc[:, cols].tocsr()
+    return Pc[:, cols].tocsr()
+
+
+def transformed_rows(P: sp.csr_matrix, cols: np.ndarray, A, r: np.ndarray, Bt):
+    """``(P A, P r, P B^T)`` on the unknowns ``cols``: the rows of the equilibrium
+    equations combined by the slave rows' transformation P of a transformed dual basis
+    (MortarOperators.slave_rows), after which the slave block of :math:`B^T` is diagonal
+    and the multipliers condense node by node. P may only combine rows of unknowns."""
+    Pc = rows_on_unknowns(P, cols)
     A = Pc @ A
     return (A.tocsr() if sp.issparse(A) else np.asarray(A)), Pc @ r, (Pc @ Bt).tocsr()
 

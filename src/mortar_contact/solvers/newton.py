@@ -239,14 +239,28 @@ def _pair_data(system, pair, u0: np.ndarray, reach, extra=None) -> _PairData:
         planes=symmetry_plane_nodes(pair.slave, s_dofs, system.dof_to_free),
         master_curve=_master_curve(system, pair, m_nodes),
         sf3=_line3_facets(pair, "slave"), mf3=_line3_facets(pair, "master"),
-        families=(getattr(pair.slave, "family", None), getattr(pair.master, "family", None)),
+        families=(_family(pair.slave), _family(pair.master)),
     )  # fmt: skip
 
 
 def _line3_facets(pair, side: str):
-    """The line3 facets of a pair's slave or master (SurfaceLine3), or None for linear
-    surfaces (ContactPair refuses a pair of a line3 and a linear surface)."""
-    return getattr(pair.slave if side == "slave" else pair.master, "facets3", None)
+    """The quadratic facets of a pair's slave or master (SurfaceLine3, SurfaceTri6), or
+    None for linear surfaces; in 3D a linear side of a pair with a quadratic one gives
+    its tri3 facets (ContactPair refuses the other mixed pairs)."""
+    surface = pair.slave if side == "slave" else pair.master
+    if hasattr(surface, "facets3"):
+        return surface.facets3
+    other = pair.master if side == "slave" else pair.slave
+    if surface.solid.dim == 3 and hasattr(other, "facets3"):
+        return surface.facets
+    return None
+
+
+def _family(surface) -> str | None:
+    """Facet family of a 3D surface in a quadratic pair (tri6 or tri3), else None."""
+    if surface.solid.dim != 3:
+        return None
+    return getattr(surface, "family", "tri3")
 
 
 def _master_curve(system, pair, m_nodes: np.ndarray):
