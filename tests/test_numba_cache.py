@@ -108,6 +108,11 @@ def test_tri_only_3d_run_compiles_no_quad_kernel(tmp_path):
     for rec in (linear, current):
         assert not [k for k in rec["compiled"] if "quad4" in k]
         assert not [k for k in rec["compiled"] if k.startswith("line2")]  # nor a 2D kernel
+        # nor anything of the quadratic surfaces (tri6 pieces, their kernels)
+        for module in ("surface_tri6", "conditions.mortar_quadratic3",
+                       "conditions._generated.mortar_quadratic3"):  # fmt: skip
+            assert f"mortar_contact.{module}" not in rec["modules"]
+        assert not [k for k in rec["compiled"] if "pieces" in k or "tri6" in k]
 
 
 def test_compiled_2d_path_equals_the_numpy_one(monkeypatch):

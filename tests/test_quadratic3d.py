@@ -177,3 +177,72 @@ def test_p2_tet_patch_on_the_krylov_solver():
     ue = np.stack([EXX * X[:, 0], EXX * X[:, 1], -P / E * (X[:, 2] + 1)], axis=1)
     assert np.abs(u - ue).max() < 1e-8 * np.abs(ue).max()
     np.testing.assert_allclose(r.multipliers[0], P, rtol=1e-8)
+
+
+def _assembled(x, sf, mf, n_s, lam, normals=None):
+    """Operators of a tri6 / tri6 interface at the node coordinates ``x`` (slave nodes
+    first), all candidate pairs, with fixed ``normals`` or the coverage-weighted ones of
+    the pieces and their variation."""
+    from mortar_contact.conditions.normals import facet3_normals
+
+    xs, xm = x[:n_s], x[n_s:]
+    ps = q3.piece_facets(sf, "tri6")[0]
+    pm = q3.piece_facets(mf, "tri6")[0]
+    cs, cm = np.meshgrid(np.arange(ps.shape[0]), np.arange(pm.shape[0]), indexing="ij")
+    seg = segment_candidates(xs, ps, xm, pm, cs.ravel(), cm.ravel())
+    n_dofs = 3 * x.shape[0]
+    s_dofs = np.arange(3 * n_s).reshape(-1, 3)
+    m_dofs = 3 * n_s + np.arange(3 * (x.shape[0] - n_s)).reshape(-1, 3)
+    rule = normals
+    if normals is None:
+
+        def rule(cov):
+            return facet3_normals(ps, xs, cov, s_dofs, n_dofs)
+
+    return q3.assemble_mortar_quadratic3(xs, xm, sf, mf, ("tri6", "tri6"), seg, rule, s_dofs,
+                                         m_dofs, n_dofs, lam=lam)  # fmt: skip
+
+
+@pytest.mark.parametrize("normal_variation", [False, True])
+def test_assembled_gap_and_force_derivatives_match_finite_differences(normal_variation):
+    """Two curved tri6 facets on two tilted ones (partial overlap): G = d gap / du and
+    C = d (B^T lam) / du of the operators written in the displacements (through the basis
+    transformation) against central differences, with fixed nodal normals and with the
+    coverage-weighted normals of the pieces and their variation."""
+    rng = np.random.default_rng(7)
+    corners = np.array([[0, 0, 0], [1, 0, 0], [0, 1, 0], [1, 1, 0]], dtype=float)
+    sf = np.array([[0, 1, 2, 4, 5, 6], [1, 3, 2, 7, 8, 5]])
+    xs = np.zeros((9, 3))
+    xs[:4] = corners
+    for f in sf:
+        for k, (i, j) in enumerate(((0, 1), (1, 2), (2, 0))):
+            xs[f[3 + k]] = 0.5 * (xs[f[i]] + xs[f[j]])
+    xs[4:, 2] += 0.02 * rng.standard_normal(5)
+    xs[:, :2] += 0.01 * rng.standard_normal((9, 2))
+    xm = xs.copy()
+    xm[:, :2] = xm[:, :2] * 0.9 + 0.15
+    xm[:, 2] = 0.05 + 0.03 * xm[:, 0] + 0.01 * rng.standard_normal(9)
+    mf = sf[:, [0, 2, 1, 5, 4, 3]]  # facing down
+    x0 = np.vstack([xs, xm])
+    n_s = xs.shape[0]
+    lam = 1.0 + rng.random(n_s)
+    fixed = None
+    if not normal_variation:
+        fixed = np.tile([0.0, 0.0, 1.0], (n_s, 1)) + 0.05 * rng.standard_normal((n_s, 3))
+        fixed /= np.linalg.norm(fixed, axis=1)[:, None]
+    mo = _assembled(x0, sf, mf, n_s, lam, fixed)
+    G, C = mo.G.toarray(), mo.C.toarray()
+    h = 1e-7
+    fd_g, fd_f = np.zeros_like(G), np.zeros_like(C)
+    for k in range(x0.size):
+        out = []
+        for step in (h, -h):
+            x = x0.ravel().copy()
+            x[k] += step
+            m = _assembled(x.reshape(-1, 3), sf, mf, n_s, lam, fixed)
+            out.append((m.gap, m.Bt @ lam))
+        fd_g[:, k] = (out[0][0] - out[1][0]) / (2 * h)
+        fd_f[:, k] = (out[0][1] - out[1][1]) / (2 * h)
+    assert np.abs(G).max() > 0.01 and np.abs(C).max() > 0.01
+    np.testing.assert_allclose(G, fd_g, atol=1e-6 * np.abs(G).max())
+    np.testing.assert_allclose(C, fd_f, atol=1e-6 * np.abs(C).max())
