@@ -246,3 +246,13 @@ def test_assembled_gap_and_force_derivatives_match_finite_differences(normal_var
     assert np.abs(G).max() > 0.01 and np.abs(C).max() > 0.01
     np.testing.assert_allclose(G, fd_g, atol=1e-6 * np.abs(G).max())
     np.testing.assert_allclose(C, fd_f, atol=1e-6 * np.abs(C).max())
+
+
+@pytest.mark.parametrize("field", ["friction", "smooth_master"])
+def test_friction_and_smoothing_are_refused_on_tri6_surfaces(field):
+    p2 = skfem.ElementTetP2()
+    lo = mc.Solid(block(-1, 0, 2, "tet"), E=E, nu=NU, name="lower", element=p2)
+    up = mc.Solid(block(0, 1, 2, "tet"), E=E, nu=NU, name="upper", element=p2)
+    kw = {"friction": mc.Coulomb(0.3)} if field == "friction" else {"smooth_master": True}
+    with pytest.raises(mc.ContactInputError, match=f"'{field}'.*tri6"):
+        mc.ContactPair(slave=(up, "bottom"), master=(lo, "top"), **kw)

@@ -136,6 +136,17 @@ class ContactPair:
                     f"meets the {linear.facet_type} facets of {linear.boundary!r}; the linear "
                     "side of a quadratic pair must have tri3 facets (P1 tetrahedra)"
                 )
+        if (
+            any(quadratic)
+            and self.slave.solid.dim == 3
+            and (self.friction is not None or self.smooth_master)
+        ):
+            field = "friction" if self.friction is not None else "smooth_master"
+            raise ContactInputError(
+                f"ContactPair (slave {self.slave.boundary!r}) field {field!r}: quadratic 3D "
+                "contact surfaces (tri6) are frictionless and faceted so far; allowed: "
+                "friction=None, smooth_master=False"
+            )
         if any(quadratic) and not all(quadratic) and not mixed_3d:
             raise ContactInputError(
                 f"ContactPair (slave {self.slave.boundary!r}): a quadratic (P2 / Q2) contact "
