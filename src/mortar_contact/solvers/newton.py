@@ -239,7 +239,7 @@ def _pair_data(system, pair, u0: np.ndarray, reach, extra=None) -> _PairData:
         planes=symmetry_plane_nodes(pair.slave, s_dofs, system.dof_to_free),
         master_curve=_master_curve(system, pair, m_nodes),
         sf3=_line3_facets(pair, "slave"), mf3=_line3_facets(pair, "master"),
-        families=(_family(pair.slave), _family(pair.master)),
+        families=(_family(pair, pair.slave), _family(pair, pair.master)),
     )  # fmt: skip
 
 
@@ -251,14 +251,14 @@ def _line3_facets(pair, side: str):
     if hasattr(surface, "facets3"):
         return surface.facets3
     other = pair.master if side == "slave" else pair.slave
-    if surface.solid.dim == 3 and hasattr(other, "facets3"):
+    if pair.slave.solid.dim == 3 and hasattr(other, "facets3"):
         return surface.facets
     return None
 
 
-def _family(surface) -> str | None:
+def _family(pair, surface) -> str | None:
     """Facet family of a 3D surface in a quadratic pair (tri6 or tri3), else None."""
-    if surface.solid.dim != 3:
+    if pair.slave.solid.dim != 3:
         return None
     return getattr(surface, "family", "tri3")
 
