@@ -30,6 +30,25 @@ def facet_area_vectors(x: np.ndarray, facets: np.ndarray) -> np.ndarray:
     return 0.5 * np.cross(p[:, 2] - p[:, 0], p[:, 3] - p[:, 1])
 
 
+def outward_facets(solid: Solid, boundary: str, facets: np.ndarray) -> np.ndarray:
+    """(n, 3 or 4) mesh vertices of the boundary ``facets``, ordered counter-clockwise
+    seen from outside the body (the facet's area vector points away from the centroid of
+    its element); a facet of zero area is refused."""
+    mesh = solid.mesh
+    fn = mesh.facets[:, facets].T.copy()
+    elem = mesh.f2t[0, facets]
+    centroid = mesh.p[:, mesh.t[:, elem]].mean(axis=1).T
+    x = mesh.p.T
+    a = facet_area_vectors(x, fn)
+    if np.any(np.linalg.norm(a, axis=1) == 0.0):
+        raise ContactInputError(
+            f"boundary {boundary!r} of solid '{solid.name}' has facets of zero area"
+        )
+    flip = np.einsum("ij,ij->i", a, x[fn].mean(axis=1) - centroid) < 0
+    fn[flip] = fn[flip][:, ::-1]
+    return fn
+
+
 class Surface3D:
     """Named boundary of a 3D solid used as a slave or master contact surface.
 
@@ -56,22 +75,12 @@ class Surface3D:
                 "linear mortar facets do not constrain; allowed on contact surfaces: "
                 "ElementTetP1, ElementHex1 (P2 bodies may take part without contact)"
             )
-        fn = mesh.facets[:, facets].T.copy()
-        if fn.shape[1] not in FACET_TYPES:
+        if mesh.facets.shape[0] not in FACET_TYPES:
             raise ContactInputError(
-                f"boundary {boundary!r} of solid '{solid.name}': facets with {fn.shape[1]} "
-                "nodes; allowed: 3 (tri3), 4 (quad4)"
+                f"boundary {boundary!r} of solid '{solid.name}': facets with "
+                f"{mesh.facets.shape[0]} nodes; allowed: 3 (tri3), 4 (quad4)"
             )
-        elem = mesh.f2t[0, facets]
-        centroid = mesh.p[:, mesh.t[:, elem]].mean(axis=1).T
-        x = mesh.p.T
-        a = facet_area_vectors(x, fn)
-        if np.any(np.linalg.norm(a, axis=1) == 0.0):
-            raise ContactInputError(
-                f"boundary {boundary!r} of solid '{solid.name}' has facets of zero area"
-            )
-        flip = np.einsum("ij,ij->i", a, x[fn].mean(axis=1) - centroid) < 0
-        fn[flip] = fn[flip][:, ::-1]
+        fn = outward_facets(solid, boundary, facets)
         nodes, inv = np.unique(fn, return_inverse=True)
         self.nodes = nodes
         self.facets = inv.reshape(fn.shape)

@@ -16,7 +16,7 @@ from __future__ import annotations
 import numpy as np
 
 from mortar_contact.errors import ContactInputError
-from mortar_contact.surface3d import Surface3D, facet_area_vectors
+from mortar_contact.surface3d import Surface3D, outward_facets
 
 
 class SurfaceTri6(Surface3D):
@@ -39,17 +39,7 @@ class SurfaceTri6(Surface3D):
                 "triangle facets with one DOF per edge and none per facet (ElementTetP2)"
             )
         facets = solid.boundary_facets(boundary)
-        fn = mesh.facets[:, facets].T.copy()
-        el = mesh.f2t[0, facets]
-        centroid = mesh.p[:, mesh.t[:, el]].mean(axis=1).T
-        x = mesh.p.T
-        a = facet_area_vectors(x, fn)
-        if np.any(np.linalg.norm(a, axis=1) == 0.0):
-            raise ContactInputError(
-                f"boundary {boundary!r} of solid '{solid.name}' has facets of zero area"
-            )
-        flip = np.einsum("ij,ij->i", a, x[fn].mean(axis=1) - centroid) < 0
-        fn[flip] = fn[flip][:, [0, 2, 1]]
+        fn = outward_facets(solid, boundary, facets)
         # the mesh edge of each side (c0 c1), (c1 c2), (c2 c0) of the oriented facets
         edges = mesh.f2e[:, facets].T  # (n, 3) edge ids, in the mesh's order
         ends = np.sort(mesh.edges[:, edges], axis=0)  # (2, n, 3)

@@ -65,7 +65,7 @@ ALPHA = 0.2
 
 
 def piece_maps(family: str) -> np.ndarray:
-    """(n_pieces, 6): ``(c_r, c_s, A_rr, A_rxi_eta, A_sxi, A_seta)`` of every piece: the
+    """(n_pieces, 6): ``(c_r, c_s, A_rxi, A_reta, A_sxi, A_seta)`` of every piece: the
     parent coordinates :math:`c + A (\\xi, \\eta)` of the point with piece coordinates
     :math:`(\\xi, \\eta)` (tri3 convention: node a at (0, 0), b at (1, 0), c at (0, 1))."""
     P = PARENT[family]
@@ -139,9 +139,9 @@ def dof_transform(node_map: sp.csr_matrix, s_dofs: np.ndarray, n_dofs: int) -> s
 
 
 @numba.njit(cache=True)
-def _scatter_pieces(src, order, pair, cols, out):
-    """``out[pair[q], :, cols[q, j]] += src[q, :, j]`` for the piece pairs ``order``."""
-    for q in order:
+def _scatter_pieces(src, pair, cols, out):
+    """``out[pair[q], :, cols[q, j]] += src[q, :, j]`` for every piece pair q."""
+    for q in range(src.shape[0]):
         p = pair[q]
         for r in range(src.shape[1]):
             for j in range(src.shape[2]):
@@ -207,7 +207,7 @@ def parent_pair_moments(xs, xm, slave_facets, master_facets, families, seg, deri
             cols = np.concatenate([(3 * loc_s[:, :, None] + comp).reshape(n, 9),
                                    (3 * ks + 3 * loc_m[:, :, None] + comp).reshape(n, 9)],
                                   axis=1)  # fmt: skip
-            _scatter_pieces(jac_p, np.arange(n), pair, np.ascontiguousarray(cols), jac)
+            _scatter_pieces(jac_p, pair, np.ascontiguousarray(cols), jac)
     m = master_facets.shape[0]
     return vals, jac, uniq // m, uniq % m, covered, d_covered
 
@@ -307,75 +307,76 @@ def assemble_mortar_quadratic3(
     ks, km = FAMILY_NODES[fs], FAMILY_NODES[fm]
     n_s = xs.shape[0]
     n_sf = slave_facets.shape[0]
-    n_pieces = n_sf * PIECES[fs].shape[0]
+    s_pieces = piece_facets(slave_facets, fs)[0]
     vals, jac, p_s, p_m, covered, de = parent_pair_moments(
         xs, xm, slave_facets, master_facets, families, seg, derivatives
     )
-    qs = np.asarray(seg.slave_facet, dtype=np.int64)
     if callable(normals):
 
         def d_covered() -> sp.csr_matrix:
             if de is None:
                 raise ValueError("assemble_mortar_quadratic3(derivatives=False) has no "
                                  "coverage derivative")  # fmt: skip
-            ps_nodes, _, _ = piece_facets(slave_facets, fs)
-            pm_nodes, _, _ = piece_facets(master_facets, fm)
-            cols = np.concatenate([s_dofs[ps_nodes[qs]].reshape(-1, 9),
-                                   m_dofs[pm_nodes[np.asarray(seg.master_facet)]].reshape(-1, 9)],
+            qs = np.asarray(seg.slave_facet, dtype=np.int64)
+            m_pieces = piece_facets(master_facets, fm)[0]
+            cols = np.concatenate([s_dofs[s_pieces[qs]].reshape(-1, 9),
+                                   m_dofs[m_pieces[np.asarray(seg.master_facet)]].reshape(-1, 9)],
                                   axis=1)  # fmt: skip
             r = np.broadcast_to(qs[:, None], cols.shape)
             return sp.csr_matrix((de.ravel(), (r.ravel(), cols.ravel())),
-                                 shape=(n_pieces, n_dofs))  # fmt: skip
+                                 shape=(s_pieces.shape[0], n_dofs))  # fmt: skip
 
         normals, normal_derivative = normals(FacetCoverage(covered=covered, d_covered=d_covered))
-    T = transformation(fs)
-    tvals, tjac = transform_moments(vals, jac, T, ks, km)
-    node_inv_T = slave_nodes_transform(slave_facets, fs, n_s)  # T^{-T}
-    x_t = node_inv_T @ xs
+    # a linear slave (tri3 on a tri6 master) keeps its nodal basis: no transformation
+    transformed = fs != "tri3"
+    if transformed:
+        vals, jac = transform_moments(vals, jac, transformation(fs), ks, km)
+        node_inv_T = slave_nodes_transform(slave_facets, fs, n_s)  # T^{-T}
+        Q = dof_transform(slave_nodes_transform(slave_facets, fs, n_s, inverse=False), s_dofs,
+                          n_dofs)  # fmt: skip
+        x_t = node_inv_T @ xs
+    else:
+        x_t = xs
     nmom = ks * ks + ks
     me = np.zeros((n_sf, nmom))
-    np.add.at(me, p_s, tvals[:, :nmom])
+    np.add.at(me, p_s, vals[:, :nmom])
     covered_facet = np.bincount(p_s, minlength=n_sf) > 0
     a = np.zeros((n_sf, ks, ks))
-    da = np.zeros((n_sf, ks * ks, nmom))
-    if covered_facet.any():
-        ac = np.empty((int(covered_facet.sum()), ks, ks))
-        dac = np.empty((int(covered_facet.sum()), ks * ks, nmom))
-        dual_coefficients(np.ascontiguousarray(me[covered_facet]), ks, ac, dac)
-        a[covered_facet], da[covered_facet] = ac, dac
-    Qinv = dof_transform(node_inv_T, s_dofs, n_dofs)
-    Q = dof_transform(slave_nodes_transform(slave_facets, fs, n_s, inverse=False), s_dofs,
-                      n_dofs)  # fmt: skip
+    if derivatives:
+        da = np.zeros((n_sf, ks * ks, nmom))
+        if covered_facet.any():
+            ac = np.empty((int(covered_facet.sum()), ks, ks))
+            dac = np.empty((int(covered_facet.sum()), ks * ks, nmom))
+            dual_coefficients(np.ascontiguousarray(me[covered_facet]), ks, ac, dac)
+            a[covered_facet], da[covered_facet] = ac, dac
+    else:
+        # the values alone: A = D_e M_e^{-1} without the derivative kernel
+        Me = me[covered_facet, : ks * ks].reshape(-1, ks, ks)
+        a[covered_facet] = me[covered_facet, ks * ks :, None] * np.linalg.inv(Me)
+        jac, da = np.empty((vals.shape[0], 0, 0)), np.empty((n_sf, 0, 0))
     lam_arr = None if lam is None else np.asarray(lam, dtype=float)
-    if tjac is None:
-        tjac = np.empty((tvals.shape[0], 0, 0))
-        da = np.empty((n_sf, 0, 0))
     mo = assemble_operators(
-        np.ascontiguousarray(tvals), tjac, a, da, x_t, xm, slave_facets, master_facets, p_s,
-        p_m, normals, s_dofs, m_dofs, n_dofs, lam_arr, False,
-        rows=np.zeros(n_s, dtype=bool) if not derivatives else rows,
-        values_only=not derivatives,
+        np.ascontiguousarray(vals), jac, a, da, x_t, xm, slave_facets, master_facets, p_s, p_m,
+        normals, s_dofs, m_dofs, n_dofs, lam_arr, False,
+        rows=rows if derivatives else np.zeros(n_s, dtype=bool), values_only=not derivatives,
     )  # fmt: skip
     if normal_derivative is not None:
         # the normals' derivative in the transformed unknowns: dn/du Q
-        mo = add_normal_variation(mo, (sp.csr_matrix(normal_derivative) @ Q).tocsr(), x_t, xm,
-                                  lam_arr, s_dofs, m_dofs)  # fmt: skip
-    mo = to_displacements(mo, Qinv, Q, node_inv_T)
-    piece_area = _piece_areas(xs, slave_facets, fs)
+        dn = sp.csr_matrix(normal_derivative)
+        mo = add_normal_variation(mo, (dn @ Q).tocsr() if transformed else dn, x_t, xm, lam_arr,
+                                  s_dofs, m_dofs)  # fmt: skip
+    if transformed:
+        mo = to_displacements(mo, dof_transform(node_inv_T, s_dofs, n_dofs), Q, node_inv_T)
+    from mortar_contact.surface3d import facet_area_vectors
+
+    piece_area = np.linalg.norm(facet_area_vectors(xs, s_pieces), axis=1)
     area = piece_area.reshape(n_sf, -1).sum(axis=1)
     if reference_sizes is not None:
         ref = np.asarray(reference_sizes, dtype=float).reshape(n_sf, -1).sum(axis=1)
-        mo.D_ref = reference_weights(tvals[:, ks * ks : ks * ks + ks], p_s, slave_facets,
+        mo.D_ref = reference_weights(vals[:, ks * ks : ks * ks + ks], p_s, slave_facets,
                                      ref / area, n_s)  # fmt: skip
     mo.normals = normals
     mo.normal_derivative = normal_derivative
     # per piece: the facets of the surface (SurfaceTri6.facets)
     mo.facet_coverage = np.minimum(covered / piece_area, 1.0)
     return mo
-
-
-def _piece_areas(x, facets, family):
-    from mortar_contact.surface3d import facet_area_vectors
-
-    pieces, _, _ = piece_facets(facets, family)
-    return np.linalg.norm(facet_area_vectors(x, pieces), axis=1)

@@ -32,6 +32,7 @@ B_A`.
 from __future__ import annotations
 
 import logging
+from dataclasses import replace
 
 import numpy as np
 import scipy.sparse as sp
@@ -378,8 +379,6 @@ class KrylovAMG(DirectCondensed):
         if c.slave_rows is not None:
             # a transformed slave basis: combine the equilibrium rows (slave_rows P) so
             # that the slave block of P B^T is diagonal and each multiplier has its slot
-            from dataclasses import replace
-
             P = c.slave_rows
             Pf = rows_on_unknowns(P, free)
             A0 = A

@@ -101,8 +101,9 @@ class _PairData:
     planes: np.ndarray | None = None
     #: the smoothed master (conditions.smoothing.MasterCurve), or None for the faceted one
     master_curve: object | None = None
-    #: line3 surfaces (SurfaceLine3): the quadratic facets of the slave and the master, of
-    #: which ``sf`` and ``mf`` are the straight pieces; None for linear surfaces
+    #: quadratic surfaces (SurfaceLine3, SurfaceTri6): the quadratic facets of the slave
+    #: and the master, of which ``sf`` and ``mf`` are the flat pieces (a linear side of a
+    #: 3D quadratic pair: its facets); None for linear pairs
     sf3: np.ndarray | None = None
     mf3: np.ndarray | None = None
     #: the facet families (slave, master) of quadratic 3D surfaces ("tri6", ...)
@@ -165,16 +166,12 @@ def _operators(pd: _PairData, xs, xm, normals, n_dofs: int, basis: str,
                 xs, xm, pd.sf3, pd.mf3, pd.families, seg, normals, pd.s_dofs, pd.m_dofs,
                 n_dofs, rows=rows, reference_sizes=pd.size0, derivatives=not values_only,
             )  # fmt: skip
-            t2 = time.perf_counter()
-            _TIMINGS["segmentation"] += t1 - t0
-            _TIMINGS["kernels"] += t2 - t1
-            out.segmentation = seg
-            return out
-        out = assemble_mortar_facet3(
-            xs, xm, pd.sf, pd.mf, seg, normals, pd.s_dofs, pd.m_dofs, n_dofs,
-            basis=basis, rows=rows, reference_sizes=pd.size0, derivatives=not values_only,
-            master_surface=pd.master_curve,
-        )  # fmt: skip
+        else:
+            out = assemble_mortar_facet3(
+                xs, xm, pd.sf, pd.mf, seg, normals, pd.s_dofs, pd.m_dofs, n_dofs,
+                basis=basis, rows=rows, reference_sizes=pd.size0, derivatives=not values_only,
+                master_surface=pd.master_curve,
+            )  # fmt: skip
     else:
         from mortar_contact.conditions.mortar_line2 import assemble_mortar_line2
 
@@ -238,12 +235,12 @@ def _pair_data(system, pair, u0: np.ndarray, reach, extra=None) -> _PairData:
         cand_s=cs, cand_m=cm, h=h, h_elem=h_elem, w=w, eps=eps, size0=size0,
         planes=symmetry_plane_nodes(pair.slave, s_dofs, system.dof_to_free),
         master_curve=_master_curve(system, pair, m_nodes),
-        sf3=_line3_facets(pair, "slave"), mf3=_line3_facets(pair, "master"),
+        sf3=_quadratic_facets(pair, "slave"), mf3=_quadratic_facets(pair, "master"),
         families=(_family(pair, pair.slave), _family(pair, pair.master)),
     )  # fmt: skip
 
 
-def _line3_facets(pair, side: str):
+def _quadratic_facets(pair, side: str):
     """The quadratic facets of a pair's slave or master (SurfaceLine3, SurfaceTri6), or
     None for linear surfaces; in 3D a linear side of a pair with a quadratic one gives
     its tri3 facets (ContactPair refuses the other mixed pairs)."""
