@@ -256,3 +256,77 @@ def test_friction_and_smoothing_are_refused_on_tri6_surfaces(field):
     kw = {"friction": mc.Coulomb(0.3)} if field == "friction" else {"smooth_master": True}
     with pytest.raises(mc.ContactInputError, match=f"'{field}'.*tri6"):
         mc.ContactPair(slave=(up, "bottom"), master=(lo, "top"), **kw)
+
+
+def _inclined_block(z0, z1, n, lower, slope):
+    """Unit block whose face z = 0 is moved onto the plane z = slope x (the other z face
+    stays), with the faces named as in ``block`` plus x1, y1."""
+    g = np.linspace(0, 1, n + 1)
+    m = skfem.MeshTet.init_tensor(g, g, np.linspace(z0, z1, n + 1))
+    x, z = m.p[0], m.p[2]
+    z = z + slope * x * ((z + 1) if lower else (1 - z))
+    m = skfem.MeshTet(np.stack([m.p[0], m.p[1], z]), m.t)
+    interface = lambda X: np.isclose(X[2], slope * X[0])  # noqa: E731
+    return m.with_boundaries({
+        "bottom": (lambda X: np.isclose(X[2], -1.0)) if lower else interface,
+        "top": interface if lower else (lambda X: np.isclose(X[2], 1.0)),
+        "x0": lambda X: np.isclose(X[0], 0.0), "y0": lambda X: np.isclose(X[1], 0.0),
+        "x1": lambda X: np.isclose(X[0], 1.0), "y1": lambda X: np.isclose(X[1], 1.0),
+    })  # fmt: skip
+
+
+@pytest.mark.parametrize("geometry", ["reference", "current"])
+def test_p2_patch_on_an_inclined_non_matching_interface_is_exact(geometry):
+    """Hydrostatic pressure p on two P2 blocks meeting on the inclined plane z = 0.3 x
+    (3 against 4 divisions): the exact state u = -p (1 - 2 nu) / E X has a purely
+    normal traction p on the interface, so frictionless contact reproduces it."""
+    p2 = skfem.ElementTetP2()
+    lo = mc.Solid(_inclined_block(-1, 0, 3, True, 0.3), E=E, nu=NU, name="lower", element=p2)
+    up = mc.Solid(_inclined_block(0, 1, 4, False, 0.3), E=E, nu=NU, name="upper", element=p2)
+    c = P * (1 - 2 * NU) / E
+    bcs = [mc.DirichletBC(lo, "bottom", (2,), c)]
+    loads = [mc.TractionLoad(up, "top", (0.0, 0.0, -P))]
+    for s in (lo, up):
+        bcs += [mc.DirichletBC(s, "x0", (0,)), mc.DirichletBC(s, "y0", (1,))]
+        loads += [mc.TractionLoad(s, "x1", (-P, 0.0, 0.0)),
+                  mc.TractionLoad(s, "y1", (0.0, -P, 0.0))]  # fmt: skip
+    pr = mc.ContactProblem(
+        [lo, up], [mc.ContactPair(slave=(up, "bottom"), master=(lo, "top"))], dirichlet=bcs,
+        loads=loads, settings=mc.NewtonSettings(geometry=geometry),
+    )  # fmt: skip
+    r = pr.solve()
+    ue = -c * pr.X
+    assert np.abs(r.u[pr.node_dofs] - ue).max() < 1e-10 * np.abs(ue).max()
+    np.testing.assert_allclose(r.pressure[0], P, rtol=1e-10)
+
+
+def test_p2_patch_in_ten_load_steps_ends_where_one_step_does():
+    pr = p2_patch(3, 4, "reference")
+    one = pr.solve().u
+    for k in range(1, 11):
+        r = pr.solve(k / 10)
+    assert np.abs(r.u - one).max() < 1e-10 * np.abs(one).max()
+
+
+@pytest.mark.parametrize("E_lower, E_upper", [(1000 * E, E), (E, 1000 * E)])
+def test_p2_patch_with_a_thousandfold_stiffness_jump(E_lower, E_upper):
+    """A soft P2 block on a stiff one and the reverse: the uniaxial state of each body
+    (u_z continuous at the interface) to 1e-10, the multiplier the traction."""
+    p2 = skfem.ElementTetP2()
+    lo = mc.Solid(block(-1, 0, 3, "tet"), E=E_lower, nu=NU, name="lower", element=p2)
+    up = mc.Solid(block(0, 1, 4, "tet"), E=E_upper, nu=NU, name="upper", element=p2)
+    bcs = [mc.DirichletBC(lo, "bottom", (2,))]
+    for s in (lo, up):
+        bcs += [mc.DirichletBC(s, "x0", (0,)), mc.DirichletBC(s, "y0", (1,))]
+    pr = mc.ContactProblem(
+        [lo, up], [mc.ContactPair(slave=(up, "bottom"), master=(lo, "top"))], dirichlet=bcs,
+        loads=[mc.TractionLoad(up, "top", (0.0, 0.0, -P))],
+    )  # fmt: skip
+    r = pr.solve()
+    X = pr.X
+    upper = pr.node_dofs[:, 0] >= pr.dof_offset[1]
+    Eb = np.where(upper, E_upper, E_lower)
+    uz = np.where(upper, -P / E_upper * X[:, 2] - P / E_lower, -P / E_lower * (X[:, 2] + 1))
+    ue = np.stack([NU * P / Eb * X[:, 0], NU * P / Eb * X[:, 1], uz], axis=1)
+    assert np.abs(r.u[pr.node_dofs] - ue).max() < 1e-10 * np.abs(ue).max()
+    np.testing.assert_allclose(r.multipliers[0], P, rtol=1e-8)
