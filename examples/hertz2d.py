@@ -139,6 +139,13 @@ def quadratic_meshes(cyl, block):
     return cyl, None if block is None else mc.meshing.second_order(block)
 
 
+def formulation(method: str):
+    """The formulation of a method name, with the multiplier basis of ``--basis``."""
+    if method == "mpc":
+        return mc.MPC()
+    return {"alm": mc.ALM, "penalty": mc.Penalty}[method](basis=BASIS)
+
+
 def build_problem(cyl, block, method: str, settings=None):
     """Problem on one mesh holding both bodies (cyl is block) or on one mesh per body."""
     element = None
@@ -157,7 +164,7 @@ def build_problem(cyl, block, method: str, settings=None):
     pair = mc.ContactPair(slave=(sc, "cyl_contact"), master=(sb, "block_contact"),
                           smooth_master=SMOOTH_MASTER)  # fmt: skip
     if isinstance(method, str):
-        method = {"alm": mc.ALM, "penalty": mc.Penalty}[method](basis=BASIS)
+        method = formulation(method)
     if settings is None:
         settings = mc.NewtonSettings(**KINEMATICS)
     return mc.ContactProblem(solids, [pair], bcs, method=method, settings=settings), sc, sb
@@ -450,7 +457,8 @@ def main(argv=None) -> list[dict]:
     global BASIS, APPROACH, NU
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("--mesh", nargs="+", help="gmsh .msh files (both bodies in one mesh)")
-    ap.add_argument("--method", default="alm", choices=["alm", "penalty"])
+    ap.add_argument("--method", default="alm", choices=["alm", "penalty", "mpc"],
+                    help="mpc: multipoint constraints (no multiplier unknowns)")  # fmt: skip
     ap.add_argument(
         "--basis",
         default="dual",
@@ -536,7 +544,7 @@ def main(argv=None) -> list[dict]:
         fastest = min(rec["time_elastic_s"], rec["time_elastic_mmd_s"])
         rec["contact_over_elastic"] = rec["time_solve_s"] / fastest
         if args.memory:
-            form = {"alm": mc.ALM, "penalty": mc.Penalty}[args.method](basis=BASIS)
+            form = formulation(args.method)
             rec["peak_memory_mb"], rec["solve_memory_mb"] = peak_memory_mb(source, form)
         records.append(rec)
         its = f"{rec['newton_iterations']}({rec['predictor_passes']})"

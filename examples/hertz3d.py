@@ -332,7 +332,8 @@ def main(argv=None) -> list[dict]:
     global APPROACH
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("--mesh", nargs="+", help="gmsh .msh files (both bodies in one mesh)")
-    ap.add_argument("--method", default="alm", choices=["alm", "penalty"])
+    ap.add_argument("--method", default="alm", choices=["alm", "penalty", "mpc"],
+                    help="mpc: multipoint constraints (no multiplier unknowns)")  # fmt: skip
     ap.add_argument("--kind", default="tet", choices=["tet", "hex"], help="built-in meshes")
     ap.add_argument("--levels", type=int, nargs="+", default=sorted(LEVELS))
     ap.add_argument("--h", type=float, nargs="+", help="built-in meshes of these h_c instead")

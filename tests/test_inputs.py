@@ -73,7 +73,7 @@ def test_non_finite_loads_and_values():
 def test_bad_settings_and_method():
     with pytest.raises(ContactInputError, match="'mode'.*'full', 'nested'"):
         mc.NewtonSettings(mode="fast")
-    with pytest.raises(ContactInputError, match="method 'lagrange'.*'alm' or 'penalty'"):
+    with pytest.raises(ContactInputError, match="method 'lagrange'.*'alm', 'penalty' or 'mpc'"):
         s = mc.Solid(mesh(), E=1.0, nu=0.3)
         mc.ContactProblem(s, [], method="lagrange")
     with pytest.raises(ContactInputError, match="'penalty'"):

@@ -35,6 +35,7 @@ _EXPORTS = {
     "write_pvd": "mortar_contact.io",
     "ALM": "mortar_contact.formulation",
     "Penalty": "mortar_contact.formulation",
+    "MPC": "mortar_contact.formulation",
     "NewtonSettings": "mortar_contact.solvers.settings",
     "ConvergenceError": "mortar_contact.errors",
     "ContactInputError": "mortar_contact.errors",

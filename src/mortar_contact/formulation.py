@@ -1,4 +1,5 @@
-"""Contact formulations (frictionless): augmented Lagrangian (ALM) and penalty.
+"""Contact formulations (frictionless): augmented Lagrangian (ALM), penalty, and
+multipoint constraints (MPC, :class:`MPC`).
 
 Both use the dual-mortar weighted gap :math:`\\tilde g_j` and the nodal mortar weight
 :math:`D_{jj}`; the nodal gap is :math:`\\tilde g_j / D_{jj}` (a length), so the parameters
@@ -117,10 +118,41 @@ class Penalty:
             )
 
 
-def formulation_from_method(method: str) -> ALM | Penalty:
-    """``"alm"`` or ``"penalty"`` with default parameters."""
+@dataclass(frozen=True)
+class MPC:
+    """Multipoint-constraint contact: no multiplier unknowns. At every active slave node
+    the mortar relation :math:`\\tilde g_j = 0` eliminates the node's largest free normal
+    component (:mod:`mortar_contact.solvers.elimination`), the relation rebuilt in every
+    iteration; the pressure is the mapped reaction of the eliminated component. A node
+    is released when that pressure is a tension and taken in when its gap is negative
+    (the test :math:`\\lambda_j - \\varepsilon_j g_j > 0` of ALM, which reduces to these
+    two on the exact constraint; ε = E_min/h_j only makes the units agree).
+
+    The reduced system is symmetric with the geometrically linear kinematics
+    (``geometry="reference"``), and has the size of the displacement unknowns minus one
+    per active node. Frictionless only; ``basis`` must be ``"dual"``.
+    """
+
+    basis: str = "dual"
+    #: the parameter of the active-set test (units only, see above)
+    penalty = None
+    penalty_factor = 1.0
+    scale_factor = 1.0
+
+    def __post_init__(self) -> None:
+        if self.basis != "dual":
+            raise ContactInputError(
+                f"MPC field 'basis' = {self.basis!r}: allowed 'dual' (the elimination needs "
+                "the diagonal D of the dual basis)"
+            )
+
+
+def formulation_from_method(method: str) -> ALM | Penalty | MPC:
+    """``"alm"``, ``"penalty"`` or ``"mpc"`` with default parameters."""
     if method == "alm":
         return ALM()
     if method == "penalty":
         return Penalty()
-    raise ContactInputError(f"method {method!r}: allowed 'alm' or 'penalty'")
+    if method == "mpc":
+        return MPC()
+    raise ContactInputError(f"method {method!r}: allowed 'alm', 'penalty' or 'mpc'")

@@ -16,7 +16,7 @@ import numpy as np
 import scipy.sparse as sp
 
 from mortar_contact.errors import ContactInputError, ConvergenceError
-from mortar_contact.formulation import ALM, Penalty, formulation_from_method
+from mortar_contact.formulation import ALM, MPC, Penalty, formulation_from_method
 from mortar_contact.friction import LAWS, Coulomb, Tresca
 from mortar_contact.history import check_history, check_times
 from mortar_contact.loads import LOADS, BodyForce, PointLoad, TractionLoad
@@ -240,10 +240,17 @@ class ContactProblem:
         self.dim = dims[0]
         self.pairs = list(pairs)
         formulation = formulation_from_method(method) if isinstance(method, str) else method
-        if not isinstance(formulation, ALM | Penalty):
+        if not isinstance(formulation, ALM | Penalty | MPC):
             raise ContactInputError(
-                f"method {method!r}: allowed 'alm', 'penalty', ALM(), Penalty()"
+                f"method {method!r}: allowed 'alm', 'penalty', 'mpc', ALM(), Penalty(), MPC()"
             )
+        if isinstance(formulation, MPC):
+            rough = [p.slave.boundary for p in self.pairs if p.friction is not None]
+            if rough:
+                raise ContactInputError(
+                    f"method 'mpc' is frictionless: ContactPair field 'friction' of the pair "
+                    f"with slave {rough[0]!r} must be None (friction takes 'alm' or 'penalty')"
+                )
         ids = {id(s): k for k, s in enumerate(self.solids)}
         for p in self.pairs:
             for side in (p.slave, *surface_parts(p.master)):

@@ -1,5 +1,5 @@
 """The normal contact condition of frictionless contact, one object per enforcement
-(augmented Lagrangian, penalty), which the frictionless Newton driver
+(augmented Lagrangian, penalty, multipoint constraints), which the frictionless Newton driver
 (:mod:`mortar_contact.solvers.newton`) calls through :func:`normal_enforcement` instead of
 branching on the formulation: the parameter, the active set, the multipliers of a state,
 the constraint rows of an iteration, the gap error and the correction.
@@ -35,6 +35,8 @@ class _Normal:
 
     #: the active rows hold the constraint exactly (the multipliers are unknowns)
     exact = True
+    #: the geometrically linear problem may be solved by the exact LCP predictor
+    predictor = True
 
     def __init__(self, formulation) -> None:
         self.formulation = formulation
@@ -137,6 +139,16 @@ class AugmentedNormal(_Normal):
         return du, lam, active
 
 
+class EliminatedNormal(AugmentedNormal):
+    """MPC: the active set and exact rows of ALM, the multipliers the mapped reactions of
+    the eliminated slots (:mod:`~mortar_contact.solvers.elimination`). On the exact
+    constraint (:math:`g_j = 0`) the test :math:`\\lambda_j - \\varepsilon_j g_j > 0` is the
+    tension check of an active node; off it (:math:`\\lambda_j = 0`) the penetration check.
+    The active set is found by these iterations, not by the exact LCP predictor."""
+
+    predictor = False
+
+
 class PenaltyNormal(_Normal):
     """Penalty: :math:`\\lambda_j = \\varepsilon_j\\max(0, -g_j)`, active where
     :math:`g_j < 0`; no constraint holds exactly (the gap error is O(1/ε))."""
@@ -213,8 +225,10 @@ class PenaltyNormal(_Normal):
 
 
 def normal_enforcement(formulation) -> _Normal:
-    """The normal enforcement of a formulation (:class:`~mortar_contact.formulation.ALM`
-    or :class:`~mortar_contact.formulation.Penalty`)."""
-    from mortar_contact.formulation import ALM
+    """The normal enforcement of a formulation (:class:`~mortar_contact.formulation.ALM`,
+    :class:`~mortar_contact.formulation.Penalty` or :class:`~mortar_contact.formulation.MPC`)."""
+    from mortar_contact.formulation import ALM, MPC
 
+    if isinstance(formulation, MPC):
+        return EliminatedNormal(formulation)
     return (AugmentedNormal if isinstance(formulation, ALM) else PenaltyNormal)(formulation)

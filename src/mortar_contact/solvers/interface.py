@@ -28,7 +28,12 @@ import numpy as np
 import scipy.sparse as sp
 from scipy.sparse.linalg import splu
 
-from mortar_contact.solvers.linear import contact_correction, row_scale, singular_error
+from mortar_contact.solvers.linear import (
+    contact_correction,
+    multiplier_route,
+    row_scale,
+    singular_error,
+)
 from mortar_contact.solvers.ordering import nested_dissection
 
 #: Largest interface (free DOFs) for which the dense interface system is used by "auto".
@@ -203,9 +208,9 @@ class InterfaceSchur:
         I = self.dofs
         A = self.S - c.C[I][:, I].toarray()
         du = np.zeros(R.shape[0])
-        standard = self.system.formulation.basis == "standard"
+        route = multiplier_route(self.system.formulation)
         scale = row_scale(self.kdiag, c)
-        du[I], lam_new = contact_correction(A, c, R, lam, active, exact, standard, I,
+        du[I], lam_new = contact_correction(A, c, R, lam, active, exact, route, I,
                                             self.local[c.sdofs], scale)  # fmt: skip
         return du, lam_new
 

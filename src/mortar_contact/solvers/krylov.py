@@ -47,6 +47,7 @@ from mortar_contact.rigid_modes import null_space
 from mortar_contact.solvers.linear import (
     DirectCondensed,
     TangentBulk,
+    multiplier_route,
     penalty_tangent,
     row_scale,
     rows_on_unknowns,
@@ -243,6 +244,7 @@ class KrylovAMG(DirectCondensed):
                 "NewtonSettings field 'linear_solver' = 'amg': needs dual multipliers "
                 "(basis='dual'); standard multipliers are solved by 'direct' or 'interface'"
             )
+        self._route = multiplier_route(system.formulation)
         modes = rigid_body_modes(system)
         self._modes = modes[system.free]
         self._floating = floating_modes(system, modes)
@@ -446,6 +448,10 @@ class KrylovAMG(DirectCondensed):
         return du, np.where(soft, lam + L @ du, lam_new)
 
     def _alm_exact(self, A, c, R, lam, active, free):
+        if self._route == "eliminate":
+            out = self._eliminated(A, c, R, lam, active, free)
+            if out is not None:
+                return out
         p = self.system
         n = free.shape[0]
         if c.slave_rows is not None:
@@ -529,6 +535,79 @@ class KrylovAMG(DirectCondensed):
             return out
 
         du = self._gmres(matvec, precond, rhs, rtol)
+        lam_new = np.zeros(c.D.shape[0])
+        lam_new[act] = ((A @ du)[sl] - r[sl]) / bj
+        return du, lam_new
+
+    def _eliminated(self, A, c, R, lam, active, free):
+        """MPC (:mod:`~mortar_contact.solvers.elimination`): GMRES on
+        :math:`S A T v = S(r - A t_0)` in the space of the kept DOFs (the slots carry
+        identity rows), preconditioned by the contact-zone solve of :math:`S K T`. None
+        (the condensed route solves the same system) when a slot is also a DOF of another
+        active node's relation, or no node is active."""
+        from mortar_contact.solvers.elimination import slots
+
+        p = self.system
+        n = free.shape[0]
+        if c.slave_rows is not None:
+            P = c.slave_rows
+            Pf = rows_on_unknowns(P, free)
+            A0 = A
+            A = sla.LinearOperator(A0.shape, matvec=lambda x: Pf @ (A0 @ x), dtype=float)
+            R = P @ R
+            c = replace(c, Bt=(P @ c.Bt).tocsr(), slave_rows=None)
+        sdof = np.where(c.sdofs >= 0, p.dof_to_free[c.sdofs], -1)
+        act, sl = slots(c.normals, sdof, active)
+        if act.size == 0:
+            return None
+        Ba = c.Bt[free][:, act].T.tocsr()
+        Ga = c.G[:, free][act].tocsr()
+        idx = np.arange(act.size)
+        bj = np.asarray(Ba[idx, sl]).ravel()
+        gj = np.asarray(Ga[idx, sl]).ravel()
+        if Ba[:, sl].nnz > act.size or Ga[:, sl].nnz > act.size:
+            return None
+        put = sp.csr_matrix((np.ones(act.size), (sl, idx)), shape=(n, act.size))
+        TG = (sp.identity(n, format="csr") - put @ sp.diags(1.0 / gj) @ Ga).tocsr()
+        TBt = (sp.identity(n, format="csr") - put @ sp.diags(1.0 / bj) @ Ba).T.tocsr()
+        t0 = np.zeros(n)
+        t0[sl] = -c.gap[act] / gj
+        r = -(R + c.Bt @ lam)[free]
+
+        def matvec(x):
+            w = TBt @ (A @ (TG @ x))
+            w[sl] = x[sl]
+            return w
+
+        rhs = TBt @ (r - A @ t0)
+        rhs[sl] = 0.0
+        Kff = self.Kff
+
+        def khat(zone):
+            # S K T + I_s; T and S differ from I only in the slot rows (columns: the DOFs
+            # of the active relations, inside the zone)
+            def apply(v):
+                out = TBt @ (Kff @ (TG @ v))
+                out[sl] += v[sl]
+                return out
+
+            cols = (TBt @ (Kff[:, zone] @ TG[zone][:, zone])).tocsr()
+            local = np.searchsorted(zone, sl)
+            eye = sp.csr_matrix((np.ones(sl.size), (sl, local)), shape=(n, zone.size))
+            return apply, (cols + eye).tocsr()
+
+        coupled = np.unique(np.concatenate([Ba.indices, Ga.indices]))
+        zone = self._zone_solver(khat, coupled, b"e" + sl.tobytes(), sl)
+
+        def precond(b):
+            y = b.copy()
+            y[sl] = 0.0
+            y = zone(y)
+            y[sl] = b[sl]
+            return y
+
+        x = self._gmres(matvec, precond, rhs, self._tolerance(active))
+        du = TG @ x + t0
         lam_new = np.zeros(c.D.shape[0])
         lam_new[act] = ((A @ du)[sl] - r[sl]) / bj
         return du, lam_new

@@ -144,7 +144,18 @@ def transformed_rows(P: sp.csr_matrix, cols: np.ndarray, A, r: np.ndarray, Bt):
     return (A.tocsr() if sp.issparse(A) else np.asarray(A)), Pc @ r, (Pc @ Bt).tocsr()
 
 
-def contact_correction(A, c, R, lam, active, exact: bool, standard: bool, cols, sdof, scale):
+def multiplier_route(formulation) -> str:
+    """How a back end treats the active constraints of ``formulation``: ``"eliminate"``
+    (MPC, :mod:`~mortar_contact.solvers.elimination`), ``"saddle"`` (standard multipliers
+    as unknowns) or ``"condense"`` (dual multipliers condensed)."""
+    from mortar_contact.formulation import MPC
+
+    if isinstance(formulation, MPC):
+        return "eliminate"
+    return "saddle" if formulation.basis == "standard" else "condense"
+
+
+def contact_correction(A, c, R, lam, active, exact: bool, route: str, cols, sdof, scale):
     """Correction on the unknowns ``cols`` of one semi-smooth Newton iteration.
 
     ``A`` is the tangent without the contact force term (:math:`K - C` or its interface
@@ -154,6 +165,8 @@ def contact_correction(A, c, R, lam, active, exact: bool, standard: bool, cols, 
     * ALM, dual: :math:`A\\Delta u - B^T\\lambda = -(R + B^T\\lambda_{old})` with the gap
       constraints, multipliers condensed (:mod:`~mortar_contact.solvers.condensation`);
     * ALM, standard: the same as a saddle-point system (:mod:`~mortar_contact.solvers.saddle`);
+    * MPC (``route="eliminate"``): the same with the slots of the active slave nodes
+      eliminated (:mod:`~mortar_contact.solvers.elimination`);
     * penalty: :math:`(A - B^T\\,\\partial\\lambda/\\partial u)\\Delta u = -R`.
 
     Returns ``(du on cols, multipliers)``.
@@ -168,12 +181,21 @@ def contact_correction(A, c, R, lam, active, exact: bool, standard: bool, cols, 
         A = A - (BL if sp.issparse(A) else BL.toarray())
     r = -(R + c.Bt @ lam_exact)[cols]
     G = c.G[:, cols]
-    if standard:
+    if route == "saddle":
         K, rhs, act, s = saddle_system(A, r, Bt, G, c.gap, active, scale)
         du, lam_new = split_solution(solve_checked(K, rhs), cols.shape[0], act, s, c.D.shape[0])
     else:
         if getattr(c, "slave_rows", None) is not None:
             A, r, Bt = transformed_rows(c.slave_rows, cols, A, r, Bt)
+        if route == "eliminate":
+            from mortar_contact.solvers.elimination import eliminate, recover
+
+            el = eliminate(A, r, Bt, G, c.gap, c.normals, active, sdof)
+            v = solve_checked(el.matrix, el.rhs)
+            du, lam_new = recover(el, A, v, r, c.D.shape[0])
+            if soft is not None:
+                lam_new = np.where(soft, lam + L @ du, lam_new)
+            return du, lam_new
         cond = condense(A, r, Bt, G, c.gap, c.D, c.normals, active, sdof, scale)
         du = solve_checked(cond.matrix, cond.rhs)
         lam_new = recover_multipliers(cond, A, du, r, c.D.shape[0])
@@ -221,8 +243,8 @@ class DirectCondensed:
         A = (self.Kff - c.C[free][:, free]).tocsr()
         sdof = np.where(c.sdofs >= 0, p.dof_to_free[c.sdofs], -1)
         du = np.zeros(p.n_dofs)
-        standard = p.formulation.basis == "standard"
-        du[free], lam_new = contact_correction(A, c, R, lam, active, exact, standard, free,
+        route = multiplier_route(p.formulation)
+        du[free], lam_new = contact_correction(A, c, R, lam, active, exact, route, free,
                                                sdof, row_scale(self.kdiag, c))  # fmt: skip
         return du, lam_new
 

@@ -782,7 +782,7 @@ def _linear_predictor(system, st: _State, solver, base) -> bool:
     the slave multipliers, :meth:`InterfaceSchur.predict`); counts as one Newton iteration,
     its active-set passes are kept in ``st.predictor_passes``."""
     predict = getattr(solver, "predict", None)
-    if predict is None:
+    if predict is None or not normal_enforcement(system.formulation).predictor:
         return False
     c0, B = base
     covered = _contact_nodes(system, c0, st)
