@@ -39,10 +39,14 @@ def _vector(owner: str, field: str, value, dim: int) -> np.ndarray:
     return v
 
 
-def _linear_form(b: np.ndarray):
+def _linear_form(b: np.ndarray, radial: bool = False):
+    r""":math:`\int b\cdot v` (``radial``: :math:`\int b\cdot v\,r`, per radian of an
+    axisymmetric solid)."""
+
     @skfem.LinearForm
     def load(v, w):
-        return sum(float(bc) * v[c] for c, bc in enumerate(b))
+        f = sum(float(bc) * v[c] for c, bc in enumerate(b))
+        return f * w.x[0] if radial else f
 
     return load
 
@@ -66,7 +70,8 @@ class TractionLoad:
         """The solid's nodal force vector at load factor 1."""
         s = self.solid
         fb = skfem.FacetBasis(s.mesh, s.element, facets=s.boundary_facets(self.boundary))
-        return skfem.asm(_linear_form(np.asarray(self.traction, dtype=float)), fb)
+        return skfem.asm(_linear_form(np.asarray(self.traction, dtype=float), s.axisymmetric),
+                         fb)  # fmt: skip
 
 
 @dataclass(frozen=True)
@@ -86,13 +91,16 @@ class BodyForce:
 
     def force(self) -> np.ndarray:
         """The solid's nodal force vector at load factor 1."""
-        return skfem.asm(_linear_form(np.asarray(self.density, dtype=float)), self.solid.basis)
+        s = self.solid
+        return skfem.asm(_linear_form(np.asarray(self.density, dtype=float), s.axisymmetric),
+                         s.basis)  # fmt: skip
 
 
 @dataclass(frozen=True, eq=False)
 class PointLoad:
     """Force ``(F_x, F_y[, F_z])`` on each mesh vertex of ``nodes`` (vertex ids or a
-    boolean mask over the vertices), scaled by its history (by default the load factor)."""
+    boolean mask over the vertices), scaled by its history (by default the load factor);
+    on an axisymmetric solid the force per radian of the ring through the vertex."""
 
     solid: Solid
     nodes: np.ndarray | Sequence[int]
@@ -157,7 +165,8 @@ class PressureLoad:
 
         @skfem.LinearForm
         def load(v, w):
-            return -p * sum(w.n[c] * v[c] for c in range(s.dim))
+            f = -p * sum(w.n[c] * v[c] for c in range(s.dim))
+            return f * w.x[0] if s.axisymmetric else f
 
         return skfem.asm(load, fb)
 

@@ -271,6 +271,7 @@ class ContactProblem:
                 f"'{finite[0]}': its contact is that of the deformed configuration; use "
                 "geometry='current' (and normal_variation=True for the full linearisation)"
             )
+        self._check_axisymmetric()
         #: what the solvers take: numbering, operators, settings and the state
         self.system = DiscreteSystem(self.solids, self.pairs, formulation, settings)
         self._check_shared_slave_nodes()
@@ -287,6 +288,34 @@ class ContactProblem:
         self._slave_finer_warned: set[int] = set()
         #: per pair: the master's curvature near the slave nodes (the sliding warning)
         self._curvature_cache: dict = {}
+
+    def _check_axisymmetric(self) -> None:
+        """Axisymmetric solids are all or none, and their contact pairs are frictionless,
+        faceted and linear (line2)."""
+        axi = [s.axisymmetric for s in self.solids]
+        if any(axi) and not all(axi):
+            flat = [s.name for s in self.solids if not s.axisymmetric]
+            raise ContactInputError(
+                f"ContactProblem field 'solids': solid '{flat[0]}' is not axisymmetric while "
+                "others are; all solids of a problem must have the same 'axisymmetric'"
+            )
+        if not any(axi):
+            return
+        for p in self.pairs:
+            for field, bad in (("friction", p.friction is not None),
+                               ("smooth_master", bool(p.smooth_master))):  # fmt: skip
+                if bad:
+                    raise ContactInputError(
+                        f"ContactPair field {field!r} of the pair with slave {p.slave.boundary!r}: "
+                        "axisymmetric contact is frictionless and faceted so far; allowed "
+                        "friction=None, smooth_master=False"
+                    )
+            for side in (p.slave, *surface_parts(p.master)):
+                if side.family != "line2":
+                    raise ContactInputError(
+                        f"ContactPair surface {side.boundary!r} is {side.family}: axisymmetric "
+                        "contact surfaces are line2 (P1 or Q1 facets) so far"
+                    )
 
     # --- the discrete system's numbering, settings and state -----------------------------
     formulation = _on_system("formulation", "the enforcement (ALM or Penalty)")

@@ -40,6 +40,30 @@ _CENTROID_RULE = {
 }
 
 
+def axisymmetric_elasticity(lam: float, mu: float) -> skfem.BilinearForm:
+    r"""Small-strain elasticity of a body of revolution in the r–z plane (x = r, y = z),
+    per radian:
+
+    .. math:: a(u, v) = \int \big(\lambda\,\mathrm{tr}\,\varepsilon(u)\,
+        \mathrm{tr}\,\varepsilon(v) + 2\mu\,\varepsilon(u):\varepsilon(v)\big)\,r\,dr\,dz,
+
+    with the hoop strain :math:`\varepsilon_{\theta\theta} = u_r / r` beside the in-plane
+    components, :math:`\mathrm{tr}\,\varepsilon = \partial_r u_r + \partial_z u_z + u_r/r`."""
+
+    @skfem.BilinearForm
+    def form(u, v, w):
+        r = w.x[0]
+        eu = 0.5 * (u.grad + u.grad.transpose(1, 0, 2, 3))
+        ev = 0.5 * (v.grad + v.grad.transpose(1, 0, 2, 3))
+        hu, hv = u[0] / r, v[0] / r
+        tu = eu[0, 0] + eu[1, 1] + hu
+        tv = ev[0, 0] + ev[1, 1] + hv
+        inner = sum(eu[i, j] * ev[i, j] for i in range(2) for j in range(2)) + hu * hv
+        return (lam * tu * tv + 2.0 * mu * inner) * r
+
+    return form
+
+
 def _check_finite(name: str, a: np.ndarray) -> None:
     bad = ~np.isfinite(a)
     if bad.any():
@@ -61,6 +85,11 @@ class Solid:
     element : skfem.Element, optional
         Scalar element; wrapped in ``ElementVector``. Default: P1 / Q1 from the mesh type.
     material : ElasticMaterial, or E and nu
+    axisymmetric : a 2D mesh in the r–z plane (x = r ≥ 0, y = z) of a body of revolution
+        (:func:`axisymmetric_elasticity`): the stiffness, the loads and the contact
+        integrals carry the radius, and every force (loads, reactions, contact forces) is
+        per radian (2π times it is the total). The axis x = 0 needs u_r = 0 where the mesh
+        touches it.
     """
 
     def __init__(
@@ -72,6 +101,7 @@ class Solid:
         E: float | None = None,
         nu: float | None = None,
         name: str = "solid",
+        axisymmetric: bool = False,
     ) -> None:
         if material is None:
             if E is None or nu is None:
@@ -84,6 +114,28 @@ class Solid:
                 f"Solid '{name}': mesh dimension {mesh.dim()} is not supported; allowed: 2, 3"
             )
         _check_finite(f"Solid '{name}' mesh coordinates", mesh.p)
+        if not isinstance(axisymmetric, bool):
+            raise ContactInputError(
+                f"Solid '{name}' field 'axisymmetric' = {axisymmetric!r}: allowed True, False"
+            )
+        if axisymmetric:
+            if mesh.dim() != 2:
+                raise ContactInputError(
+                    f"Solid '{name}' field 'axisymmetric' = True needs a 2D mesh in the r–z "
+                    f"plane; the mesh is {mesh.dim()}D"
+                )
+            if getattr(material, "finite_strain", False):
+                raise ContactInputError(
+                    f"Solid '{name}' field 'axisymmetric' = True is small strain: allowed "
+                    "material ElasticMaterial (or E and nu)"
+                )
+            r_min = float(mesh.p[0].min())
+            if r_min < -1e-12 * max(float(np.abs(mesh.p).max()), 1.0):
+                raise ContactInputError(
+                    f"Solid '{name}' field 'axisymmetric' = True: the radius x must be >= 0; "
+                    f"the mesh reaches x = {r_min:.3g}"
+                )
+        self.axisymmetric = axisymmetric
         if element is None:
             cls = _DEFAULT_ELEMENT.get(type(mesh))
             if cls is None:
@@ -104,7 +156,10 @@ class Solid:
         # rules have several points; constant gradients (P1) need only the centroid.
         deg = element.elem.maxdeg
         simplex = isinstance(mesh, skfem.MeshTri1 | skfem.MeshTet1)
-        if simplex and deg == 1:
+        if axisymmetric:
+            # the hoop term u_r v_r / r and the weight r: a rule above the grad-grad degree
+            self._quadrature = {"intorder": 2 * deg}
+        elif simplex and deg == 1:
             self._quadrature = {"quadrature": _CENTROID_RULE[type(mesh)]}
         elif simplex:
             self._quadrature = {"intorder": 2 * (deg - 1)}
@@ -215,7 +270,9 @@ class Solid:
         Q1 and Q2 hexahedra by the kernels of :mod:`mortar_contact.elasticity`)."""
         if self._K is None:
             lam, mu = self.material.lame()
-            if isinstance(self.mesh, skfem.MeshTet1) and isinstance(
+            if self.axisymmetric:
+                self._K = skfem.asm(axisymmetric_elasticity(lam, mu), self.basis).tocsr()
+            elif isinstance(self.mesh, skfem.MeshTet1) and isinstance(
                 self.element.elem, skfem.ElementTetP1
             ):
                 from mortar_contact.elasticity import tet4_stiffness

@@ -120,9 +120,13 @@ class DiscreteSystem:
         :math:`(X - \\bar X) + u`. Gaps and mortar integrals depend on coordinate
         differences only; centred coordinates keep their round-off at the size of the
         model instead of its distance from the origin (a model placed at 1e5 would
-        otherwise lose 1e-11 of every displacement)."""
+        otherwise lose 1e-11 of every displacement). Axisymmetric solids keep their
+        radius x (the mortar integrals are weighted by it): only z is centred."""
         if self._X_centred is None:
-            self._X_centred = self.X - self.X.mean(axis=0)
+            centre = self.X.mean(axis=0)
+            if any(getattr(s, "axisymmetric", False) for s in self.solids):
+                centre[0] = 0.0
+            self._X_centred = self.X - centre
         u = self.u if u is None else u
         return self._X_centred + u[self.node_dofs]
 

@@ -73,6 +73,7 @@ def assemble_mortar_line2(
     rows: np.ndarray | None = None,
     reference_sizes: np.ndarray | None = None,
     master_curve: MasterCurve | None = None,
+    radial: bool = False,
 ) -> MortarLine2:
     """Assemble D, M, the weighted gap and their linearisation.
 
@@ -110,6 +111,10 @@ def assemble_mortar_line2(
         The smoothed master (:func:`~mortar_contact.conditions.smoothing.hermite_master_curve`):
         ``M`` then integrates the dual basis against its Hermite weights, four master
         nodes per segment; the segmentation stays that of the faceted master.
+    radial : bool
+        Axisymmetric (r–z plane): every integral weighted by the slave radius
+        (:mod:`mortar_contact.conditions.radial`); values only (the moments' derivatives are
+        zero), for the reference configuration.
     """
     standard = basis == "standard"
     order = np.argsort(pair_slave, kind="stable")
@@ -121,7 +126,12 @@ def assemble_mortar_line2(
     n_p = pair_slave.shape[0]
     xsp = np.ascontiguousarray(xs[slave_facets[pair_slave]].reshape(n_p, 4))
     xmp = np.ascontiguousarray(xm[master_facets[pair_master]].reshape(n_p, 4))
-    if vectorised(n_p):
+    if radial:
+        from mortar_contact.conditions.radial import line2_pair_moments_radial
+
+        vals = line2_pair_moments_radial(xsp, xmp, case)
+        jac = np.zeros((n_p, 9, 8))
+    elif vectorised(n_p):
         vals, jac = (np.ascontiguousarray(v) for v in ref.line2_pair_moments(xsp, xmp, case))
     else:
         vals = np.empty((n_p, 9))
@@ -143,7 +153,10 @@ def assemble_mortar_line2(
     # moment matrix is singular to round-off, and its share of D and M is negligible
     d = xs[slave_facets[:, 1]] - xs[slave_facets[:, 0]]
     length = np.hypot(d[:, 0], d[:, 1])
-    covered = (npair > 0) & (me[:, 3] + me[:, 4] > SLIVER * length)
+    # the measure of each slave facet (with the radius: its area per radian)
+    measure = length * (0.5 * (xs[slave_facets[:, 0], 0] + xs[slave_facets[:, 1], 0])
+                        if radial else 1.0)  # fmt: skip
+    covered = (npair > 0) & (me[:, 3] + me[:, 4] > SLIVER * measure)
     a = np.zeros((n_sf, 2, 2))
     da = np.zeros((n_sf, 4, 6))
     if standard:
@@ -210,6 +223,7 @@ def assemble_mortar_line2(
                                      reference_sizes / length, xs.shape[0])  # fmt: skip
     mo.normals = normals
     mo.normal_derivative = normal_derivative
-    mo.facet_coverage = np.minimum((me[:, 3] + me[:, 4]) / length, 1.0)
+    mo.facet_coverage = np.minimum((me[:, 3] + me[:, 4]) / np.where(measure > 0, measure, 1.0),
+                                   1.0)  # fmt: skip
     mo.along = along
     return mo

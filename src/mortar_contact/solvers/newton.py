@@ -108,6 +108,8 @@ class _PairData:
     mf3: np.ndarray | None = None
     #: the facet families (slave, master) of a pair with a quadratic side ("tri6", "line3", ...)
     families: tuple[str, str] | None = None
+    #: axisymmetric pair (r–z plane): the mortar integrals weighted by the radius
+    radial: bool = False
 
 
 def _normal_rule(surface, xs: np.ndarray, s_dofs: np.ndarray, n_dofs: int, derivative: bool,
@@ -191,7 +193,7 @@ def _operators(pd: _PairData, xs, xm, normals, n_dofs: int, basis: str,
             out = assemble_mortar_line2(
                 xs, xm, pd.sf, pd.mf, seg.slave_facet, seg.master_facet, seg.case, normals,
                 pd.s_dofs, pd.m_dofs, n_dofs, basis=basis, rows=rows,
-                reference_sizes=pd.size0, master_curve=pd.master_curve,
+                reference_sizes=pd.size0, master_curve=pd.master_curve, radial=pd.radial,
             )  # fmt: skip
     t2 = time.perf_counter()
     _TIMINGS["segmentation"] += t1 - t0
@@ -200,8 +202,13 @@ def _operators(pd: _PairData, xs, xm, normals, n_dofs: int, basis: str,
     return out
 
 
-def _tributary(surface, x: np.ndarray) -> np.ndarray:
-    """Integral of each nodal shape function over the surface (length in 2D, area in 3D)."""
+def _tributary(surface, x: np.ndarray, radial: bool = False) -> np.ndarray:
+    """Integral of each nodal shape function over the surface (length in 2D, area in 3D;
+    ``radial``: weighted by the radius, the area per radian of an axisymmetric surface)."""
+    if radial:
+        from mortar_contact.conditions.radial import radial_tributary
+
+        return radial_tributary(surface.facets, x)
     return surface.tributary_areas(x) if x.shape[1] == 3 else surface.tributary_lengths(x)
 
 
@@ -224,6 +231,17 @@ def _pair_data(system, pair, u0: np.ndarray, reach, extra=None) -> _PairData:
     h_elem = pair.slave.element_sizes(system.X[s_nodes])
     # a length per slave node: the tributary length in 2D, the local facet size in 3D
     h = w if xs.shape[1] == 2 else h_elem
+    radial = bool(getattr(pair.slave.solid, "axisymmetric", False))
+    if radial and system.settings.geometry != "reference":
+        from mortar_contact.errors import ContactInputError
+
+        raise ContactInputError(
+            f"NewtonSettings field 'geometry' = {system.settings.geometry!r}: axisymmetric "
+            "contact takes geometry='reference' (small strain, reference mortar integrals)"
+        )
+    if radial:
+        # the tributary of the weighted D (area per radian); h stays a length
+        w = _tributary(pair.slave, system.X[s_nodes], True)
     eps = normal_enforcement(system.formulation).parameter(pair.e_min, h_elem, h)
     X = system.X[s_nodes]
     size0 = pair.slave.facet_areas(X) if xs.shape[1] == 3 else pair.slave.facet_lengths(X)
@@ -237,7 +255,7 @@ def _pair_data(system, pair, u0: np.ndarray, reach, extra=None) -> _PairData:
         planes=symmetry_plane_nodes(pair.slave, s_dofs, system.dof_to_free),
         master_curve=_master_curve(system, pair, m_nodes),
         sf3=_quadratic_facets(pair, "slave"), mf3=_quadratic_facets(pair, "master"),
-        families=(pair.slave.family, pair.master.family),
+        families=(pair.slave.family, pair.master.family), radial=radial,
     )  # fmt: skip
 
 
@@ -635,7 +653,7 @@ def _contact_results(system, pdata, c: _Contact, lam, active, u) -> list:
             X=system.X[pd.s_nodes], x=xs, normals=c.normals[sl], pressure=pressure[sl],
             multiplier=lam[sl].copy(), weighted_gap=c.gap[sl], gap=gap[sl],
             active=active[sl].copy(), weight=c.D[sl], weight_ref=c.D_ref[sl],
-            tributary=_tributary(pair.slave, xs), force=f[sl],
+            tributary=_tributary(pair.slave, xs, pd.radial), force=f[sl],
             facets=pair.slave.facets, facet_coverage=c.facet_coverage[k],
             slip=_slip(c.mortar[k], u_nodes[pd.s_nodes], u_nodes[pd.m_nodes], c.normals[sl]),
         ))  # fmt: skip
