@@ -16,8 +16,10 @@ Reference (Hertz): with F = 2π × the reaction per radian at the block bottom a
 ``1/E* = 2 (1 - nu^2)/E``: ``a = (3 F R / (4 E*))^(1/3)``, ``p0 = 3 F / (2 pi a^2)``,
 ``p(r) = p0 sqrt(1 - r^2/a^2)``. Errors over the slave nodes as in hertz3d:
 ``e_p0 = |max p_i - p0|/p0``, ``e_L2`` weighted by the nodal areas over r_i <= 1.5 a,
-``e_a = |a_h - a|/a`` with a_h the largest r_i with p_i > 1e-8 p0; p_i the nodal
-multiplier pressure ``D_jj lam_j / A_j`` (A_j the area per radian of node j).
+``e_a = |a_h - a|/a`` with a_h the largest r_i with p_i > 1e-8 p0 (so e_a is bounded by
+one node spacing, not below it); ``e_a_fit`` the same with the edge of
+``p^2 = c (a^2 - r^2)`` through the last two loaded nodes; p_i the nodal multiplier
+pressure ``D_jj lam_j / A_j`` (A_j the area per radian of node j).
 
 Usage::
 
@@ -94,9 +96,18 @@ def hertz_errors(problem, result, ss, sb) -> dict:
                          / np.sum(w[sel] * p_exact[sel] ** 2)))  # fmt: skip
     loaded = r[p > 1e-8 * p0]
     a_h = float(loaded.max()) if loaded.size else 0.0
+    # the edge of the square root read between the nodes: p^2 = c (a^2 - r^2) through the
+    # last two loaded nodes
+    order = np.argsort(r)
+    on = order[p[order] > 1e-8 * p0][-2:]
+    a_fit = a_h
+    if on.size == 2 and p[on[0]] > p[on[1]]:
+        (r1, r2), (q1, q2) = r[on] ** 2, p[on] ** 2
+        a_fit = float(np.sqrt(r2 + q2 * (r2 - r1) / (q1 - q2)))
     h_zone = float(slave.element_sizes(X)[r <= a].mean())
     return dict(F=F, a=a, p0=p0, pmax=float(p.max()), a_h=a_h,
                 e_p0=abs(float(p.max()) - p0) / p0, e_L2=e_l2, e_a=abs(a_h - a) / a,
+                a_fit=a_fit, e_a_fit=abs(a_fit - a) / a,
                 h_zone=h_zone, a_over_h=a / h_zone,
                 sum_2pi_wp=2 * np.pi * float(np.sum(w * p)))  # fmt: skip
 
@@ -140,7 +151,7 @@ def main(argv=None) -> list[dict]:
     print(f"hertz_axisym, method={args.method}, approach d={APPROACH}, "
           f"OPENBLAS_NUM_THREADS={hertz2d.BLAS_THREADS}")  # fmt: skip
     print(f"{'level':>5} {'dofs':>7} {'a/h':>5} {'its':>3} {'t_first':>8} {'t_solve':>8} "
-          f"{'e_p0':>7} {'e_a':>7} {'e_L2':>7}")  # fmt: skip
+          f"{'e_p0':>7} {'e_a':>7} {'e_a_fit':>7} {'e_L2':>7}")  # fmt: skip
     records = []
     for level in args.levels:
         rec = run_level(level, args.method, args.repeat, args.quad)
@@ -148,7 +159,8 @@ def main(argv=None) -> list[dict]:
         print(f"{level:>5d} {rec['n_dofs']:>7d} {rec['a_over_h']:>5.1f} "
               f"{rec['newton_iterations']:>3d} {rec['time_first_s']:>8.3f} "
               f"{rec['time_solve_s']:>8.3f} {100 * rec['e_p0']:>6.2f}% "
-              f"{100 * rec['e_a']:>6.2f}% {100 * rec['e_L2']:>6.2f}%")  # fmt: skip
+              f"{100 * rec['e_a']:>6.2f}% {100 * rec['e_a_fit']:>6.2f}% "
+              f"{100 * rec['e_L2']:>6.2f}%")  # fmt: skip
     print("errors against the 3D Hertz solution of the total force F = 2π × the reaction "
           "per radian; times in s (t_solve: median of warm solves)")  # fmt: skip
     if args.json:
