@@ -19,6 +19,7 @@ _EXPORTS = {
     "Surface": "mortar_contact.surface",
     "ContactProblem": "mortar_contact.problem",
     "ContactPair": "mortar_contact.problem",
+    "TiedPair": "mortar_contact.problem",
     "DirichletBC": "mortar_contact.problem",
     "TractionLoad": "mortar_contact.loads",
     "BodyForce": "mortar_contact.loads",

@@ -87,6 +87,32 @@ class DirichletBC:
         return self.solid.node_set_dofs(self.boundary, self.components)
 
 
+@dataclass(frozen=True, eq=False)
+class TiedPair:
+    """A tied interface of two non-matching meshes:
+    ``TiedPair(slave=(solid, "name"), master=(solid, "name"))``. Every displacement
+    component of the slave nodes follows the master through the dual-mortar relation
+    :math:`u_s = D^{-1} M u_m` (:func:`mortar_contact.tying.mortar_tie`): the slave DOFs are
+    eliminated from the system (no multipliers, no active set), beside the contact pairs of
+    the same problem. Slave DOFs under a Dirichlet condition stay prescribed (Wohlmuth's
+    crosspoint modification). Small strain, plane or 3D; a tied slave node may not lie on a
+    contact surface."""
+
+    slave: tuple[Solid, str]
+    master: tuple[Solid, str]
+
+    def __post_init__(self) -> None:
+        for side in ("slave", "master"):
+            v = getattr(self, side)
+            ok = (isinstance(v, tuple) and len(v) == 2 and isinstance(v[0], Solid)
+                  and isinstance(v[1], str))  # fmt: skip
+            if not ok:
+                raise ContactInputError(
+                    f"TiedPair field {side!r} = {v!r}: must be (solid, boundary name)"
+                )
+            v[0].boundary_facets(v[1])  # checks the name
+
+
 @dataclass
 class ContactPair:
     """Slave and master surfaces: ``ContactPair(slave=(solid, "name"), master=(solid, "name"))``.
@@ -208,7 +234,7 @@ class ContactProblem:
                     f"(entries {first} and {k}); list every solid once"
                 )
         for name, items, allowed in (
-            ("pairs", pairs, ContactPair),
+            ("pairs", pairs, (ContactPair, TiedPair)),
             ("dirichlet", dirichlet, DirichletBC),
             ("loads", loads, LOADS),
         ):
@@ -238,7 +264,9 @@ class ContactProblem:
                 "2D or all 3D"
             )
         self.dim = dims[0]
-        self.pairs = list(pairs)
+        #: the tied interfaces (TiedPair), eliminated from the system
+        self.ties = [p for p in pairs if isinstance(p, TiedPair)]
+        self.pairs = [p for p in pairs if not isinstance(p, TiedPair)]
         formulation = formulation_from_method(method) if isinstance(method, str) else method
         if not isinstance(formulation, ALM | Penalty | MPC):
             raise ContactInputError(
@@ -279,7 +307,11 @@ class ContactProblem:
         self.loads = list(loads)
         fixed, values = self._dirichlet_dofs()
         self.u_dirichlet = values
-        self.system.constrain(fixed, self.prescribed, self.force_at)
+        #: the tied DOFs and their rows u_tied = P u (None without ties)
+        self._tied, self._tie_rows = self._tie_constraints(fixed)
+        if self._tied is not None:
+            fixed = np.union1d(fixed, self._tied)
+        self.system.constrain(fixed, self.prescribed, self._system_force)
         self.system.followers = self._followers()
         self._f: np.ndarray | None = None
         self.load_factor = 0.0
@@ -288,6 +320,55 @@ class ContactProblem:
         self._slave_finer_warned: set[int] = set()
         #: per pair: the master's curvature near the slave nodes (the sliding warning)
         self._curvature_cache: dict = {}
+
+    def _tie_constraints(self, fixed: np.ndarray):
+        """``(tied, P)`` of the tied pairs in the global numbering
+        (:func:`mortar_contact.tying.stacked_ties`), the system's stiffness set to
+        :math:`T^T K T` with :math:`T` the identity but on the tied rows, which hold P;
+        (None, None) without ties."""
+        if not self.ties:
+            return None, None
+        for t in self.ties:
+            for side in (t.slave, t.master):
+                if id(side[0]) not in self._index:
+                    raise ContactInputError(
+                        f"TiedPair surface {side[1]!r} belongs to a solid that is not in 'solids'"
+                    )
+                if side[0].finite_strain or side[0].axisymmetric:
+                    raise ContactInputError(
+                        f"TiedPair surface {side[1]!r}: solid '{side[0].name}' is "
+                        f"{'hyperelastic' if side[0].finite_strain else 'axisymmetric'}; "
+                        "tied pairs take small-strain plane or 3D solids"
+                    )
+        from mortar_contact.tying import stacked_ties
+
+        specs = [(t.slave[0].basis, t.slave[1], t.master[0].basis, t.master[1],
+                  self._index[id(t.slave[0])], self._index[id(t.master[0])])
+                 for t in self.ties]  # fmt: skip
+        offsets = {k: int(self.dof_offset[k]) for k in range(len(self.solids))}
+        tied, P = stacked_ties(specs, offsets, self.n_dofs, fixed)
+        for p in self.pairs:
+            for side in (p.slave, *surface_parts(p.master)):
+                shared = np.intersect1d(self.surface_dofs(side).ravel(), tied)
+                if shared.size:
+                    raise ContactInputError(
+                        f"ContactPair surface {side.boundary!r} has {shared.size} DOFs that a "
+                        "TiedPair eliminates; a tied slave node may not lie on a contact "
+                        "surface (make that body the master of the tie)"
+                    )
+        n = self.n_dofs
+        keep = np.ones(n)
+        keep[tied] = 0.0
+        E = sp.csr_matrix((np.ones(tied.size), (tied, np.arange(tied.size))), shape=(n, tied.size))
+        T = (sp.diags(keep) + E @ P).tocsr()
+        self.system.tie = T
+        return tied, P
+
+    def _system_force(self, t: float) -> np.ndarray:
+        """The external force the system solves with: :meth:`force_at`, with the forces on
+        tied DOFs carried to their masters (:math:`T^T f`)."""
+        f = self.force_at(t)
+        return f if self._tied is None else self.system.tie.T @ f
 
     def _check_axisymmetric(self) -> None:
         """Axisymmetric solids are all or none, and their contact pairs are frictionless,
@@ -461,6 +542,10 @@ class ContactProblem:
         out = np.zeros(self.n_dofs)
         for dofs, bc in zip(self._dirichlet_owned, self.dirichlet, strict=True):
             out[dofs] = self.u_dirichlet[dofs] * bc.history(t)
+        if getattr(self, "_tied", None) is not None:
+            # tied DOFs are not unknowns of the step: they keep their last values and
+            # follow their masters when the step has converged
+            out[self._tied] = self.u[self._tied]
         return out
 
     def force_at(self, t: float) -> np.ndarray:
@@ -531,6 +616,9 @@ class ContactProblem:
             result = solve_step(self.system, float(load_factor))
         except ConvergenceError as exc:
             raise self._explained(exc, float(load_factor)) from exc
+        if self._tied is not None:
+            result.u = result.u.copy()
+            result.u[self._tied] = self._tie_rows @ result.u
         self._warn_slave_finer(result.size_ratio)
         result.load_factor = float(load_factor)
         self._warn_validity(result)

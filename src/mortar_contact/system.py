@@ -66,6 +66,9 @@ class DiscreteSystem:
         )
         self.constrain(np.zeros(0, dtype=np.int64), None, None)
         self._K: sp.csr_matrix | None = None
+        #: tied pairs: (n_dofs, n_dofs) T, u = T u on tie-consistent states (identity but
+        #: on the tied DOFs, whose rows hold their masters' weights); None without ties
+        self.tie: sp.csr_matrix | None = None
         self._X_centred: np.ndarray | None = None
         #: linear back ends by name; their bulk factorisations are reused by later steps
         self._linear_solvers: dict = {}
@@ -136,9 +139,13 @@ class DiscreteSystem:
 
     # --- bulk ------------------------------------------------------------------------
     def stiffness(self) -> sp.csr_matrix:
-        """Block-diagonal bulk stiffness of all solids (assembled once)."""
+        """Block-diagonal bulk stiffness of all solids (assembled once); with tied pairs
+        :math:`T^T K T` (:attr:`tie`), whose rows and columns of the tied DOFs are zero."""
         if self._K is None:
-            self._K = block_diagonal([s.stiffness() for s in self.solids])
+            K = block_diagonal([s.stiffness() for s in self.solids])
+            if self.tie is not None:
+                K = (self.tie.T @ K @ self.tie).tocsr()
+            self._K = K
         return self._K
 
     @property

@@ -352,3 +352,38 @@ def mortar_tie(slave, slave_boundary: str, master, master_boundary: str,
                       shape=(slave_dofs.shape[0], n_dofs))  # fmt: skip
     return MortarTie(slave_dofs=slave_dofs, P=P, n_dofs=n_dofs, D=D, M=M,
                      tied_nodes=np.unique(np.concatenate(tied_nodes)))  # fmt: skip
+
+
+def stacked_ties(ties: list, offsets: dict, n_dofs: int, fixed: np.ndarray):
+    """The ties of several body pairs in one global numbering: ``(tied, P)`` with the
+    eliminated DOFs ``tied`` and their rows ``P`` (n_tied, n_dofs), :math:`u_{tied} = P u`.
+
+    ``ties``: ``(slave_basis, slave_boundary, master_basis, master_boundary, key_s, key_m)``
+    with ``offsets[key]`` the first global DOF of each basis; ``fixed``: the globally
+    prescribed DOFs (the crosspoints of each tie). A DOF tied twice, or tied and the
+    master of another tie, is refused."""
+    fixed = np.asarray(fixed, dtype=np.int64)
+    tied, rows = [], []
+    for sb, sname, mb, mname, ks, km in ties:
+        o_s, o_m = offsets[ks], offsets[km]
+        n_s, n_m = sb.N, mb.N
+        local_fixed = fixed[(fixed >= o_s) & (fixed < o_s + n_s)] - o_s
+        tie = mortar_tie(sb, sname, mb, mname, fixed=local_fixed)
+        cols = np.concatenate([o_s + np.arange(n_s), o_m + np.arange(n_m)])
+        Pc = tie.P.tocoo()
+        rows.append(sp.csr_matrix((Pc.data, (Pc.row, cols[Pc.col])),
+                                  shape=(tie.slave_dofs.shape[0], n_dofs)))  # fmt: skip
+        tied.append(o_s + tie.slave_dofs)
+    tied_all = np.concatenate(tied)
+    P = sp.vstack(rows).tocsr()
+    if np.unique(tied_all).shape[0] != tied_all.shape[0]:
+        raise ContactInputError(
+            "TiedPair: a slave DOF is tied by two pairs; a node may follow one master only"
+        )
+    chained = np.intersect1d(tied_all, np.unique(P.indices[P.data != 0.0]))
+    if chained.size:
+        raise ContactInputError(
+            f"TiedPair: {chained.size} DOFs are the slave of one tie and the master of another; "
+            "swap slave and master of one of the pairs"
+        )
+    return tied_all, P
