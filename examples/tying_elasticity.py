@@ -14,6 +14,12 @@ difference of the top-centre displacement between the tied and the uncut solutio
 (the size of the discretisation error). ``time_solve_s`` (tied: assembly, tie,
 condensation, sparse direct solve) and ``time_conforming_s`` (the uncut column meshed
 to about the tied system's number of DOFs) are medians of ``--repeat`` warm runs.
+``time_problem_tied_s`` and ``time_problem_conforming_s`` are the same comparison through
+``mc.ContactProblem`` (a ``mc.TiedPair`` against the uncut column of about the same free
+DOFs; building the solids, the bulk assembly, the tie and the solve), with a uniform body
+load (0.3, 0, -1); ``ratio_p`` is their ratio. Above 3000 free DOFs both take the AMG back
+end (GMRES with smoothed aggregation), whose iterations (``its_p``, ``its_pc``) compare the
+conditioning of the tied and the conforming system.
 
 Usage::
 
@@ -85,6 +91,33 @@ def solve_tied(n: int):
     return up, u[: up.N], int(A.shape[0])
 
 
+def _problem_column(parts, n_cells):
+    """A ContactProblem of the column in ``parts`` ((z0, z1, n, nz) per part, the first
+    the upper); two parts are tied (``mc.TiedPair``, the upper the slave). Bottom fixed,
+    a uniform body load (0.3, 0, -1)."""
+    import mortar_contact as mc
+
+    solids = [mc.Solid(_column(z0, z1, n, nz), E=E, nu=NU, name=f"part{k}")
+              for k, (z0, z1, n, nz) in enumerate(parts)]  # fmt: skip
+    pairs = []
+    if len(solids) == 2:
+        pairs = [mc.TiedPair(slave=(solids[0], "bottom"), master=(solids[1], "top"))]
+    return mc.ContactProblem(solids, pairs, dirichlet=[mc.DirichletBC(solids[-1], "bottom")],
+                             loads=[mc.BodyForce(s, (0.3, 0.0, -1.0)) for s in solids])  # fmt: skip
+
+
+def solve_problem(parts):
+    """Build and solve :func:`_problem_column`: (problem, result)."""
+    pr = _problem_column(parts, None)
+    return pr, pr.solve()
+
+
+def _krylov_iterations(problem) -> int | None:
+    """GMRES iterations of the last solve of a problem on the AMG back end (None: direct)."""
+    amg = problem._linear_solvers.get("amg")
+    return int(amg.iterations[-1]) if amg is not None and amg.iterations else None
+
+
 def _timed(fn, *args, repeat: int):
     fn(*args)
     times, out = [], None
@@ -109,7 +142,19 @@ def run(n: int, repeat: int) -> dict:
     (b_c, _), t_conf = _timed(solve_uncut, n + 2, nz, repeat=repeat)
     n_conf = int(b_c.N - b_c.get_dofs("bottom").all().size)
     n_tied_free = int(n_tied - 3 * (n + 1) ** 2)  # without the fixed bottom
+    # the same through mc.ContactProblem: a TiedPair against a conforming problem of the
+    # same size (the bulk assembly, the tie, its elimination and the solve)
+    (pt, rt), t_ptied = _timed(solve_problem, [(1.0, 2.0, n + 2, n + 2), (0.0, 1.0, n, n)],
+                               repeat=repeat)  # fmt: skip
+    n_ptied = int(pt.free.size)
+    nz_p = max(int(round(n_ptied / (3 * (n + 3) ** 2))), 1)
+    (pc, _), t_pconf = _timed(solve_problem, [(0.0, 2.0, n + 2, nz_p)], repeat=repeat)
     return dict(
+        n_dofs_problem_tied=n_ptied, n_dofs_problem_conforming=int(pc.free.size),
+        solver_problem_tied=rt.linear_solver,
+        gmres_iterations_tied=_krylov_iterations(pt),
+        gmres_iterations_conforming=_krylov_iterations(pc),
+        time_problem_tied_s=t_ptied, time_problem_conforming_s=t_pconf,
         n=n, n_dofs=n_tied_free, n_dofs_conforming=n_conf, time_solve_s=t_tied,
         time_conforming_s=t_conf, tip_tied=float(tip(up, ut)[0]), tip_uncut=ref,
         e_tip=abs(float(tip(up, ut)[0]) - ref) / abs(ref),
@@ -128,14 +173,20 @@ def main(argv=None) -> list[dict]:
         ap.error(f"--n {args.n}: every size must be >= 1")
     print("tying_elasticity: column cut at z = 1 (lower n, upper n + 2 cells per edge)")
     print(f"{'n':>3} {'dofs':>7} {'t_tied':>7} {'dofs_c':>7} {'t_conf':>7} {'ratio':>6} "
-          f"{'e_tip':>9} {'e_tip_mesh':>10}")  # fmt: skip
+          f"{'e_tip':>9} {'e_tip_mesh':>10} {'dofs_p':>7} {'dofs_pc':>7} {'t_p':>7} "
+          f"{'t_pc':>7} {'ratio_p':>7} {'its_p':>5} {'its_pc':>6}")  # fmt: skip
     records = []
     for n in args.n:
         r = run(n, args.repeat)
         records.append(r)
         print(f"{n:>3} {r['n_dofs']:>7} {r['time_solve_s']:>7.3f} {r['n_dofs_conforming']:>7} "
               f"{r['time_conforming_s']:>7.3f} {r['time_solve_s'] / r['time_conforming_s']:>6.2f} "
-              f"{r['e_tip']:>9.2e} {r['e_tip_mesh']:>10.2e}")  # fmt: skip
+              f"{r['e_tip']:>9.2e} {r['e_tip_mesh']:>10.2e} {r['n_dofs_problem_tied']:>7} "
+              f"{r['n_dofs_problem_conforming']:>7} {r['time_problem_tied_s']:>7.3f} "
+              f"{r['time_problem_conforming_s']:>7.3f} "
+              f"{r['time_problem_tied_s'] / r['time_problem_conforming_s']:>7.2f} "
+              f"{str(r['gmres_iterations_tied']):>5} "
+              f"{str(r['gmres_iterations_conforming']):>6}")  # fmt: skip
     if args.json:
         with open(args.json, "w") as f:
             json.dump(records, f, indent=1)

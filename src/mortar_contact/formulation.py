@@ -83,14 +83,26 @@ class ALM:
     ``"standard"`` (:math:`\\Phi_j = N_j`; the Newton system keeps the active multipliers as
     unknowns, see :mod:`mortar_contact.solvers.saddle`). The NCP function uses the row sum
     :math:`D_j = \\int N_j` of the slave block in both cases.
+    ``adaptive``: after every converged step each slave node takes the secant contact
+    stiffness of that step as its parameter, :math:`\\varepsilon_j = \\Delta\\lambda_j /
+    (g^0_j - g_j)` where it closed (its pressure grew while its gap closed by more than
+    1e-8 h_j), the pair's median of it (in units of E_min / h_j) elsewhere, within
+    [1e-6, 1e4] E_min / h_j (:meth:`~mortar_contact.solvers.enforcement.AugmentedNormal.adapted`):
+    a parameter far from the stiffness of the contact (a value in other units, a factor of
+    1e3 or more) is corrected from the second step on.
     """
 
     penalty: float | None = None
     penalty_factor: float = 1.0
     scale_factor: float = 1.0
     basis: str = "dual"
+    adaptive: bool = False
 
     def __post_init__(self) -> None:
+        if not isinstance(self.adaptive, bool):
+            raise ContactInputError(
+                f"ALM field 'adaptive' = {self.adaptive!r}: allowed True, False"
+            )
         _positive("ALM", "penalty", self.penalty)
         _positive("ALM", "penalty_factor", self.penalty_factor)
         _positive("ALM", "scale_factor", self.scale_factor)

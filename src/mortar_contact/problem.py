@@ -622,6 +622,10 @@ class ContactProblem:
         self._warn_slave_finer(result.size_ratio)
         result.load_factor = float(load_factor)
         self._warn_validity(result)
+        if getattr(self.formulation, "adaptive", False) and result.contact:
+            from mortar_contact.solvers.newton import adapt_parameters
+
+            adapt_parameters(self.system, result.contact, self.multipliers)
         self.u = result.u
         self.multipliers = result.multipliers
         if result.contact and result.contact[0].tangential is not None:

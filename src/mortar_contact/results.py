@@ -92,6 +92,9 @@ class ContactResult:
     tangential: np.ndarray | None = None
     tangents: np.ndarray | None = None
     stick: np.ndarray | None = None
+    #: the nodal gap at the start of the step (its state before the step's increment of
+    #: the loads and prescribed displacements; nan where no master covered the node)
+    gap_start: np.ndarray | None = None
 
     @property
     def resultant(self) -> np.ndarray:

@@ -81,6 +81,9 @@ class DiscreteSystem:
         self.followers: list = []
         #: the pseudo-time of the step being solved (the follower loads' histories)
         self.time = 0.0
+        #: ALM(adaptive=True): the parameter of every slave node by id of the pair, set
+        #: after each converged step (enforcement.AugmentedNormal.adapted)
+        self.adapted_parameters: dict = {}
         #: the smoothed masters of the pairs with ``smooth_master``, by id of the pair,
         #: built once from the reference coordinates (solvers.newton._master_curve)
         self.master_surfaces: dict = {}

@@ -98,6 +98,33 @@ class AugmentedNormal(_Normal):
     def start(self, converged, n_slave):
         return np.concatenate(converged) if converged else np.zeros(n_slave)
 
+    #: nodes whose gap closed by less than this times h_j give no secant stiffness
+    ADAPT_GAP_FLOOR = 1e-8
+    #: bounds of an adapted parameter, in units of E_min / h_j
+    ADAPT_BOUNDS = (1e-6, ALM_NCP_CAP)
+
+    def adapted(self, eps: np.ndarray, lam_start: np.ndarray, lam: np.ndarray,
+                gap_start: np.ndarray, gap: np.ndarray, active: np.ndarray, e_min: float,
+                h_elem: np.ndarray) -> np.ndarray:  # fmt: skip
+        """The parameters of the next step (``ALM(adaptive=True)``) from a converged one:
+        the secant stiffness :math:`\\varepsilon_j = (\\lambda_j - \\lambda^0_j) /
+        (g^0_j - g_j)` at the active nodes whose gap closed by more than
+        ``ADAPT_GAP_FLOOR`` h_j while their pressure grew, the median of it over those
+        nodes (in units of E_min / h_j) at the others, unchanged when no node closed; all
+        within ``ADAPT_BOUNDS`` E_min / h_j."""
+        g0 = np.where(np.isfinite(gap_start), gap_start, 0.0)
+        g1 = np.where(np.isfinite(gap), gap, 0.0)
+        closed = g0 - g1
+        dlam = lam - lam_start
+        secant = active & (closed > self.ADAPT_GAP_FLOOR * h_elem) & (dlam > 0)
+        if not secant.any():
+            return eps
+        k = np.where(secant, dlam / np.where(secant, closed, 1.0), 0.0)
+        kappa = float(np.median(k[secant] * h_elem[secant] / e_min))
+        out = np.where(secant, k, kappa * e_min / h_elem)
+        lo, hi = self.ADAPT_BOUNDS
+        return np.clip(out, lo * e_min / h_elem, hi * e_min / h_elem)
+
     def active_set(self, lam, c, covered):
         """Where :math:`s\\lambda_j - \\varepsilon_j g_j > 0`; sliver nodes follow their
         penalty law :math:`\\lambda_j = \\varepsilon^{soft}_j\\max(0, -g_j)`."""

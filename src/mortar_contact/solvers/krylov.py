@@ -391,6 +391,12 @@ class KrylovAMG(DirectCondensed):
             )
         return x
 
+    def solve_bulk(self, rhs: np.ndarray) -> np.ndarray:
+        r""":math:`K_{ff}\,x = b` of a system without contact (an elastic step, e.g. tied
+        bodies), by GMRES with the bulk hierarchy as preconditioner, to a relative
+        residual of ``RTOL``."""
+        return self._gmres(lambda x: self.Kff @ x, self._vcycle, rhs, RTOL)
+
     # --- Newton correction -----------------------------------------------------------
     def solve(
         self, c, R: np.ndarray, lam: np.ndarray, active: np.ndarray, exact: bool

@@ -30,8 +30,9 @@ if TYPE_CHECKING:
 log = logging.getLogger(__name__)
 
 
-def factorize(A: sp.spmatrix) -> SuperLU:
-    """SuperLU with a symmetric fill-reducing ordering (the systems are near-symmetric).
+def factorize(A: sp.spmatrix, permc_spec: str = "MMD_AT_PLUS_A") -> SuperLU:
+    """SuperLU with a symmetric fill-reducing ordering (the systems are near-symmetric;
+    ``permc_spec`` another of SuperLU's column orderings).
 
     A singular matrix (a body neither supported by Dirichlet conditions nor by active
     contact) raises ``ConvergenceError`` with that explanation.
@@ -39,7 +40,7 @@ def factorize(A: sp.spmatrix) -> SuperLU:
     try:
         return splu(
             sp.csc_matrix(A),
-            permc_spec="MMD_AT_PLUS_A",
+            permc_spec=permc_spec,
             diag_pivot_thresh=0.1,
             options=dict(SymmetricMode=True),
         )
@@ -56,12 +57,13 @@ def singular_error(detail: str) -> ConvergenceError:
     )
 
 
-def solve_checked(A: sp.spmatrix | np.ndarray, b: np.ndarray) -> np.ndarray:
+def solve_checked(A: sp.spmatrix | np.ndarray, b: np.ndarray,
+                  permc_spec: str = "MMD_AT_PLUS_A") -> np.ndarray:  # fmt: skip
     """Factorise and solve (SuperLU for sparse, LAPACK for dense A); a solution whose
     residual is not small reveals a singular (or numerically singular) matrix and raises
     ``ConvergenceError``."""
     if sp.issparse(A):
-        x = factorize(A).solve(b)
+        x = factorize(A, permc_spec).solve(b)
     else:
         A = np.asarray(A)
         try:

@@ -243,6 +243,10 @@ def _pair_data(system, pair, u0: np.ndarray, reach, extra=None) -> _PairData:
         # the tributary of the weighted D (area per radian); h stays a length
         w = _tributary(pair.slave, system.X[s_nodes], True)
     eps = normal_enforcement(system.formulation).parameter(pair.e_min, h_elem, h)
+    adapted = system.adapted_parameters.get(id(pair))
+    if adapted is not None and adapted.shape == eps.shape:
+        # ALM(adaptive=True): the parameters the last converged step left
+        eps = adapted
     X = system.X[s_nodes]
     size0 = pair.slave.facet_areas(X) if xs.shape[1] == 3 else pair.slave.facet_lengths(X)
     from mortar_contact.conditions.normals import symmetry_plane_nodes
@@ -603,7 +607,7 @@ def solve_step(system: DiscreteSystem, load_factor: float) -> StepResult:
         log.warning("%d slave nodes penetrate without a pair; search radii doubled (max %.3g)",
                     len(missing), 2 * r_max)  # fmt: skip
         radii = [(2.0 * r, 2.0 * m) for r, m in radii]
-    contact = _contact_results(system, pdata, c, lam, active, u)
+    contact = _contact_results(system, pdata, c, lam, active, u, st.gap_start)
     return StepResult(
         u=u,
         multipliers=[r.multiplier for r in contact],
@@ -623,7 +627,26 @@ def solve_step(system: DiscreteSystem, load_factor: float) -> StepResult:
     )
 
 
-def _contact_results(system, pdata, c: _Contact, lam, active, u) -> list:
+def adapt_parameters(system, contact: list, lam_start: list) -> None:
+    """``ALM(adaptive=True)``: the parameters of every pair's slave nodes for the next
+    step, from the converged ``contact`` results of this one and the multipliers
+    ``lam_start`` it started from (:meth:`AugmentedNormal.adapted`), kept in
+    ``system.adapted_parameters``."""
+    enf = normal_enforcement(system.formulation)
+    for pair, res, lam0 in zip(system.pairs, contact, lam_start, strict=True):
+        X = system.X[system.surface_nodes(pair.slave)]
+        h_elem = pair.slave.element_sizes(X)
+        eps = system.adapted_parameters.get(id(pair))
+        if eps is None or eps.shape != h_elem.shape:
+            eps = enf.parameter(pair.e_min, h_elem, h_elem)
+        if res.gap_start is None:
+            continue
+        system.adapted_parameters[id(pair)] = enf.adapted(
+            eps, lam0, res.multiplier, res.gap_start, res.gap, res.active, pair.e_min, h_elem
+        )
+
+
+def _contact_results(system, pdata, c: _Contact, lam, active, u, gap_start=None) -> list:
     r"""One :class:`~mortar_contact.results.ContactResult` per pair at the converged state:
     the slave force :math:`f = B^T\lambda` on the slave DOFs, the nominal pressure
     :math:`p^0_j = -n_j\cdot f_j / D^0_j` (dual multipliers: :math:`D_{jj}\lambda_j /
@@ -656,6 +679,7 @@ def _contact_results(system, pdata, c: _Contact, lam, active, u) -> list:
             tributary=_tributary(pair.slave, xs, pd.radial), force=f[sl],
             facets=pair.slave.facets, facet_coverage=c.facet_coverage[k],
             slip=_slip(c.mortar[k], u_nodes[pd.s_nodes], u_nodes[pd.m_nodes], c.normals[sl]),
+            gap_start=None if gap_start is None else gap_start[sl].copy(),
         ))  # fmt: skip
     return out
 
@@ -732,6 +756,9 @@ class _State:
     ref: float | None = None
     #: covered slave nodes with a prescribed normal displacement were reported
     warned_fixed_normal: bool = False
+    #: the nodal gaps (stacked over the pairs) at the first evaluation of the step, nan
+    #: where uncovered
+    gap_start: np.ndarray | None = None
 
 
 def _newton(system, pdata, u_start, load_factor):
@@ -759,6 +786,10 @@ def _newton(system, pdata, u_start, load_factor):
         phases = ("reference", "current") if s.geometry == "current" else ("reference",)
     for kinematics in phases:
         base = _reference_base(system, pdata, system.pairs) if kinematics == "reference" else None
+        if base is not None and st.gap_start is None:
+            c0, B = base
+            cov = c0.D > 0
+            st.gap_start = np.where(cov, (c0.gap + B @ st.u) / np.where(cov, c0.D, 1.0), np.nan)
         if base is not None and _linear_predictor(system, st, solver, base) and len(phases) > 1:
             continue
         predictor = kinematics == "reference" and len(phases) > 1
@@ -787,8 +818,28 @@ def _elastic_step(system, u: np.ndarray, load_factor: float) -> StepResult:
     ud = u.copy()
     ud[free] = 0.0
     rhs = (f - K @ ud)[free]
+    from mortar_contact.solvers.linear import prefer_amg
+
+    choice = system.settings.linear_solver
+    if choice == "amg" or (choice == "auto" and prefer_amg(system)):
+        # large 3D bodies: GMRES with the smoothed aggregation hierarchy of the bulk
+        from mortar_contact.solvers.krylov import KrylovAMG
+
+        cache = system._linear_solvers
+        if "amg" not in cache:
+            cache["amg"] = KrylovAMG(system)
+        try:
+            u[free] = cache["amg"].solve_bulk(rhs)
+        except ConvergenceError as exc:
+            raise ConvergenceError(exc.reason, []) from exc
+        return StepResult(u=u, multipliers=[], active=[], newton_iterations=1, weights=[],
+                          linear_solver="amg")  # fmt: skip
+    # a tie couples the slave's neighbours to several master nodes each, for which the
+    # minimum-degree ordering of A^T + A fills more than COLAMD's (3D column cut at 15.5k
+    # DOFs: factorisation 3.2 s against 2.4 s)
+    spec = "COLAMD" if system.tie is not None else "MMD_AT_PLUS_A"
     try:
-        u[free] = solve_checked(K[free][:, free], rhs)
+        u[free] = solve_checked(K[free][:, free], rhs, spec)
     except ConvergenceError as exc:
         raise ConvergenceError(exc.reason, []) from exc
     return StepResult(u=u, multipliers=[], active=[], newton_iterations=1, weights=[],
@@ -850,6 +901,8 @@ def _iterate(system, pdata, st: _State, solver, load_factor, base, kinematics,
     while True:
         c = _evaluate(system, pdata, system.pairs, st.u, s.normal_variation, base)
         covered = _contact_nodes(system, c, st)
+        if st.gap_start is None:
+            st.gap_start = np.where(covered, enf.nodal_gap(c, covered), np.nan)
         trial = _active_set(enf, st.lam, c, covered, st.first, s.active_check_factor,
                             st.motion)  # fmt: skip
         st.first = False
