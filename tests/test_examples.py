@@ -528,3 +528,17 @@ def test_tying_elasticity_matches_the_uncut_column_within_the_mesh_error(tmp_pat
     (rec,) = tying_elasticity.main(["--n", "3", "--repeat", "1"])
     assert 0.0 < rec["e_tip"] < rec["e_tip_mesh"]
     assert abs(rec["n_dofs_conforming"] - rec["n_dofs"]) < 0.2 * rec["n_dofs"]
+
+
+def test_adaptive_penalty_example_on_its_smallest_case():
+    """A stiff cylinder on a soft block with a parameter 1e3 times the default: the
+    adaptive parameter takes fewer iterations after the first step, and the same
+    solution."""
+    from examples import adaptive_penalty
+
+    fixed, adaptive = adaptive_penalty.main(["--ratios", "1e6", "--factors", "1e3",
+                                             "--penalties", "--steps", "3"])  # fmt: skip
+    assert not fixed["adaptive"] and adaptive["adaptive"]
+    assert adaptive["iterations"][0] == fixed["iterations"][0]
+    assert adaptive["total_iterations"] < fixed["total_iterations"]
+    assert adaptive["du_rel"] < 1e-8
