@@ -10,7 +10,8 @@ centre on the axis at z = R) on a cylinder of radius and height 40 (the 3D examp
 is a square prism of that size; the contact radius a ≈ 1 is far from either side),
 E = 200000, nu = 0.3 for both; u_r = 0 on the axis, the block bottom fixed, the sphere's
 top face moved down by ``--approach`` (default 0.1). The meshes are the r–z sections,
-``mc.meshing.hertz2d_meshes`` (quarter disc on a rectangle) read with x = r, y = z.
+``mc.meshing.hertz2d_meshes`` (quarter disc on a rectangle, the contact-zone spacing h_c up
+to r = 2, i.e. 2 a) read with x = r, y = z.
 
 Reference (Hertz): with F = 2π × the reaction per radian at the block bottom and
 ``1/E* = 2 (1 - nu^2)/E``: ``a = (3 F R / (4 E*))^(1/3)``, ``p0 = 3 F / (2 pi a^2)``,
@@ -23,7 +24,7 @@ pressure ``D_jj lam_j / A_j`` (A_j the area per radian of node j).
 
 Usage::
 
-    python examples/hertz_axisym.py                      # three levels, ALM
+    python examples/hertz_axisym.py                      # levels 4-6 (a/h 34-139), ALM
     python examples/hertz_axisym.py --method mpc --repeat 3 --json out.json
     python examples/hertz_axisym.py --levels 1 2 3 4 --quad
 
@@ -53,8 +54,10 @@ E = 200000.0
 NU = 0.3
 APPROACH = 0.1
 E_STAR = 1.0 / (2.0 * (1.0 - NU**2) / E)
-#: contact-zone cell size h_c of each level (a ≈ 1.02: a / h 4, 8, 16, 33, 67)
-LEVELS = {1: 0.25, 2: 0.125, 3: 0.0625, 4: 0.03125, 5: 0.015625}
+#: contact-zone cell size h_c of each level (a ≈ 1.02: a / h 4, 8, 16, 33, 65, 130)
+LEVELS = {1: 0.25, 2: 0.125, 3: 0.0625, 4: 0.03125, 5: 0.015625, 6: 0.0078125}
+#: the meshes keep h_c up to this distance from the first contact point (2 a), then grow
+R_FINE = 2.0
 
 
 def formulation(method: str):
@@ -63,7 +66,7 @@ def formulation(method: str):
 
 def build_problem(h_c: float, method: str, quad: bool = False):
     """The axisymmetric problem on the level of contact-zone size ``h_c``."""
-    sphere, block = mc.meshing.hertz2d_meshes(h_c, R, quad)
+    sphere, block = mc.meshing.hertz2d_meshes(h_c, R, quad, r_fine=R_FINE)
     ss = mc.Solid(sphere, E=E, nu=NU, name="sphere", axisymmetric=True)
     sb = mc.Solid(block, E=E, nu=NU, name="block", axisymmetric=True)
     bcs = [
@@ -140,7 +143,7 @@ def run_level(level: int, method: str = "alm", repeat: int = 1, quad: bool = Fal
 def main(argv=None) -> list[dict]:
     global APPROACH
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
-    ap.add_argument("--levels", type=int, nargs="+", default=[1, 2, 3], choices=sorted(LEVELS))
+    ap.add_argument("--levels", type=int, nargs="+", default=[4, 5, 6], choices=sorted(LEVELS))
     ap.add_argument("--method", default="alm", choices=["alm", "penalty", "mpc"])
     ap.add_argument("--quad", action="store_true", help="Q1 quadrilaterals")
     ap.add_argument("--approach", type=float, default=APPROACH)

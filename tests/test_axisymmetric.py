@@ -114,7 +114,10 @@ def test_hertz_axisym_converges_to_the_3d_solution():
     for r in recs:
         assert abs(r["sum_2pi_wp"] - r["F"]) < 1e-8 * r["F"]
     assert recs[1]["e_p0"] < recs[0]["e_p0"] < 0.05
-    assert recs[1]["e_a"] < recs[0]["e_a"] < 0.15
+    # the contact radius read between the nodes converges; at the last loaded node it is
+    # within one node spacing (h / a = 0.23 and 0.12)
+    assert recs[1]["e_a_fit"] < recs[0]["e_a_fit"] < 0.05
+    assert all(r["e_a"] < 1.0 / r["a_over_h"] for r in recs)
 
 
 def test_refusals():

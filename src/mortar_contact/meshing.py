@@ -32,11 +32,13 @@ def graded_points(length: float, h_c: float, r_fine: float = 4.0, r_coarse: floa
     return pts * (length / pts[-1])
 
 
-def _coons_quarter_disc(R: float, h_c: float) -> tuple[np.ndarray, np.ndarray]:
-    """Structured quads on {x >= 0, x^2 + (y - R)^2 <= R^2, y <= R}, fine at the origin."""
+def _coons_quarter_disc(R: float, h_c: float,
+                        r_fine: float = 4.0) -> tuple[np.ndarray, np.ndarray]:  # fmt: skip
+    """Structured quads on {x >= 0, x^2 + (y - R)^2 <= R^2, y <= R}, fine at the origin
+    (spacing h_c up to ``r_fine`` from it)."""
     arc = R * np.pi / 4
-    s = graded_points(arc, h_c) / arc  # along the lower arc, from the origin
-    t = graded_points(R, h_c) / R  # along the symmetry edge, from the origin
+    s = graded_points(arc, h_c, r_fine) / arc  # along the lower arc, from the origin
+    t = graded_points(R, h_c, r_fine) / R  # along the symmetry edge, from the origin
 
     def arc_pt(theta):
         return np.stack([R * np.cos(theta), R + R * np.sin(theta)], axis=-1)
@@ -65,11 +67,12 @@ def _coons_quarter_disc(R: float, h_c: float) -> tuple[np.ndarray, np.ndarray]:
     return P.reshape(-1, 2).T.copy(), q
 
 
-def _quarter_disc_mesh(R: float, h_c: float, quad: bool, mirror: bool, names: tuple[str, str, str]):
+def _quarter_disc_mesh(R: float, h_c: float, quad: bool, mirror: bool, names: tuple[str, str, str],
+                       r_fine: float = 4.0):  # fmt: skip
     """Quarter disc of radius R touching the origin, graded towards it: centre (0, R), or
     (0, -R) when ``mirror``. ``names`` = (flat cut through the centre, symmetry edge x = 0,
     arc)."""
-    p, q = _coons_quarter_disc(R, h_c)
+    p, q = _coons_quarter_disc(R, h_c, r_fine)
     if mirror:
         p = p * np.array([[1.0], [-1.0]])
         q = q[::-1].copy()  # reversed node order keeps det J > 0
@@ -89,17 +92,19 @@ def _quarter_disc_mesh(R: float, h_c: float, quad: bool, mirror: bool, names: tu
     )
 
 
-def hertz2d_meshes(h_c: float, R: float = 10.0, quad: bool = False, block: float = 40.0):
+def hertz2d_meshes(h_c: float, R: float = 10.0, quad: bool = False, block: float = 40.0,
+                   r_fine: float = 4.0):  # fmt: skip
     """(cylinder mesh, block mesh) with the boundary names of the shared benchmark; the
-    block is [0, ``block``] x [-``block``, 0] (40 in the benchmark)."""
+    block is [0, ``block``] x [-``block``, 0] (40 in the benchmark). Both bodies have the
+    spacing ``h_c`` up to ``r_fine`` from the first contact point, growing to 3 at 20."""
     if not (np.isfinite(block) and block > 10.0):
         raise ValueError(f"block = {block!r}: the block edge must be a finite number > 10")
     W = float(block)
-    cyl = _quarter_disc_mesh(R, h_c, quad, False, ("cyl_top", "cyl_sym", "cyl_contact"))
-    xb = graded_points(W, h_c)
+    cyl = _quarter_disc_mesh(R, h_c, quad, False, ("cyl_top", "cyl_sym", "cyl_contact"), r_fine)
+    xb = graded_points(W, h_c, r_fine)
     # a node at x = 5, the end of block_contact
     xb = np.sort(np.append(xb[np.abs(xb - 5.0) > 0.3 * h_c], 5.0))
-    yb = -graded_points(W, h_c)[::-1]
+    yb = -graded_points(W, h_c, r_fine)[::-1]
     block = skfem.MeshQuad.init_tensor(xb, yb)
     if not quad:
         block = block.to_meshtri()
