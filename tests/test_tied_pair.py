@@ -43,8 +43,8 @@ def stack(quad, n, method="alm"):
     bcs = [mc.DirichletBC(lo, "bottom", (1,))] + [
         mc.DirichletBC(s, "left", (0,)) for s in (lo, mid, up)
     ]
-    return mc.ContactProblem([lo, mid, up], pairs, dirichlet=bcs,
-                             loads=[mc.TractionLoad(up, "top", (0.0, -P))], method=method)  # fmt: skip
+    load = mc.TractionLoad(up, "top", (0.0, -P))
+    return mc.ContactProblem([lo, mid, up], pairs, dirichlet=bcs, loads=[load], method=method)
 
 
 def plane_strain_exact(X, y0):
@@ -82,8 +82,9 @@ def column(kind, n_lower, n_upper):
     bcs = [mc.DirichletBC(lo, "bottom", (2,))]
     for s in (lo, up):
         bcs += [mc.DirichletBC(s, "x0", (0,)), mc.DirichletBC(s, "y0", (1,))]
-    return mc.ContactProblem([lo, up], [mc.TiedPair(slave=(up, "bottom"), master=(lo, "top"))],
-                             dirichlet=bcs, loads=[mc.TractionLoad(up, "top", (0.0, 0.0, -P))])  # fmt: skip
+    tie = mc.TiedPair(slave=(up, "bottom"), master=(lo, "top"))
+    load = mc.TractionLoad(up, "top", (0.0, 0.0, -P))
+    return mc.ContactProblem([lo, up], [tie], dirichlet=bcs, loads=[load])
 
 
 @pytest.mark.parametrize("kind", ["tet", "hex"])
