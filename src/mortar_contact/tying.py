@@ -332,15 +332,24 @@ def mortar_tie(slave, slave_boundary: str, master, master_boundary: str,
         held = covered & fixed_dofs[s_dofs[:, comp]]
         tied = np.flatnonzero(covered & ~held)
         held = np.flatnonzero(held)
-        W = _shares(adjacency, tied, held)
-        Mt = (M[tied] + W @ M[held]).tocsr()
-        inv = sp.diags(1.0 / D[tied])
+        if held.size:
+            W = _shares(adjacency, tied, held)
+            Mt = (M[tied] + W @ M[held]).tocsr()
+        else:
+            W, Mt = sp.csr_matrix((tied.size, 0)), M[tied].tocsr()
         if transformed is not None:  # u_s = T^T u~ (every node tied, none held)
             from mortar_contact.conditions.mortar_quadratic3 import slave_nodes_transform
 
-            inv = slave_nodes_transform(sf, transformed, n_s, inverse=False) @ inv
-        Pm = (inv @ Mt).tocoo()  # on the master nodes
-        Pf = (-(inv @ W @ sp.diags(D[held]))).tocoo()  # on the prescribed slave nodes
+            inv = slave_nodes_transform(sf, transformed, n_s, inverse=False) @ sp.diags(
+                1.0 / D[tied]
+            )
+            Pm = (inv @ Mt).tocoo()  # on the master nodes
+            Pf = (-(inv @ W @ sp.diags(D[held]))).tocoo()  # on the prescribed slave nodes
+        else:
+            # rows scaled by 1 / D_jj
+            scale = (1.0 / D[tied])[:, None]
+            Pm = sp.coo_matrix(Mt.multiply(scale))
+            Pf = sp.coo_matrix(-(W.multiply(scale)).multiply(D[held][None, :]))
         base = len(np.concatenate(slave_dofs)) if slave_dofs else 0
         rows += [base + Pm.row, base + Pf.row]
         cols += [slave.N + m_dofs[Pm.col, comp], s_dofs[held[Pf.col], comp]]
