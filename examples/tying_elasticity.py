@@ -13,7 +13,8 @@ difference of the top-centre displacement between the tied and the uncut solutio
 ``e_tip_mesh`` the same difference between the uncut meshes of ``n`` and ``n + 2`` cells
 (the size of the discretisation error). ``time_solve_s`` (tied: assembly, tie,
 condensation, sparse direct solve) and ``time_conforming_s`` (the uncut column meshed
-to about the tied system's number of DOFs) are medians of ``--repeat`` warm runs.
+to about the tied system's number of DOFs) are medians of ``--repeat`` warm runs, the two
+taken in turn.
 ``time_problem_tied_s`` and ``time_problem_conforming_s`` are the same comparison through
 ``mc.ContactProblem`` (a ``mc.TiedPair`` against the uncut column of about the same free
 DOFs; building the solids, the bulk assembly, the tie and the solve), with a uniform body
@@ -118,18 +119,28 @@ def _krylov_iterations(problem) -> int | None:
     return int(amg.iterations[-1]) if amg is not None and amg.iterations else None
 
 
-def _timed(fn, *args, repeat: int):
-    fn(*args)
-    times, out = [], None
+def _interleaved(first, second, repeat: int):
+    """``(out_first, median_first, out_second, median_second)`` of ``repeat`` warm runs of
+    the two calls taken in turn (a machine whose speed drifts slows both alike)."""
+    first(), second()
+    ta, tb, a, b = [], [], None, None
     for _ in range(max(repeat, 1)):
         t0 = time.perf_counter()
-        out = fn(*args)
-        times.append(time.perf_counter() - t0)
-    return out, statistics.median(times)
+        a = first()
+        ta.append(time.perf_counter() - t0)
+        t0 = time.perf_counter()
+        b = second()
+        tb.append(time.perf_counter() - t0)
+    return a, statistics.median(ta), b, statistics.median(tb)
 
 
 def run(n: int, repeat: int) -> dict:
-    (up, ut, n_tied), t_tied = _timed(solve_tied, n, repeat=repeat)
+    up, ut, n_tied = solve_tied(n)
+    # a conforming column of about the tied system's size: nz cells along z
+    nz = int(round(n_tied / (3 * (n + 3) ** 2))) - 1
+    (up, ut, n_tied), t_tied, (b_c, _), t_conf = _interleaved(
+        lambda: solve_tied(n), lambda: solve_uncut(n + 2, nz), repeat
+    )
     b_ref, u_ref = solve_uncut(n + 2, 2 * (n + 2))
     b_coarse, u_coarse = solve_uncut(n, 2 * n)
 
@@ -137,18 +148,18 @@ def run(n: int, repeat: int) -> dict:
         return basis.probes(TIP) @ u  # the x component at the top centre
 
     ref = float(tip(b_ref, u_ref)[0])
-    # a conforming column of about the tied system's size: nz cells along z
-    nz = int(round(n_tied / (3 * (n + 3) ** 2))) - 1
-    (b_c, _), t_conf = _timed(solve_uncut, n + 2, nz, repeat=repeat)
     n_conf = int(b_c.N - b_c.get_dofs("bottom").all().size)
     n_tied_free = int(n_tied - 3 * (n + 1) ** 2)  # without the fixed bottom
     # the same through mc.ContactProblem: a TiedPair against a conforming problem of the
     # same size (the bulk assembly, the tie, its elimination and the solve)
-    (pt, rt), t_ptied = _timed(solve_problem, [(1.0, 2.0, n + 2, n + 2), (0.0, 1.0, n, n)],
-                               repeat=repeat)  # fmt: skip
-    n_ptied = int(pt.free.size)
+    tied_parts = [(1.0, 2.0, n + 2, n + 2), (0.0, 1.0, n, n)]
+    n_ptied = int(solve_problem(tied_parts)[0].free.size)
     nz_p = max(int(round(n_ptied / (3 * (n + 3) ** 2))), 1)
-    (pc, _), t_pconf = _timed(solve_problem, [(0.0, 2.0, n + 2, nz_p)], repeat=repeat)
+    (pt, rt), t_ptied, (pc, _), t_pconf = _interleaved(
+        lambda: solve_problem(tied_parts),
+        lambda: solve_problem([(0.0, 2.0, n + 2, nz_p)]),
+        repeat,
+    )
     return dict(
         n_dofs_problem_tied=n_ptied, n_dofs_problem_conforming=int(pc.free.size),
         solver_problem_tied=rt.linear_solver,
