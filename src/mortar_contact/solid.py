@@ -114,6 +114,9 @@ class Solid:
                 f"Solid '{name}': mesh dimension {mesh.dim()} is not supported; allowed: 2, 3"
             )
         _check_finite(f"Solid '{name}' mesh coordinates", mesh.p)
+        from mortar_contact.cells import check_cells
+
+        check_cells(mesh, name)
         if not isinstance(axisymmetric, bool):
             raise ContactInputError(
                 f"Solid '{name}' field 'axisymmetric' = {axisymmetric!r}: allowed True, False"
