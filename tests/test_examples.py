@@ -542,3 +542,28 @@ def test_adaptive_penalty_example_on_its_smallest_case():
     assert adaptive["iterations"][0] == fixed["iterations"][0]
     assert adaptive["total_iterations"] < fixed["total_iterations"]
     assert adaptive["du_rel"] < 1e-8
+
+
+def test_extreme_cases_converge_or_stop_with_a_specific_error():
+    """The fast groups of examples/extreme.py: the unit systems give the same pressure,
+    an initial gap beyond the search reach closes, slave nodes on master vertices and
+    edge midpoints and a row of slivers keep the patch exact, flat and folded cells are
+    refused by name, an initial penetration converges."""
+    from examples import extreme
+
+    recs = extreme.main(["--groups", "unit system", "gap beyond the search reach",
+                         "node positions", "degenerate mesh", "initial penetration"])  # fmt: skip
+    by = {r["case"]: r for r in recs}
+    assert by["m-N-Pa (lengths 1e-3, E 1e6)"]["e_ref"] < 1e-10
+    gap = by["gap 4 elements, approach 0.3 + gap"]
+    assert gap["converged"] and gap["e_p0"] < 0.02
+    assert by["gap 20, no approach"]["n_active"] == 0
+    for case in ("slave nodes on master vertices", "slave nodes on master edge midpoints"):
+        assert by[case]["e_patch"] < 1e-10
+    assert by["a row of slivers (1e-6 thick)"]["e_patch"] < 1e-8
+    assert "is flat" in by["a flat cell in the block"]["outcome"]
+    assert "folded" in by["a folded cell in the block"]["outcome"]
+    for r in recs:
+        assert r["converged"] or r["outcome"].startswith("ContactInputError")
+        assert not r["converged"] or r["finite"]
+    assert all(by[c]["converged"] for c in by if "element, no approach" in c)
