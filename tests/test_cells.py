@@ -53,3 +53,13 @@ def test_a_sliver_is_a_valid_cell():
     inner = np.flatnonzero(np.isclose(p[1], 5 / 6))
     p[1, inner] = 1.0 - 1e-6 / 6  # the last row of cells 1e-6 of the others' height
     mc.Solid(skfem.MeshTri(p, m.t), E=1.0, nu=0.3)
+
+
+@pytest.mark.parametrize("kind", sorted(MESHES))
+def test_perturbed_meshes_pass(kind):
+    """Every vertex moved by up to 15 % of the cell size (warped quadrilateral facets of
+    the hexahedra, whose vertices scikit-fem keeps in index order) is still a valid mesh."""
+    m = MESHES[kind]()
+    h = 1.0 / (6 if kind in ("tri", "quad") else 4)
+    p = m.p + 0.15 * h * np.random.default_rng(1).uniform(-1.0, 1.0, m.p.shape)
+    mc.Solid(type(m)(p, m.t), E=1.0, nu=0.3)

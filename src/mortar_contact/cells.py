@@ -103,12 +103,26 @@ def check_cells(mesh, name: str) -> None:
     fv = mesh.facets[:, inner]
     c0 = centre[:, f2t[0, inner]]
     c1 = centre[:, f2t[1, inner]]
-    a = p[:, fv[0]]
+    xf = p[:, fv]  # (dim, n_facet_vertices, n_facets); scikit-fem sorts them by index
+    a = xf.mean(axis=1)
     if dim == 2:
-        d = p[:, fv[1]] - a
+        d = xf[:, 1] - xf[:, 0]
         n = np.stack([-d[1], d[0]])
+    elif fv.shape[0] == 3:
+        n = np.cross(xf[:, 1] - xf[:, 0], xf[:, 2] - xf[:, 0], axis=0)
     else:
-        n = np.cross(p[:, fv[1]] - a, p[:, fv[2]] - a, axis=0)
+        # a quadrilateral facet, possibly warped, its vertices in index order: its
+        # diagonals are the pairing whose midpoints lie closest (they coincide on a
+        # parallelogram), and their cross product is its mean normal
+        pairings = ((0, 1, 2, 3), (0, 2, 1, 3), (0, 3, 1, 2))
+        gaps = np.stack([np.linalg.norm(xf[:, i] + xf[:, j] - xf[:, k] - xf[:, m], axis=0)
+                         for i, j, k, m in pairings])  # fmt: skip
+        best = np.argmin(gaps, axis=0)
+        n = np.zeros_like(a)
+        for q, (i, j, k, m) in enumerate(pairings):
+            sel = best == q
+            n[:, sel] = np.cross(xf[:, j, sel] - xf[:, i, sel], xf[:, m, sel] - xf[:, k, sel],
+                                 axis=0)  # fmt: skip
     s0 = np.einsum("ij,ij->j", n, c0 - a)
     s1 = np.einsum("ij,ij->j", n, c1 - a)
     same = s0 * s1 > 0
