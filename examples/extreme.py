@@ -9,12 +9,13 @@ degenerate meshes. Every case either converges (with its Newton iterations and, 
 analytic value exists, its error) or stops with a specific error; none may return NaN or
 an answer that is silently wrong.
 
-The base problem is the hertz2d set-up (cylinder R = 10 on a block 40 × 40, E = 200000,
-nu = 0.3, built-in mesh of contact size ``--h``, approach 0.3). ``e_p0`` is the peak
-pressure against the plane-strain Hertz p0 of the computed force, with the contact
-modulus of both bodies; ``e_ref`` the difference from a reference solution of the same
-problem where the case changes only how it is posed (units, an initial offset, the roles
-of the bodies); ``e_patch`` the displacement error of a flat patch test.
+The 3D rows take the hertz3d quarter model on built-in tetrahedra (h_c 0.3, approach
+0.1). The base problem of the others is the hertz2d set-up (cylinder R = 10 on a block
+40 × 40, E = 200000, nu = 0.3, built-in mesh of contact size ``--h``, approach 0.3).
+``e_p0`` is the peak pressure against the Hertz p0 of the computed force (plane strain in
+2D), with the contact modulus of both bodies; ``e_ref`` the difference from a reference
+solution of the same problem where the case changes only how it is posed (units, the
+roles of the bodies); ``e_patch`` the displacement error of a flat patch test.
 
 Usage::
 
@@ -243,11 +244,50 @@ def cases(h: float) -> list[tuple[str, str, object, object]]:
         out.append(("node positions", label, lambda pr=pr: (pr,), measure))
     pr, measure = patch_problem(5, 7, sliver=True)
     out.append(("degenerate mesh", "a row of slivers (1e-6 thick)", lambda pr=pr: (pr,), measure))
+    for ratio in (1e-6, 1.0, 1e6):
+        e_s, e_b = (E * ratio, E) if ratio >= 1 else (E, E / ratio)
+        out.append(("3D moduli ratio", f"E_sphere/E_block = {ratio:g}",
+                    lambda e_s=e_s, e_b=e_b: hertz3d_problem(e_sphere=e_s, e_block=e_b),
+                    lambda pr, r, ss, sb, e_s=e_s, e_b=e_b: hertz3d_e_p0(pr, r, ss, sb, e_s,
+                                                                         e_b)))  # fmt: skip
+    for label, method in (("ALM 1e6 x default", mc.ALM(penalty_factor=1e6)),
+                          ("penalty 1e3 x default", mc.Penalty(penalty_factor=1e5)),
+                          ("MPC", mc.MPC())):  # fmt: skip
+        out.append(("3D parameters", label, lambda m=method: hertz3d_problem(method=m),
+                    lambda pr, r, ss, sb: hertz3d_e_p0(pr, r, ss, sb, E, E)))  # fmt: skip
     for defect in ("flat", "folded"):
         out.append(("degenerate mesh", f"a {defect} cell in the block",
                     lambda d=defect: hertz_problem(h=h, block_mesh=_defective_block(h, d)),
                     None))  # fmt: skip
     return out
+
+
+def hertz3d_problem(h=0.3, e_sphere=E, e_block=E, method="alm", solver="auto"):
+    """The hertz3d quarter model (sphere R = 10 on a block 40^3, built-in tetrahedra of
+    contact size ``h``, approach 0.1) with the two moduli."""
+    sphere, block = mc.meshing3d.hertz3d_meshes(h, "tet")
+    ss = mc.Solid(sphere, E=e_sphere, nu=NU, name="sphere")
+    sb = mc.Solid(block, E=e_block, nu=NU, name="block")
+    bcs = [mc.DirichletBC(sb, "block_bottom"), mc.DirichletBC(ss, "sph_symx", (0,)),
+           mc.DirichletBC(ss, "sph_symy", (1,)), mc.DirichletBC(sb, "block_symx", (0,)),
+           mc.DirichletBC(sb, "block_symy", (1,)),
+           mc.DirichletBC(ss, "sph_top", (2,), -0.1)]  # fmt: skip
+    pair = mc.ContactPair(slave=(ss, "sph_contact"), master=(sb, "block_contact"))
+    if isinstance(method, str):
+        method = {"alm": mc.ALM(), "penalty": mc.Penalty(), "mpc": mc.MPC()}[method]
+    settings = mc.NewtonSettings(linear_solver=solver)
+    return mc.ContactProblem([ss, sb], [pair], bcs, method=method, settings=settings), ss, sb
+
+
+def hertz3d_e_p0(problem, result, ss, sb, e_sphere, e_block) -> dict:
+    """e_p0 against the Hertz p0 of the computed force F (4 × the quarter's reaction),
+    :math:`a = (3FR/4E^*)^{1/3}`, :math:`p_0 = 3F/(2\\pi a^2)`."""
+    fint = problem.internal_force(result.u)
+    bot = sb.boundary_dofs("block_bottom", (2,)) + problem.dof_offset[1]
+    F = 4.0 * float(fint[bot].sum())
+    a = (3 * F * R / (4 * e_star(e_sphere, e_block))) ** (1 / 3)
+    p0 = 3 * F / (2 * np.pi * a**2)
+    return dict(P=F, a=a, e_p0=abs(float(np.max(result.pressure[0])) - p0) / p0)
 
 
 def _defective_block(h: float, defect: str):
