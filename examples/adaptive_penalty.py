@@ -71,8 +71,19 @@ def main(argv=None) -> list[dict]:
     ap.add_argument("--h", type=float, default=0.25, help="contact-zone cell size")
     ap.add_argument("--json")
     args = ap.parse_args(argv)
-    logging.disable(logging.WARNING)  # the small-strain range warnings of the soft body
-    warnings.filterwarnings("ignore")
+    # the small-strain range warnings of the soft body are not printed; both settings are
+    # restored on return (a caller, e.g. a test session, keeps its own)
+    logging.disable(logging.WARNING)
+    try:
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore")
+            return _run(args)
+    finally:
+        logging.disable(logging.NOTSET)
+
+
+def _run(args) -> list[dict]:
+    """The table of :func:`main`."""
     cases = [dict(penalty_factor=f) for f in args.factors]
     cases += [dict(penalty=p) for p in args.penalties]
     print(f"adaptive_penalty: hertz2d h={args.h}, {args.steps} steps, geometry=current")

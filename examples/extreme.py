@@ -311,8 +311,21 @@ def main(argv=None) -> list[dict]:
     ap.add_argument("--groups", nargs="+", help="run only these groups of cases")
     ap.add_argument("--json")
     args = ap.parse_args(argv)
-    warnings.filterwarnings("ignore")
-    logging.getLogger("mortar_contact").propagate = False  # counted per case instead
+    # the package's warnings are counted per case instead of printed; both settings are
+    # restored on return (a caller, e.g. a test session, keeps its own)
+    logger = logging.getLogger("mortar_contact")
+    propagate = logger.propagate
+    logger.propagate = False
+    try:
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore")
+            return _run(args)
+    finally:
+        logger.propagate = propagate
+
+
+def _run(args) -> list[dict]:
+    """The table of :func:`main`."""
     base = _solve(
         lambda: hertz_problem(h=args.h), lambda pr, r, sc, sb: hertz_e_p0(pr, r, sc, sb, E, E)
     )
