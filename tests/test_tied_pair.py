@@ -18,18 +18,9 @@ import skfem
 
 import mortar_contact as mc
 from mortar_contact.errors import ContactInputError
+from tests.test_patch import block
 
 E, NU, P = 1.0e3, 0.3, 7.0
-
-
-def block(y0, y1, nx, ny, quad=False):
-    M = skfem.MeshQuad if quad else skfem.MeshTri
-    m = M.init_tensor(np.linspace(0, 1, nx + 1), np.linspace(y0, y1, ny + 1))
-    return m.with_boundaries({
-        "bottom": lambda x: np.isclose(x[1], y0),
-        "top": lambda x: np.isclose(x[1], y1),
-        "left": lambda x: np.isclose(x[0], 0.0),
-    })  # fmt: skip
 
 
 def stack(quad, n, method="alm"):
@@ -138,8 +129,8 @@ def test_tie_only_problem_builds_no_contact_machinery():
 
 
 def test_tied_pair_refusals():
-    lo = mc.Solid(block(-1, 0, 3, 2), E=E, nu=NU, name="lower")
-    up = mc.Solid(block(0, 1, 4, 2), E=E, nu=NU, name="upper")
+    lo = mc.Solid(block(-1, 0, 3, 2, False), E=E, nu=NU, name="lower")
+    up = mc.Solid(block(0, 1, 4, 2, False), E=E, nu=NU, name="upper")
     with pytest.raises(ContactInputError, match="TiedPair field 'slave'"):
         mc.TiedPair(slave=up, master=(lo, "top"))
     tie = mc.TiedPair(slave=(up, "bottom"), master=(lo, "top"))
@@ -153,7 +144,7 @@ def test_tied_pair_refusals():
     twice = [tie, mc.TiedPair(slave=(up, "bottom"), master=(lo, "top"))]
     with pytest.raises(ContactInputError, match="a slave DOF is tied by two pairs"):
         mc.ContactProblem([lo, up], twice, dirichlet=[mc.DirichletBC(lo, "bottom")])
-    soft = mc.Solid(block(0, 1, 4, 2), material=mc.NeoHookean(E=E, nu=NU), name="soft")
+    soft = mc.Solid(block(0, 1, 4, 2, False), material=mc.NeoHookean(E=E, nu=NU), name="soft")
     with pytest.raises(ContactInputError, match="is hyperelastic; tied pairs take small-strain"):
         mc.ContactProblem([lo, soft], [mc.TiedPair(slave=(soft, "bottom"), master=(lo, "top"))],
                           dirichlet=[mc.DirichletBC(lo, "bottom")])  # fmt: skip

@@ -231,6 +231,19 @@ class _ZoneSchwarz:
         return y
 
 
+def _combined_rows(A, c, R, free):
+    """``(A, c, R)`` with the equilibrium rows combined by a transformed slave basis's
+    ``slave_rows`` P (so that the slave block of P B^T is diagonal and each multiplier has
+    its slot), A applied as an operator; unchanged without one."""
+    if c.slave_rows is None:
+        return A, c, R
+    P = c.slave_rows
+    Pf = rows_on_unknowns(P, free)
+    A0 = A
+    A = sla.LinearOperator(A0.shape, matvec=lambda x: Pf @ (A0 @ x), dtype=float)
+    return A, replace(c, Bt=(P @ c.Bt).tocsr(), slave_rows=None), P @ R
+
+
 class KrylovAMG(DirectCondensed):
     """GMRES on the condensed system with the bulk AMG hierarchy and a contact-zone solve."""
 
@@ -460,15 +473,7 @@ class KrylovAMG(DirectCondensed):
                 return out
         p = self.system
         n = free.shape[0]
-        if c.slave_rows is not None:
-            # a transformed slave basis: combine the equilibrium rows (slave_rows P) so
-            # that the slave block of P B^T is diagonal and each multiplier has its slot
-            P = c.slave_rows
-            Pf = rows_on_unknowns(P, free)
-            A0 = A
-            A = sla.LinearOperator(A0.shape, matvec=lambda x: Pf @ (A0 @ x), dtype=float)
-            R = P @ R
-            c = replace(c, Bt=(P @ c.Bt).tocsr(), slave_rows=None)
+        A, c, R = _combined_rows(A, c, R, free)
         sdof = np.where(c.sdofs >= 0, p.dof_to_free[c.sdofs], -1)
         act = np.flatnonzero(active)
         fr = sdof[act] >= 0
@@ -555,13 +560,7 @@ class KrylovAMG(DirectCondensed):
 
         p = self.system
         n = free.shape[0]
-        if c.slave_rows is not None:
-            P = c.slave_rows
-            Pf = rows_on_unknowns(P, free)
-            A0 = A
-            A = sla.LinearOperator(A0.shape, matvec=lambda x: Pf @ (A0 @ x), dtype=float)
-            R = P @ R
-            c = replace(c, Bt=(P @ c.Bt).tocsr(), slave_rows=None)
+        A, c, R = _combined_rows(A, c, R, free)
         sdof = np.where(c.sdofs >= 0, p.dof_to_free[c.sdofs], -1)
         act, sl = slots(c.normals, sdof, active)
         if act.size == 0:
