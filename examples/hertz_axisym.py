@@ -45,15 +45,14 @@ sys.path.insert(0, str(Path(__file__).resolve().parent))
 
 # hertz2d comes before numpy: it sets one BLAS thread (see there)
 import hertz2d  # noqa: E402
+import hertz3d  # noqa: E402
 import numpy as np  # noqa: E402
 
 import mortar_contact as mc  # noqa: E402
 
-R = 10.0
-E = 200000.0
-NU = 0.3
-APPROACH = 0.1
-E_STAR = 1.0 / (2.0 * (1.0 - NU**2) / E)
+# the problem of hertz3d: its sphere, moduli and approach
+R, E, NU, E_STAR = hertz3d.R, hertz3d.E, hertz3d.NU, hertz3d.E_STAR
+APPROACH = hertz3d.APPROACH
 #: contact-zone cell size h_c of each level (a ≈ 1.02: a / h 4, 8, 16, 33, 65, 130)
 LEVELS = {1: 0.25, 2: 0.125, 3: 0.0625, 4: 0.03125, 5: 0.015625, 6: 0.0078125}
 #: the meshes keep h_c up to this distance from the first contact point (2 a), then grow
