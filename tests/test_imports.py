@@ -4,7 +4,7 @@ import json
 import subprocess
 import sys
 
-HEAVY = ["meshio", "matplotlib", "pyamg", "sympy", "numba"]
+HEAVY = ["meshio", "matplotlib", "tqdm", "pyamg", "sympy", "numba"]
 
 
 def modules_after(code: str) -> set[str]:

@@ -50,6 +50,7 @@ _SUBMODULES = {
     "solvers",
     "io",
     "tying",
+    "plot",
 }
 
 __all__ = sorted(_EXPORTS) + sorted(_SUBMODULES)

@@ -638,23 +638,39 @@ class ContactProblem:
         result.timings = {"setup": t_setup, **phases,
                           "other": max(total - t_setup - sum(phases.values()), 0.0),
                           "total": total}  # fmt: skip
+        log.info("%s", step_summary(result))
         return result
 
-    def solve_history(self, times: Sequence[float]) -> list[StepResult]:
+    def solve_history(self, times: Sequence[float], progress: bool = False) -> list[StepResult]:
         """Solve the steps to the pseudo-times ``times`` in order, each from the converged
         state of the one before; one :class:`StepResult` per step.
+
+        Every step logs one line at ``INFO`` on the ``mortar_contact.problem`` logger
+        (:func:`step_summary`); ``progress=True`` also shows a progress bar (tqdm, the
+        ``progress`` extra).
 
         When a step does not converge, the problem keeps the state of the last converged
         step and the :class:`ConvergenceError` carries ``results`` (the steps done) and
         ``time`` (the pseudo-time of the step that failed)."""
+        times = check_times(times)
+        bar = _progress_bar(len(times)) if progress else None
         results: list[StepResult] = []
-        for t in check_times(times):
-            try:
-                results.append(self.solve(t))
-            except ConvergenceError as exc:
-                exc.results = results
-                exc.time = t
-                raise
+        try:
+            for t in times:
+                try:
+                    results.append(self.solve(t))
+                except ConvergenceError as exc:
+                    exc.results = results
+                    exc.time = t
+                    raise
+                if bar is not None:
+                    r = results[-1]
+                    bar.set_postfix(t=f"{t:.3g}", newton=r.newton_iterations,
+                                    active=sum(int(a.sum()) for a in r.active))  # fmt: skip
+                    bar.update()
+        finally:
+            if bar is not None:
+                bar.close()
         return results
 
     def _check_rigid_motions(self) -> None:
@@ -745,3 +761,29 @@ class ContactProblem:
                     "the coarser surface the slave or refine the master%s (docs/usage.md)",
                     k, pair.slave.boundary, pair.master.boundary, ratio, smooth,
                 )  # fmt: skip
+
+
+def step_summary(result: StepResult) -> str:
+    """One line on a converged step: its pseudo-time, Newton iterations (and sub-steps when
+    it was split), active slave nodes per pair, the last relative residual and its time."""
+    res = [h["res"] for h in result.history if np.isfinite(h.get("res", np.nan))]
+    active = "+".join(str(int(a.sum())) for a in result.active) or "0"
+    split = f" in {result.substeps} sub-steps" if result.substeps > 1 else ""
+    residual = f", residual {res[-1]:.2e}" if res else ""
+    seconds = result.timings.get("total", 0.0)
+    return (
+        f"step t = {result.load_factor:.6g}: {result.newton_iterations} Newton "
+        f"iterations{split}, {active} active slave nodes{residual}, {seconds:.3g} s"
+    )
+
+
+def _progress_bar(total: int):
+    """A tqdm bar of ``total`` steps; a clear error when tqdm is not installed."""
+    try:
+        from tqdm.auto import tqdm
+    except ImportError as exc:
+        raise ContactInputError(
+            "solve_history: progress=True needs tqdm; install it with "
+            "pip install 'mortar_contact[progress]' or pass progress=False"
+        ) from exc
+    return tqdm(total=total, unit="step", desc="load steps")

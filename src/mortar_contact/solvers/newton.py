@@ -932,7 +932,7 @@ def _iterate(system, pdata, st: _State, solver, load_factor, base, kinematics,
         rec = dict(it=len(st.history), res=res, gap=ng, du=du_rel, kinematics=kinematics,
                    n_active=int(trial.sum()), n_changed=changed)  # fmt: skip
         st.history.append(rec)
-        log.info("it %(it)2d (%(kinematics)s) |r| %(res).3e gap %(gap).3e |du| %(du).3e "
+        log.debug("it %(it)2d (%(kinematics)s) |r| %(res).3e gap %(gap).3e |du| %(du).3e "
                  "active %(n_active)d changed %(n_changed)d", rec)  # fmt: skip
         if not np.all(np.isfinite(R)):
             raise ConvergenceError(f"non-finite residual{enf.hint(system, c)}", st.history)
