@@ -122,6 +122,7 @@ def run_case(h_c: float, kind: str, mu: float, delta: float, repeat: int, vtu,
 def main(argv=None) -> list[dict]:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--levels", type=int, nargs="+", default=[1], help="built-in levels")
+    ap.add_argument("--h", type=float, nargs="+", help="built-in meshes of these h_c instead")
     ap.add_argument("--kind", default="tet", choices=["tet", "hex"])
     cattaneo2d.add_friction_arguments(ap, "sphere")
     ap.add_argument("--repeat", type=int, default=0, help="median of N warm histories")
@@ -133,8 +134,10 @@ def main(argv=None) -> list[dict]:
     print(f"{'mesh':>24} {'dofs':>7} {'Q/muP':>6} {'max its':>7} {'t_first':>8} {'e_c':>6} "
           f"{'c_h/h':>6} {'e_q_L2':>7} {'e_L2':>7} {'e_p0':>7}")  # fmt: skip
     records, profiles = [], []
-    for lvl in args.levels:
-        rec, profile = run_case(hertz3d.LEVELS[lvl], args.kind, args.mu, delta, args.repeat,
+    if args.h and not all(h > 0 for h in args.h):
+        ap.error(f"--h {args.h}: every size must be > 0")
+    for h_c in args.h or [hertz3d.LEVELS[lvl] for lvl in args.levels]:
+        rec, profile = run_case(h_c, args.kind, args.mu, delta, args.repeat,
                                 args.vtu, args.push, cattaneo2d.kinematics(args))  # fmt: skip
         records.append(rec)
         profiles.append(profile)

@@ -1,13 +1,17 @@
-"""Stiff and extreme cases of 2D frictionless contact: each case a row with its outcome.
+"""Stiff and extreme cases: each case a row with its outcome.
 
 What it shows: the solvers on the inputs that break contact codes — moduli ratios up to
 1e6 both ways, nearly incompressible bodies (P1 and P2), ALM and penalty parameters far
 from their defaults, initial penetration, gaps beyond the search reach, grazing contact,
 slave/master size ratios 1:10 and 10:1, a curved master, slave nodes on master vertices
 and edges, loads from 1e-12 to 1e3 times the benchmark's, two unit systems, and
-degenerate meshes. Every case either converges (with its Newton iterations and, where an
-analytic value exists, its error) or stops with a specific error; none may return NaN or
-an answer that is silently wrong.
+degenerate meshes; then the same kind of cases on the other routes: Coulomb friction
+(a frictional push with mu up to 1e3 and dissimilar moduli, gross slip at mu = 1e-6 and
+at a moduli ratio of 1e6), Neo-Hookean bodies (moduli ratios, nu = 0.49, friction, an
+approach of twelve elements in one step with step splitting) and P2 tetrahedra in 3D
+(ALM, a moduli ratio, MPC). Every case either converges (with its Newton iterations and,
+where an analytic value exists, its error) or stops with a specific error; none may
+return NaN or an answer that is silently wrong.
 
 The 3D rows take the hertz3d quarter model on built-in tetrahedra (h_c 0.3, approach
 0.1). The base problem of the others is the hertz2d set-up (cylinder R = 10 on a block
@@ -15,7 +19,9 @@ The 3D rows take the hertz3d quarter model on built-in tetrahedra (h_c 0.3, appr
 ``e_p0`` is the peak pressure against the Hertz p0 of the computed force (plane strain in
 2D), with the contact modulus of both bodies; ``e_ref`` the difference from a reference
 solution of the same problem where the case changes only how it is posed (units, the
-roles of the bodies); ``e_patch`` the displacement error of a flat patch test.
+roles of the bodies); ``e_patch`` the displacement error of a flat patch test; ``e_mu``
+the friction ratio |Fx/Fy| against mu in gross slip. Load histories (friction) count the
+Newton iterations of all their steps.
 
 Usage::
 
@@ -56,11 +62,14 @@ def e_star(e1: float, e2: float, nu1: float = NU, nu2: float = NU) -> float:
 
 def hertz_problem(h=H, e_cyl=E, e_block=E, nu=NU, method="alm", approach=APPROACH,
                   offset=0.0, h_block=None, order=1, swap=False, scale=1.0,
-                  block_mesh=None):  # fmt: skip
+                  block_mesh=None, material=None, friction=None, settings=None,
+                  push_steps=1):  # fmt: skip
     """The hertz2d problem: cylinder moved by ``offset`` along y before the step (negative:
     into the block), its top by ``-approach``; lengths times ``scale`` (moduli divided by
     ``scale**2`` when the units change, see the unit case); ``swap``: the block is the
-    slave."""
+    slave. ``material``: a hyperelastic law (class) of both bodies; ``friction``: the
+    pair's law; ``push_steps`` > 1: the approach is a ramp over [0, 1], to be solved in
+    that many steps (a frictional push)."""
     cyl, _ = mc.meshing.hertz2d_meshes(h, R)
     block = block_mesh if block_mesh is not None else mc.meshing.hertz2d_meshes(h_block or h, R)[1]
     if offset:
@@ -74,21 +83,28 @@ def hertz_problem(h=H, e_cyl=E, e_block=E, nu=NU, method="alm", approach=APPROAC
         block = mc.meshing.second_order(block)
         element = skfem.ElementTriP2()
     kw = {} if element is None else {"element": element}
-    sc = mc.Solid(cyl, E=e_cyl, nu=nu, name="cylinder", **kw)
-    sb = mc.Solid(block, E=e_block, nu=nu, name="block", **kw)
+    if material is None:
+        sc = mc.Solid(cyl, E=e_cyl, nu=nu, name="cylinder", **kw)
+        sb = mc.Solid(block, E=e_block, nu=nu, name="block", **kw)
+    else:
+        sc = mc.Solid(cyl, material=material(E=e_cyl, nu=nu), name="cylinder", **kw)
+        sb = mc.Solid(block, material=material(E=e_block, nu=nu), name="block", **kw)
+    ramp = mc.Ramp(0.0, 1.0) if push_steps > 1 else None
     bcs = [
         mc.DirichletBC(sb, "block_bottom"),
         mc.DirichletBC(sc, "cyl_sym", (0,)),
         mc.DirichletBC(sb, "block_sym", (0,)),
-        mc.DirichletBC(sc, "cyl_top", (1,), -approach * scale),
+        mc.DirichletBC(sc, "cyl_top", (1,), -approach * scale, history=ramp),
     ]
     slave, master = (sc, "cyl_contact"), (sb, "block_contact")
     if swap:
         slave, master = master, slave
-    pair = mc.ContactPair(slave=slave, master=master)
+    pair = mc.ContactPair(slave=slave, master=master, friction=friction)
     if isinstance(method, str):
         method = {"alm": mc.ALM(), "penalty": mc.Penalty(), "mpc": mc.MPC()}[method]
-    return mc.ContactProblem([sc, sb], [pair], bcs, method=method), sc, sb
+    pr = mc.ContactProblem([sc, sb], [pair], bcs, method=method, settings=settings)
+    pr.push_steps = push_steps
+    return pr, sc, sb
 
 
 def hertz_e_p0(problem, result, sc, sb, e_cyl, e_block, nu=NU) -> dict:
@@ -147,14 +163,24 @@ def _solve(build, measure=None) -> dict:
     logger.addHandler(handler)
     try:
         problem, *bodies = build()
-        result = problem.solve()
+        steps = getattr(problem, "push_steps", 1)
+        times = getattr(problem, "times", None)
+        if times is None and steps > 1:
+            times = np.linspace(0.0, 1.0, steps + 1)[1:]
+        if times is not None:  # a load history: the last step's state, every step's iterations
+            results = problem.solve_history(times)
+            result = results[-1]
+            its = sum(r.newton_iterations for r in results)
+        else:
+            result = problem.solve()
+            its = result.newton_iterations
     except (ContactInputError, ConvergenceError) as exc:
-        return dict(outcome=f"{type(exc).__name__}: {str(exc).splitlines()[0][:160]}",
+        return dict(outcome=f"{type(exc).__name__}: {str(exc).splitlines()[0][:400]}",
                     converged=False, time_s=time.perf_counter() - t0,
                     warnings=len(handler.messages))  # fmt: skip
     finally:
         logger.removeHandler(handler)
-    rec = dict(outcome="converged", converged=True, newton_iterations=result.newton_iterations,
+    rec = dict(outcome="converged", converged=True, newton_iterations=its,
                time_s=time.perf_counter() - t0, finite=bool(np.all(np.isfinite(result.u))),
                n_active=int(sum(a.sum() for a in result.active)),
                warnings=len(handler.messages),
@@ -255,6 +281,43 @@ def cases(h: float) -> list[tuple[str, str, object, object]]:
                           ("MPC", mc.MPC())):  # fmt: skip
         out.append(("3D parameters", label, lambda m=method: hertz3d_problem(method=m),
                     lambda pr, r, ss, sb: hertz3d_e_p0(pr, r, ss, sb, E, E)))  # fmt: skip
+    # friction: a frictional push (five steps, the half model holds the symmetry line);
+    # e_p0 against Hertz of the computed force, whose pressure friction changes little
+    for label, mu, ratio in (("mu 0.3, equal moduli", 0.3, 1.0),
+                             ("mu 1e3 (full stick)", 1e3, 1.0),
+                             ("mu 0.3, E_cyl/E_block = 1e3", 0.3, 1e3),
+                             ("mu 0.3, E_cyl/E_block = 1e-3", 0.3, 1e-3)):  # fmt: skip
+        e_c, e_b = (E * ratio, E) if ratio >= 1 else (E, E / ratio)
+        out.append(("friction", label, *hz(e_cyl=e_c, e_block=e_b, friction=mc.Coulomb(mu),
+                                           push_steps=5)))  # fmt: skip
+    for label, mu, ratio in (("gross slip, mu 0.3", 0.3, 1.0),
+                             ("gross slip, mu 0.3, E ratio 1e6", 0.3, 1e6),
+                             ("gross slip, mu 1e-6", 1e-6, 1.0)):  # fmt: skip
+        out.append(("friction", label, lambda mu=mu, r=ratio: sliding_blocks(mu, r),
+                    lambda pr, r, *_, mu=mu: slip_ratio_error(r, mu)))  # fmt: skip
+    # finite strain (Neo-Hookean bodies; contact on the current geometry)
+    nh = mc.NeoHookean
+    for label, kw in (("Neo-Hookean, equal moduli", {}),
+                      ("Neo-Hookean, E_cyl/E_block = 1e3", {"e_cyl": E * 1e3}),
+                      ("Neo-Hookean, E_cyl/E_block = 1e-3", {"e_block": E * 1e3}),
+                      ("Neo-Hookean, nu = 0.49", {"nu": 0.49}),
+                      ("Neo-Hookean, nu = 0.49, max_splits 3",
+                       {"nu": 0.49, "settings": mc.NewtonSettings(
+                           geometry="current", normal_variation=True, max_splits=3)}),
+                      ("Neo-Hookean, friction mu 0.3", {"friction": mc.Coulomb(0.3),
+                                                        "push_steps": 5})):  # fmt: skip
+        out.append(("finite strain", label, *hz(material=nh, **kw)))
+    out.append(("finite strain", "Neo-Hookean, approach 3 (12 elements) in one step",
+                hz(material=nh, approach=3.0,
+                   settings=mc.NewtonSettings(geometry="current", normal_variation=True,
+                                              max_splits=4))[0], None))  # fmt: skip
+    for label, kw in (("P2 tetrahedra, ALM", {}),
+                      ("P2 tetrahedra, E_sphere/E_block = 1e3", {"e_sphere": 1e3 * E}),
+                      ("P2 tetrahedra, MPC", {"method": mc.MPC()})):  # fmt: skip
+        e_s = kw.get("e_sphere", E)
+        out.append(("3D quadratic", label, lambda kw=kw: hertz3d_problem(order=2, **kw),
+                    lambda pr, r, ss, sb, e_s=e_s: hertz3d_e_p0(pr, r, ss, sb, e_s,
+                                                                E)))  # fmt: skip
     for defect in ("flat", "folded"):
         out.append(("degenerate mesh", f"a {defect} cell in the block",
                     lambda d=defect: hertz_problem(h=h, block_mesh=_defective_block(h, d)),
@@ -262,12 +325,18 @@ def cases(h: float) -> list[tuple[str, str, object, object]]:
     return out
 
 
-def hertz3d_problem(h=0.3, e_sphere=E, e_block=E, method="alm", solver="auto"):
+def hertz3d_problem(h=0.3, e_sphere=E, e_block=E, method="alm", solver="auto", order=1):
     """The hertz3d quarter model (sphere R = 10 on a block 40^3, built-in tetrahedra of
-    contact size ``h``, approach 0.1) with the two moduli."""
+    contact size ``h``, approach 0.1) with the two moduli; ``order`` 2: P2 tetrahedra on
+    second-order meshes whose contact surface lies on the sphere (tri6 facets)."""
     sphere, block = mc.meshing3d.hertz3d_meshes(h, "tet")
-    ss = mc.Solid(sphere, E=e_sphere, nu=NU, name="sphere")
-    sb = mc.Solid(block, E=e_block, nu=NU, name="block")
+    kw = {}
+    if order == 2:
+        sphere = mc.meshing.second_order(sphere, "sph_contact", (0.0, 0.0, R), R)
+        block = mc.meshing.second_order(block)
+        kw["element"] = skfem.ElementTetP2()
+    ss = mc.Solid(sphere, E=e_sphere, nu=NU, name="sphere", **kw)
+    sb = mc.Solid(block, E=e_block, nu=NU, name="block", **kw)
     bcs = [mc.DirichletBC(sb, "block_bottom"), mc.DirichletBC(ss, "sph_symx", (0,)),
            mc.DirichletBC(ss, "sph_symy", (1,)), mc.DirichletBC(sb, "block_symx", (0,)),
            mc.DirichletBC(sb, "block_symy", (1,)),
@@ -288,6 +357,36 @@ def hertz3d_e_p0(problem, result, ss, sb, e_sphere, e_block) -> dict:
     a = (3 * F * R / (4 * e_star(e_sphere, e_block))) ** (1 / 3)
     p0 = 3 * F / (2 * np.pi * a**2)
     return dict(P=F, a=a, e_p0=abs(float(np.max(result.pressure[0])) - p0) / p0)
+
+
+def sliding_blocks(mu: float, ratio: float = 1.0):
+    """A block (slave, modulus 1e3 ratio) pressed by 0.01 onto another (1e3) over [0, 1],
+    then dragged sideways by 0.05 over [1, 2] into gross slip, Coulomb ``mu``; solved in
+    three steps (t = 1, 1.5, 2)."""
+
+    def block(y0, y1, nx, ny):
+        return skfem.MeshTri.init_tensor(np.linspace(0, 1, nx + 1),
+                                         np.linspace(y0, y1, ny + 1)).with_defaults()  # fmt: skip
+
+    lo = mc.Solid(block(-1.0, 0.0, 6, 4), E=1e3, nu=NU, name="lower")
+    up = mc.Solid(block(0.0, 1.0, 5, 4), E=1e3 * ratio, nu=NU, name="upper")
+    pr = mc.ContactProblem(
+        [lo, up],
+        [mc.ContactPair(slave=(up, "bottom"), master=(lo, "top"), friction=mc.Coulomb(mu))],
+        dirichlet=[mc.DirichletBC(lo, "bottom"),
+                   mc.DirichletBC(up, "top", (1,), -0.01, history=mc.Ramp(0.0, 1.0)),
+                   mc.DirichletBC(up, "top", (0,), 0.05, history=mc.Ramp(1.0, 2.0))],
+    )  # fmt: skip
+    pr.push_steps = 0  # (solved by its own history, see _solve)
+    pr.times = [1.0, 1.5, 2.0]
+    return (pr,)
+
+
+def slip_ratio_error(result, mu: float) -> dict:
+    """|Fx / Fy - mu| / mu of the slave's resultant, and whether every active node slips."""
+    c = result.contact[0]
+    fx, fy = c.resultant
+    return dict(e_mu=abs(abs(fx) / fy - mu) / mu, all_slip=bool(not np.any(c.stick[c.active])))
 
 
 def _defective_block(h: float, defect: str):
@@ -346,7 +445,7 @@ def _run(args) -> list[dict]:
             rec["dP_ref"] = abs(rec["P"] - base_force(args.h)) / base_force(args.h)
         rec.pop("_u", None), rec.pop("_p", None)
         err = ", ".join(f"{k} {v:.2e}" for k, v in rec.items()
-                        if k in ("e_p0", "e_ref", "e_patch", "dP_ref"))  # fmt: skip
+                        if k in ("e_p0", "e_ref", "e_patch", "dP_ref", "e_mu"))  # fmt: skip
         out = "converged" if rec["converged"] else rec["outcome"].split(":")[0]
         its = rec.get("newton_iterations", "")
         if rec.get("a_over_h") is not None and "e_p0" not in rec:

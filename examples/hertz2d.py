@@ -46,7 +46,7 @@ from pathlib import Path
 
 # One BLAS thread unless the caller sets one: numpy and scipy each bundle their own
 # OpenBLAS, whose idle threads spin against each other on a small machine (docs/usage.md,
-# "Threads"; measured in docs/benchmarks.md). The plain elastic solve it is compared with
+# "Threads"; measured in docs/studies.md). The plain elastic solve it is compared with
 # runs under the same setting. Once numpy is loaded the setting no longer takes effect.
 if "OPENBLAS_NUM_THREADS" not in os.environ and "numpy" not in sys.modules:
     os.environ["OPENBLAS_NUM_THREADS"] = "1"
@@ -309,8 +309,10 @@ def small_strain_difference(load, method: str, rec: dict) -> float:
 
 
 def run_case(load, method: str, repeat: int = 1, vtu: str | None = None,
-             name: str = "hertz2d") -> dict:  # fmt: skip
-    """Solve one mesh; ``load()`` returns (cylinder mesh, block mesh or None)."""
+             name: str = "hertz2d", profile: bool = False) -> dict:  # fmt: skip
+    """Solve one mesh; ``load()`` returns (cylinder mesh, block mesh or None).
+    ``profile``: the record also carries the sorted slave abscissae, tributary lengths
+    and nodal pressures (``slave_x``, ``slave_w``, ``slave_p``)."""
     cyl, block = load()
     t0 = time.perf_counter()
     problem, sc, sb = build_problem(cyl, block, method)
@@ -342,6 +344,9 @@ def run_case(load, method: str, repeat: int = 1, vtu: str | None = None,
     rec["time_jit_s"] = max(t_first - rec["time_solve_s"], 0.0)
     rec.update(hertz_errors(problem, result, sc, sb))
     rec["residual_history"] = [h["res"] for h in result.history]
+    if profile:
+        x, w, p, _ = slave_pressures(problem, result)
+        rec.update(slave_x=x.tolist(), slave_w=w.tolist(), slave_p=p.tolist())
     write_vtu(result, vtu, name)
     return rec
 
@@ -568,7 +573,7 @@ loaded slave node; _f: the same from the force-consistent pressure (internal for
 length). The pressure is the nominal one (force per reference length). e_L2 need not fall
 with every refinement: Hertz's pressure ends in a square root at x = a, and most of e_L2^2
 comes from the one node next to it (column 'edge'), whose error is set by where that node
-falls within its element (docs/benchmarks.md). ripple: max - min of (p - p_Hertz) / p0 over
+falls within its element (docs/studies.md). ripple: max - min of (p - p_Hertz) / p0 over
 x <= 0.8 a (the oscillation at the node spacing of a coarse master; the record's
 ripple_zone takes the whole zone x <= a, where the square-root edge adds its own error)."""
 

@@ -29,6 +29,7 @@ Usage::
 from __future__ import annotations
 
 import argparse
+import json
 import sys
 import time
 from pathlib import Path
@@ -81,6 +82,36 @@ def converged_pressure(x: np.ndarray, p: np.ndarray, k: int = EDGE_NODES):
     return value, float(-c[0] / c[1])
 
 
+#: the stored converged pressure the report reads (``--write-reference``)
+REFERENCE = Path(__file__).resolve().parent.parent / "docs" / "data" / "hertz2d_reference.json"
+
+
+def write_reference(path: str | Path, ref: dict, a_truth: float, reference_h: float,
+                    edge_nodes: int, command: str) -> None:  # fmt: skip
+    """Store the converged slave pressure of ``ref`` (nodes with x <= 2 a, where it ends)
+    with what made it: the reference mesh size, its DOFs and time, the edge fit."""
+    a = ref["errors"]["a"]
+    keep = ref["x"] <= 2.0 * a
+    data = dict(
+        command=command, reference_h=reference_h, n_dofs=ref["n_dofs"],
+        time_s=round(ref["time_s"], 2), edge_nodes=edge_nodes, a=a, p0=ref["errors"]["p0"],
+        a_truth=a_truth, x=ref["x"][keep].tolist(), p=ref["p"][keep].tolist(),
+    )  # fmt: skip
+    Path(path).parent.mkdir(parents=True, exist_ok=True)
+    Path(path).write_text(json.dumps(data, indent=0))
+    print(f"wrote {path}")
+
+
+def load_reference(path: str | Path = REFERENCE):
+    """The stored converged pressure: ``(p(s), breaks, data)`` with the point-value
+    function of :func:`converged_pressure`, the abscissae where it is not smooth (its
+    nodes and the fitted edge) and the stored record."""
+    data = json.loads(Path(path).read_text())
+    x, p = np.asarray(data["x"]), np.asarray(data["p"])
+    truth, edge = converged_pressure(x, p, data["edge_nodes"])
+    return truth, np.append(x, edge), data
+
+
 def compare(mesh: dict, truth, breaks: np.ndarray, a: float, p0: float) -> dict:
     """e_L2 (SPEC section 4 weights, nodes x <= 1.5 a) of the discrete, the sampled
     converged and the Hertz pressures against each other, and of the converged pressure
@@ -120,6 +151,13 @@ def main(argv=None) -> list[dict]:
     ap.add_argument("--edge-nodes", type=int, default=EDGE_NODES)
     ap.add_argument("--json", help="write one record per mesh to this file")
     ap.add_argument("--vtu", metavar="DIR", help="write every solution as VTU files to DIR")
+    ap.add_argument(
+        "--write-reference",
+        metavar="FILE.json",
+        nargs="?",
+        const=str(REFERENCE),
+        help=f"store the converged pressure (default {REFERENCE.name} in docs/data)",
+    )
     args = ap.parse_args(argv)
     ref = solve_profile(*mc.meshing.hertz2d_meshes(args.reference_h), args.vtu,
                         f"reference_h{args.reference_h:g}")  # fmt: skip
@@ -127,6 +165,12 @@ def main(argv=None) -> list[dict]:
     ref_e = ref["errors"]
     print(f"reference: built-in h_c = {args.reference_h}, {ref['n_dofs']} DOFs, "
           f"{ref['time_s']:.1f} s; a_truth / a = {a_truth / ref_e['a']:.5f}")  # fmt: skip
+    if args.write_reference:
+        command = "python examples/hertz2d_truth.py " + " ".join(argv or sys.argv[1:])
+        write_reference(args.write_reference, ref, a_truth, args.reference_h,
+                        args.edge_nodes, command)  # fmt: skip
+        if not args.mesh:
+            return []
     sources = args.mesh or [hertz2d.LEVELS[k] for k in args.levels]
     print(f"{'mesh':>22} {'e_L2':>7} {'truth':>7} {'vs tr.':>7} | no edge node: {'e_L2':>6} "
           f"{'truth':>6} {'vs tr.':>6} | edge x/a  disc. Hertz truth | truth made nodal: "

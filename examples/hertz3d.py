@@ -75,7 +75,7 @@ LEVELS = {1: 0.2, 2: 0.125, 3: 0.085}
 CORE = 1.3
 GROWTH = 1.5
 #: default block (master) cell size over the sphere's: tetrahedra carry an error of their
-#: own in the block (docs/benchmarks.md), which a finer block lowers; hexahedra do not
+#: own in the block (docs/studies.md), which a finer block lowers; hexahedra do not
 MASTER_RATIO = {"tet": 0.5, "hex": 1.0}
 #: built-in block with a master ratio below 1: its own core / a_d (just beyond the
 #: contact radius) and growth, so that the finer master stays affordable

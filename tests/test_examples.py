@@ -567,3 +567,96 @@ def test_extreme_cases_converge_or_stop_with_a_specific_error():
         assert r["converged"] or r["outcome"].startswith("ContactInputError")
         assert not r["converged"] or r["finite"]
     assert all(by[c]["converged"] for c in by if "element, no approach" in c)
+
+
+def test_hertz3d_gmsh_writes_a_mesh_hertz3d_solves(tmp_path):
+    """The unstructured sphere-on-block recipe at a coarse size: both bodies' groups are
+    there and hertz3d converges on the file with balanced reactions."""
+    pytest.importorskip("gmsh")
+    from examples import hertz3d, hertz3d_gmsh
+
+    (rec,) = hertz3d_gmsh.main(["--h", "0.5", "--out", str(tmp_path)])
+    (out,) = hertz3d.main(["--mesh", rec["path"]])
+    assert out["converged"] and out["dP_rel"] < 1e-8 and out["e_p0"] < 0.1
+
+
+def test_cattaneo3d_on_a_coarse_builtin_mesh():
+    """cattaneo3d at h_c 0.5: the pull reaches Q near q mu P and a stick zone remains."""
+    from examples import cattaneo3d
+
+    (rec,) = cattaneo3d.main(["--h", "0.5"])
+    assert 0.4 < rec["Q_over_muP"] < 0.6
+    assert 0.0 < rec["c_h"] < rec["a"] and rec["e_c"] < 0.1
+
+
+def test_report_writes_its_page_on_the_smallest_setting(tmp_path):
+    """examples/report.py on the built-in level-1 meshes, one warm run, a short ironing
+    history: the page carries the command, every row's numbers as the records have them
+    (ALM and MPC with the same errors, the stored reference's error beside Hertz's), and
+    the plot."""
+    pytest.importorskip("matplotlib")
+    from examples import report
+
+    md, png = tmp_path / "page.md", tmp_path / "plot.png"
+    args = ["--builtin", "--only", "hertz2d", "cattaneo2d", "ironing2d", "--levels", "b1",
+            "--repeat", "1", "--t-end", "0.2", "--no-extreme", "--out", str(md),
+            "--plot", str(png)]  # fmt: skip
+    recs = report.main(args)
+    page = md.read_text()
+    assert "python examples/report.py " + " ".join(args) in page
+    assert png.stat().st_size > 10_000
+    by = {(r["benchmark"], r["method"]): r for r in recs}
+    assert set(by) == {("hertz2d", m) for m in ("alm", "penalty", "mpc")} | {
+        ("cattaneo2d", "alm"), ("ironing2d", "alm")}  # fmt: skip
+    assert all(r["error"] == "" for r in recs)
+    alm, mpc = by[("hertz2d", "alm")], by[("hertz2d", "mpc")]
+    for key in ("e_p0", "e_L2", "e_L2_ref", "e_L2_ref_dual"):
+        assert abs(alm[key] - mpc[key]) < 1e-10
+    assert 0 < alm["e_L2_ref"] < 0.05 and 0 < alm["e_p0_ref"] < 0.01
+    row = (f"| b1 | {alm['n_dofs']} | alm | 1 | {report._s(alm, 'time_first_s')} | "
+           f"{report._s(alm, 'time_solve_s')} | {report._mb(alm)} | "
+           f"{100 * alm['e_p0']:.2f} % | {100 * alm['e_L2']:.2f} % |")  # fmt: skip
+    assert row in page
+    assert by[("cattaneo2d", "alm")]["e_q_L2"] < 0.2
+    assert by[("ironing2d", "alm")]["n_steps"] == 4
+
+
+@pytest.mark.slow
+def test_every_extreme_case_converges_or_stops_with_a_specific_error():
+    """All of examples/extreme.py (about 80 s): the outcome of every case, and the numbers
+    that must hold where an exact or analytic value exists."""
+    from examples import extreme
+
+    recs = extreme.main([])
+    by = {(r["group"], r["case"]): r for r in recs}
+    for r in recs:
+        assert r["converged"] or r["outcome"].split(":")[0] in ("ContactInputError",
+                                                                "ConvergenceError")  # fmt: skip
+        assert not r["converged"] or r["finite"]
+    group = lambda g: [r for r in recs if r["group"] == g]  # noqa: E731
+    assert all(r["converged"] and r["e_p0"] < 0.1 for r in group("moduli ratio"))
+    base = by[("ALM parameter", "1 x default")]["e_p0"]
+    assert all(abs(r["e_p0"] - base) < 1e-10 for r in group("ALM parameter"))
+    pen = by[("penalty parameter", "1e+06 x default")]
+    assert not pen["converged"] and "penalty" in pen["outcome"]
+    assert abs(by[("penalty parameter", "1000 x default")]["e_p0"] - base) < 1e-4
+    # P2 bodies stay within 12 % up to nu = 0.4999; P1 locks (the peak several times p0)
+    for nu in ("0.49", "0.499", "0.4999"):
+        assert by[("Poisson ratio", f"nu = {nu}, P2")]["e_p0"] < 0.12
+    assert by[("Poisson ratio", "nu = 0.4999, P1")]["e_p0"] > 1.0
+    assert by[("unit system", "m-N-Pa (lengths 1e-3, E 1e6)")]["e_ref"] < 1e-10
+    assert all(r["e_patch"] < 1e-8 for r in group("node positions"))
+    slip = [r for r in group("friction") if "gross slip" in r["case"]]
+    assert len(slip) == 3 and all(r["e_mu"] < 1e-8 and r["all_slip"] for r in slip)
+    assert all(r["converged"] for r in group("friction"))
+    one_step = by[("finite strain", "Neo-Hookean, nu = 0.49")]
+    assert not one_step["converged"] and "max_splits" in one_step["outcome"]
+    assert by[("finite strain", "Neo-Hookean, nu = 0.49, max_splits 3")]["converged"]
+    assert all(r["converged"] for r in group("finite strain") if r is not one_step)
+    quad = group("3D quadratic")
+    assert all(r["converged"] and r["e_p0"] < 0.02 for r in quad)
+    assert abs(quad[0]["e_p0"] - quad[2]["e_p0"]) < 1e-8  # MPC = ALM
+    assert all(r["e_p0"] < 0.05 for r in group("3D moduli ratio") + group("3D parameters"))
+    for defect in ("flat", "folded"):
+        rec = by[("degenerate mesh", f"a {defect} cell in the block")]
+        assert rec["outcome"].startswith("ContactInputError")

@@ -338,3 +338,19 @@ def test_follower_load_stiffness_matches_finite_differences(kind):
     assert np.linalg.norm(K @ v - fd) <= 1e-7 * np.linalg.norm(K @ v)
     f_bulk, K_bulk = system.internal_force_and_tangent(u)
     assert abs((K - K_bulk) - (K - K_bulk).T).max() > 1e-6  # the load stiffness is there
+
+
+def test_a_failed_finite_strain_step_says_how_to_split_it():
+    """A nearly incompressible Neo-Hookean cylinder (nu = 0.49) pressed by 0.3 in one step:
+    without step splitting Newton's method does not converge and the error names
+    max_splits; with max_splits=3 the step converges in two halves."""
+    from examples import extreme
+    from mortar_contact.errors import ConvergenceError
+
+    pr, _, _ = extreme.hertz_problem(material=mc.NeoHookean, nu=0.49)
+    with pytest.raises(ConvergenceError, match="max_splits=3"):
+        pr.solve()
+    assert pr.load_factor == 0.0
+    settings = mc.NewtonSettings(geometry="current", normal_variation=True, max_splits=3)
+    r = extreme.hertz_problem(material=mc.NeoHookean, nu=0.49, settings=settings)[0].solve()
+    assert r.converged and r.substeps >= 2

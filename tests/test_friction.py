@@ -627,3 +627,33 @@ def test_one_step_and_ten_steps_and_a_corner_wrapping_slave(geometry):
     np.testing.assert_allclose(rw.u, rt.u, rtol=0, atol=1e-10 * np.abs(rt.u).max())
     side = ~np.isclose(rw.contact[0].X[:, 1], 0.0)
     assert not rw.contact[0].active[side].any() and not np.any(rw.contact[0].tangential[side])
+
+
+def test_a_round_off_tangent_column_is_held():
+    """free_tangents: a tangent whose force on the free DOFs is round-off (a held slave
+    node above a held master node; 1e-17 where the normal column is 0.16) carries no
+    multiplier, while a genuine tangent of the same node is free."""
+    import scipy.sparse as sp
+
+    from mortar_contact.solvers.friction import free_tangents
+
+    Fn = sp.csc_matrix(np.array([[0.16, 0.16], [0.0, 0.0], [0.0, 0.0]]))
+    Ft = sp.csc_matrix(np.array([[0.0, 0.0], [1.4e-17, 0.0], [0.0, 0.05]]))
+    np.testing.assert_array_equal(free_tangents(Fn, Ft, 1), [[False], [True]])
+
+
+def test_neo_hookean_frictional_push_on_a_half_model():
+    """A Neo-Hookean cylinder pressed onto its block with Coulomb friction in five steps,
+    the half model's symmetry line through the first slave node (held along its tangent,
+    as is the master node below it): every step converges, and with equal moduli the
+    pressure is the frictionless one to within the locked-in traction's effect (Hertz's
+    p0 within 0.5 %)."""
+    from examples import extreme
+
+    pr, sc, sb = extreme.hertz_problem(material=mc.NeoHookean, friction=mc.Coulomb(0.3),
+                                       push_steps=5)  # fmt: skip
+    results = pr.solve_history([0.2, 0.4, 0.6, 0.8, 1.0])
+    c = results[-1].contact[0]
+    assert np.all(np.isfinite(results[-1].u)) and c.active.sum() > 4
+    rec = extreme.hertz_e_p0(pr, results[-1], sc, sb, extreme.E, extreme.E)
+    assert rec["e_p0"] < 5e-3

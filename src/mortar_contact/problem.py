@@ -573,9 +573,16 @@ class ContactProblem:
         saved = (self.u, self.multipliers, self.tangential_multipliers, self.load_factor)
         try:
             return self._solve_split(float(load_factor), self.settings.max_splits)
-        except ConvergenceError:
+        except ConvergenceError as exc:
             # the state from before the step, whichever sub-steps converged
             (self.u, self.multipliers, self.tangential_multipliers, self.load_factor) = saved
+            if self.settings.max_splits == 0 and any(s.finite_strain for s in self.solids):
+                raise ConvergenceError(
+                    f"{exc.reason}; a finite-strain step that is too large for Newton's "
+                    "method converges in parts: NewtonSettings(max_splits=3) halves a "
+                    "failing step, or solve_history(times) takes smaller steps",
+                    exc.history,
+                ) from exc
             raise
 
     def _solve_split(self, load_factor: float, splits: int) -> StepResult:

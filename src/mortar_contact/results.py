@@ -24,7 +24,9 @@ import numpy as np
 class ContactResult:
     """Contact state of one slave/master pair at a converged step.
 
-    Attributes (arrays per slave node, ``n`` = number of slave surface nodes)
+    The arrays are per slave node (``n`` = number of slave surface nodes).
+
+    Attributes
     ----------
     slave, master : str
         Names of the slave and master boundaries (``"a+b"`` for a master of several).

@@ -92,7 +92,8 @@ def free_tangents(Fn: sp.spmatrix, Ft: sp.spmatrix, nt: int) -> np.ndarray:
     ``Fn`` (n_free, n) and ``Ft`` (n_free, n nt, column nt j + a) are the force
     operators on the free DOFs. Per node, Gram–Schmidt on the Gram matrix of its columns
     (normal, then the tangents): a column is independent when its part orthogonal to the
-    earlier independent ones keeps more than 1e-6 of its length."""
+    earlier independent ones keeps more than 1e-6 of its length and of the length of the
+    node's normal column."""
     Fn, Ft = sp.csc_matrix(Fn), sp.csc_matrix(Ft)
     n = Fn.shape[1]
     cols = [Fn] + [Ft[:, a::nt] for a in range(nt)]
@@ -111,7 +112,10 @@ def free_tangents(Fn: sp.spmatrix, Ft: sp.spmatrix, nt: int) -> np.ndarray:
             Gpp = np.where(both, G[:, :k, :k], 0.0) + np.eye(k)[None] * ~P[:, :, None]
             g = np.where(P, G[:, :k, k], 0.0)
             r2 -= np.einsum("ja,ja->j", g, np.linalg.solve(Gpp, g[:, :, None])[:, :, 0])
-        indep[:, k] = (gkk > 0) & (r2 > 1e-12 * gkk)
+        # relative to the larger of its own and the node's normal column: a tangent whose
+        # force on the free DOFs is round-off (a held node above a held master node) is
+        # not independent however small its own length
+        indep[:, k] = (gkk > 0) & (r2 > 1e-12 * np.maximum(gkk, G[:, 0, 0]))
     return indep[:, 1:]
 
 

@@ -11,12 +11,19 @@ from mortar_contact.errors import ContactInputError
 class NewtonSettings:
     """Semi-smooth Newton with active-set update.
 
-    mode : ``"full"`` (active set updated in every iteration) or ``"nested"`` (frozen
+    Parameters
+    ----------
+    mode
+        ``"full"`` (active set updated in every iteration) or ``"nested"`` (frozen
         active set inside a Newton loop, at most ``max_passes`` outer passes).
-    tol_residual : force residual relative to the step's reference force.
-    tol_gap : nodal gap residual of the active set relative to the slave element size.
-    tol_displacement : last correction relative to the displacement.
-    geometry : ``"reference"`` (default): D, M and the gap of the undeformed
+    tol_residual
+        force residual relative to the step's reference force.
+    tol_gap
+        nodal gap residual of the active set relative to the slave element size.
+    tol_displacement
+        last correction relative to the displacement.
+    geometry
+        ``"reference"`` (default): D, M and the gap of the undeformed
         configuration, the gap linear in u (:math:`\\tilde g(u) = \\tilde g(X) + B\\,u`):
         the geometrically linear contact of small-strain theory, consistent with the
         linear bulk (patch tests exact for any moduli and lateral strain, a converged
@@ -25,13 +32,15 @@ class NewtonSettings:
         non-penetration of the displaced surfaces and their relative sliding; with
         ``normal_variation=True`` the finite-deformation kinematics). See
         ``docs/usage.md``, "Kinematics".
-    normal_variation : nodal normals of the current configuration, with their consistent
+    normal_variation
+        nodal normals of the current configuration, with their consistent
         linearisation (finite-deformation kinematics, only with ``geometry="current"``:
         the multiplier is then the Cauchy pressure on the turned interface). Otherwise
         (default) the normals are those of the reference configuration, fixed within and
         between steps. Either way a slave node's normal weights its facets by their
         covered area (:mod:`mortar_contact.conditions.normals`).
-    normals : where the reference normals come from. ``"master"``: the master's normals
+    normals
+        where the reference normals come from. ``"master"``: the master's normals
         projected onto each slave node through the mortar operator,
         :math:`n_j \\propto -\\sum_l M_{jl}\\,\\hat n_l` (the slave normal where no master
         covers the node); with ``geometry="reference"`` the contact force acts along the
@@ -39,21 +48,25 @@ class NewtonSettings:
         surface's own nodal normals. None (default): ``"master"`` with
         ``geometry="reference"``, ``"slave"`` with ``geometry="current"``
         (:attr:`normal_source` is the resolved value).
-    active_check_factor : in the first iteration of a step, slave nodes with a nodal gap
+    active_check_factor
+        in the first iteration of a step, slave nodes with a nodal gap
         below this fraction of their element size, or below half the step's largest
         prescribed displacement increment, are predicted active.
-    search_radius : one reach for all slave segments, along the normal and along the
+    search_radius
+        one reach for all slave segments, along the normal and along the
         surface; None gives each slave segment its length plus 1.5 times the largest
         prescribed displacement increment of the step along the normal, and a quarter of
         its length plus that increment along the surface.
-    linear_solver : ``"interface"`` (bulk factorised once with the contact-surface DOFs
+    linear_solver
+        ``"interface"`` (bulk factorised once with the contact-surface DOFs
         last; Newton iterates on the dense interface system), ``"direct"`` (condensed sparse
         system factorised in every iteration), ``"amg"`` (GMRES with a smoothed aggregation
         preconditioner, dual multipliers only) or ``"auto"`` (amg for 3D problems with more
         than 3000 free DOFs and dual multipliers, 20000 with a penalty of 1e5 E/h or
         more; else interface when there are contact pairs and at most
         min(4000, 4 sqrt(n_free)) free surface DOFs; direct otherwise).
-    max_splits : a load step that does not converge is split in two halves, each solved
+    max_splits
+        a load step that does not converge is split in two halves, each solved
         from the last converged state (and split again when it fails), down to this many
         levels (a step becomes at most 2**max_splits sub-steps); 0 (default): no splitting.
         The result of a split step is that of its end; ``StepResult.substeps`` counts its
