@@ -25,7 +25,7 @@ def block2d(y0, y1, n, quad=False):
     return m.with_boundaries({"top_right": lambda x: np.isclose(x[1], y1) | np.isclose(x[0], 1.0)})
 
 
-def readme_problem(slave: str, E=1000.0, settings=None, quad=False):
+def readme_problem(slave: str, E=1000.0, settings=None, quad=False, method="alm"):
     """The README's usage problem; ``slave`` names the lower block's slave boundary."""
     lower = mc.Solid(block2d(-1.0, 0.0, 4, quad), E=E, nu=0.3, name="lower")
     upper = mc.Solid(block2d(0.0, 1.0, 7, quad), E=E, nu=0.3, name="upper")
@@ -39,6 +39,7 @@ def readme_problem(slave: str, E=1000.0, settings=None, quad=False):
         ],
         loads=[mc.TractionLoad(upper, "top", (0.0, -P))],
         settings=settings,
+        method=method,
     )
 
 
@@ -126,7 +127,7 @@ def sloped_meshes(n_lower, n_upper):
     return mapped(n_lower, True), mapped(n_upper, False)
 
 
-def sloped_problem(E, settings=None):
+def sloped_problem(E, settings=None, method="alm"):
     """Every node held in x, the lower block fixed below, a downward traction P_s on the
     upper top: the interface force has the vertical component P_s per unit width, so the
     pressure per reference length is P_s (its normal turns under the vertical strain)."""
@@ -143,6 +144,7 @@ def sloped_problem(E, settings=None):
         ],
         loads=[mc.TractionLoad(up, "top", (0.0, -1e11))],
         settings=settings,
+        method=method,
     )
 
 
@@ -179,7 +181,8 @@ def rotate(mesh, angle):
 ANGLE = np.radians(20.0)
 
 
-def inclined_problem(E_slave, E_master, nu=0.3, angle=ANGLE, p=1.0, settings=None):
+def inclined_problem(E_slave, E_master, nu=0.3, angle=ANGLE, p=1.0, settings=None,
+                     method="alm"):  # fmt: skip
     """The patch test of a tri slave block [0, 1]^2 (4 x 4 cells) on a quad master block
     [0, 1] x [-1, 0] (3 x 3), rotated by ``angle``: pressure p on the slave top and on the
     master bottom, the rigid motions held by prescribing the exact displacement at three
@@ -231,6 +234,7 @@ def inclined_problem(E_slave, E_master, nu=0.3, angle=ANGLE, p=1.0, settings=Non
             mc.TractionLoad(ms, "bottom", tuple(p * n_t)),
         ],
         settings=settings,
+        method=method,
     )
     return pr, np.concatenate(exact)
 

@@ -163,3 +163,50 @@ def test_mpc_refuses_friction_and_standard_multipliers():
     with pytest.raises(ContactInputError, match="allowed 'alm', 'penalty' or 'mpc'"):
         mc.ContactProblem([lo, up], [pair], dirichlet=[mc.DirichletBC(lo, "bottom")],
                           method="lagrange")  # fmt: skip
+
+
+@pytest.mark.parametrize(
+    "E_slave, E_master, nu",
+    [(10.0, 10.0, 0.3), (1000.0, 10.0, 0.0), (10.0, 1000.0, 0.0)],
+    ids=["soft", "stiff-on-soft", "soft-on-stiff"],
+)
+def test_mpc_inclined_nonmatching_patch_is_exact(E_slave, E_master, nu):
+    """The 20-degree patch (tri slave on a quad master, non-matching, strains up to 9 %):
+    MPC eliminates the slave DOF along the larger normal component of each node, which on
+    a slope is neither x nor y alone, and reproduces the exact field and the applied
+    traction to round-off, as ALM does."""
+    from tests.test_kinematics import inclined_problem
+
+    pr, exact = inclined_problem(E_slave, E_master, nu, method="mpc")
+    r = pr.solve()
+    u = r.u[pr.node_dofs]
+    assert np.abs(u - exact).max() <= 1e-10 * np.abs(exact).max()
+    np.testing.assert_allclose(r.pressure[0], 1.0, rtol=1e-10)
+    assert r.active[0].all()
+
+
+def test_mpc_corner_wrapping_slave_gives_the_solution_of_the_top_alone():
+    """A slave boundary that wraps the block's corner (top and side; only the top
+    touches): MPC gives the solution of the top alone, the side nodes inactive."""
+    from tests.test_kinematics import P, readme_problem
+
+    rt = readme_problem("top", method="mpc").solve()
+    wrap = readme_problem("top_right", method="mpc")
+    rw = wrap.solve()
+    np.testing.assert_allclose(rw.u, rt.u, rtol=0, atol=1e-10 * np.abs(rt.u).max())
+    X = wrap.X[wrap.surface_nodes(wrap.pairs[0].slave)]
+    on_top = np.isclose(X[:, 1], 0.0)
+    np.testing.assert_allclose(rw.pressure[0][on_top], P, rtol=1e-10)
+    assert not rw.active[0][~on_top].any()
+
+
+@pytest.mark.parametrize("steps", [1, 10])
+def test_mpc_sloped_patch_same_pressure_in_one_step_and_in_ten(steps):
+    """The sloped patch under a 10 % vertical strain: the same pressure per reference
+    length in one load step and in ten."""
+    from tests.test_kinematics import sloped_problem
+
+    pr = sloped_problem(7.6e11, method="mpc")
+    for k in range(1, steps + 1):
+        r = pr.solve(k / steps)
+    np.testing.assert_allclose(r.pressure[0], 1e11, rtol=1e-10)
