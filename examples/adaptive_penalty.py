@@ -109,5 +109,8 @@ def _run(args) -> list[dict]:
     return records
 
 
+# %%
 if __name__ == "__main__":
-    main()
+    from cli import script_arguments
+
+    main(script_arguments())

@@ -122,5 +122,8 @@ def main(argv=None) -> list[dict]:
     return records
 
 
+# %%
 if __name__ == "__main__":
-    main(sys.argv[1:])
+    from cli import script_arguments
+
+    main(script_arguments())

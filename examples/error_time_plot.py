@@ -81,5 +81,8 @@ def main(argv=None) -> None:
         print(f"wrote {args.out}")
 
 
+# %%
 if __name__ == "__main__":
-    main()
+    from cli import script_arguments
+
+    main(script_arguments())

@@ -468,5 +468,8 @@ def base_force(h: float) -> float:
     return hertz_e_p0(pr, r, sc, sb, E, E)["P"]
 
 
+# %%
 if __name__ == "__main__":
-    main()
+    from cli import script_arguments
+
+    main(script_arguments())

@@ -171,5 +171,8 @@ def plot_history(path: str, records: list[dict], slide: float) -> None:
     hertz2d.save_figure(fig, path)
 
 
+# %%
 if __name__ == "__main__":
-    main()
+    from cli import script_arguments
+
+    main(script_arguments())

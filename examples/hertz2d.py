@@ -578,5 +578,8 @@ x <= 0.8 a (the oscillation at the node spacing of a coarse master; the record's
 ripple_zone takes the whole zone x <= a, where the square-root edge adds its own error)."""
 
 
+# %%
 if __name__ == "__main__":
-    main(sys.argv[1:])
+    from cli import script_arguments
+
+    main(script_arguments())

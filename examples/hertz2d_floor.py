@@ -111,5 +111,8 @@ def main(argv=None) -> list[dict]:
     return out
 
 
+# %%
 if __name__ == "__main__":
-    main(sys.argv[1:])
+    from cli import script_arguments
+
+    main(script_arguments())

@@ -22,7 +22,6 @@ Usage::
 from __future__ import annotations
 
 import argparse
-import sys
 import time
 from pathlib import Path
 
@@ -150,5 +149,8 @@ def main(argv=None) -> list[dict]:
     return records
 
 
+# %%
 if __name__ == "__main__":
-    main(sys.argv[1:])
+    from cli import script_arguments
+
+    main(script_arguments())

@@ -189,5 +189,8 @@ def main(argv=None) -> list[dict]:
     return records
 
 
+# %%
 if __name__ == "__main__":
-    main()
+    from cli import script_arguments
+
+    main(script_arguments())

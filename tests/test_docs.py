@@ -98,3 +98,24 @@ def test_getting_started_executes_as_a_notebook(tmp_path):
     assert m, text[-2000:]
     assert float(m.group(1)) < 0.5 and float(m.group(2)) < 5.0
     assert (tmp_path / "getting_started.png").exists()
+
+
+def test_every_example_opens_as_a_notebook_that_runs_its_defaults(monkeypatch):
+    """Each example script is a jupytext percent notebook whose last cell calls main()
+    with the script's arguments, which are none inside a Jupyter kernel."""
+    jupytext = pytest.importorskip("jupytext")
+    from examples import cli
+
+    scripts = sorted(p for p in (ROOT / "examples").glob("*.py")
+                     if p.name not in ("__init__.py", "cli.py"))  # fmt: skip
+    assert len(scripts) >= 20
+    for path in scripts:
+        nb = jupytext.read(path)
+        code = [c.source for c in nb.cells if c.cell_type == "code"]
+        assert len(code) >= 2, path.name
+        if path.name != "getting_started.py":
+            assert "main(script_arguments())" in code[-1], path.name
+    monkeypatch.setattr(sys, "argv", ["hertz2d.py", "--levels", "1"])
+    assert cli.script_arguments() == ["--levels", "1"]
+    monkeypatch.setitem(sys.modules, "ipykernel", sys)
+    assert cli.script_arguments() == []
