@@ -22,6 +22,11 @@ Rows:
 * ``ironing2d``: finite strain with friction (mu = 0.3) on the shared ``ironing2d_L1``
   (``--full``: and L2), 220 steps, one run after a two-step warm-up; its error is the
   SPEC's oscillation of the normal force (``Fy_osc``) and ``|Fx/Fy| - mu``.
+* ``hertz_axisym``: the hertz3d sphere as a body of revolution, built-in levels 4 and 5
+  (``--full``: and 6), ALM and MPC; errors against the 3D Hertz solution.
+* ``tying_elasticity``: a column cut into two non-matching hexahedral parts and tied by
+  dual mortar, n = 6 and 8 cells (``--full``: and 10); the tip displacement against the
+  uncut column of twice the finer size, beside the mesh error of the uncut coarse column.
 
 Usage::
 
@@ -57,7 +62,8 @@ ROOT = HERE.parent
 sys.path.insert(0, str(HERE))
 
 #: the measure each benchmark plots against the warm time
-PLOTTED = {"hertz2d": "e_L2", "hertz3d": "e_L2", "cattaneo2d": "e_q_L2", "ironing2d": "Fy_osc"}
+PLOTTED = {"hertz2d": "e_L2", "hertz3d": "e_L2", "cattaneo2d": "e_q_L2", "ironing2d": "Fy_osc",
+           "hertz_axisym": "e_p0", "tying_elasticity": "e_tip"}  # fmt: skip
 
 
 @dataclass
@@ -97,6 +103,11 @@ def rows(benchmarks: Path | None, full: bool, repeat: int) -> list[Row]:
         out.append(Row("cattaneo2d", "alm", *source("hertz2d", level), repeat, dict(mu=0.2)))
     for level in (1, 2) if full else (1,):
         out.append(Row("ironing2d", "alm", *source("ironing2d", level), 1, dict(mu=0.3)))
+    for level in (4, 5, 6) if full else (4, 5):
+        for method in ("alm", "mpc"):
+            out.append(Row("hertz_axisym", method, "", f"{level}", repeat))
+    for n in (6, 8, 10) if full else (6, 8):
+        out.append(Row("tying_elasticity", "mortar tie", "", f"n{n}", repeat))
     return out
 
 
@@ -180,12 +191,30 @@ def run_ironing2d(row: Row) -> dict:
     return rec
 
 
+def run_hertz_axisym(row: Row) -> dict:
+    import hertz_axisym
+
+    with _quiet():
+        return hertz_axisym.run_level(int(row.level), row.method, row.repeat)
+
+
+def run_tying_elasticity(row: Row) -> dict:
+    import tying_elasticity
+
+    with _quiet():
+        rec = tying_elasticity.run(int(row.level.lstrip("n")), row.repeat)
+    rec["time_conforming_over_tied"] = rec["time_conforming_s"] / rec["time_solve_s"]
+    return rec
+
+
 RUNNERS = {"hertz2d": run_hertz2d, "hertz3d": run_hertz3d, "cattaneo2d": run_cattaneo2d,
-           "ironing2d": run_ironing2d}  # fmt: skip
+           "ironing2d": run_ironing2d, "hertz_axisym": run_hertz_axisym,
+           "tying_elasticity": run_tying_elasticity}  # fmt: skip
 #: the columns of the record a row keeps (beside the timings and memory)
 KEEP = ("n_dofs", "newton_iterations", "converged", "time_first_s", "time_solve_s",
         "e_p0", "e_L2", "e_a", "e_L2_ref", "e_L2_ref_dual", "e_p0_ref", "e_c", "e_q_L2", "n_steps",
-        "Fy_osc", "ratio_Fx_Fy", "ratio_error", "steps_converged")  # fmt: skip
+        "Fy_osc", "ratio_Fx_Fy", "ratio_error", "steps_converged", "e_a_fit", "e_tip",
+        "e_tip_mesh", "time_conforming_s", "n_dofs_conforming")  # fmt: skip
 
 
 def _child(row: Row, queue) -> None:
@@ -287,6 +316,8 @@ COLUMNS = {
     "hertz3d": (("e_p0", "e_p0"), ("e_L2", "e_L2"), ("e_a", "e_a")),
     "cattaneo2d": (("e_p0", "e_p0"), ("e_L2", "e_L2"), ("e_q_L2", "e_q_L2"), ("e_c", "e_c")),
     "ironing2d": (("Fy_osc", "Fy_osc"), ("ratio_error", "\\|Fx/Fy\\| − μ")),
+    "hertz_axisym": (("e_p0", "e_p0"), ("e_L2", "e_L2"), ("e_a", "e_a"), ("e_a_fit", "e_a_fit")),
+    "tying_elasticity": (("e_tip", "e_tip"), ("e_tip_mesh", "e_tip of the uncut mesh")),
 }  # fmt: skip
 
 TITLES = {
@@ -294,6 +325,8 @@ TITLES = {
     "hertz3d": "Hertz sphere on a block (3D quarter model, built-in tetrahedra)",
     "cattaneo2d": "Cattaneo–Mindlin (2D, Coulomb friction μ = 0.2, shared hertz2d meshes)",
     "ironing2d": "Ironing (2D, Neo-Hookean, Coulomb friction μ = 0.3, shared meshes, 220 steps)",
+    "hertz_axisym": "Axisymmetric Hertz (the hertz3d sphere in the r–z plane, built-in levels)",
+    "tying_elasticity": "Tied elasticity (a column cut in two non-matching hexahedral parts)",
 }
 
 
@@ -341,14 +374,15 @@ def plot(records: list[dict], path: Path) -> None:
     fig, ax = plt.subplots(figsize=(7.5, 5.0))
     markers = {"alm": "o", "penalty": "s", "mpc": "^"}
     for bench, key in PLOTTED.items():
-        for method in ("alm", "penalty", "mpc"):
+        for method in dict.fromkeys(r["method"] for r in records if r["benchmark"] == bench):
             pts = [(r["time_solve_s"], r[key]) for r in records
                    if r["benchmark"] == bench and r["method"] == method and not r["error"]
                    and r.get(key)]  # fmt: skip
             if not pts:
                 continue
             t, e = zip(*sorted(pts), strict=True)
-            (line,) = ax.loglog(t, e, marker=markers[method], label=f"{bench} {method} {key}")
+            (line,) = ax.loglog(t, e, marker=markers.get(method, "D"),
+                                label=f"{bench} {method} {key}")  # fmt: skip
             if bench == "hertz2d":
                 ref = [(r["time_solve_s"], r["e_L2_ref"]) for r in records
                        if r["benchmark"] == bench and r["method"] == method
@@ -406,6 +440,17 @@ mesh size once the edge is resolved.""",
     "cattaneo2d": """`e_q_L2`: the tangential multiplier against the Cattaneo–Mindlin
 traction over |x| ≤ 1.5a, normalised by μp; `e_c`: the stick radius, in a
 (`examples/cattaneo2d.py`). Newton: the iterations of all six steps.""",
+    "hertz_axisym": """The sphere of `examples/hertz3d.py` as a body of revolution
+(`mc.Solid(..., axisymmetric=True)`), on the built-in 2D meshes of contact size
+0.25 / 2^(level − 1); errors against the 3D Hertz solution of the total force
+(`examples/hertz_axisym.py`; `e_a_fit` reads the edge from the square root through the last
+two loaded nodes).""",
+    "tying_elasticity": """A column under a lateral load, cut at mid-height into two
+hexahedral parts of n and n + 2 cells across, tied by dual mortar (`mc.tying`), against
+the uncut column of twice the finer size (`examples/tying_elasticity.py`): `e_tip` the
+lateral tip displacement of the tied column, `e_tip of the uncut mesh` that of an uncut
+column of the coarser part's size (the mesh error the tie should not exceed). *Warm*: the
+tied solve (assembly, tie, elimination, sparse solve); DOFs: the tied system's.""",
     "ironing2d": """One run of the 220 steps after a two-step warm-up in the same
 process (*first call*: the warm-up). Newton: all steps. `Fy_osc`: the spread of Fy about
 its quadratic fit over t ∈ [3, 10], over |mean Fy| (SPEC); `|Fx/Fy| − μ`: the mean
@@ -477,7 +522,7 @@ def main(argv=None) -> list[dict]:
             continue
         rec = run_row(row)
         records.append(rec)
-        status = rec["error"] or (f"{rec.get('newton_iterations')} its, warm "
+        status = rec["error"] or (f"{rec.get('newton_iterations', '—')} its, warm "
                                   f"{rec.get('time_solve_s', 0):.3f} s, "
                                   f"{PLOTTED[row.benchmark]} "
                                   f"{100 * rec.get(PLOTTED[row.benchmark], 0):.3f} %")  # fmt: skip

@@ -100,17 +100,18 @@ def _run_3d(cache_dir, geometry: str, order: str = "p1") -> dict:
     return json.loads(out.strip().splitlines()[-1])
 
 
-def test_tri_only_3d_run_compiles_no_quad_kernel(tmp_path):
+def test_tri_only_3d_run_compiles_no_quad_kernel():
     # the geometrically linear default needs the values of the mortar operators alone,
-    # which a small interface computes in NumPy: no pair kernel and no compiled assembly
-    linear = _run_3d(tmp_path, "reference")
+    # which a small interface computes in NumPy: no pair kernel and no compiled assembly.
+    # (The package's own cache: a kernel loaded from it has its signature as one compiled
+    # in the process, and the kernels compiled here serve the tests that follow.)
+    linear = _run_3d(None, "reference")
     assert not [k for k in linear["compiled"] if k.startswith(("pair_", "point_moments"))]
     assert "_assemble" not in linear["compiled"]
     assert "dual_coefficients" not in linear["compiled"]
     assert "_segment" in linear["compiled"]
-    # the current kinematics take the derivatives from the compiled kernels (the same
-    # cache: the kernels of the first run load from it)
-    current = _run_3d(tmp_path, "current")
+    # the current kinematics take the derivatives from the compiled kernels
+    current = _run_3d(None, "current")
     assert "pair_moments_tri3_tri3" in current["compiled"]
     assert "_assemble" in current["compiled"]
     for rec in (linear, current):
