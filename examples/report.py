@@ -241,10 +241,27 @@ def run_row(row: Row) -> dict:
     proc = ctx.Process(target=_child, args=(row, queue))
     t0 = time.perf_counter()
     proc.start()
-    out = queue.get()
-    proc.join()
+    out = _result_of(proc, queue)
     out.update(benchmark=row.benchmark, method=row.method, level=row.level,
                repeat=row.repeat, wall_s=time.perf_counter() - t0)  # fmt: skip
+    return out
+
+
+def _result_of(proc, queue):
+    """What the child put on ``queue``; when it ended without (killed, out of memory), a
+    record that says so."""
+    import queue as queues
+
+    while True:
+        try:
+            out = queue.get(timeout=2.0)
+            break
+        except queues.Empty:
+            if not proc.is_alive():
+                out = dict(error=f"the process ended with exit code {proc.exitcode} and no "
+                                 "result (killed, e.g. out of memory)")  # fmt: skip
+                break
+    proc.join()
     return out
 
 
@@ -255,8 +272,10 @@ def run_extreme() -> tuple[list[dict], float]:
     proc = ctx.Process(target=_extreme_child, args=(queue,))
     t0 = time.perf_counter()
     proc.start()
-    recs = queue.get()
-    proc.join()
+    recs = _result_of(proc, queue)
+    if isinstance(recs, dict):  # the suite's process died: one row that says so
+        recs = [dict(group="extreme", case="the whole suite", converged=False,
+                     outcome=recs["error"], warnings=0)]  # fmt: skip
     return recs, time.perf_counter() - t0
 
 
