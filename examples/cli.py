@@ -11,8 +11,13 @@ from __future__ import annotations
 import sys
 
 
+def in_kernel() -> bool:
+    """Whether this code runs inside a Jupyter kernel (an IPython shell of a kernel app)."""
+    ipython = sys.modules.get("IPython")
+    shell = ipython.get_ipython() if ipython is not None else None
+    return shell is not None and "IPKernelApp" in getattr(shell, "config", {})
+
+
 def script_arguments() -> list[str]:
     """``sys.argv[1:]``, or no arguments inside a Jupyter kernel."""
-    if "ipykernel" in sys.modules:
-        return []
-    return sys.argv[1:]
+    return [] if in_kernel() else sys.argv[1:]

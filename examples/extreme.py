@@ -38,7 +38,9 @@ import time
 import warnings
 from pathlib import Path
 
-sys.path.insert(0, str(Path(__file__).resolve().parent))
+#: this file's folder (the working folder in a notebook, which has no __file__)
+HERE = Path(__file__).resolve().parent if "__file__" in globals() else Path.cwd()
+sys.path.insert(0, str(HERE))
 
 # hertz2d comes before numpy: it sets one BLAS thread (see there)
 import hertz2d  # noqa: E402

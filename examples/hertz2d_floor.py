@@ -29,7 +29,9 @@ from pathlib import Path
 import numpy as np
 from scipy.integrate import quad
 
-sys.path.insert(0, str(Path(__file__).resolve().parent))
+#: this file's folder (the working folder in a notebook, which has no __file__)
+HERE = Path(__file__).resolve().parent if "__file__" in globals() else Path.cwd()
+sys.path.insert(0, str(HERE))
 
 import hertz2d  # noqa: E402
 

@@ -36,7 +36,9 @@ from pathlib import Path
 
 import numpy as np
 
-sys.path.insert(0, str(Path(__file__).resolve().parent))
+#: this file's folder (the working folder in a notebook, which has no __file__)
+HERE = Path(__file__).resolve().parent if "__file__" in globals() else Path.cwd()
+sys.path.insert(0, str(HERE))
 
 import hertz2d  # noqa: E402
 from hertz2d_floor import nodal_projection  # noqa: E402
@@ -83,7 +85,7 @@ def converged_pressure(x: np.ndarray, p: np.ndarray, k: int = EDGE_NODES):
 
 
 #: the stored converged pressure the report reads (``--write-reference``)
-REFERENCE = Path(__file__).resolve().parent.parent / "docs" / "data" / "hertz2d_reference.json"
+REFERENCE = HERE.parent / "docs" / "data" / "hertz2d_reference.json"
 
 
 def write_reference(path: str | Path, ref: dict, a_truth: float, reference_h: float,

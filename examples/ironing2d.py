@@ -51,7 +51,9 @@ import numpy as np  # noqa: E402
 
 import mortar_contact as mc  # noqa: E402
 
-sys.path.insert(0, str(Path(__file__).resolve().parent))
+#: this file's folder (the working folder in a notebook, which has no __file__)
+HERE = Path(__file__).resolve().parent if "__file__" in globals() else Path.cwd()
+sys.path.insert(0, str(HERE))
 
 E_DIE, E_SLAB, NU = 6896.0, 689.6, 0.32
 DEPTH = 0.5

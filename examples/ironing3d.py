@@ -36,7 +36,9 @@ import numpy as np  # noqa: E402
 
 import mortar_contact as mc  # noqa: E402
 
-sys.path.insert(0, str(Path(__file__).resolve().parent))
+#: this file's folder (the working folder in a notebook, which has no __file__)
+HERE = Path(__file__).resolve().parent if "__file__" in globals() else Path.cwd()
+sys.path.insert(0, str(HERE))
 
 from ironing2d import (  # noqa: E402  (the SPEC's materials, load path and measures)
     E_DIE,

@@ -57,7 +57,8 @@ from pathlib import Path
 if "OPENBLAS_NUM_THREADS" not in os.environ:
     os.environ["OPENBLAS_NUM_THREADS"] = "1"  # as in every example (docs/usage.md, "Threads")
 
-HERE = Path(__file__).resolve().parent
+#: this file's folder (the working folder in a notebook, which has no __file__)
+HERE = Path(__file__).resolve().parent if "__file__" in globals() else Path.cwd()
 ROOT = HERE.parent
 sys.path.insert(0, str(HERE))
 

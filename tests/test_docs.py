@@ -115,7 +115,27 @@ def test_every_example_opens_as_a_notebook_that_runs_its_defaults(monkeypatch):
         assert len(code) >= 2, path.name
         if path.name != "getting_started.py":
             assert "main(script_arguments())" in code[-1], path.name
+    import types
+
     monkeypatch.setattr(sys, "argv", ["hertz2d.py", "--levels", "1"])
-    assert cli.script_arguments() == ["--levels", "1"]
-    monkeypatch.setitem(sys.modules, "ipykernel", sys)
+    assert cli.script_arguments() == ["--levels", "1"]  # (IPython not running here)
+    shell = types.SimpleNamespace(config={"IPKernelApp": {}})
+    fake = types.SimpleNamespace(get_ipython=lambda: shell)
+    monkeypatch.setitem(sys.modules, "IPython", fake)
     assert cli.script_arguments() == []
+    shell.config = {}  # a terminal IPython session keeps the command line
+    assert cli.script_arguments() == ["--levels", "1"]
+
+
+def test_a_benchmark_script_runs_as_a_notebook(tmp_path):
+    """cylinders2d.py (a command-line script that imports its neighbours) executes as a
+    notebook from the examples folder and prints its table with its default levels."""
+    jupytext = pytest.importorskip("jupytext")
+    nbclient = pytest.importorskip("nbclient")
+    pytest.importorskip("ipykernel")
+    nb = jupytext.read(ROOT / "examples" / "cylinders2d.py")
+    where = {"metadata": {"path": str(ROOT / "examples")}}
+    nbclient.NotebookClient(nb, timeout=300, kernel_name="python3", resources=where).execute()
+    text = "".join(o.get("text", "") for c in nb.cells if c.cell_type == "code"
+                   for o in c.get("outputs", []))  # fmt: skip
+    assert "0.0625" in text and "%" in text, text[-1500:]
