@@ -35,6 +35,7 @@ Usage::
 from __future__ import annotations
 
 import argparse
+import gc
 import json
 import statistics
 import sys
@@ -129,6 +130,8 @@ def run_level(level: int, method: str = "alm", repeat: int = 1, quad: bool = Fal
     problem, result, ss, sb, t_first = _solve(h_c, method, quad)
     times = []
     for _ in range(max(repeat, 1)):
+        del problem, result, ss, sb  # each warm run without the last factorisation alive
+        gc.collect()
         problem, result, ss, sb, t = _solve(h_c, method, quad)
         times.append(t)
     rec = dict(level=level, h_c=h_c, method=method, kind="quad" if quad else "tri",

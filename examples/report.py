@@ -470,7 +470,8 @@ hexahedral parts of n and n + 2 cells across, tied by dual mortar (`mc.tying`), 
 the uncut column of twice the finer size (`examples/tying_elasticity.py`): `e_tip` the
 lateral tip displacement of the tied column, `e_tip of the uncut mesh` that of an uncut
 column of the coarser part's size (the mesh error the tie should not exceed). *Warm*: the
-tied solve (assembly, tie, elimination, sparse solve); DOFs: the tied system's.""",
+tied solve (assembly, tie, elimination, sparse solve); DOFs: the tied system's; the peak
+memory includes the reference solves of the uncut columns in the same process.""",
     "ironing2d": """One run of the 220 steps after a two-step warm-up in the same
 process (*first call*: the warm-up). Newton: all steps. `Fy_osc`: the spread of Fy about
 its quadratic fit over t ∈ [3, 10], over |mean Fy| (SPEC); `|Fx/Fy| − μ`: the mean
