@@ -17,7 +17,7 @@ sys.path.insert(0, str(ROOT / "src"))
 
 project = "mortar_contact"
 author = "the mortar_contact developers"
-copyright = "the mortar_contact developers"  # noqa: A001
+copyright = "the mortar_contact developers"
 release = version = "0.1.0"
 
 extensions = [
@@ -41,7 +41,6 @@ napoleon_google_docstring = False
 napoleon_use_ivar = True
 # the package's docstrings name arrays by shape, e.g. "(n, dim)": no cross-references
 napoleon_preprocess_types = False
-nitpicky = False
 
 #: narrated examples that become pages: (script in examples/, page name)
 NARRATED = [("getting_started.py", "getting_started")]

@@ -446,12 +446,9 @@ def _run(args) -> list[dict]:
         if group == "curved master" and rec["converged"]:
             rec["dP_ref"] = abs(rec["P"] - base_force(args.h)) / base_force(args.h)
         rec.pop("_u", None), rec.pop("_p", None)
-        err = ", ".join(f"{k} {v:.2e}" for k, v in rec.items()
-                        if k in ("e_p0", "e_ref", "e_patch", "dP_ref", "e_mu"))  # fmt: skip
+        err = error_text(rec)
         out = "converged" if rec["converged"] else rec["outcome"].split(":")[0]
         its = rec.get("newton_iterations", "")
-        if rec.get("a_over_h") is not None and "e_p0" not in rec:
-            err = f"a/h {rec['a_over_h']:.1e} (unresolved)"
         print(f"{group:<30} {label:<40} {out:<12} {its!s:>4} {rec['warnings']:>4} {err:>30}")
         if not rec["converged"]:
             print(f"{'':<30}   {rec['outcome'][:120]}")
@@ -461,6 +458,18 @@ def _run(args) -> list[dict]:
     if args.json:
         Path(args.json).write_text(json.dumps(records, indent=1, default=float))
     return records
+
+
+#: the error measures of a case, in the order they are printed
+ERROR_KEYS = ("e_p0", "e_ref", "e_patch", "dP_ref", "e_mu")
+
+
+def error_text(rec: dict) -> str:
+    """The errors of one case's record (``e_p0 3.19e-03, ...``); a contact zone below
+    :data:`RESOLVED` elements is named instead of compared."""
+    if rec.get("a_over_h") is not None and rec.get("e_p0") is None:
+        return f"a/h {rec['a_over_h']:.1e} (unresolved)"
+    return ", ".join(f"{k} {rec[k]:.2e}" for k in ERROR_KEYS if rec.get(k) is not None)
 
 
 def base_force(h: float) -> float:

@@ -371,11 +371,10 @@ def table(records: list[dict], benchmark: str) -> str:
 
 def extreme_table(recs: list[dict]) -> str:
     lines = ["| group | case | outcome | Newton | warnings | errors |", "|---|---|---|---|---|---|"]
+    from extreme import error_text
+
     for r in recs:
-        err = ", ".join(f"{k} {r[k]:.2e}" for k in ("e_p0", "e_ref", "e_patch", "dP_ref", "e_mu")
-                        if r.get(k) is not None)  # fmt: skip
-        if r.get("a_over_h") is not None and r.get("e_p0") is None:
-            err = f"a/h {r['a_over_h']:.1e} (unresolved)"
+        err = error_text(r)
         outcome = "converged" if r["converged"] else r["outcome"].replace("|", "\\|")
         its = r.get("newton_iterations", "—")
         lines.append(f"| {r['group']} | {r['case']} | {outcome} | {its} | {r['warnings']} | "

@@ -32,7 +32,7 @@ def block(y0, y1, nx, ny, quad):
 
 
 def make_problem(quad, method="alm", nx=(5, 7), moduli=(E, E), settings=None,
-                 smooth_master=False):  # fmt: skip
+                 smooth_master=False, history=None):  # fmt: skip
     lo = mc.Solid(block(-1, 0, nx[0], 4, quad), E=moduli[0], nu=NU, name="lower")
     up = mc.Solid(block(0, 1, nx[1], 6, quad), E=moduli[1], nu=NU, name="upper")
     pr = mc.ContactProblem(
@@ -43,7 +43,7 @@ def make_problem(quad, method="alm", nx=(5, 7), moduli=(E, E), settings=None,
             mc.DirichletBC(lo, "left", (0,)),
             mc.DirichletBC(up, "left", (0,)),
         ],  # fmt: skip
-        loads=[mc.TractionLoad(up, "top", (0.0, -P))],
+        loads=[mc.TractionLoad(up, "top", (0.0, -P), history=history)],
         method=method,
         settings=settings,
     )

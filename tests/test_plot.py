@@ -8,7 +8,7 @@ import pytest
 
 import mortar_contact as mc
 from mortar_contact.errors import ContactInputError
-from tests.test_patch import P, block
+from tests.test_patch import P, make_problem
 
 matplotlib = pytest.importorskip("matplotlib")
 matplotlib.use("Agg")
@@ -20,18 +20,7 @@ from mortar_contact import plot  # noqa: E402
 def ramped_patch():
     """The patch test of two blocks with the traction P on the top ramped over [0, 1]: the
     contact pressure is P t everywhere and the normal force P t (unit width)."""
-    lo = mc.Solid(block(-1, 0, 5, 4, False), E=1e3, nu=0.3, name="lower")
-    up = mc.Solid(block(0, 1, 7, 6, False), E=1e3, nu=0.3, name="upper")
-    return mc.ContactProblem(
-        [lo, up],
-        [mc.ContactPair(slave=(up, "bottom"), master=(lo, "top"))],
-        dirichlet=[
-            mc.DirichletBC(lo, "bottom", (1,)),
-            mc.DirichletBC(lo, "left", (0,)),
-            mc.DirichletBC(up, "left", (0,)),
-        ],  # fmt: skip
-        loads=[mc.TractionLoad(up, "top", (0.0, -P), history=mc.Ramp(0.0, 1.0))],
-    )
+    return make_problem(False, history=mc.Ramp(0.0, 1.0))[0]
 
 
 @pytest.fixture(scope="module")

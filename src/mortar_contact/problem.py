@@ -645,7 +645,8 @@ class ContactProblem:
         result.timings = {"setup": t_setup, **phases,
                           "other": max(total - t_setup - sum(phases.values()), 0.0),
                           "total": total}  # fmt: skip
-        log.info("%s", step_summary(result))
+        if log.isEnabledFor(logging.INFO):
+            log.info("%s", step_summary(result))
         return result
 
     def solve_history(self, times: Sequence[float], progress: bool = False) -> list[StepResult]:
